@@ -1,0 +1,134 @@
+"""transformers on the CPU: load a model, then greedy-decode with or without a token constraint.
+
+Why our own decoding loop instead of ``model.generate``: the few-shot prompt is the same for every
+command, so its key/value cache is computed once and reused (only the user's text is new), and the
+same loop runs constrained and free decoding, so the two modes differ in the mask alone.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from dataclasses import dataclass
+
+import torch
+
+from ..errors import ModelError, ModelNotFoundError
+from ..registry import ModelSpec
+
+__all__ = ["TransformersBackend", "Generation"]
+
+
+@dataclass
+class Generation:
+    text: str
+    token_ids: list[int]
+    prompt_tokens: int
+    finished: bool          # stopped on EOS / end of grammar (not on max_new_tokens)
+
+
+class TransformersBackend:
+    """One loaded model + tokenizer. Thread-compatible, not thread-safe: serialise calls."""
+
+    def __init__(self, spec: ModelSpec, threads: int | None = None):
+        self.spec = spec
+        if threads:
+            torch.set_num_threads(threads)
+        t0 = time.perf_counter()
+        self.tokenizer, self.model = _load(spec)
+        self.model.eval()
+        self.load_seconds = time.perf_counter() - t0
+        tok = self.tokenizer
+        self.eos_ids = {i for i in (tok.eos_token_id, tok.convert_tokens_to_ids("<|im_end|>")) if isinstance(i, int) and i >= 0}
+        self.vocab_size = self.model.get_output_embeddings().weight.shape[0]
+        self._prefix_ids: list[int] | None = None
+        self._prefix_cache = None
+
+    # -- prompt ---------------------------------------------------------------------------
+    def split_prompt(self, messages: list[dict]) -> tuple[list[int], list[int]]:
+        """Token ids of (constant prefix, per-command suffix). The prefix ends right before the
+        last user message's text, so consecutive commands share its cache."""
+        sentinel = "\u2063SENTINEL\u2063"
+        msgs = messages[:-1] + [{"role": "user", "content": sentinel}]
+        tok = self.tokenizer
+        if getattr(tok, "chat_template", None):
+            rendered = tok.apply_chat_template(msgs, tokenize=False, add_generation_prompt=True)
+        else:  # base models without a template: plain "User:/Assistant:" turns
+            rendered = "".join(f"{m['role'].capitalize()}: {m['content']}\n" for m in msgs) + "Assistant: "
+        head, tail = rendered.split(sentinel)
+        enc = lambda s: tok(s, add_special_tokens=False)["input_ids"]  # noqa: E731
+        return enc(head), enc(messages[-1]["content"] + tail)
+
+    # -- decoding -------------------------------------------------------------------------
+    @torch.inference_mode()
+    def generate(self, prefix: list[int], suffix: list[int], index=None, max_new_tokens: int | None = None) -> Generation:
+        """Greedy decoding. ``index``: an outlines_core Index (constrained) or None (free)."""
+        max_new = max_new_tokens or self.spec.max_new_tokens
+        cache = self._cache_for(prefix)
+        ids = torch.tensor([suffix], dtype=torch.long)
+        out_ids: list[int] = []
+        state = index.get_initial_state() if index is not None else None
+        finished = False
+        mask = torch.empty(self.vocab_size, dtype=torch.bool)
+        try:
+            for _ in range(max_new):
+                logits = self.model(input_ids=ids, past_key_values=cache, use_cache=True).logits[0, -1]
+                if index is not None:
+                    allowed = index.get_allowed_tokens(state)
+                    mask.fill_(True)
+                    mask[torch.tensor([a for a in allowed if a < self.vocab_size], dtype=torch.long)] = False
+                    logits = logits.masked_fill(mask, float("-inf"))
+                tok_id = int(torch.argmax(logits))
+                if tok_id in self.eos_ids:
+                    finished = True
+                    break
+                out_ids.append(tok_id)
+                if index is not None:
+                    state = index.get_next_state(state, tok_id)
+                    if state is None:  # cannot happen with a correct mask; guard anyway
+                        raise ModelError(f"grammar rejected token {tok_id} that the mask allowed")
+                    # The grammar is complete and allows only EOS: stop without another forward pass.
+                    if index.is_final_state(state) and set(index.get_allowed_tokens(state)) <= self.eos_ids:
+                        finished = True
+                        break
+                ids = torch.tensor([[tok_id]], dtype=torch.long)
+        except RuntimeError as e:
+            raise ModelError(f"model {self.spec.name!r} failed while generating: {e}") from e
+        finally:
+            extra = cache.get_seq_length() - len(prefix)
+            if extra > 0:
+                cache.crop(-extra)  # back to the shared prefix for the next command
+        text = self.tokenizer.decode(out_ids, skip_special_tokens=False)
+        return Generation(text, out_ids, len(prefix) + len(suffix), finished)
+
+    def _cache_for(self, prefix: list[int]):
+        if self._prefix_ids != prefix:
+            from transformers import DynamicCache
+
+            cache = DynamicCache()
+            with torch.inference_mode():
+                self.model(input_ids=torch.tensor([prefix], dtype=torch.long), past_key_values=cache, use_cache=True)
+            self._prefix_ids, self._prefix_cache = list(prefix), cache
+        return self._prefix_cache
+
+
+def _load(spec: ModelSpec):
+    # Quiet the GGUF dequantisation progress bars and hub telemetry; never reach a hub for a
+    # local model (nothing can be downloaded at run time here).
+    os.environ.setdefault("HF_HUB_DISABLE_TELEMETRY", "1")
+    if spec.origin != "hub":
+        os.environ.setdefault("HF_HUB_OFFLINE", "1")
+    from transformers import AutoModelForCausalLM, AutoTokenizer
+    from transformers.utils import logging as hf_logging
+
+    hf_logging.set_verbosity_error()
+    hf_logging.disable_progress_bar()
+    kw = {"gguf_file": spec.gguf_file} if spec.gguf_file else {}
+    try:
+        tok = AutoTokenizer.from_pretrained(spec.path, **kw)
+        model = AutoModelForCausalLM.from_pretrained(spec.path, dtype=torch.float32, **kw)
+    except (OSError, ValueError) as e:
+        hint = (" (a hub id needs network access; offline, pass a local directory or .gguf file)"
+                if spec.origin == "hub" else "")
+        raise ModelNotFoundError(f"cannot load model {spec.name!r} from {spec.path}: {e}{hint}") from e
+    return tok, model

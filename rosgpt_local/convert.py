@@ -1,0 +1,68 @@
+"""Decoded steps (what the model wrote) -> ROSGPT wire commands, deterministically.
+
+All arithmetic lives here: unit conversion ("20 km per hour" -> 5.556 m/s), words to booleans
+("left" -> is_clockwise false), aliases to canonical places ("home" -> docking station),
+defaults from the ontology, speed from distance/duration, and clamping to the ontology's ranges
+(with a warning that keeps the original value, so nothing is lost silently).
+"""
+
+from __future__ import annotations
+
+from .compiler import compile_ontology
+from .ontology import Ontology
+from .units import parse_quantity
+
+__all__ = ["to_wire"]
+
+
+def _round(x: float) -> float | int:
+    r = round(x, 4)
+    return int(r) if r == int(r) else r
+
+
+def to_wire(onto: Ontology, steps: list[dict]) -> tuple[list[dict], list[str]]:
+    """Convert validated decoded steps to wire commands; returns (commands, warnings)."""
+    warnings: list[str] = []
+    out: list[dict] = []
+    for i, step in enumerate(steps):
+        action = onto.action(step["action"])
+        vals: dict[str, object] = {}
+        for p in action.params:
+            if p.type == "const":
+                vals[p.name] = p.value
+            elif p.type == "bool":
+                word = step.get(p.key)
+                vals[p.name] = p.default if word is None else word in p.words[True]
+            elif p.type == "place":
+                vals[p.name] = {"type": "str", "value": onto.world.resolve(step[p.key]).name}
+            else:
+                text = step.get(p.key)
+                vals[p.name] = None if text is None else parse_quantity(text, p.dimension)
+        if action.rate:
+            t, n, d = action.rate["target"], action.rate["numerator"], action.rate["denominator"]
+            if vals[t] is None and vals[n] is not None and vals[d]:
+                vals[t] = vals[n] / vals[d]
+        for p in action.params:
+            if p.type != "quantity" or vals[p.name] is not None or p.default is None:
+                continue
+            if p.name in action.one_of and any(vals[o] is not None for o in action.one_of):
+                continue
+            vals[p.name] = p.default
+        params: dict[str, object] = {}
+        for p in action.params:
+            v = vals[p.name]
+            if p.type == "quantity" and v is not None:
+                lo, hi = p.minimum, p.maximum
+                clamped = min(max(v, lo if lo is not None else v), hi if hi is not None else v)
+                if clamped != v:
+                    warnings.append(
+                        f"step {i + 1} ({action.name}): {p.name} {_round(v)} is outside the ontology range "
+                        f"[{lo}, {hi}]; clamped to {_round(clamped)}"
+                    )
+                v = _round(clamped)
+            if v is None and p.optional:
+                continue
+            params[p.name] = v
+        out.append({"action": action.name, "params": params})
+    compile_ontology(onto).validate_wire(out)  # the guarantee: what we emit is the wire schema
+    return out, warnings

@@ -1,0 +1,53 @@
+"""The one exception root of rosgpt_local, and its hierarchy.
+
+    RosgptLocalError                  every error this package raises on purpose
+    ├── OntologyError                 a malformed ontology file (names file, field, allowed values)
+    ├── WorldError                    a malformed world (house) file
+    ├── ModelError                    the model could not be loaded or run
+    │   └── ModelNotFoundError        unknown model name / missing weights (says how to install)
+    ├── InputError                    bad user text: empty, too long, unknown mode
+    └── PlanError                     a malformed command list or plan file
+
+Catch ``RosgptLocalError`` to handle anything the package reports as a user-facing
+problem; anything else escaping is a bug.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "RosgptLocalError",
+    "OntologyError",
+    "WorldError",
+    "ModelError",
+    "ModelNotFoundError",
+    "InputError",
+    "PlanError",
+]
+
+
+class RosgptLocalError(Exception):
+    """Root of every error rosgpt_local raises on purpose."""
+
+
+class OntologyError(RosgptLocalError):
+    """An ontology file is malformed; the message names the file, the field and what is allowed."""
+
+
+class WorldError(RosgptLocalError):
+    """A world file is malformed or a place is unknown."""
+
+
+class ModelError(RosgptLocalError):
+    """The language model could not be loaded or failed while generating."""
+
+
+class ModelNotFoundError(ModelError):
+    """The requested model is unknown or its weights are not installed."""
+
+
+class InputError(RosgptLocalError):
+    """The text (or mode) given to the translator is unusable."""
+
+
+class PlanError(RosgptLocalError):
+    """A command list or plan file is malformed."""

@@ -1,0 +1,263 @@
+"""Ontology files: a robot's actions and their parameters, as YAML or JSON data.
+
+An ontology is everything the translator knows about a robot. Loading validates it fully, so a
+typo fails here with the file, the field and the allowed values, not later as a strange grammar.
+
+Parameter types:
+    quantity  a number with a unit; ``dimension`` (see units.DIMENSIONS) says how the model may
+              write it ("2 feet") and converts it to the dimension's base unit for the wire format
+    bool      ``words`` maps "true"/"false" to the words the model copies ("left", "right")
+    const     a fixed wire value (ROSGPT's ``"unit": "meter"``); the model never writes it
+    place     a named place of the robot's world; aliases are accepted and canonicalised
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from .errors import OntologyError
+from .units import DIMENSIONS
+from .world import World, load_world
+
+__all__ = ["Param", "Action", "Example", "Ontology", "load_ontology", "DEFAULT_ONTOLOGY_PATH", "GRAMMARS_DIR"]
+
+GRAMMARS_DIR = Path(__file__).resolve().parent.parent / "grammars"
+DEFAULT_ONTOLOGY_PATH = GRAMMARS_DIR / "ground_robot.yaml"
+
+PARAM_TYPES = ("quantity", "bool", "const", "place")
+_PARAM_KEYS = {
+    "quantity": {"name", "type", "dimension", "minimum", "maximum", "default", "optional", "description", "extract_as"},
+    "bool": {"name", "type", "default", "words", "description", "extract_as"},
+    "const": {"name", "type", "value", "description"},
+    "place": {"name", "type", "description", "extract_as"},
+}
+_ACTION_KEYS = {"name", "description", "params", "one_of", "rate"}
+_TOP_KEYS = {"name", "description", "world", "max_steps", "actions", "examples", "instructions"}
+
+
+@dataclass(frozen=True)
+class Param:
+    name: str
+    type: str
+    description: str = ""
+    dimension: str | None = None
+    minimum: float | None = None
+    maximum: float | None = None
+    default: Any = None
+    optional: bool = False          # wire key omitted when no value (e.g. duration)
+    value: Any = None               # const only
+    words: dict[bool, tuple[str, ...]] = field(default_factory=dict)
+    extract_as: str | None = None   # key in the decoding grammar (default: name)
+
+    @property
+    def key(self) -> str:
+        return self.extract_as or self.name
+
+
+@dataclass(frozen=True)
+class Action:
+    name: str
+    description: str
+    params: tuple[Param, ...]
+    one_of: tuple[str, ...] = ()
+    rate: dict[str, str] | None = None
+
+    def param(self, name: str) -> Param:
+        return next(p for p in self.params if p.name == name)
+
+
+@dataclass(frozen=True)
+class Example:
+    text: str
+    steps: tuple[dict, ...]
+
+
+@dataclass(frozen=True)
+class Ontology:
+    name: str
+    description: str
+    actions: tuple[Action, ...]
+    world: World
+    max_steps: int
+    examples: tuple[Example, ...]
+    instructions: tuple[str, ...]
+    source: str
+
+    @property
+    def action_names(self) -> list[str]:
+        return [a.name for a in self.actions]
+
+    def action(self, name: str) -> Action:
+        for a in self.actions:
+            if a.name == name:
+                return a
+        raise KeyError(name)
+
+
+def _fail(src: str, where: str, msg: str):
+    raise OntologyError(f"{src}: {where}: {msg}")
+
+
+def _number(src, where, v, allow_none=True):
+    if v is None and allow_none:
+        return None
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        _fail(src, where, f"expected a number, got {v!r}")
+    return float(v)
+
+
+def _parse_param(src: str, where: str, d: Any) -> Param:
+    if not isinstance(d, dict):
+        _fail(src, where, f"expected a mapping with name and type, got {d!r}")
+    name, typ = d.get("name"), d.get("type")
+    if not isinstance(name, str) or not name.isidentifier():
+        _fail(src, f"{where}.name", f"expected an identifier, got {name!r}")
+    where = f"{where} ({name})"
+    if typ not in PARAM_TYPES:
+        _fail(src, f"{where}.type", f"{typ!r} is not allowed; allowed: {', '.join(PARAM_TYPES)}")
+    unknown = set(d) - _PARAM_KEYS[typ]
+    if unknown:
+        _fail(src, where, f"unknown key(s) {sorted(unknown)} for type {typ}; allowed: {sorted(_PARAM_KEYS[typ])}")
+    extract_as = d.get("extract_as")
+    if extract_as is not None and (not isinstance(extract_as, str) or not extract_as.isidentifier()):
+        _fail(src, f"{where}.extract_as", f"expected an identifier, got {extract_as!r}")
+    kw: dict[str, Any] = dict(name=name, type=typ, description=str(d.get("description", "")), extract_as=extract_as)
+    if typ == "quantity":
+        dim = d.get("dimension")
+        if dim not in DIMENSIONS:
+            _fail(src, f"{where}.dimension", f"{dim!r} is not allowed; allowed: {', '.join(DIMENSIONS)}")
+        lo, hi = _number(src, f"{where}.minimum", d.get("minimum")), _number(src, f"{where}.maximum", d.get("maximum"))
+        if lo is not None and hi is not None and lo > hi:
+            _fail(src, where, f"minimum {lo} exceeds maximum {hi}")
+        default = _number(src, f"{where}.default", d.get("default"))
+        if default is not None and ((lo is not None and default < lo) or (hi is not None and default > hi)):
+            _fail(src, f"{where}.default", f"{default} is outside [{lo}, {hi}]")
+        optional = d.get("optional", False)
+        if not isinstance(optional, bool):
+            _fail(src, f"{where}.optional", f"expected true or false, got {optional!r}")
+        kw.update(dimension=dim, minimum=lo, maximum=hi, default=default, optional=optional)
+    elif typ == "bool":
+        default = d.get("default")
+        if not isinstance(default, bool):
+            _fail(src, f"{where}.default", f"expected true or false, got {default!r}")
+        words = d.get("words")
+        if not isinstance(words, dict) or {str(k).lower() for k in words} != {"true", "false"}:
+            _fail(src, f"{where}.words", "expected a mapping with keys \"true\" and \"false\", each a list of words")
+        parsed: dict[bool, tuple[str, ...]] = {}
+        for k, ws in words.items():
+            if not isinstance(ws, list) or not ws or not all(isinstance(w, str) and w.strip() for w in ws):
+                _fail(src, f"{where}.words.{k}", f"expected a non-empty list of words, got {ws!r}")
+            parsed[str(k).lower() == "true"] = tuple(ws)
+        clash = set(parsed[True]) & set(parsed[False])
+        if clash:
+            _fail(src, f"{where}.words", f"word(s) {sorted(clash)} mean both true and false")
+        kw.update(default=default, words=parsed)
+    elif typ == "const":
+        if "value" not in d or not isinstance(d["value"], (str, int, float, bool)):
+            _fail(src, f"{where}.value", f"expected a string, number or boolean, got {d.get('value')!r}")
+        kw.update(value=d["value"])
+    return Param(**kw)
+
+
+def _parse_action(src: str, i: int, d: Any) -> Action:
+    where = f"actions[{i}]"
+    if not isinstance(d, dict):
+        _fail(src, where, f"expected a mapping with name, description, params, got {d!r}")
+    unknown = set(d) - _ACTION_KEYS
+    if unknown:
+        _fail(src, where, f"unknown key(s) {sorted(unknown)}; allowed: {sorted(_ACTION_KEYS)}")
+    name = d.get("name")
+    if not isinstance(name, str) or not name.isidentifier():
+        _fail(src, f"{where}.name", f"expected an identifier such as move or go_to_goal, got {name!r}")
+    where = f"actions[{i}] ({name})"
+    params = d.get("params")
+    if not isinstance(params, list):
+        _fail(src, f"{where}.params", "expected a list of parameters")
+    ps = tuple(_parse_param(src, f"{where}.params[{j}]", p) for j, p in enumerate(params))
+    names = [p.name for p in ps]
+    keys = [p.key for p in ps if p.type != "const"]
+    for lst, what in ((names, "name"), (keys, "extract_as/name")):
+        dup = {n for n in lst if lst.count(n) > 1}
+        if dup:
+            _fail(src, f"{where}.params", f"duplicate parameter {what} {sorted(dup)}")
+    if "action" in keys:
+        _fail(src, f"{where}.params", "'action' is reserved and cannot be a parameter key")
+    one_of = tuple(d.get("one_of", ()))
+    for n in one_of:
+        if n not in names or next(p for p in ps if p.name == n).type != "quantity":
+            _fail(src, f"{where}.one_of", f"{n!r} is not a quantity parameter; parameters: {names}")
+    rate = d.get("rate")
+    if rate is not None:
+        if not isinstance(rate, dict) or set(rate) != {"target", "numerator", "denominator"}:
+            _fail(src, f"{where}.rate", "expected {target, numerator, denominator} parameter names")
+        for k, n in rate.items():
+            if n not in names:
+                _fail(src, f"{where}.rate.{k}", f"{n!r} is not a parameter; parameters: {names}")
+    return Action(name, str(d.get("description", "")), ps, one_of, rate)
+
+
+def load_ontology(path: str | Path | None = None) -> Ontology:
+    """Load and validate an ontology file (YAML or JSON). Raises OntologyError naming file and field."""
+    path = Path(path) if path is not None else DEFAULT_ONTOLOGY_PATH
+    src = str(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise OntologyError(f"{src}: ontology file not found") from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise OntologyError(f"{src}: cannot read ({e})") from None
+    try:
+        data = json.loads(text) if path.suffix == ".json" else yaml.safe_load(text)
+    except (yaml.YAMLError, json.JSONDecodeError) as e:
+        raise OntologyError(f"{src}: not valid {'JSON' if path.suffix == '.json' else 'YAML'} ({e})") from None
+    if not isinstance(data, dict):
+        _fail(src, "top level", "expected a mapping with name, actions, ...")
+    unknown = set(data) - _TOP_KEYS
+    if unknown:
+        _fail(src, "top level", f"unknown key(s) {sorted(unknown)}; allowed: {sorted(_TOP_KEYS)}")
+    name = data.get("name")
+    if not isinstance(name, str) or not name.strip():
+        _fail(src, "name", f"expected a non-empty string, got {name!r}")
+    actions = data.get("actions")
+    if not isinstance(actions, list) or not actions:
+        _fail(src, "actions", "expected a non-empty list of actions")
+    acts = tuple(_parse_action(src, i, a) for i, a in enumerate(actions))
+    dup = {a.name for a in acts if [b.name for b in acts].count(a.name) > 1}
+    if dup:
+        _fail(src, "actions", f"duplicate action name(s) {sorted(dup)}")
+    world_ref = data.get("world", "default")
+    if not isinstance(world_ref, str):
+        _fail(src, "world", f"expected 'default' or a path, got {world_ref!r}")
+    try:
+        world = load_world(None if world_ref == "default" else path.parent / world_ref)
+    except Exception as e:  # WorldError carries its own details
+        _fail(src, "world", str(e))
+    max_steps = data.get("max_steps", 8)
+    if not isinstance(max_steps, int) or isinstance(max_steps, bool) or not 1 <= max_steps <= 64:
+        _fail(src, "max_steps", f"expected an integer in 1..64, got {max_steps!r}")
+    examples = []
+    for i, ex in enumerate(data.get("examples") or []):
+        if not isinstance(ex, dict) or not isinstance(ex.get("text"), str) or not isinstance(ex.get("steps"), list):
+            _fail(src, f"examples[{i}]", "expected {text: str, steps: [...]}")
+        examples.append(Example(ex["text"], tuple(ex["steps"])))
+    instructions = data.get("instructions") or []
+    if not isinstance(instructions, list) or not all(isinstance(s, str) for s in instructions):
+        _fail(src, "instructions", "expected a list of strings")
+    onto = Ontology(name, str(data.get("description", "")), acts, world, max_steps, tuple(examples),
+                    tuple(instructions), src)
+    # Examples must be valid in the decoding grammar: a stale example would teach the model
+    # a format the grammar then forbids.
+    from .compiler import compile_ontology
+
+    compiled = compile_ontology(onto)
+    for i, ex in enumerate(onto.examples):
+        try:
+            compiled.validate_decoded(list(ex.steps))
+        except Exception as e:
+            _fail(src, f"examples[{i}] ({ex.text!r})", f"does not match the decoding grammar: {e}")
+    return onto

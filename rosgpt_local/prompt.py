@@ -1,0 +1,54 @@
+"""System prompt and few-shot turns, generated from the ontology (never hand-written per robot)."""
+
+from __future__ import annotations
+
+import json
+
+from .ontology import Ontology
+from .units import DIMENSIONS
+
+__all__ = ["system_prompt", "build_messages", "render_steps"]
+
+
+def render_steps(steps) -> str:
+    """The exact text the grammar allows: compact JSON, keys in ontology order."""
+    return json.dumps(list(steps), separators=(",", ":"), ensure_ascii=False)
+
+
+def _param_line(p, onto: Ontology) -> str:
+    if p.type == "quantity":
+        units = list(DIMENSIONS[p.dimension]["units"])[:3]
+        return f'"{p.key}": a {p.dimension.replace("_", " ")} as the text says it, e.g. "2 {units[0]}", or null'
+    if p.type == "bool":
+        t, f = p.words[True], p.words[False]
+        return f'"{p.key}": one of {", ".join(t + f)}, or null'
+    return f'"{p.key}": one of {", ".join(onto.world.all_place_words())}'
+
+
+def system_prompt(onto: Ontology) -> str:
+    lines = [
+        f"You translate a command for {onto.description or 'a robot'} into a JSON list of steps.",
+        "The robot can only do these actions:",
+    ]
+    for a in onto.actions:
+        keys = [p for p in a.params if p.type != "const"]
+        lines.append(f'- "{a.name}": {a.description}. Keys: ' + "; ".join(_param_line(p, onto) for p in keys) + ".")
+    lines += [
+        "Write one step per action, in the order the text says them.",
+        "Copy numbers and units exactly as written in the text. Use null for anything the text does not say.",
+        "Ignore anything that is not one of these actions. If the text asks for none of them, answer [].",
+        "Answer with the JSON list only.",
+        *onto.instructions,
+    ]
+    return "\n".join(lines)
+
+
+def build_messages(onto: Ontology, text: str, few_shot: bool = True) -> list[dict]:
+    """Chat messages: system, then (few-shot) user/assistant pairs from the ontology, then the text."""
+    msgs = [{"role": "system", "content": system_prompt(onto)}]
+    if few_shot:
+        for ex in onto.examples:
+            msgs.append({"role": "user", "content": ex.text})
+            msgs.append({"role": "assistant", "content": render_steps(ex.steps)})
+    msgs.append({"role": "user", "content": text})
+    return msgs

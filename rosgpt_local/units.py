@@ -1,0 +1,115 @@
+"""Quantities as people write them ("2 feet", "ten seconds", "20 km per hour") -> SI numbers.
+
+Why this exists: small models copy text well and compute badly. The decoding grammar lets the
+model *copy* a number and a unit word from the sentence; this module, deterministic and tested,
+does the arithmetic. Each *dimension* (length, angle, time, speed, angular_speed) has a base unit
+(the one ROSGPT's wire format uses) and a table of surface forms with their factor to it.
+
+Ontologies refer to dimensions by name, so a new robot's ontology needs no code change as long
+as it uses these dimensions.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+__all__ = ["DIMENSIONS", "NUMBER_WORDS", "quantity_regex", "parse_quantity", "parse_number"]
+
+# surface form -> factor to the dimension's base unit. Longest forms first in the regex so
+# "meters per second" never stops at "meters".
+DIMENSIONS: dict[str, dict] = {
+    "length": {
+        "base": "meter",
+        "units": {
+            "meters": 1.0, "meter": 1.0, "metres": 1.0, "metre": 1.0, "m": 1.0,
+            "centimeters": 0.01, "centimeter": 0.01, "cm": 0.01,
+            "millimeters": 0.001, "millimeter": 0.001, "mm": 0.001,
+            "kilometers": 1000.0, "kilometer": 1000.0, "km": 1000.0,
+            "feet": 0.3048, "foot": 0.3048, "ft": 0.3048,
+            "inches": 0.0254, "inch": 0.0254, "in": 0.0254,
+            "yards": 0.9144, "yard": 0.9144,
+            "steps": 0.5, "step": 0.5,  # documented convention: one robot step = 0.5 m
+        },
+    },
+    "angle": {
+        "base": "degree",
+        "units": {
+            "degrees": 1.0, "degree": 1.0, "deg": 1.0,
+            "radians": 180.0 / math.pi, "radian": 180.0 / math.pi, "rad": 180.0 / math.pi,
+            "turns": 360.0, "turn": 360.0, "revolutions": 360.0, "revolution": 360.0,
+            "circles": 360.0, "circle": 360.0, "rotations": 360.0, "rotation": 360.0,
+        },
+    },
+    "time": {
+        "base": "second",
+        "units": {
+            "seconds": 1.0, "second": 1.0, "secs": 1.0, "sec": 1.0, "s": 1.0,
+            "minutes": 60.0, "minute": 60.0, "mins": 60.0, "min": 60.0,
+            "milliseconds": 0.001, "ms": 0.001,
+        },
+    },
+    "speed": {
+        "base": "meter/second",
+        "units": {
+            "meters per second": 1.0, "meter per second": 1.0, "m/s": 1.0, "mps": 1.0,
+            "centimeters per second": 0.01, "cm/s": 0.01,
+            "kilometers per hour": 1 / 3.6, "km per hour": 1 / 3.6, "km/h": 1 / 3.6, "kmh": 1 / 3.6,
+            "miles per hour": 0.44704, "mph": 0.44704,
+            "feet per second": 0.3048, "ft/s": 0.3048,
+        },
+    },
+    "angular_speed": {
+        "base": "degree/second",
+        "units": {
+            "degrees per second": 1.0, "degree per second": 1.0, "deg/s": 1.0,
+            "radians per second": 180.0 / math.pi, "radian per second": 180.0 / math.pi,
+            "rad/s": 180.0 / math.pi,
+            "rpm": 6.0, "revolutions per minute": 6.0,
+        },
+    },
+}
+
+# Numbers as words that commands actually use; "a"/"an" mean one ("a meter", "an hour").
+NUMBER_WORDS: dict[str, float] = {
+    "zero": 0, "a": 1, "an": 1, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
+    "seven": 7, "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13,
+    "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18,
+    "nineteen": 19, "twenty": 20, "thirty": 30, "forty": 40, "fifty": 50, "sixty": 60,
+    "seventy": 70, "eighty": 80, "ninety": 90, "hundred": 100, "a hundred": 100,
+    "half a": 0.5, "half": 0.5, "a half": 0.5, "a quarter": 0.25, "quarter": 0.25,
+    "a quarter of a": 0.25, "one and a half": 1.5, "two and a half": 2.5,
+}
+
+# Digits: at most 4 before and 3 after the point; the converter clamps to the ontology range.
+_DIGITS = r"[0-9]{1,4}(\.[0-9]{1,3})?"
+
+
+def _alternation(words) -> str:
+    return "|".join(re.escape(w) for w in sorted(words, key=len, reverse=True))
+
+
+def quantity_regex(dimension: str) -> str:
+    """Regex (no anchors) for ``NUMBER UNIT`` of one dimension, e.g. ``2.5 feet``."""
+    units = DIMENSIONS[dimension]["units"]
+    return rf"({_DIGITS}|{_alternation(NUMBER_WORDS)}) ?({_alternation(units)})"
+
+
+def parse_number(text: str) -> float:
+    """``"2.5"`` -> 2.5, ``"two"`` -> 2.0, ``"half a"`` -> 0.5. Raises ValueError otherwise."""
+    t = text.strip().lower()
+    if t in NUMBER_WORDS:
+        return float(NUMBER_WORDS[t])
+    return float(t)  # ValueError names the text
+
+
+def parse_quantity(text: str, dimension: str) -> float:
+    """Parse ``"NUMBER UNIT"`` into the dimension's base unit. Raises ValueError naming the text."""
+    if dimension not in DIMENSIONS:
+        raise ValueError(f"unknown dimension {dimension!r}; known: {sorted(DIMENSIONS)}")
+    m = re.fullmatch(quantity_regex(dimension), text.strip().lower())
+    if not m:
+        allowed = ", ".join(sorted(DIMENSIONS[dimension]["units"]))
+        raise ValueError(f"{text!r} is not a {dimension} (number then one of: {allowed})")
+    number = parse_number(m.group(1))
+    return number * DIMENSIONS[dimension]["units"][m.group(3)]

@@ -1,0 +1,162 @@
+"""Worlds are data: walls, obstacles and named places, loaded from a JSON file.
+
+The translator takes its place list (names and aliases) from here, so the grammar offers exactly
+the places the robot can reach; the simulator takes its geometry from here.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .errors import WorldError
+
+__all__ = ["Place", "World", "load_world", "DEFAULT_WORLD_PATH"]
+
+DEFAULT_WORLD_PATH = Path(__file__).parent / "worlds" / "default_house.json"
+
+
+@dataclass(frozen=True)
+class Place:
+    name: str
+    x: float
+    y: float
+    yaw: float | None = None
+    aliases: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class World:
+    """A house: wall segments (x1, y1, x2, y2), obstacle polygons, named places, start place."""
+
+    name: str
+    bounds: tuple[float, float, float, float]
+    walls: tuple[tuple[float, float, float, float], ...]
+    obstacles: tuple[tuple[str, tuple[tuple[float, float], ...]], ...]
+    places: tuple[Place, ...]
+    start: str
+    wall_thickness: float = 0.1
+    source: str = "<memory>"
+    description: str = ""
+    _lookup: dict = field(default_factory=dict, compare=False, repr=False)
+
+    def __post_init__(self):
+        for p in self.places:
+            for key in (p.name, *p.aliases):
+                self._lookup[_norm(key)] = p
+
+    @property
+    def place_names(self) -> list[str]:
+        return [p.name for p in self.places]
+
+    @property
+    def aliases(self) -> dict[str, str]:
+        """alias -> canonical place name."""
+        return {a: p.name for p in self.places for a in p.aliases}
+
+    def all_place_words(self) -> list[str]:
+        """Canonical names then aliases: what the grammar lets the model write."""
+        return self.place_names + list(self.aliases)
+
+    def resolve(self, name: str) -> Place:
+        """Place by name or alias (case- and space-insensitive); WorldError lists the known ones."""
+        try:
+            return self._lookup[_norm(name)]
+        except KeyError:
+            raise WorldError(
+                f"unknown place {name!r} in world {self.name!r}; known places: "
+                + ", ".join(self.place_names)
+                + " (aliases: " + ", ".join(f"{a}={c}" for a, c in self.aliases.items()) + ")"
+            ) from None
+
+    @property
+    def start_place(self) -> Place:
+        return self.resolve(self.start)
+
+
+def _norm(s: str) -> str:
+    return " ".join(str(s).lower().replace("_", " ").split())
+
+
+def _num(v, where: str) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        raise WorldError(f"{where}: expected a finite number, got {v!r}")
+    return float(v)
+
+
+def load_world(path: str | Path | None = None) -> World:
+    """Load and validate a world file (default: the shipped house). Errors name file and field."""
+    path = Path(path) if path is not None else DEFAULT_WORLD_PATH
+    src = str(path)
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise WorldError(f"{src}: world file not found") from None
+    except (UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise WorldError(f"{src}: not valid UTF-8 JSON ({e})") from None
+    if not isinstance(data, dict):
+        raise WorldError(f"{src}: top level must be an object with keys name, bounds, walls, places, start")
+    required = ["name", "bounds", "walls", "places", "start"]
+    unknown = set(data) - set(required) - {"description", "units", "wall_thickness", "obstacles"}
+    if unknown:
+        raise WorldError(f"{src}: unknown key(s) {sorted(unknown)}; allowed: {required} + description, units, wall_thickness, obstacles")
+    for key in required:
+        if key not in data:
+            raise WorldError(f"{src}: missing required key {key!r}")
+    if data.get("units", "meter") != "meter":
+        raise WorldError(f"{src}: units: only 'meter' is supported, got {data['units']!r}")
+    b = data["bounds"]
+    if not (isinstance(b, list) and len(b) == 4):
+        raise WorldError(f"{src}: bounds: expected [xmin, ymin, xmax, ymax], got {b!r}")
+    bounds = tuple(_num(v, f"{src}: bounds[{i}]") for i, v in enumerate(b))
+    if bounds[2] <= bounds[0] or bounds[3] <= bounds[1]:
+        raise WorldError(f"{src}: bounds: xmax/ymax must exceed xmin/ymin, got {b!r}")
+    walls = []
+    if not isinstance(data["walls"], list):
+        raise WorldError(f"{src}: walls: expected a list of [x1, y1, x2, y2]")
+    for i, w in enumerate(data["walls"]):
+        if not (isinstance(w, list) and len(w) == 4):
+            raise WorldError(f"{src}: walls[{i}]: expected [x1, y1, x2, y2], got {w!r}")
+        walls.append(tuple(_num(v, f"{src}: walls[{i}][{j}]") for j, v in enumerate(w)))
+    obstacles = []
+    for i, o in enumerate(data.get("obstacles", [])):
+        if not (isinstance(o, dict) and isinstance(o.get("polygon"), list) and len(o["polygon"]) >= 3):
+            raise WorldError(f"{src}: obstacles[{i}]: expected {{'name': str, 'polygon': [[x, y], ...≥3 points]}}")
+        pts = []
+        for j, pt in enumerate(o["polygon"]):
+            if not (isinstance(pt, list) and len(pt) == 2):
+                raise WorldError(f"{src}: obstacles[{i}].polygon[{j}]: expected [x, y], got {pt!r}")
+            pts.append((_num(pt[0], f"{src}: obstacles[{i}].polygon[{j}]"), _num(pt[1], f"{src}: obstacles[{i}].polygon[{j}]")))
+        obstacles.append((str(o.get("name", f"obstacle {i}")), tuple(pts)))
+    places = []
+    seen: set[str] = set()
+    if not isinstance(data["places"], list) or not data["places"]:
+        raise WorldError(f"{src}: places: expected a non-empty list of {{name, x, y, aliases?}}")
+    for i, p in enumerate(data["places"]):
+        if not isinstance(p, dict) or not isinstance(p.get("name"), str) or not p["name"].strip():
+            raise WorldError(f"{src}: places[{i}]: expected an object with a non-empty string 'name'")
+        aliases = p.get("aliases", [])
+        if not isinstance(aliases, list) or not all(isinstance(a, str) and a.strip() for a in aliases):
+            raise WorldError(f"{src}: places[{i}].aliases: expected a list of non-empty strings")
+        for key in (p["name"], *aliases):
+            if _norm(key) in seen:
+                raise WorldError(f"{src}: places[{i}]: name or alias {key!r} is used twice")
+            seen.add(_norm(key))
+        x, y = _num(p.get("x"), f"{src}: places[{i}].x"), _num(p.get("y"), f"{src}: places[{i}].y")
+        if not (bounds[0] < x < bounds[2] and bounds[1] < y < bounds[3]):
+            raise WorldError(f"{src}: places[{i}] ({p['name']!r}) at ({x}, {y}) is outside bounds {list(bounds)}")
+        yaw = p.get("yaw")
+        places.append(Place(p["name"], x, y, None if yaw is None else _num(yaw, f"{src}: places[{i}].yaw"), tuple(aliases)))
+    world = World(
+        name=str(data["name"]), bounds=bounds, walls=tuple(walls), obstacles=tuple(obstacles),
+        places=tuple(places), start=str(data["start"]), source=src,
+        wall_thickness=_num(data.get("wall_thickness", 0.1), f"{src}: wall_thickness"),
+        description=str(data.get("description", "")),
+    )
+    try:
+        world.start_place
+    except WorldError as e:
+        raise WorldError(f"{src}: start: {e}") from None
+    return world
