@@ -96,19 +96,31 @@ actions:
 # Few-shot examples, written in the decoding format (what the model writes). They are validated
 # against the compiled grammar when the ontology loads, and are never scored (benchmarks/README).
 examples:
-  - text: "Move forward 3 meters, then turn right."
-    steps:
-      - {action: move, direction: forward, distance: "3 meters", duration: null, speed: null}
-      - {action: rotate, direction: right, angle: null, duration: null, speed: null}
-  - text: "Please go to the office and take a photo."
+  - text: "Go to the office"
     steps:
       - {action: go_to_goal, place: office}
-  - text: "Spin counterclockwise 45 degrees at 10 degrees per second."
+  - text: "Move forward 3 meters"
+    steps:
+      - {action: move, direction: forward, distance: "3 meters", duration: null, speed: null}
+  - text: "turn right"
+    steps:
+      - {action: rotate, direction: right, angle: null, duration: null, speed: null}
+  - text: "take a photo"
+    steps: []
+  - text: "Spin counterclockwise 45 degrees at 10 degrees per second"
     steps:
       - {action: rotate, direction: counterclockwise, angle: "45 degrees", duration: null, speed: "10 degrees per second"}
-  - text: "Back up for 4 seconds at 0.2 m/s and go home."
+  - text: "please drive back to the dock"
+    steps:
+      - {action: go_to_goal, place: dock}
+  - text: "Back up for 4 seconds at 0.2 m/s"
     steps:
       - {action: move, direction: backward, distance: null, duration: "4 seconds", speed: "0.2 m/s"}
-      - {action: go_to_goal, place: home}
   - text: "What is the weather today?"
     steps: []
+  - text: "rotate left for three seconds"
+    steps:
+      - {action: rotate, direction: left, angle: null, duration: "three seconds", speed: null}
+  - text: "head to the bedroom"
+    steps:
+      - {action: go_to_goal, place: bedroom}

@@ -1,38 +1,75 @@
 """The constraint backend: a JSON Schema compiled by outlines-core into a token-level Index.
 
-Compiling walks the whole vocabulary through the grammar's automaton, the expensive part, so an
-Index is built once per (tokenizer, schema) per process and reused for every command.
+Compiling walks the whole vocabulary through the grammar's automaton, the expensive part (~6 s
+for the ground-robot grammar over SmolLM2's 49k tokens), so an Index is built once per
+(tokenizer, schema), memoised in the process and pickled to the disk cache (cache.py).
 """
 
 from __future__ import annotations
 
 import hashlib
+import os
+import pickle
 import threading
 
-__all__ = ["build_index"]
+from .. import cache
 
-_CACHE: dict[tuple[int, str], object] = {}
+__all__ = ["build_index", "grammar_regex"]
+
+_MEMO: dict[tuple[int, str], object] = {}
 _LOCK = threading.Lock()
 
 
+def grammar_regex(schema_json: str, whitespace_pattern: str = "") -> str:
+    from outlines_core.json_schema import build_regex_from_schema
+
+    return build_regex_from_schema(schema_json, whitespace_pattern)
+
+
+def _vocab_fingerprint(tokenizer) -> str:
+    items = sorted(tokenizer.get_vocab().items())
+    return hashlib.sha256(repr((items, tokenizer.eos_token_id)).encode()).hexdigest()
+
+
 def build_index(tokenizer, schema_json: str, whitespace_pattern: str = ""):
-    """outlines_core.Index for ``schema_json`` over ``tokenizer``'s vocabulary (memoised).
+    """outlines_core.Index for ``schema_json`` over ``tokenizer``'s vocabulary (memoised, cached).
 
     ``whitespace_pattern=""``: compact JSON only, the format the few-shot examples show; free
     whitespace would let a small model wander into long runs of spaces.
     """
-    key = (id(tokenizer), hashlib.sha256((schema_json + "\0" + whitespace_pattern).encode()).hexdigest())
+    memo_key = (id(tokenizer), schema_json + "\0" + whitespace_pattern)
     with _LOCK:
-        if key not in _CACHE:
-            from outlines.backends.outlines_core import OutlinesCoreBackend
-            from outlines.models.transformers import TransformerTokenizer
-            from outlines_core import Index
-            from outlines_core.json_schema import build_regex_from_schema
+        if memo_key in _MEMO:
+            return _MEMO[memo_key]
+        import outlines_core
 
-            tt = TransformerTokenizer(tokenizer)
-            vocab = OutlinesCoreBackend.create_outlines_core_vocabulary(
-                tt.get_vocab(), tt.eos_token_id, tt.eos_token, tt.convert_token_to_string
-            )
-            regex = build_regex_from_schema(schema_json, whitespace_pattern)
-            _CACHE[key] = Index(regex, vocab)
-        return _CACHE[key]
+        d = cache.cache_dir("index")
+        path = None
+        if d is not None:
+            k = cache.key(_vocab_fingerprint(tokenizer), schema_json, whitespace_pattern,
+                          getattr(outlines_core, "__version__", "?"))
+            path = d / f"{k}.pickle"
+            if path.exists():
+                try:
+                    _MEMO[memo_key] = pickle.loads(path.read_bytes())
+                    return _MEMO[memo_key]
+                except Exception:  # a truncated/corrupt entry: rebuild it
+                    pass
+        from outlines.backends.outlines_core import OutlinesCoreBackend
+        from outlines.models.transformers import TransformerTokenizer
+        from outlines_core import Index
+
+        tt = TransformerTokenizer(tokenizer)
+        vocab = OutlinesCoreBackend.create_outlines_core_vocabulary(
+            tt.get_vocab(), tt.eos_token_id, tt.eos_token, tt.convert_token_to_string
+        )
+        index = Index(grammar_regex(schema_json, whitespace_pattern), vocab)
+        if path is not None:
+            tmp = path.with_suffix(f".tmp{os.getpid()}")
+            try:
+                tmp.write_bytes(pickle.dumps(index))
+                tmp.replace(path)  # atomic: concurrent processes never read half a file
+            except OSError:
+                pass
+        _MEMO[memo_key] = index
+        return index

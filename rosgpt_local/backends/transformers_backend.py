@@ -72,7 +72,7 @@ class TransformersBackend:
         mask = torch.empty(self.vocab_size, dtype=torch.bool)
         try:
             for _ in range(max_new):
-                logits = self.model(input_ids=ids, past_key_values=cache, use_cache=True).logits[0, -1]
+                logits = self.model(input_ids=ids, cache=cache, use_cache=True).logits[0, -1]
                 if index is not None:
                     allowed = index.get_allowed_tokens(state)
                     mask.fill_(True)
@@ -107,7 +107,7 @@ class TransformersBackend:
 
             cache = DynamicCache()
             with torch.inference_mode():
-                self.model(input_ids=torch.tensor([prefix], dtype=torch.long), past_key_values=cache, use_cache=True)
+                self.model(input_ids=torch.tensor([prefix], dtype=torch.long), cache=cache, use_cache=True)
             self._prefix_ids, self._prefix_cache = list(prefix), cache
         return self._prefix_cache
 
@@ -125,10 +125,54 @@ def _load(spec: ModelSpec):
     hf_logging.disable_progress_bar()
     kw = {"gguf_file": spec.gguf_file} if spec.gguf_file else {}
     try:
+        cached = _gguf_cache_dir(spec)
+        if cached is not None and (cached / "config.json").exists():
+            try:
+                return (AutoTokenizer.from_pretrained(cached),
+                        AutoModelForCausalLM.from_pretrained(cached, dtype=torch.float32))
+            except (OSError, ValueError):
+                pass  # unreadable cache entry: fall back to the GGUF file
         tok = AutoTokenizer.from_pretrained(spec.path, **kw)
         model = AutoModelForCausalLM.from_pretrained(spec.path, dtype=torch.float32, **kw)
+        if cached is not None:
+            _save_atomically(cached, tok, model)
     except (OSError, ValueError) as e:
         hint = (" (a hub id needs network access; offline, pass a local directory or .gguf file)"
                 if spec.origin == "hub" else "")
         raise ModelNotFoundError(f"cannot load model {spec.name!r} from {spec.path}: {e}{hint}") from e
     return tok, model
+
+
+def _gguf_cache_dir(spec: ModelSpec):
+    """Where the dequantised copy of a GGUF model lives (None: not a GGUF model, or cache off)."""
+    if not spec.gguf_file:
+        return None
+    from .. import cache
+
+    d = cache.cache_dir("models")
+    if d is None:
+        return None
+    f = os.path.join(spec.path, spec.gguf_file)
+    st = os.stat(f)
+    import transformers
+
+    return d / cache.key(os.path.realpath(f), st.st_size, st.st_mtime_ns, transformers.__version__, torch.__version__)
+
+
+def _save_atomically(target, tok, model) -> None:
+    import shutil
+    import tempfile
+
+    tmp = tempfile.mkdtemp(dir=target.parent, prefix=".tmp-")
+    try:
+        # The weights are already plain fp32 after dequantisation; only the "gguf" marker
+        # stops save_pretrained, so the copy is saved as the ordinary model it now is.
+        if hasattr(model.config, "quantization_config"):
+            del model.config.quantization_config
+        model.hf_quantizer = None
+        model.is_quantized = False
+        tok.save_pretrained(tmp)
+        model.save_pretrained(tmp)
+        os.replace(tmp, target)
+    except Exception:  # caching is an optimisation: never fail a load because of it
+        shutil.rmtree(tmp, ignore_errors=True)

@@ -1,0 +1,191 @@
+"""rosgpt-local: a thin command line over the Python API.
+
+    rosgpt-local translate "TEXT" [--mode constrained|free] [--model M] [--ontology F]
+    rosgpt-local translate --batch IN.txt --output OUT.jsonl
+    rosgpt-local compile grammars/ground_robot.yaml
+    rosgpt-local execute PLAN.json [--world F] [--png OUT.png] [--json]
+    rosgpt-local run "TEXT" [--png OUT.png] [--json]
+
+Exit codes: 0 ok, 1 failure (model, plan, or a step that did not complete), 2 usage / bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from .errors import InputError, PlanError, RosgptLocalError
+
+__all__ = ["main"]
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # argparse's own usage errors also exit 2, with our prefix
+        self.print_usage(sys.stderr)
+        print(f"rosgpt-local: error: {message}", file=sys.stderr)
+        raise SystemExit(2)
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="rosgpt-local", description="Offline, ontology-constrained natural language -> ROSGPT robot commands.")
+    sub = p.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
+
+    def model_opts(sp):
+        sp.add_argument("--model", default=None, help="registry name (default smollm2-135m-instruct), model dir, .gguf file or hub id")
+        sp.add_argument("--ontology", default=None, help="ontology file (default grammars/ground_robot.yaml)")
+        sp.add_argument("--mode", default="constrained", help="constrained (default) or free")
+        sp.add_argument("--threads", type=int, default=None, help="torch threads (default: torch's choice)")
+
+    t = sub.add_parser("translate", help="text -> ROSGPT JSON command list")
+    t.add_argument("text", nargs="?", help="the command text")
+    t.add_argument("--batch", type=Path, help="file with one command per line")
+    t.add_argument("--output", type=Path, help="JSONL output for --batch (default: stdout)")
+    t.add_argument("--details", action="store_true", help="print the full translation record (raw reply, warnings)")
+    model_opts(t)
+
+    c = sub.add_parser("compile", help="ontology -> checked-in JSON schemas")
+    c.add_argument("file", type=Path)
+    c.add_argument("--check", action="store_true", help="only report whether the checked-in schemas are stale (exit 1)")
+
+    e = sub.add_parser("execute", help="run a command list on the simulated robot")
+    e.add_argument("plan", type=Path, help="JSON array of ROSGPT commands, or a --batch JSONL file")
+    e.add_argument("--world", type=Path, default=None)
+    e.add_argument("--png", type=Path, default=None)
+    e.add_argument("--gif", type=Path, default=None)
+    e.add_argument("--json", action="store_true", help="print the execution report as JSON")
+
+    r = sub.add_parser("run", help="translate TEXT and execute it on the simulated robot")
+    r.add_argument("text")
+    r.add_argument("--world", type=Path, default=None)
+    r.add_argument("--png", type=Path, default=None)
+    r.add_argument("--gif", type=Path, default=None)
+    r.add_argument("--json", action="store_true")
+    model_opts(r)
+    return p
+
+
+def _translator(args):
+    from .translator import Translator, check_mode
+
+    check_mode(args.mode)
+    return Translator(args.ontology, args.model, mode=args.mode, threads=args.threads)
+
+
+def _cmd_translate(args) -> int:
+    from .translator import check_mode, check_text
+
+    if (args.text is None) == (args.batch is None):
+        raise InputError("give either TEXT or --batch FILE (not both)")
+    check_mode(args.mode)
+    if args.text is not None:
+        check_text(args.text)  # fail fast, before loading the model
+        r = _translator(args).translate(args.text)
+        print(json.dumps(r.to_dict() if args.details else r.commands, ensure_ascii=False))
+        for w in r.warnings:
+            print(f"warning: {w}", file=sys.stderr)
+        return 0 if r.valid else 1
+    if not args.batch.is_file():
+        raise InputError(f"batch file {str(args.batch)!r} does not exist")
+    lines = args.batch.read_bytes().split(b"\n")
+    if lines and lines[-1] == b"":
+        lines.pop()
+    tr = _translator(args)
+    out = open(args.output, "w", encoding="utf-8") if args.output else sys.stdout
+    from tqdm import tqdm
+
+    n_bad = 0
+    try:
+        for lineno, raw in enumerate(tqdm(lines, desc="translating", unit="cmd", file=sys.stderr), 1):
+            rec = {"line": lineno}
+            try:
+                text = raw.decode("utf-8").rstrip("\r")
+                r = tr.translate(text)
+                rec.update(r.batch_record())
+                if not r.valid:
+                    n_bad += 1
+            except UnicodeDecodeError as e:
+                n_bad += 1
+                rec.update(text=raw.decode("utf-8", "replace"), commands=None, valid=False,
+                           error=f"line {lineno}: not valid UTF-8 ({e.reason} at byte {e.start})", latency_ms=0.0)
+            except InputError as e:
+                n_bad += 1
+                rec.update(text=raw.decode("utf-8", "replace"), commands=None, valid=False,
+                           error=f"line {lineno}: {e}", latency_ms=0.0)
+            out.write(json.dumps(rec, ensure_ascii=False) + "\n")
+            out.flush()
+    finally:
+        if out is not sys.stdout:
+            out.close()
+    print(f"{len(lines)} lines, {len(lines) - n_bad} valid, {n_bad} not", file=sys.stderr)
+    return 0
+
+
+def _cmd_compile(args) -> int:
+    from .compiler import compile_file, stale_schemas
+
+    if args.check:
+        stale = stale_schemas(args.file)
+        for s in stale:
+            print(f"stale: {s}")
+        return 1 if stale else 0
+    for path in compile_file(args.file):
+        print(f"wrote {path}")
+    return 0
+
+
+def _execute_and_report(commands, args) -> int:
+    from .sim.executor import execute_plan
+    from .world import load_world
+
+    world = load_world(args.world)
+    report = execute_plan(commands, world)
+    if args.json:
+        print(json.dumps(report.to_dict(), indent=2))
+    else:
+        print(report.summary())
+    if args.png or args.gif:
+        from .sim.render import render_gif, render_png
+
+        if args.png:
+            render_png(world, report, args.png)
+            print(f"picture: {args.png}", file=sys.stderr)
+        if args.gif:
+            render_gif(world, report, args.gif)
+            print(f"animation: {args.gif}", file=sys.stderr)
+    return 0 if report.ok else 1
+
+
+def _cmd_execute(args) -> int:
+    from .sim.plan import load_plan
+
+    return _execute_and_report(load_plan(args.plan), args)
+
+
+def _cmd_run(args) -> int:
+    from .translator import check_text
+
+    check_text(args.text)
+    r = _translator(args).translate(args.text)
+    print(f"text: {r.text}\ncommands ({r.latency_ms:.0f} ms): {json.dumps(r.commands)}", file=sys.stderr)
+    for w in r.warnings:
+        print(f"warning: {w}", file=sys.stderr)
+    if not r.valid:
+        print(f"rosgpt-local: translation failed: {r.status}: {r.error}", file=sys.stderr)
+        return 1
+    return _execute_and_report(r.commands, args)
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        return {"translate": _cmd_translate, "compile": _cmd_compile, "execute": _cmd_execute, "run": _cmd_run}[args.cmd](args)
+    except (InputError, PlanError) as e:
+        print(f"rosgpt-local: error: {e}", file=sys.stderr)
+        return 2
+    except RosgptLocalError as e:
+        print(f"rosgpt-local: error: {e}", file=sys.stderr)
+        return 2 if type(e).__name__ in ("OntologyError", "WorldError", "ModelNotFoundError") else 1
+    except KeyboardInterrupt:
+        return 130

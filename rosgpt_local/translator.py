@@ -1,0 +1,182 @@
+"""The translator: text -> ROSGPT command list, on a local model, constrained or free.
+
+    >>> from rosgpt_local import Translator
+    >>> t = Translator()                        # default ontology + SmolLM2-135M-Instruct
+    >>> t.translate("turn left and go to the kitchen").commands
+    [{'action': 'rotate', ...}, {'action': 'go_to_goal', ...}]
+
+Pipeline per command: check the text -> (optionally) split into clauses -> for each clause, build
+the prompt from the ontology and greedy-decode, constrained by the compiled grammar or free ->
+parse/classify the reply -> (optionally) drop quantities the sentence never stated -> convert to
+the wire format (units, defaults, aliases) -> validate against the wire schema.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+from .clauses import is_grounded, split_clauses, text_quantities
+from .compiler import compile_ontology
+from .convert import to_wire
+from .errors import InputError, ModelError
+from .ontology import Ontology, load_ontology
+from .parsing import STATUSES, parse_reply
+from .prompt import build_messages
+from .registry import resolve_model
+
+__all__ = ["Translator", "Translation", "MODES", "MAX_TEXT_CHARS"]
+
+MODES = ("constrained", "free")
+MAX_TEXT_CHARS = 1000  # longer texts are refused: a spoken command is a sentence or three
+
+
+@dataclass
+class Translation:
+    """One translated text. ``commands`` is None when the reply was unusable (free mode only)."""
+
+    text: str
+    commands: list | None
+    valid: bool
+    status: str                 # one of parsing.STATUSES
+    error: str | None = None
+    mode: str = "constrained"
+    latency_ms: float = 0.0
+    output_tokens: int = 0
+    raw: list[str] = field(default_factory=list)       # the model's reply, per clause
+    decoded: list | None = None                        # the steps in the decoding format
+    warnings: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    def batch_record(self) -> dict:
+        """The --batch JSONL record."""
+        return {"text": self.text, "commands": self.commands, "valid": self.valid, "error": self.error,
+                "latency_ms": round(self.latency_ms, 1)}
+
+
+def check_text(text) -> str:
+    if not isinstance(text, str):
+        raise InputError(f"text must be a string, got {type(text).__name__}")
+    stripped = text.strip()
+    if not stripped:
+        raise InputError("text is empty; give a robot command such as 'move forward 1 meter'")
+    if len(stripped) > MAX_TEXT_CHARS:
+        raise InputError(f"text is {len(stripped)} characters; the limit is {MAX_TEXT_CHARS}")
+    return stripped
+
+
+def check_mode(mode: str) -> str:
+    if mode not in MODES:
+        raise InputError(f"unknown mode {mode!r}; allowed: {', '.join(MODES)}")
+    return mode
+
+
+class Translator:
+    """Holds one model, one ontology and its compiled grammar; reuse it for many commands.
+
+    Options (all measured in benchmarks/): ``few_shot`` puts the ontology's examples in the
+    prompt; ``segment`` translates clause by clause; ``ground`` drops quantities the text never
+    stated. ``backend`` lets several Translators share one loaded model.
+    """
+
+    def __init__(self, ontology: Ontology | str | Path | None = None, model: str | None = None, *,
+                 mode: str = "constrained", few_shot: bool = True, segment: bool = True,
+                 ground: bool = True, threads: int | None = None, backend=None):
+        self.ontology = ontology if isinstance(ontology, Ontology) else load_ontology(ontology)
+        self.compiled = compile_ontology(self.ontology)
+        self.mode = check_mode(mode)
+        self.few_shot, self.segment, self.ground = few_shot, segment, ground
+        if backend is None:
+            from .backends.transformers_backend import TransformersBackend
+
+            backend = TransformersBackend(resolve_model(model), threads=threads)
+        self.backend = backend
+        self._index = None
+
+    @property
+    def index(self):
+        """The compiled grammar for this model's tokenizer (built on first use, then cached)."""
+        if self._index is None:
+            from .backends.outlines_constraint import build_index
+
+            self._index = build_index(self.backend.tokenizer, self.compiled.decode_schema_json())
+        return self._index
+
+    def translate(self, text: str, mode: str | None = None) -> Translation:
+        text = check_text(text)
+        mode = check_mode(mode or self.mode)
+        t0 = time.perf_counter()
+        clauses = split_clauses(text) if self.segment else [text]
+        index = self.index if mode == "constrained" else None
+        steps: list = []
+        raws: list[str] = []
+        tokens = 0
+        worst = "valid"
+        errors: list[str] = []
+        for clause in clauses or [text]:
+            prefix, suffix = self.backend.split_prompt(build_messages(self.ontology, clause, self.few_shot))
+            gen = self.backend.generate(prefix, suffix, index)
+            raws.append(gen.text)
+            tokens += len(gen.token_ids)
+            parsed = parse_reply(gen.text, self.compiled)
+            if parsed.status == "valid" and parsed.format == "wire":
+                parsed.status, parsed.error = "schema_violation", "reply is ROSGPT wire JSON, not the prompted format"
+            if parsed.status != "valid" and mode == "constrained":
+                # The grammar makes this impossible unless generation hit max_new_tokens.
+                raise ModelError(f"constrained reply failed to parse ({parsed.error}); finished={gen.finished}")
+            if STATUSES.index(parsed.status) > STATUSES.index(worst):
+                worst = parsed.status
+            if parsed.status == "valid":
+                steps.extend(parsed.steps)
+            else:
+                errors.append(f"clause {clause!r}: {parsed.status}: {parsed.error}")
+        warnings: list[str] = []
+        commands = None
+        if worst == "valid":
+            if self.ground:
+                steps = self._ground(text, steps, warnings)
+            steps = _collapse_repeated_goals(steps)
+            if len(steps) > self.ontology.max_steps:
+                warnings.append(f"{len(steps)} steps; kept the first {self.ontology.max_steps} (max_steps)")
+                steps = steps[: self.ontology.max_steps]
+            commands, conv_warnings = to_wire(self.ontology, steps)
+            warnings += conv_warnings
+        latency = (time.perf_counter() - t0) * 1000
+        return Translation(text, commands, commands is not None, worst, "; ".join(errors) or None, mode,
+                           latency, tokens, raws, steps if worst == "valid" else None, warnings)
+
+    def _ground(self, text: str, steps: list[dict], warnings: list[str]) -> list[dict]:
+        """Drop quantities the text never stated (they become defaults) and steps whose place the
+        text never names (ROSGPT's "locations copied from the examples" failure)."""
+        stated = text_quantities(text)
+        words = " " + " ".join(re.findall(r"[a-z]+", text.lower())) + " "
+        out = []
+        for i, step in enumerate(steps):
+            step = dict(step)
+            keep = True
+            for p in self.ontology.action(step["action"]).params:
+                v = step.get(p.key)
+                if p.type == "quantity" and v is not None and not is_grounded(v, p.dimension, stated):
+                    warnings.append(f"step {i + 1} ({step['action']}): dropped {p.key}={v!r}, not stated in the text")
+                    step[p.key] = None
+                if p.type == "place" and f" {v.lower()} " not in words:
+                    warnings.append(f"step {i + 1} ({step['action']}): dropped, place {v!r} is not named in the text")
+                    keep = False
+            if keep:
+                out.append(step)
+        return out
+
+
+def _collapse_repeated_goals(steps: list[dict]) -> list[dict]:
+    """"go to the kitchen ... when you reach the kitchen" yields the same goal twice in a row;
+    driving to where the robot already is does nothing, so the repeat is dropped."""
+    out: list[dict] = []
+    for s in steps:
+        if out and s.get("action") == out[-1].get("action") == "go_to_goal" and s == out[-1]:
+            continue
+        out.append(s)
+    return out
