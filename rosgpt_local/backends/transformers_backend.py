@@ -16,7 +16,9 @@ import torch
 from ..errors import ModelError, ModelNotFoundError
 from ..registry import ModelSpec
 
-__all__ = ["TransformersBackend", "Generation"]
+__all__ = ["TransformersBackend", "Generation", "CONSTRAINED_MAX_TOKENS"]
+
+CONSTRAINED_MAX_TOKENS = 4096
 
 
 @dataclass
@@ -62,8 +64,13 @@ class TransformersBackend:
     # -- decoding -------------------------------------------------------------------------
     @torch.inference_mode()
     def generate(self, prefix: list[int], suffix: list[int], index=None, max_new_tokens: int | None = None) -> Generation:
-        """Greedy decoding. ``index``: an outlines_core Index (constrained) or None (free)."""
-        max_new = max_new_tokens or self.spec.max_new_tokens
+        """Greedy decoding. ``index``: an outlines_core Index (constrained) or None (free).
+
+        Constrained decoding gets a budget of CONSTRAINED_MAX_TOKENS: the grammar is finite
+        (bounded steps, enums and bounded numbers), so a run always reaches its end and the
+        reply always parses, even from random weights; real models stop after ~30 tokens a step.
+        """
+        max_new = max_new_tokens or (CONSTRAINED_MAX_TOKENS if index is not None else self.spec.max_new_tokens)
         cache = self._cache_for(prefix)
         ids = torch.tensor([suffix], dtype=torch.long)
         out_ids: list[int] = []

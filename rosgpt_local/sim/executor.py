@@ -1,0 +1,339 @@
+"""The ROSParser: execute a ROSGPT command list on the simulated robot, closed loop, safely.
+
+    report = execute_plan([{"action": "move", "params": {...}}, ...], world)
+
+Order of business: every command is checked first (unknown action, missing/extra/ill-typed
+field, unknown place); if any is bad, nothing moves: bad commands are ``rejected`` with a message
+naming the command and field, the rest ``skipped``. Then each step runs under a timeout:
+
+    move        closed loop on odometry until the distance is covered (or the duration elapsed);
+                a decelerating speed profile lands within millimetres; heading is held straight
+    rotate      closed loop on the unwrapped yaw (so 450 degrees is one and a quarter turns)
+    go_to_goal  A* path on the inflated map (planner.py), followed turn-then-drive
+
+A wall contact, or no progress for a second while commanded to move, stops the robot: the step
+is ``blocked`` and the remaining steps are ``skipped`` (safety first). Speeds above the robot's
+limits are clamped, with a warning in the report. Everything runs on simulated time with a fixed
+step, so the same plan always gives the same trajectory.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from ..world import World, load_world
+from .planner import GridPlanner, NoPathError, _segment_distance
+from .report import ExecutionReport, StepResult
+from .robot import RobotSpec, SimRobot
+
+__all__ = ["execute_plan", "validate_command", "DEFAULTS", "GOAL_SPEED"]
+
+# Used when a command leaves a speed null (ROSGPT's GPT outputs often do); a warning says so.
+DEFAULTS = {"linear_speed": 0.5, "angular_velocity": 30.0}
+GOAL_SPEED = 0.5          # m/s cruise speed of go_to_goal
+_SAMPLE_EVERY = 5         # physics steps per trajectory sample (20 Hz)
+
+_SCHEMA = {
+    "move": {"required": {"is_forward"}, "optional": {"linear_speed", "distance", "duration", "unit"},
+             "unit": "meter", "one_of": ("distance", "duration")},
+    "rotate": {"required": {"is_clockwise"}, "optional": {"angular_velocity", "angle", "duration", "unit"},
+               "unit": "degrees", "one_of": ("angle", "duration")},
+    "go_to_goal": {"required": {"location"}, "optional": set(), "unit": None, "one_of": ()},
+}
+
+
+class _Rejected(Exception):
+    pass
+
+
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def validate_command(i: int, cmd, world: World) -> dict:
+    """Check one command; return normalised params or raise _Rejected naming command and field."""
+    where = f"command {i}"
+    if not isinstance(cmd, dict):
+        raise _Rejected(f"{where}: expected an object with 'action' and 'params', got {type(cmd).__name__}")
+    extra = set(cmd) - {"action", "params"}
+    if extra:
+        raise _Rejected(f"{where}: unknown key(s) {sorted(extra)}; allowed: action, params")
+    action = cmd.get("action")
+    if action not in _SCHEMA:
+        raise _Rejected(f"{where}: unknown action {action!r}; allowed: {', '.join(_SCHEMA)}")
+    where = f"command {i} ({action})"
+    params = cmd.get("params")
+    if not isinstance(params, dict):
+        raise _Rejected(f"{where}: 'params' must be an object, got {params!r}")
+    sch = _SCHEMA[action]
+    unknown = set(params) - sch["required"] - sch["optional"]
+    if unknown:
+        raise _Rejected(f"{where}: unknown param(s) {sorted(unknown)}; allowed: {sorted(sch['required'] | sch['optional'])}")
+    for r in sorted(sch["required"]):
+        if r not in params:
+            raise _Rejected(f"{where}: missing param {r!r}")
+    if sch["unit"] and params.get("unit", sch["unit"]) != sch["unit"]:
+        raise _Rejected(f"{where}: unit {params['unit']!r} is not allowed; allowed: {sch['unit']!r}")
+    out = dict(params)
+    for k, v in params.items():
+        if k in ("is_forward", "is_clockwise") and not isinstance(v, bool):
+            raise _Rejected(f"{where}: {k} must be true or false, got {v!r}")
+        if k in ("linear_speed", "angular_velocity", "distance", "angle", "duration") and v is not None:
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+                raise _Rejected(f"{where}: {k} must be a non-negative number, got {v!r}")
+    if sch["one_of"] and all(params.get(k) is None for k in sch["one_of"]):
+        raise _Rejected(f"{where}: give {sch['one_of'][0]} or {sch['one_of'][1]}")
+    if action == "go_to_goal":
+        loc = params["location"]
+        name = loc.get("value") if isinstance(loc, dict) else loc
+        if isinstance(loc, dict) and (set(loc) - {"type", "value"} or loc.get("type", "str") != "str"):
+            raise _Rejected(f"{where}: location must be {{'type': 'str', 'value': PLACE}}, got {loc!r}")
+        if not isinstance(name, str):
+            raise _Rejected(f"{where}: location value must be a place name, got {name!r}")
+        try:
+            out["place"] = world.resolve(name)
+        except Exception as e:
+            raise _Rejected(f"{where}: {e}") from None
+    return out
+
+
+class _Run:
+    def __init__(self, world: World, spec: RobotSpec, start_pose):
+        self.world, self.spec = world, spec
+        self.robot = SimRobot(world, spec, start_pose)
+        self.trajectory: list[tuple] = []
+        self.step_index = 0
+        self._n = 0
+        self.min_clearance = math.inf
+        self._walls = np.array(world.walls, dtype=float)
+        self._planner: GridPlanner | None = None
+        self._sample()
+
+    @property
+    def planner(self) -> GridPlanner:
+        if self._planner is None:
+            self._planner = GridPlanner(self.world, self.spec.radius)
+        return self._planner
+
+    def _sample(self):
+        x, y, yaw = self.robot.pose
+        self.trajectory.append((self.robot.time, x, y, yaw, self.step_index))
+        if len(self._walls):
+            w = self._walls
+            d = _segment_distance(x, y, w[:, 0], w[:, 1], w[:, 2], w[:, 3]) - self.world.wall_thickness / 2
+            self.min_clearance = min(self.min_clearance, float(d.min()) - self.spec.radius)
+
+    def tick(self, v: float, w: float) -> None:
+        self.robot.step(v, w)
+        self._n += 1
+        if self._n % _SAMPLE_EVERY == 0:
+            self._sample()
+
+    def settle(self) -> None:
+        for _ in range(int(2.0 / self.spec.dt)):
+            if self.robot.stopped:
+                break
+            self.tick(0.0, 0.0)
+        self.robot.v = self.robot.w = 0.0
+
+
+class _Blocked(Exception):
+    pass
+
+
+class _Timeout(Exception):
+    pass
+
+
+class _Watch:
+    """Contact and progress watchdog for one step."""
+
+    def __init__(self, run: _Run, timeout: float):
+        self.run, self.deadline = run, run.robot.time + timeout
+        self.window_start = run.robot.time
+        self.window_pose = run.robot.pose
+
+    def check(self, commanded: bool) -> None:
+        r = self.run.robot
+        if r.touching:
+            x, y, _ = r.pose
+            raise _Blocked(f"contact with a wall at ({x:.2f}, {y:.2f})")
+        if r.time > self.deadline:
+            raise _Timeout(f"step did not finish within its {self.deadline - self.window_start:.0f} s timeout")
+        if not commanded:
+            self.window_start, self.window_pose = r.time, r.pose
+        elif r.time - self.window_start >= 1.0:
+            x0, y0, a0 = self.window_pose
+            x, y, a = r.pose
+            if math.hypot(x - x0, y - y0) < 0.005 and abs(_wrap(a - a0)) < math.radians(0.5):
+                raise _Blocked(f"no progress for 1 s at ({x:.2f}, {y:.2f})")
+            self.window_start, self.window_pose = r.time, r.pose
+
+
+def _clamp(value, limit, name, unit, warnings, label):
+    if value > limit:
+        warnings.append(f"{label}: {name} {value:g} {unit} is above the robot's limit {limit:g} {unit}; clamped")
+        return limit
+    return value
+
+
+def _do_move(run: _Run, p: dict, warnings: list[str], label: str) -> None:
+    s = run.spec
+    v = p.get("linear_speed")
+    if v is None:
+        v = DEFAULTS["linear_speed"]
+        warnings.append(f"{label}: linear_speed not given; using {v} m/s")
+    v = _clamp(v, s.max_linear, "linear_speed", "m/s", warnings, label)
+    if v <= 0:
+        raise _Blocked("linear_speed is 0: the robot cannot move")
+    sign = 1.0 if p["is_forward"] else -1.0
+    x0, y0, yaw0 = run.robot.pose
+    d, t = p.get("distance"), p.get("duration")
+    if d is not None:
+        watch = _Watch(run, d / v * 1.5 + 5.0)
+        while True:
+            x, y, yaw = run.robot.pose
+            rem = d - sign * ((x - x0) * math.cos(yaw0) + (y - y0) * math.sin(yaw0))
+            if rem <= 0.002:
+                break
+            vc = max(0.03, min(v, math.sqrt(2 * s.max_accel * 0.9 * rem)))
+            run.tick(sign * vc, max(-s.max_angular, min(s.max_angular, 2.0 * _wrap(yaw0 - yaw))))
+            watch.check(True)
+    else:
+        watch = _Watch(run, t + 5.0)
+        end = run.robot.time + t
+        while run.robot.time < end - 1e-9:
+            yaw = run.robot.pose[2]
+            run.tick(sign * v, max(-s.max_angular, min(s.max_angular, 2.0 * _wrap(yaw0 - yaw))))
+            watch.check(True)
+
+
+def _do_rotate(run: _Run, p: dict, warnings: list[str], label: str) -> None:
+    s = run.spec
+    w = p.get("angular_velocity")
+    if w is None:
+        w = DEFAULTS["angular_velocity"]
+        warnings.append(f"{label}: angular_velocity not given; using {w} deg/s")
+    w = math.radians(_clamp(w, s.max_angular_deg, "angular_velocity", "deg/s", warnings, label))
+    if w <= 0:
+        raise _Blocked("angular_velocity is 0: the robot cannot turn")
+    sign = -1.0 if p["is_clockwise"] else 1.0  # REP 103: clockwise is negative yaw
+    angle, t = p.get("angle"), p.get("duration")
+    prev = run.robot.pose[2]
+    turned = 0.0
+    if angle is not None:
+        target = math.radians(angle)
+        watch = _Watch(run, target / w * 1.5 + 5.0)
+        while True:
+            yaw = run.robot.pose[2]
+            turned += sign * _wrap(yaw - prev)
+            prev = yaw
+            rem = target - turned
+            if rem <= math.radians(0.1):
+                break
+            wc = max(math.radians(2.0), min(w, math.sqrt(2 * s.max_ang_accel * 0.9 * rem)))
+            run.tick(0.0, sign * wc)
+            watch.check(True)
+    else:
+        watch = _Watch(run, t + 5.0)
+        end = run.robot.time + t
+        while run.robot.time < end - 1e-9:
+            run.tick(0.0, sign * w)
+            watch.check(True)
+
+
+def _do_goal(run: _Run, p: dict, warnings: list[str], label: str) -> None:
+    s = run.spec
+    place = p["place"]
+    x, y, _ = run.robot.pose
+    try:
+        path = run.planner.plan((x, y), (place.x, place.y))
+    except NoPathError as e:
+        raise _Blocked(f"no path to {place.name}: {e}") from None
+    length = sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(path, path[1:]))
+    watch = _Watch(run, length / GOAL_SPEED * 2.0 + len(path) * math.pi / s.max_angular + 10.0)
+    k_turn = 2.5
+    for i, (wx, wy) in enumerate(path[1:], 1):
+        last = i == len(path) - 1
+        while True:
+            x, y, yaw = run.robot.pose
+            dist = math.hypot(wx - x, wy - y)
+            err = _wrap(math.atan2(wy - y, wx - x) - yaw)
+            if (not last and dist < 0.15) or (last and (dist < 0.03 or (dist < 0.15 and abs(err) > math.pi / 2))):
+                break
+            w = max(-s.max_angular, min(s.max_angular, k_turn * err))
+            if abs(err) > math.radians(25):
+                v = 0.0  # turn in place first: a differential drive cannot side-step
+            else:
+                v = GOAL_SPEED * math.cos(err)
+                if last:
+                    v = min(v, max(0.03, math.sqrt(2 * s.max_accel * 0.9 * dist)))
+            run.tick(v, w)
+            watch.check(True)
+
+
+_HANDLERS = {"move": _do_move, "rotate": _do_rotate, "go_to_goal": _do_goal}
+
+
+def execute_plan(commands, world: World | None = None, spec: RobotSpec | None = None,
+                 start_pose: tuple[float, float, float] | None = None) -> ExecutionReport:
+    """Run ``commands`` (a list of ROSGPT commands) and report what happened to each."""
+    world = world or load_world()
+    spec = spec or RobotSpec()
+    t_wall = time.perf_counter()
+    run = _Run(world, spec, start_pose)
+    start = run.robot.pose
+    if not isinstance(commands, list):
+        commands = [commands]
+    steps: list[StepResult] = []
+    checked: list[dict | None] = []
+    for i, cmd in enumerate(commands, 1):
+        action = cmd.get("action") if isinstance(cmd, dict) and isinstance(cmd.get("action"), str) else "?"
+        try:
+            checked.append(validate_command(i, cmd, world))
+            steps.append(StepResult(i, action, "pending", command=cmd))
+        except _Rejected as e:
+            checked.append(None)
+            steps.append(StepResult(i, action, "rejected", str(e), command=cmd if isinstance(cmd, dict) else None))
+    if any(s.status == "rejected" for s in steps):
+        for s in steps:
+            if s.status == "pending":
+                s.status, s.message = "skipped", "not run: the plan has rejected commands, so nothing moved"
+    else:
+        stop_reason = None
+        for s, params in zip(steps, checked):
+            if stop_reason:
+                s.status, s.message = "skipped", f"not run: {stop_reason}"
+                continue
+            run.step_index = s.index
+            s.start_pose = run.robot.pose
+            t0, traj0 = run.robot.time, len(run.trajectory)
+            yaw_prev, turned = s.start_pose[2], 0.0
+            label = f"step {s.index} ({s.action})"
+            try:
+                _HANDLERS[s.action](run, params, s.warnings, label)
+                run.settle()
+                s.status = "done"
+            except _Blocked as e:
+                run.settle()
+                s.status, s.message = "blocked", str(e)
+            except _Timeout as e:
+                run.settle()
+                s.status, s.message = "timeout", str(e)
+            run._sample()
+            s.end_pose = run.robot.pose
+            s.sim_time = run.robot.time - t0
+            seg = run.trajectory[traj0 - 1 if traj0 else 0:]
+            s.distance = sum(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in zip(seg, seg[1:]))
+            for pt in seg[1:]:
+                turned += _wrap(pt[3] - yaw_prev)
+                yaw_prev = pt[3]
+            s.rotation_deg = math.degrees(turned)
+            if s.status != "done":
+                stop_reason = f"step {s.index} was {s.status} (safety first: the rest of the plan is not executed)"
+    final = run.robot.pose
+    return ExecutionReport(steps, start, final, run.trajectory, world.name, run.robot.time,
+                           time.perf_counter() - t_wall, run.robot.contacts, run.min_clearance)
