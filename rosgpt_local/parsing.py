@@ -62,6 +62,23 @@ def parse_reply(raw: str, compiled) -> ParsedReply:
         return ParsedReply("valid", value, None, "wire")
     except ValidationError:
         pass
-    err = first.errors()[0]
-    loc = ".".join(str(x) for x in err["loc"])
-    return ParsedReply("schema_violation", value, f"{loc}: {err['msg']}")
+    return ParsedReply("schema_violation", value, _explain(value, compiled) or str(first).splitlines()[0])
+
+
+def _explain(steps, compiled) -> str | None:
+    """The first bad field, named by step and action (union errors name every branch)."""
+    if not isinstance(steps, list):
+        return f"expected a list of steps, got {type(steps).__name__}"
+    if len(steps) > compiled.ontology.max_steps:
+        return f"{len(steps)} steps; at most {compiled.ontology.max_steps} allowed"
+    for i, step in enumerate(steps, 1):
+        if not isinstance(step, dict):
+            return f"step {i}: expected an object, got {step!r}"
+        model = compiled.decode_models[step["action"]]
+        try:
+            model.model_validate(step)
+        except ValidationError as e:
+            err = e.errors()[0]
+            loc = ".".join(str(x) for x in err["loc"])
+            return f"step {i} ({step['action']}): {loc}: {err['msg']} (got {err.get('input')!r})"
+    return None

@@ -81,8 +81,8 @@ NUMBER_WORDS: dict[str, float] = {
     "a quarter of a": 0.25, "one and a half": 1.5, "two and a half": 2.5,
 }
 
-# Digits: at most 4 before and 3 after the point; the converter clamps to the ontology range.
-_DIGITS = r"[0-9]{1,4}(\.[0-9]{1,3})?"
+# Digits: at most 4 before and 5 after the point; the converter clamps to the ontology range.
+_DIGITS = r"[0-9]{1,4}(\.[0-9]{1,5})?"
 
 
 def _alternation(words) -> str:
@@ -110,6 +110,6 @@ def parse_quantity(text: str, dimension: str) -> float:
     m = re.fullmatch(quantity_regex(dimension), text.strip().lower())
     if not m:
         allowed = ", ".join(sorted(DIMENSIONS[dimension]["units"]))
-        raise ValueError(f"{text!r} is not a {dimension} (number then one of: {allowed})")
+        raise ValueError(f"{text!r} is not a quantity of {dimension} (number then one of: {allowed})")
     number = parse_number(m.group(1))
     return number * DIMENSIONS[dimension]["units"][m.group(3)]

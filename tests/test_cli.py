@@ -1,0 +1,86 @@
+"""The CLI as a user runs it: a real subprocess, on the tiny model (fast) or no model at all."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from conftest import REPO
+
+
+def cli(*args, timeout=300):
+    return subprocess.run([sys.executable, "-m", "rosgpt_local", *args], capture_output=True, text=True,
+                          cwd=REPO, timeout=timeout)
+
+
+def test_translate_text_prints_a_command_list(tiny_model_dir):
+    r = cli("translate", "go to the kitchen", "--model", str(tiny_model_dir))
+    assert r.returncode == 0, r.stderr
+    assert isinstance(json.loads(r.stdout), list)
+
+
+def test_batch_survives_bad_lines(tiny_model_dir, tmp_path):
+    src = tmp_path / "in.txt"
+    src.write_bytes(b"go to the kitchen\n\xff\xfe broken bytes\n   \nturn left\n" + b"y" * 1200 + b"\nrotate 90 degrees\n")
+    out = tmp_path / "out.jsonl"
+    r = cli("translate", "--batch", str(src), "--output", str(out), "--model", str(tiny_model_dir))
+    assert r.returncode == 0, r.stderr
+    recs = [json.loads(line) for line in out.read_text().splitlines()]
+    assert [x["line"] for x in recs] == [1, 2, 3, 4, 5, 6]
+    assert recs[0]["valid"] and recs[3]["valid"] and recs[5]["valid"]
+    assert "not valid UTF-8" in recs[1]["error"] and recs[1]["commands"] is None
+    assert "text is empty" in recs[2]["error"]
+    assert "the limit is 1000" in recs[4]["error"]
+    for x in recs:
+        assert set(x) == {"line", "text", "commands", "valid", "error", "latency_ms"}
+    assert "translating" in r.stderr  # the progress bar
+
+
+@pytest.mark.parametrize("args,code,msg", [
+    (["translate", "   "], 2, "text is empty"),
+    (["translate", "go home", "--mode", "fast"], 2, "unknown mode 'fast'"),
+    (["translate", "--batch", "/nonexistent/in.txt"], 2, "does not exist"),
+    (["translate"], 2, "give either TEXT or --batch"),
+    (["translate", "go", "--model", "no-such-model"], 2, "unknown model 'no-such-model'"),
+    (["bogus"], 2, "invalid choice"),
+    (["execute", "/nonexistent/plan.json"], 2, "does not exist"),
+])
+def test_usage_errors_exit_2(args, code, msg):
+    r = cli(*args)
+    assert r.returncode == code, (r.stdout, r.stderr)
+    assert msg in r.stderr
+
+
+def test_compile_check_detects_fresh_schema():
+    r = cli("compile", "--check", "grammars/ground_robot.yaml")
+    assert r.returncode == 0, r.stdout
+
+
+def test_execute_plan_file_and_png(tmp_path):
+    plan = tmp_path / "plan.json"
+    plan.write_text(json.dumps([
+        {"action": "rotate", "params": {"angular_velocity": 30, "angle": 90, "is_clockwise": False, "unit": "degrees"}},
+        {"action": "go_to_goal", "params": {"location": {"type": "str", "value": "kitchen"}}},
+    ]))
+    png = tmp_path / "out.png"
+    r = cli("execute", str(plan), "--png", str(png), "--json")
+    assert r.returncode == 0, r.stderr
+    rep = json.loads(r.stdout)
+    assert rep["ok"] and [s["status"] for s in rep["steps"]] == ["done", "done"]
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_execute_batch_jsonl_and_malformed_plan(tmp_path):
+    good = tmp_path / "b.jsonl"
+    good.write_text(json.dumps({"text": "go home", "commands": [
+        {"action": "go_to_goal", "params": {"location": {"type": "str", "value": "living room"}}}]}) + "\n")
+    assert cli("execute", str(good)).returncode == 0
+    bad = tmp_path / "bad.json"
+    bad.write_text("{not json")
+    r = cli("execute", str(bad))
+    assert r.returncode == 2 and "line 1: not JSON" in r.stderr
+    rejected = tmp_path / "rej.json"
+    rejected.write_text(json.dumps([{"action": "take_picture", "params": {}}]))
+    r = cli("execute", str(rejected))
+    assert r.returncode == 1 and "unknown action 'take_picture'" in r.stdout

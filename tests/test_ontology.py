@@ -1,0 +1,103 @@
+import shutil
+
+import pytest
+import yaml
+
+from rosgpt_local import OntologyError, compile_ontology, load_ontology
+from rosgpt_local.compiler import compile_file, stale_schemas
+from rosgpt_local.convert import to_wire
+from rosgpt_local.ontology import DEFAULT_ONTOLOGY_PATH
+from conftest import REPO
+
+
+def test_checked_in_schemas_are_fresh():
+    assert stale_schemas(REPO / "grammars" / "ground_robot.yaml") == [], \
+        "run: rosgpt-local compile grammars/ground_robot.yaml"
+
+
+def test_stale_schema_is_detected(tmp_path):
+    for f in ("ground_robot.yaml", "ground_robot.schema.json", "ground_robot.decode.schema.json"):
+        shutil.copy(REPO / "grammars" / f, tmp_path / f)
+    onto = tmp_path / "ground_robot.yaml"
+    assert stale_schemas(onto) == []
+    onto.write_text(onto.read_text().replace("maximum: 1000", "maximum: 999"))
+    assert [p.name for p in stale_schemas(onto)] == ["ground_robot.schema.json"]
+    compile_file(onto)
+    assert stale_schemas(onto) == []
+
+
+def test_places_come_from_the_world():
+    c = compile_ontology(load_ontology())
+    wire = c.wire_schema()
+    text = str(wire)
+    for place in ("kitchen", "living room", "bedroom", "bathroom", "dining room", "office", "docking station"):
+        assert place in text
+    dec = str(c.decode_schema())
+    for alias in ("home", "dock", "charging station"):
+        assert alias in dec
+
+
+def _write(tmp_path, data):
+    p = tmp_path / "robot.yaml"
+    p.write_text(yaml.safe_dump(data))
+    return p
+
+
+def _base():
+    return yaml.safe_load(DEFAULT_ONTOLOGY_PATH.read_text())
+
+
+@pytest.mark.parametrize("mutate,match", [
+    (lambda d: d["actions"][0]["params"][1].update(type="float"), r"actions\[0\] \(move\)\.params\[1\] \(distance\)\.type: 'float' is not allowed; allowed: quantity, bool, const, place"),
+    (lambda d: d["actions"][0]["params"][1].update(dimension="volume"), r"dimension: 'volume' is not allowed; allowed: length, angle"),
+    (lambda d: d["actions"][0]["params"][1].update(default=5000), r"default: 5000.0 is outside \[0.0, 1000.0\]"),
+    (lambda d: d["actions"][1].update(name="move"), r"duplicate action name\(s\) \['move'\]"),
+    (lambda d: d.update(colour="red"), r"unknown key\(s\) \['colour'\]"),
+    (lambda d: d["actions"][0]["params"][0]["words"].update({"true": ["back"]}), r"mean both true and false"),
+    (lambda d: d["examples"][0]["steps"][0].update(place="garage"), r"examples\[0\].*does not match the decoding grammar"),
+    (lambda d: d.update(world="nowhere.json"), r"world: .*nowhere.json: world file not found"),
+])
+def test_malformed_ontology_names_file_field_and_allowed(tmp_path, mutate, match):
+    d = _base()
+    mutate(d)
+    p = _write(tmp_path, d)
+    with pytest.raises(OntologyError, match=match) as e:
+        load_ontology(p)
+    assert str(p) in str(e.value)
+
+
+def test_new_robot_needs_no_code_change(tmp_path):
+    d = {
+        "name": "lamp_bot", "description": "a lamp robot",
+        "actions": [{"name": "dim", "description": "dim the light",
+                     "params": [{"name": "seconds", "type": "quantity", "dimension": "time", "default": 1.0},
+                                {"name": "on", "type": "bool", "default": True, "words": {"true": ["on"], "false": ["off"]}}]}],
+        "examples": [{"text": "lights off for two minutes", "steps": [{"action": "dim", "seconds": "two minutes", "on": "off"}]}],
+    }
+    onto = load_ontology(_write(tmp_path, d))
+    cmds, _ = to_wire(onto, list(onto.examples[0].steps))
+    assert cmds == [{"action": "dim", "params": {"seconds": 120, "on": False}}]
+
+
+def test_conversion_defaults_units_aliases_and_rate():
+    onto = load_ontology()
+    steps = [
+        {"action": "move", "direction": "back", "distance": "2.4 meters", "duration": "2 seconds", "speed": None},
+        {"action": "rotate", "direction": "left", "angle": None, "duration": None, "speed": None},
+        {"action": "move", "direction": "forward", "distance": "15 meters", "duration": None, "speed": "20 km per hour"},
+        {"action": "go_to_goal", "place": "charging station"},
+    ]
+    cmds, warnings = to_wire(onto, steps)
+    assert cmds[0] == {"action": "move", "params": {"is_forward": False, "distance": 2.4, "duration": 2,
+                                                      "linear_speed": 1.2, "unit": "meter"}}
+    assert cmds[1] == {"action": "rotate", "params": {"is_clockwise": False, "angle": 90, "angular_velocity": 30, "unit": "degrees"}}
+    assert cmds[2]["params"]["linear_speed"] == pytest.approx(5.5556)
+    assert cmds[3] == {"action": "go_to_goal", "params": {"location": {"type": "str", "value": "docking station"}}}
+    assert warnings == []
+
+
+def test_out_of_range_values_are_clamped_with_a_warning():
+    onto = load_ontology()
+    cmds, warnings = to_wire(onto, [{"action": "move", "direction": None, "distance": "9 km", "duration": None, "speed": None}])
+    assert cmds[0]["params"]["distance"] == 1000
+    assert "distance 9000 is outside the ontology range [0.0, 1000.0]; clamped to 1000" in warnings[0]

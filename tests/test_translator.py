@@ -1,0 +1,71 @@
+"""Translator on the tiny random model: the grammar's guarantee holds even with random weights."""
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from rosgpt_local import InputError, Translator
+from rosgpt_local.translator import MAX_TEXT_CHARS
+from conftest import make_tiny_model
+
+texts = st.text(alphabet=st.characters(codec="utf-8", categories=("L", "N", "P", "Zs")), min_size=1, max_size=60).filter(lambda s: s.strip())
+
+
+@pytest.fixture(scope="module")
+def seeded_backends(smollm2_tokenizer, tmp_path_factory):
+    """Three differently seeded tiny models, loaded once (the grammar Index is shared)."""
+    from rosgpt_local.backends.transformers_backend import TransformersBackend
+    from rosgpt_local.registry import resolve_model
+
+    out = []
+    for seed in (1, 2, 3):
+        d = make_tiny_model(smollm2_tokenizer, tmp_path_factory.mktemp(f"tiny{seed}"), seed)
+        out.append(TransformersBackend(resolve_model(str(d)), threads=1))
+    return out
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(text=texts, which=st.integers(0, 2), segment=st.booleans())
+def test_constrained_output_always_validates(seeded_backends, text, which, segment):
+    tr = Translator(backend=seeded_backends[which], segment=segment)
+    r = tr.translate(text)
+    assert r.status == "valid" and r.valid, (text, r.raw, r.error)
+    tr.compiled.validate_wire(r.commands)          # the wire format a robot receives
+    tr.compiled.validate_decoded(r.decoded)        # the grammar the model was held to
+
+
+def test_free_output_from_random_weights_usually_fails(seeded_backends):
+    from collections import Counter
+
+    statuses = Counter()
+    for b in seeded_backends:
+        tr = Translator(backend=b, mode="free", segment=False)
+        for text in ("move forward 2 meters", "turn left", "go to the kitchen", "rotate 90 degrees", "go home"):
+            statuses[tr.translate(text).status] += 1
+    assert statuses["valid"] < sum(statuses.values()) / 2, statuses
+    assert set(statuses) <= {"valid", "invalid_json", "schema_violation", "invented_action"}
+
+
+def test_greedy_decoding_is_deterministic(tiny_translator):
+    a = tiny_translator.translate("go to the kitchen then turn left")
+    b = tiny_translator.translate("go to the kitchen then turn left")
+    assert a.raw == b.raw and a.commands == b.commands
+
+
+def test_prompt_cache_does_not_leak_between_commands(tiny_translator):
+    first = tiny_translator.translate("turn right")
+    tiny_translator.translate("a different sentence entirely, about the bedroom")
+    assert tiny_translator.translate("turn right").raw == first.raw
+
+
+@pytest.mark.parametrize("text,match", [
+    ("", "text is empty"), ("   \n\t", "text is empty"), ("x" * (MAX_TEXT_CHARS + 1), "the limit is 1000"),
+])
+def test_bad_text(tiny_translator, text, match):
+    with pytest.raises(InputError, match=match):
+        tiny_translator.translate(text)
+
+
+def test_unknown_mode(tiny_translator):
+    with pytest.raises(InputError, match="unknown mode 'fast'; allowed: constrained, free"):
+        tiny_translator.translate("go home", mode="fast")

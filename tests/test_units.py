@@ -1,0 +1,21 @@
+import math
+
+import pytest
+
+from rosgpt_local.units import parse_quantity
+
+
+@pytest.mark.parametrize("text,dim,expected", [
+    ("2 meters", "length", 2.0), ("50 cm", "length", 0.5), ("3 feet", "length", 0.9144),
+    ("two seconds", "time", 2.0), ("half a meter", "length", 0.5), ("1.5 minutes", "time", 90.0),
+    ("20 km per hour", "speed", 20 / 3.6), ("20 km/h", "speed", 20 / 3.6), ("0.5 m/s", "speed", 0.5),
+    ("a quarter turn", "angle", 90.0), ("3.14159 radians", "angle", 180.0 * 3.14159 / math.pi),
+    ("10 degrees per second", "angular_speed", 10.0), ("ninety degrees", "angle", 90.0),
+])
+def test_parse_quantity(text, dim, expected):
+    assert parse_quantity(text, dim) == pytest.approx(expected)
+
+
+def test_parse_quantity_rejects_wrong_dimension_and_names_the_text():
+    with pytest.raises(ValueError, match="'2 seconds' is not a quantity of length"):
+        parse_quantity("2 seconds", "length")
