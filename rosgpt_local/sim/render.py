@@ -68,7 +68,7 @@ def render_png(world: World, report: ExecutionReport, path: str | Path, radius: 
     fig, ax = plt.subplots(figsize=(9, 7), dpi=110)
     draw(ax, world, report, radius=radius)
     fig.tight_layout()
-    fig.savefig(path)
+    fig.savefig(path, bbox_inches="tight")
     plt.close(fig)
     return path
 
