@@ -41,13 +41,14 @@ def build_index(tokenizer, schema_json: str, whitespace_pattern: str = ""):
     with _LOCK:
         if memo_key in _MEMO:
             return _MEMO[memo_key]
-        import outlines_core
+        from importlib.metadata import version
 
         d = cache.cache_dir("index")
         path = None
         if d is not None:
-            k = cache.key(_vocab_fingerprint(tokenizer), schema_json, whitespace_pattern,
-                          getattr(outlines_core, "__version__", "?"))
+            # The installed outlines-core version is part of the key: a pickled Index from another
+            # release may not load, or may load and mean something else.
+            k = cache.key(_vocab_fingerprint(tokenizer), schema_json, whitespace_pattern, version("outlines-core"))
             path = d / f"{k}.pickle"
             if path.exists():
                 try:
