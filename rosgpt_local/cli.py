@@ -16,7 +16,7 @@ import json
 import sys
 from pathlib import Path
 
-from .errors import InputError, PlanError, RosgptLocalError
+from .errors import InputError, ModelError, ModelNotFoundError, OntologyError, PlanError, RosgptLocalError, WorldError
 
 __all__ = ["main"]
 
@@ -74,11 +74,10 @@ def _translator(args):
 
 
 def _cmd_translate(args) -> int:
-    from .translator import check_mode, check_text
+    from .translator import check_text
 
     if (args.text is None) == (args.batch is None):
         raise InputError("give either TEXT or --batch FILE (not both)")
-    check_mode(args.mode)
     if args.text is not None:
         check_text(args.text)  # fail fast, before loading the model
         r = _translator(args).translate(args.text)
@@ -105,14 +104,12 @@ def _cmd_translate(args) -> int:
                 rec.update(r.batch_record())
                 if not r.valid:
                     n_bad += 1
-            except UnicodeDecodeError as e:
+            except (UnicodeDecodeError, InputError, ModelError) as e:
+                # One bad line gets its own record; the batch goes on (a model failure included).
                 n_bad += 1
+                why = f"not valid UTF-8 ({e.reason} at byte {e.start})" if isinstance(e, UnicodeDecodeError) else str(e)
                 rec.update(text=raw.decode("utf-8", "replace"), commands=None, valid=False,
-                           error=f"line {lineno}: not valid UTF-8 ({e.reason} at byte {e.start})", latency_ms=0.0)
-            except InputError as e:
-                n_bad += 1
-                rec.update(text=raw.decode("utf-8", "replace"), commands=None, valid=False,
-                           error=f"line {lineno}: {e}", latency_ms=0.0)
+                           error=f"line {lineno}: {why}", latency_ms=0.0)
             out.write(json.dumps(rec, ensure_ascii=False) + "\n")
             out.flush()
     finally:
@@ -181,11 +178,11 @@ def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
         return {"translate": _cmd_translate, "compile": _cmd_compile, "execute": _cmd_execute, "run": _cmd_run}[args.cmd](args)
-    except (InputError, PlanError) as e:
-        print(f"rosgpt-local: error: {e}", file=sys.stderr)
-        return 2
     except RosgptLocalError as e:
         print(f"rosgpt-local: error: {e}", file=sys.stderr)
-        return 2 if type(e).__name__ in ("OntologyError", "WorldError", "ModelNotFoundError") else 1
+        # Bad input of any kind (text, files, model name) is a usage error; a model that fails
+        # while running is not.
+        usage = (InputError, PlanError, OntologyError, WorldError, ModelNotFoundError)
+        return 2 if isinstance(e, usage) else 1
     except KeyboardInterrupt:
         return 130

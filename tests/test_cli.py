@@ -84,3 +84,24 @@ def test_execute_batch_jsonl_and_malformed_plan(tmp_path):
     rejected.write_text(json.dumps([{"action": "take_picture", "params": {}}]))
     r = cli("execute", str(rejected))
     assert r.returncode == 1 and "unknown action 'take_picture'" in r.stdout
+
+
+def test_batch_goes_on_after_a_model_failure(tiny_model_dir, tmp_path, monkeypatch):
+    """Fault injection: the model fails on one line; that line gets an error record, the rest run."""
+    from rosgpt_local import ModelError, Translator
+    from rosgpt_local.cli import main
+
+    real = Translator.translate
+
+    def flaky(self, text, mode=None):
+        if text == "explode":
+            raise ModelError("model 'tiny' failed while generating: injected")
+        return real(self, text, mode)
+
+    monkeypatch.setattr(Translator, "translate", flaky)
+    src, out = tmp_path / "in.txt", tmp_path / "out.jsonl"
+    src.write_text("go home\nexplode\nturn left\n")
+    assert main(["translate", "--batch", str(src), "--output", str(out), "--model", str(tiny_model_dir)]) == 0
+    recs = [json.loads(line) for line in out.read_text().splitlines()]
+    assert [r["valid"] for r in recs] == [True, False, True]
+    assert recs[1]["error"] == "line 2: model 'tiny' failed while generating: injected"
