@@ -139,7 +139,7 @@ class Translator:
         if worst == "valid":
             if self.ground:
                 steps = self._ground(text, steps, warnings)
-            steps = _collapse_repeated_goals(steps)
+            steps = self._collapse_repeats(steps)
             if len(steps) > self.ontology.max_steps:
                 warnings.append(f"{len(steps)} steps; kept the first {self.ontology.max_steps} (max_steps)")
                 steps = steps[: self.ontology.max_steps]
@@ -170,13 +170,16 @@ class Translator:
                 out.append(step)
         return out
 
-
-def _collapse_repeated_goals(steps: list[dict]) -> list[dict]:
-    """"go to the kitchen ... when you reach the kitchen" yields the same goal twice in a row;
-    driving to where the robot already is does nothing, so the repeat is dropped."""
-    out: list[dict] = []
-    for s in steps:
-        if out and s.get("action") == out[-1].get("action") == "go_to_goal" and s == out[-1]:
-            continue
-        out.append(s)
-    return out
+    def _collapse_repeats(self, steps: list[dict]) -> list[dict]:
+        """"go to the kitchen ... when you reach the kitchen" yields the same goal twice in a row.
+        An action whose only parameters are places is idempotent (driving to where the robot
+        already is does nothing), so an identical repeat of it is dropped; the ontology, not a
+        hard-coded action name, says which actions those are."""
+        idempotent = {a.name for a in self.ontology.actions
+                      if a.params and all(p.type == "place" for p in a.params)}
+        out: list[dict] = []
+        for s in steps:
+            if out and s == out[-1] and s["action"] in idempotent:
+                continue
+            out.append(s)
+        return out
