@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 
-from .units import DIMENSIONS, NUMBER_WORDS, parse_quantity, quantity_regex
+from .units import DIMENSIONS, parse_quantity, quantity_regex
 
 __all__ = ["split_clauses", "text_quantities", "is_grounded"]
 
@@ -53,6 +53,3 @@ def is_grounded(quantity: str, dimension: str, stated: set[tuple[str, float]]) -
         return (dimension, round(parse_quantity(quantity, dimension), 6)) in stated
     except ValueError:
         return False
-
-
-_ = NUMBER_WORDS  # re-exported dependency of quantity_regex; keeps the import explicit

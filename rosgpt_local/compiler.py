@@ -22,7 +22,7 @@ from typing import Annotated, Any, Literal, Optional, Union
 
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints, TypeAdapter, create_model, model_validator
 
-from .ontology import Action, Ontology, Param, load_ontology
+from .ontology import Action, Ontology, load_ontology
 from .units import quantity_regex
 
 __all__ = ["CompiledOntology", "compile_ontology", "compile_file", "schema_paths", "stale_schemas"]

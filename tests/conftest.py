@@ -50,4 +50,4 @@ def tiny_model_dir(smollm2_tokenizer, tmp_path_factory):
 def tiny_translator(tiny_model_dir):
     from rosgpt_local import Translator
 
-    return Translator(model=str(tiny_model_dir), threads=1)
+    return Translator(model=str(tiny_model_dir))

@@ -20,7 +20,7 @@ def seeded_backends(smollm2_tokenizer, tmp_path_factory):
     out = []
     for seed in (1, 2, 3):
         d = make_tiny_model(smollm2_tokenizer, tmp_path_factory.mktemp(f"tiny{seed}"), seed)
-        out.append(TransformersBackend(resolve_model(str(d)), threads=1))
+        out.append(TransformersBackend(resolve_model(str(d))))
     return out
 
 

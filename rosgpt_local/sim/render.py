@@ -16,9 +16,6 @@ from .report import ExecutionReport  # noqa: E402
 
 __all__ = ["render_png", "render_gif", "draw"]
 
-_STATUS_COLOR = {"done": "tab:green", "blocked": "tab:red", "timeout": "tab:orange"}
-
-
 def _draw_world(ax, world: World):
     for x1, y1, x2, y2 in world.walls:
         ax.plot([x1, x2], [y1, y2], color="black", lw=3, solid_capstyle="butt")
@@ -55,9 +52,9 @@ def draw(ax, world: World, report: ExecutionReport, upto: int | None = None, rad
         ax.arrow(x, y, radius * math.cos(yaw), radius * math.sin(yaw), head_width=0.08, color="tab:blue")
         sx, sy = report.start_pose[:2]
         ax.plot(sx, sy, marker="o", color="tab:blue", ms=5)
-    if any(True for s in report.steps if s.start_pose):
+    if any(s.start_pose for s in report.steps):
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, fontsize=7, frameon=False)
-    bad = [s for s in report.steps if s.status not in ("done",)]
+    bad = [s for s in report.steps if s.status != "done"]
     title = f"{world.name}: " + ("all steps done" if report.ok else f"{len(bad)} step(s) not done")
     ax.set_title(title, color="black" if report.ok else "tab:red", fontsize=10)
 
