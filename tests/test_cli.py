@@ -105,3 +105,25 @@ def test_batch_goes_on_after_a_model_failure(tiny_model_dir, tmp_path, monkeypat
     recs = [json.loads(line) for line in out.read_text().splitlines()]
     assert [r["valid"] for r in recs] == [True, False, True]
     assert recs[1]["error"] == "line 2: model 'tiny' failed while generating: injected"
+
+
+@pytest.mark.parametrize("content,msg", [
+    ('{"action": "move"}', "expected a JSON array of commands, got dict"),
+    ('{"text": "x", "commands": null, "error": "boom"}\n', "line 1: commands is null (translation failed: boom)"),
+    ("", "is empty"),
+])
+def test_execute_rejects_bad_plan_files(tmp_path, content, msg):
+    p = tmp_path / "plan.json"
+    p.write_text(content)
+    r = cli("execute", str(p))
+    assert r.returncode == 2 and msg in r.stderr, r.stderr
+
+
+def test_execute_writes_a_gif(tmp_path):
+    plan = tmp_path / "plan.json"
+    plan.write_text(json.dumps([{"action": "move", "params": {"linear_speed": 0.5, "distance": 0.5,
+                                                               "is_forward": True, "unit": "meter"}}]))
+    gif = tmp_path / "run.gif"
+    r = cli("execute", str(plan), "--gif", str(gif))
+    assert r.returncode == 0, r.stderr
+    assert gif.read_bytes()[:6] in (b"GIF87a", b"GIF89a")
