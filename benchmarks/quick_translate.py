@@ -93,7 +93,7 @@ def main():
 
     t0 = time.perf_counter()
     tr = Translator(threads=2)
-    tr.index
+    tr.constraint
     load_s = time.perf_counter() - t0
     results = {"machine": {"cpus": os.cpu_count(), "torch_threads": torch.get_num_threads(),
                            "python": platform.python_version(), "torch": torch.__version__},

@@ -95,23 +95,22 @@ class Translator:
 
             backend = TransformersBackend(resolve_model(model), threads=threads)
         self.backend = backend
-        self._index = None
+        self._constraint = None
 
     @property
-    def index(self):
-        """The compiled grammar for this model's tokenizer (built on first use, then cached)."""
-        if self._index is None:
-            from .backends.outlines_constraint import build_index
-
-            self._index = build_index(self.backend.tokenizer, self.compiled.decode_schema_json())
-        return self._index
+    def constraint(self):
+        """The compiled grammar in the backend's own form (an outlines-core Index for transformers,
+        a GBNF grammar for llama.cpp), built from the decode schema on first use, then reused."""
+        if self._constraint is None:
+            self._constraint = self.backend.compile_constraint(self.compiled.decode_schema_json())
+        return self._constraint
 
     def translate(self, text: str, mode: str | None = None) -> Translation:
         text = check_text(text)
         mode = check_mode(mode or self.mode)
         t0 = time.perf_counter()
         clauses = split_clauses(text) if self.segment else [text]
-        index = self.index if mode == "constrained" else None
+        constraint = self.constraint if mode == "constrained" else None
         steps: list = []
         raws: list[str] = []
         tokens = 0
@@ -119,7 +118,7 @@ class Translator:
         errors: list[str] = []
         for clause in clauses or [text]:
             prefix, suffix = self.backend.split_prompt(build_messages(self.ontology, clause, self.few_shot))
-            gen = self.backend.generate(prefix, suffix, index)
+            gen = self.backend.generate(prefix, suffix, constraint)
             raws.append(gen.text)
             tokens += len(gen.token_ids)
             parsed = parse_reply(gen.text, self.compiled)

@@ -9,24 +9,17 @@ from __future__ import annotations
 
 import os
 import time
-from dataclasses import dataclass
 
 import torch
 
 from ..errors import ModelError, ModelNotFoundError
 from ..registry import ModelSpec
+from .generation import Generation
 
 __all__ = ["TransformersBackend", "Generation", "CONSTRAINED_MAX_TOKENS"]
 
 CONSTRAINED_MAX_TOKENS = 4096
-
-
-@dataclass
-class Generation:
-    text: str
-    token_ids: list[int]
-    prompt_tokens: int
-    finished: bool          # stopped on EOS / end of grammar (not on max_new_tokens)
+PREFIX_CACHES = 4  # prompt prefixes whose KV cache is kept (~18 MB each for SmolLM2-135M)
 
 
 class TransformersBackend:
@@ -43,8 +36,7 @@ class TransformersBackend:
         tok = self.tokenizer
         self.eos_ids = {i for i in (tok.eos_token_id, tok.convert_tokens_to_ids("<|im_end|>")) if isinstance(i, int) and i >= 0}
         self.vocab_size = self.model.get_output_embeddings().weight.shape[0]
-        self._prefix_ids: list[int] | None = None
-        self._prefix_cache = None
+        self._prefix_caches: dict[tuple, object] = {}
 
     # -- prompt ---------------------------------------------------------------------------
     def split_prompt(self, messages: list[dict]) -> tuple[list[int], list[int]]:
@@ -60,6 +52,12 @@ class TransformersBackend:
         head, tail = rendered.split(sentinel)
         enc = lambda s: tok(s, add_special_tokens=False)["input_ids"]  # noqa: E731
         return enc(head), enc(messages[-1]["content"] + tail)
+
+    def compile_constraint(self, schema_json: str):
+        """The decode schema as an outlines-core Index over this tokenizer (memoised, disk-cached)."""
+        from .outlines_constraint import build_index
+
+        return build_index(self.tokenizer, schema_json)
 
     # -- decoding -------------------------------------------------------------------------
     @torch.inference_mode()
@@ -109,14 +107,20 @@ class TransformersBackend:
         return Generation(text, out_ids, len(prefix) + len(suffix), finished)
 
     def _cache_for(self, prefix: list[int]):
-        if self._prefix_ids != prefix:
+        """The KV cache of ``prefix``, computed once. A few prefixes are kept (few-shot and zero-shot
+        prompts, say) so that interleaving them, as the benchmarks do, does not recompute them."""
+        key = tuple(prefix)
+        cache = self._prefix_caches.pop(key, None)
+        if cache is None:
             from transformers import DynamicCache
 
             cache = DynamicCache()
             with torch.inference_mode():
                 self.model(input_ids=torch.tensor([prefix], dtype=torch.long), cache=cache, use_cache=True)
-            self._prefix_ids, self._prefix_cache = list(prefix), cache
-        return self._prefix_cache
+        self._prefix_caches[key] = cache  # most recently used last
+        while len(self._prefix_caches) > PREFIX_CACHES:
+            self._prefix_caches.pop(next(iter(self._prefix_caches)))
+        return cache
 
 
 def _load(spec: ModelSpec):
