@@ -82,11 +82,17 @@ NUMBER_WORDS: dict[str, float] = {
 }
 
 # Digits: at most 4 before and 5 after the point; the converter clamps to the ontology range.
-_DIGITS = r"[0-9]{1,4}(\.[0-9]{1,5})?"
+# "[.]" and unescaped spaces, not "\." and "\ ": the same regex, but one that every JSON-schema
+# converter reads (llama-cpp-python's GBNF converter copies "\." into a grammar llama.cpp rejects).
+_DIGITS = r"[0-9]{1,4}([.][0-9]{1,5})?"
+
+
+def _literal(word: str) -> str:
+    return re.escape(word).replace("\\ ", " ").replace("\\.", "[.]")
 
 
 def _alternation(words) -> str:
-    return "|".join(re.escape(w) for w in sorted(words, key=len, reverse=True))
+    return "|".join(_literal(w) for w in sorted(words, key=len, reverse=True))
 
 
 def quantity_regex(dimension: str) -> str:
