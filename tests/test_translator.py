@@ -69,3 +69,18 @@ def test_bad_text(tiny_translator, text, match):
 def test_unknown_mode(tiny_translator):
     with pytest.raises(InputError, match="unknown mode 'fast'; allowed: constrained, free"):
         tiny_translator.translate("go home", mode="fast")
+
+
+@pytest.mark.slow
+def test_llamacpp_backend_same_gguf_same_grammar():
+    """The llama.cpp peer (optional extra): its grammar, converted by llama.cpp from our decode
+    schema, must hold the real model to valid output too."""
+    pytest.importorskip("llama_cpp", reason="llama-cpp-python is an optional extra (DEVELOPERS.md build flags)")
+    from rosgpt_local import Translator
+    from rosgpt_local.backends.llamacpp_backend import LlamaCppBackend
+    from rosgpt_local.registry import resolve_model
+
+    tr = Translator(backend=LlamaCppBackend(resolve_model(None), threads=2))
+    for text in ("go to the bathroom", "Move backward 15 meters at 20 km per hour", "tell me a joke"):
+        r = tr.translate(text)
+        assert r.valid and r.status == "valid", (text, r.raw)
