@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 TEXT ?= Go to the kitchen, then turn left and move forward 1 meter.
 PNG ?= out/demo.png
 
-.PHONY: setup demo test test-fast bench clean
+.PHONY: setup demo test test-fast bench bench-full clean
 
 $(BIN)/rosgpt-local: pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -30,6 +30,15 @@ test: setup
 
 test-fast: setup
 	$(BIN)/python -m pytest -q -m "not slow"
+
+# Benchmarks (benchmarks/REPORT.md): quick = every 3rd dev row, all configurations (~15 min);
+# full = every dev row, the ablation and the 1000-command stress run (~2 h). The llama.cpp peer
+# runs when llama-cpp-python is installed (build flags in DEVELOPERS.md).
+bench: setup
+	$(BIN)/python benchmarks/run_benchmarks.py
+
+bench-full: setup
+	$(BIN)/python benchmarks/run_benchmarks.py --full
 
 clean:
 	rm -rf $(VENV) out .pytest_cache .hypothesis
