@@ -1,0 +1,281 @@
+"""The benchmark suite: every configuration side by side, in one process, on the labelled dev set;
+reference rows from ROSGPT's GPT-4/GPT-3.5 outputs; a stress run over all 1000 ground-robot
+commands; then REPORT.md and the plots (report.py).
+
+    python benchmarks/run_benchmarks.py            # quick: every 3rd dev row, no stress (~10 min)
+    python benchmarks/run_benchmarks.py --full     # all dev rows, ablation, stress run (~2 h)
+
+Fairness: one process, torch on 2 threads, one loaded model shared by the transformers
+configurations, and the configurations *interleaved per command* (command 1 in every
+configuration, then command 2, ...) so that background load on a noisy machine hits them all
+alike. Writes benchmarks/results/bench_{quick,full}.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import resource
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(HERE))
+
+from devset import EVAL_FILE, eval_dir, load_dev  # noqa: E402
+from metrics import exact_match, field_scores, parse_gpt_line, summarise  # noqa: E402
+
+GPT_FILES = {"GPT-4 (ROSGPT outputs)": "ground_robot_gpt4_outputs.txt",
+             "GPT-3.5 (ROSGPT outputs)": "ground_robot_gpt35_outputs.txt"}
+
+
+def rss_mb() -> float:
+    return round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)
+
+
+def machine() -> dict:
+    import torch
+
+    cpu = next((ln.split(":", 1)[1].strip() for ln in Path("/proc/cpuinfo").read_text().splitlines()
+                if ln.startswith("model name")), platform.processor()) if Path("/proc/cpuinfo").exists() else ""
+    from importlib.metadata import version
+
+    vers = {p: version(p) for p in ("torch", "transformers", "outlines", "outlines-core")}
+    try:
+        vers["llama-cpp-python"] = version("llama-cpp-python")
+    except Exception:  # noqa: BLE001 - optional extra
+        pass
+    return {"cpus": os.cpu_count(), "cpu": cpu, "machine": platform.machine(), "python": platform.python_version(),
+            "torch_threads": torch.get_num_threads(), "versions": vers,
+            "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())}
+
+
+class Executability:
+    """Runs each distinct plan once in the simulator (the same plan recurs a lot)."""
+
+    def __init__(self, world):
+        from rosgpt_local.sim.executor import execute_plan
+
+        self.world, self.execute, self.memo = world, execute_plan, {}
+
+    def __call__(self, commands) -> tuple[bool, str | None]:
+        if not isinstance(commands, list):
+            return False, "no command list"
+        key = json.dumps(commands, sort_keys=True)
+        if key not in self.memo:
+            try:
+                rep = self.execute(commands, self.world)
+                bad = [s for s in rep.steps if s.status == "rejected"]
+                self.memo[key] = (not bad, bad[0].message if bad else None)
+            except Exception as e:  # noqa: BLE001 - a crash is a finding, not a reason to stop
+                self.memo[key] = (False, f"executor crashed: {type(e).__name__}: {e}")
+        return self.memo[key]
+
+
+def lenient_skip(text: str, onto) -> frozenset:
+    """Speed parameters, when the text states no speed (see metrics.exact_match)."""
+    from rosgpt_local.clauses import text_quantities
+
+    dims = {"speed", "angular_speed"}
+    if any(d in dims for d, _ in text_quantities(text)):
+        return frozenset()
+    return frozenset(p.name for a in onto.actions for p in a.params if p.type == "quantity" and p.dimension in dims)
+
+
+def run_config(tr, mode: str, row: dict, world, executable) -> dict:
+    from rosgpt_local.errors import ModelError
+
+    rec = {"id": row.get("id"), "text": row["text"]}
+    try:
+        t = tr.translate(row["text"], mode=mode)
+    except ModelError as e:
+        rec.update(status="model_error", error=str(e), parsed=False, valid=False, invented=False,
+                   executable=False, latency_ms=None, tokens=None)
+        if "gold" in row:
+            rec.update(exact=False, exact_lenient=False, fields=field_scores([], row["gold"]))
+        return rec
+    rec.update(status=t.status, parsed=t.status != "invalid_json", valid=t.valid,
+               invented=t.status == "invented_action", latency_ms=round(t.latency_ms, 1),
+               tokens=t.output_tokens, commands=t.commands, raw=t.raw)
+    ok, why = executable(t.commands) if t.valid else (False, "not schema-valid")
+    rec.update(executable=ok, exec_error=why)
+    if "gold" in row:
+        rec.update(exact=t.valid and exact_match(t.commands, row, world),
+                   exact_lenient=t.valid and exact_match(t.commands, row, world, lenient_skip(row["text"], tr.ontology)),
+                   fields=field_scores(t.commands if t.valid else [], row["gold"], world))
+    return rec
+
+
+def gpt_reference(world, compiled, onto, dev_by_line, executable) -> dict:
+    """GPT-4/3.5 outputs from the ROSGPT evaluation, scored by the same checks."""
+    from pydantic import ValidationError
+
+    known = {a.name for a in onto.actions}
+    out = {}
+    for name, fname in GPT_FILES.items():
+        f = eval_dir() / fname
+        if not f.exists():
+            out[name] = {"skipped": f"{f} not found"}
+            continue
+        all_recs, dev_recs = [], []
+        for line_no, line in enumerate(f.read_text(encoding="utf-8").splitlines(), 1):
+            text, cmds, err = parse_gpt_line(line)
+            rec = {"line": line_no, "text": text, "parsed": cmds is not None, "error": err}
+            if cmds is not None:
+                rec["invented"] = any(isinstance(c, dict) and c.get("action") not in known for c in cmds)
+                try:
+                    compiled.validate_wire(cmds)
+                    rec["valid"] = True
+                except (ValidationError, ValueError) as e:
+                    rec["valid"], rec["error"] = False, str(e).splitlines()[0]
+                rec["executable"], _ = executable(cmds)
+                rec["status"] = "valid" if rec["valid"] else ("invented_action" if rec["invented"] else "schema_violation")
+            else:
+                rec.update(invented=False, valid=False, executable=False, status="invalid_json")
+            all_recs.append(rec)
+            row = dev_by_line.get(line_no)
+            # the outputs file is aligned line by line with the commands file; check the text anyway
+            if row is not None and text.strip().lower() == row["text"].strip().lower():
+                d = dict(rec, id=row["id"], exact=cmds is not None and exact_match(cmds, row, world),
+                         exact_lenient=cmds is not None and exact_match(cmds, row, world, lenient_skip(row["text"], onto)),
+                         fields=field_scores(cmds or [], row["gold"], world))
+                dev_recs.append(d)
+        out[name] = {"all_1000": summarise(all_recs), "dev_rows": summarise(dev_recs),
+                     "dev_rows_matched": len(dev_recs), "failures": [r for r in dev_recs if not r["exact"]][:40]}
+    return out
+
+
+def cold_start() -> float:
+    t = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "rosgpt_local", "translate", "go to the kitchen"], check=True,
+                   capture_output=True, cwd=ROOT)
+    return round(time.perf_counter() - t, 2)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--full", action="store_true", help="all dev rows, the ablation and the 1000-command stress run")
+    ap.add_argument("--every", type=int, default=None, help="score every Nth dev row (quick default 3, full 1)")
+    ap.add_argument("--stress", type=int, default=None, help="stress-run this many evaluation lines (full: 1000)")
+    ap.add_argument("--no-llamacpp", action="store_true", help="skip the llama.cpp peer even if installed")
+    ap.add_argument("--threads", type=int, default=2)
+    args = ap.parse_args(argv)
+    kind = "full" if args.full else "quick"
+    every = args.every or (1 if args.full else 3)
+    stress_n = args.stress if args.stress is not None else (1000 if args.full else 0)
+
+    import torch
+
+    torch.set_num_threads(args.threads)
+    from rosgpt_local import Translator, load_ontology
+    from rosgpt_local.backends.transformers_backend import TransformersBackend
+    from rosgpt_local.compiler import compile_ontology
+    from rosgpt_local.registry import resolve_model
+
+    dev = load_dev()
+    if dev.missing:
+        print(f"warning: {dev.missing} dev rows need {eval_dir() / EVAL_FILE} and are left out", file=sys.stderr)
+    rows = dev[::every]
+    onto = load_ontology(None)
+    world = onto.world
+    compiled = compile_ontology(onto)
+    executable = Executability(world)
+    results: dict = {"kind": kind, "machine": machine(), "dev_rows_total": len(dev), "dev_rows_scored": len(rows),
+                     "every": every}
+
+    spec = resolve_model(None)
+    t0 = time.perf_counter()
+    tf = TransformersBackend(spec, threads=args.threads)
+    results["load_seconds"] = {"transformers": round(time.perf_counter() - t0, 2)}
+    few = Translator(onto, backend=tf, few_shot=True)
+    zero = Translator(onto, backend=tf, few_shot=False)
+    t0 = time.perf_counter()
+    few.constraint
+    zero._constraint = few.constraint  # same schema, same tokenizer: the same compiled grammar
+    results["load_seconds"]["grammar_index"] = round(time.perf_counter() - t0, 2)
+    configs = [
+        ("ours constrained, few-shot", few, "constrained"),
+        ("ours free, few-shot", few, "free"),
+        ("ours constrained, zero-shot", zero, "constrained"),
+        ("ours free, zero-shot", zero, "free"),
+    ]
+    if args.full:
+        raw = Translator(onto, backend=tf, few_shot=True, segment=False, ground=False)
+        raw._constraint = few.constraint
+        configs.append(("ablation: constrained, few-shot, no clause split/grounding", raw, "constrained"))
+    results["peak_rss_mb_transformers"] = rss_mb()
+    if not args.no_llamacpp:
+        try:
+            from rosgpt_local.backends.llamacpp_backend import LlamaCppBackend
+
+            t0 = time.perf_counter()
+            lb = LlamaCppBackend(spec, threads=args.threads)
+            results["load_seconds"]["llama.cpp"] = round(time.perf_counter() - t0, 2)
+            lfew = Translator(onto, backend=lb, few_shot=True)
+            t0 = time.perf_counter()
+            lfew.constraint
+            results["load_seconds"]["llama.cpp_grammar"] = round(time.perf_counter() - t0, 2)
+            configs.append(("llama.cpp grammar, few-shot", lfew, "constrained"))
+            configs.append(("llama.cpp free, few-shot", lfew, "free"))
+        except Exception as e:  # noqa: BLE001 - the peer is optional; say why it is missing
+            results["llamacpp_skipped"] = f"{type(e).__name__}: {e}"
+            print(f"llama.cpp peer skipped: {results['llamacpp_skipped']}", file=sys.stderr)
+
+    # One warm-up command per configuration (first-call costs: prompt-prefix cache, allocator) so
+    # that the first scored command is not charged for them; the prefix costs are in load_seconds.
+    t0 = time.perf_counter()
+    for _, tr, mode in configs:
+        tr.translate("move forward 1 meter", mode=mode)
+    results["load_seconds"]["warmup_all_configs"] = round(time.perf_counter() - t0, 2)
+    print(f"{kind}: {len(rows)} dev rows x {len(configs)} configurations, interleaved", file=sys.stderr)
+    recs: dict[str, list] = {name: [] for name, _, _ in configs}
+    t_start = time.perf_counter()
+    for i, row in enumerate(rows, 1):
+        for name, tr, mode in configs:
+            recs[name].append(run_config(tr, mode, row, world, executable))
+        if i % 10 == 0 or i == len(rows):
+            el = time.perf_counter() - t_start
+            print(f"  dev {i}/{len(rows)}  {el:.0f} s elapsed, ~{el / i * (len(rows) - i):.0f} s left", file=sys.stderr)
+    results["configs"] = {name: {"summary": summarise(r), "records": r} for name, r in recs.items()}
+    results["config_order"] = [name for name, _, _ in configs]
+
+    dev_by_line = {r["line"]: r for r in dev if r["source"] == "rosgpt_eval"}
+    results["gpt_reference"] = gpt_reference(world, compiled, onto, dev_by_line, executable)
+
+    if stress_n:
+        lines = (eval_dir() / EVAL_FILE).read_text(encoding="utf-8").splitlines()[:stress_n]
+        stress = {"ours constrained, few-shot": (few, "constrained"), "ours free, few-shot": (few, "free")}
+        srecs: dict[str, list] = {k: [] for k in stress}
+        t_start = time.perf_counter()
+        for i, text in enumerate(lines, 1):
+            for name, (tr, mode) in stress.items():
+                srecs[name].append(run_config(tr, mode, {"id": f"line-{i}", "text": text}, world, executable))
+            if i % 50 == 0:
+                el = time.perf_counter() - t_start
+                print(f"  stress {i}/{len(lines)}  {el:.0f} s elapsed, ~{el / i * (len(lines) - i):.0f} s left",
+                      file=sys.stderr)
+        results["stress"] = {name: {"summary": summarise(r),
+                                    "latencies_ms": [x["latency_ms"] for x in r],
+                                    "failures": [x for x in r if not x["executable"]][:60]}
+                             for name, r in srecs.items()}
+        results["stress_lines"] = len(lines)
+    results["peak_rss_mb_all"] = rss_mb()
+    results["cold_start_seconds"] = cold_start()
+    out = HERE / "results" / f"bench_{kind}.json"
+    out.parent.mkdir(exist_ok=True)
+    out.write_text(json.dumps(results, indent=1) + "\n", encoding="utf-8")
+    print(f"wrote {out.relative_to(ROOT)}", file=sys.stderr)
+    from report import write_report
+
+    write_report(results)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
