@@ -94,8 +94,9 @@ def run_config(tr, mode: str, row: dict, world, executable) -> dict:
     rec = {"id": row.get("id"), "text": row["text"]}
     try:
         t = tr.translate(row["text"], mode=mode)
-    except ModelError as e:
-        rec.update(status="model_error", error=str(e), parsed=False, valid=False, invented=False,
+    except Exception as e:  # noqa: BLE001 - any failure is a scored finding; the run goes on
+        status = "model_error" if isinstance(e, ModelError) else f"crash: {type(e).__name__}"
+        rec.update(status=status, error=str(e), parsed=False, valid=False, invented=False,
                    executable=False, latency_ms=None, tokens=None)
         if "gold" in row:
             rec.update(exact=False, exact_lenient=False, fields=field_scores([], row["gold"]))
@@ -240,6 +241,8 @@ def main(argv=None) -> int:
         for name, tr, mode in configs:
             recs[name].append(run_config(tr, mode, row, world, executable))
         if i % 10 == 0 or i == len(rows):
+            partial = HERE / "results" / f".bench_{kind}.partial.json"  # insurance for long runs
+            partial.write_text(json.dumps({n: r for n, r in recs.items()}) + "\n", encoding="utf-8")
             el = time.perf_counter() - t_start
             print(f"  dev {i}/{len(rows)}  {el:.0f} s elapsed, ~{el / i * (len(rows) - i):.0f} s left", file=sys.stderr)
     results["configs"] = {name: {"summary": summarise(r), "records": r} for name, r in recs.items()}
