@@ -146,6 +146,12 @@ def write_report(results: dict, path: Path | None = None) -> Path:
 
     gold = {r["id"]: r["gold"] for r in load_dev(DEV_PATH)}
     kind = results["kind"]
+    stress_file = RESULTS / "bench_stress.json"
+    if "stress" not in results and kind == "full" and stress_file.exists():
+        # the stress run ran as its own process (run_benchmarks.py --stress-only)
+        sr = json.loads(stress_file.read_text(encoding="utf-8"))
+        results = dict(results, stress=sr["stress"], stress_lines=sr["stress_lines"],
+                       stress_machine=sr["machine"], stress_load=sr["load_seconds"])
     m = results["machine"]
     names = results["config_order"]
     configs = results["configs"]
@@ -196,8 +202,10 @@ def write_report(results: dict, path: Path | None = None) -> Path:
         L += _table(ours)
         L += [""]
     if "stress" in results:
-        L += [f"## Stress run: all {results['stress_lines']} ground-robot commands of the ROSGPT evaluation", "",
-              "Unlabelled, so no accuracy; constrained and free interleaved line by line.", ""]
+        L += [f"## Stress run: {results['stress_lines']} ground-robot commands of the ROSGPT evaluation", "",
+              "Unlabelled, so no accuracy; constrained and free interleaved line by line."
+              + (f" Run as its own process (`--stress-only`) on {results['stress_machine']['date']}, same machine, "
+                 f"torch threads {results['stress_machine']['torch_threads']}." if "stress_machine" in results else ""), ""]
         L += _table([(n, v["summary"]) for n, v in results["stress"].items()])
         for n, v in results["stress"].items():
             st = v["summary"].get("statuses", {})

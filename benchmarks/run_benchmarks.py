@@ -164,12 +164,14 @@ def main(argv=None) -> int:
     ap.add_argument("--full", action="store_true", help="all dev rows, the ablation and the 1000-command stress run")
     ap.add_argument("--every", type=int, default=None, help="score every Nth dev row (quick default 3, full 1)")
     ap.add_argument("--stress", type=int, default=None, help="stress-run this many evaluation lines (full: 1000)")
+    ap.add_argument("--stress-only", action="store_true",
+                    help="only the stress run (writes bench_stress.json; REPORT.md merges it into the full report)")
     ap.add_argument("--no-llamacpp", action="store_true", help="skip the llama.cpp peer even if installed")
     ap.add_argument("--threads", type=int, default=2)
     args = ap.parse_args(argv)
-    kind = "full" if args.full else "quick"
+    kind = "stress" if args.stress_only else "full" if args.full else "quick"
     every = args.every or (1 if args.full else 3)
-    stress_n = args.stress if args.stress is not None else (1000 if args.full else 0)
+    stress_n = args.stress if args.stress is not None else (1000 if args.full or args.stress_only else 0)
 
     import torch
 
@@ -211,7 +213,9 @@ def main(argv=None) -> int:
         raw._constraint = few.constraint
         configs.append(("ablation: constrained, few-shot, no clause split/grounding", raw, "constrained"))
     results["peak_rss_mb_transformers"] = rss_mb()
-    if not args.no_llamacpp:
+    if args.stress_only:
+        configs = []
+    if not args.no_llamacpp and not args.stress_only:
         try:
             from rosgpt_local.backends.llamacpp_backend import LlamaCppBackend
 
@@ -231,7 +235,7 @@ def main(argv=None) -> int:
     # One warm-up command per configuration (first-call costs: prompt-prefix cache, allocator) so
     # that the first scored command is not charged for them; the prefix costs are in load_seconds.
     t0 = time.perf_counter()
-    for _, tr, mode in configs:
+    for _, tr, mode in configs or [("", few, "constrained"), ("", few, "free")]:
         tr.translate("move forward 1 meter", mode=mode)
     results["load_seconds"]["warmup_all_configs"] = round(time.perf_counter() - t0, 2)
     print(f"{kind}: {len(rows)} dev rows x {len(configs)} configurations, interleaved", file=sys.stderr)
@@ -248,8 +252,9 @@ def main(argv=None) -> int:
     results["configs"] = {name: {"summary": summarise(r), "records": r} for name, r in recs.items()}
     results["config_order"] = [name for name, _, _ in configs]
 
-    dev_by_line = {r["line"]: r for r in dev if r["source"] == "rosgpt_eval"}
-    results["gpt_reference"] = gpt_reference(world, compiled, onto, dev_by_line, executable)
+    if not args.stress_only:
+        dev_by_line = {r["line"]: r for r in dev if r["source"] == "rosgpt_eval"}
+        results["gpt_reference"] = gpt_reference(world, compiled, onto, dev_by_line, executable)
 
     if stress_n:
         lines = (eval_dir() / EVAL_FILE).read_text(encoding="utf-8").splitlines()[:stress_n]
@@ -276,7 +281,12 @@ def main(argv=None) -> int:
     print(f"wrote {out.relative_to(ROOT)}", file=sys.stderr)
     from report import write_report
 
-    write_report(results)
+    if args.stress_only:
+        full = HERE / "results" / "bench_full.json"
+        if full.exists():
+            write_report(json.loads(full.read_text(encoding="utf-8")))
+    else:
+        write_report(results)
     return 0
 
 
