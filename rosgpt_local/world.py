@@ -75,6 +75,17 @@ class World:
     def start_place(self) -> Place:
         return self.resolve(self.start)
 
+    def to_dict(self) -> dict:
+        """Everything needed to draw the world (the web page's canvas uses this)."""
+        return {
+            "name": self.name, "description": self.description, "bounds": list(self.bounds),
+            "wall_thickness": self.wall_thickness, "walls": [list(w) for w in self.walls],
+            "obstacles": [{"name": n, "polygon": [list(pt) for pt in poly]} for n, poly in self.obstacles],
+            "places": [{"name": p.name, "x": p.x, "y": p.y, "yaw": p.yaw, "aliases": list(p.aliases)}
+                       for p in self.places],
+            "start": self.start,
+        }
+
 
 def _norm(s: str) -> str:
     return " ".join(str(s).lower().replace("_", " ").split())
