@@ -5,6 +5,7 @@
     rosgpt-local compile grammars/ground_robot.yaml
     rosgpt-local execute PLAN.json [--world F] [--png OUT.png] [--json]
     rosgpt-local run "TEXT" [--png OUT.png] [--json]
+    rosgpt-local serve [--host 127.0.0.1] [--port 5000] [--model M]
 
 Exit codes: 0 ok, 1 failure (model, plan, or a step that did not complete), 2 usage / bad input.
 """
@@ -63,6 +64,14 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--gif", type=Path, default=None)
     r.add_argument("--json", action="store_true")
     model_opts(r)
+
+    s = sub.add_parser("serve", help="REST server (ROSGPT-compatible POST /rosgpt) and the web page")
+    s.add_argument("--host", default="127.0.0.1",
+                   help="interface to bind (default 127.0.0.1, this machine only; 0.0.0.0 exposes it to the network)")
+    s.add_argument("--port", type=int, default=5000)
+    s.add_argument("--max-pending", type=int, default=8, help="requests queued for the model before 503 (default 8)")
+    s.add_argument("--timeout", type=float, default=60.0, help="seconds per request, queueing included (default 60)")
+    model_opts(s)
     return p
 
 
@@ -174,10 +183,44 @@ def _cmd_run(args) -> int:
     return _execute_and_report(r.commands, args)
 
 
+def _cmd_serve(args) -> int:
+    import ipaddress
+    import logging
+
+    try:
+        import uvicorn
+
+        from .server import ServerConfig, create_app
+    except ImportError as e:
+        raise InputError(f"serve needs the server extra: pip install -e '.[server]' ({e})") from e
+    from .translator import check_mode
+
+    if not 0 < args.port < 65536:
+        raise InputError(f"--port must be 1-65535, got {args.port}")
+    if args.max_pending < 1 or args.timeout <= 0:
+        raise InputError(f"--max-pending must be >= 1 and --timeout > 0 (got {args.max_pending}, {args.timeout})")
+    check_mode(args.mode)
+    try:
+        loopback = args.host == "localhost" or ipaddress.ip_address(args.host).is_loopback
+    except ValueError:
+        loopback = False
+    if not loopback:
+        print(f"rosgpt-local: warning: binding {args.host}: the API is reachable from the network and has no "
+              "authentication", file=sys.stderr)
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s: %(message)s")
+    app = create_app(ServerConfig(model=args.model, ontology=args.ontology, mode=args.mode, threads=args.threads,
+                                  max_pending=args.max_pending, timeout_s=args.timeout))
+    print(f"rosgpt-local: serving on http://{args.host}:{args.port}/ (model loading; GET /healthz for readiness)",
+          file=sys.stderr)
+    uvicorn.run(app, host=args.host, port=args.port, log_level="info")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
-        return {"translate": _cmd_translate, "compile": _cmd_compile, "execute": _cmd_execute, "run": _cmd_run}[args.cmd](args)
+        return {"translate": _cmd_translate, "compile": _cmd_compile, "execute": _cmd_execute, "run": _cmd_run,
+                "serve": _cmd_serve}[args.cmd](args)
     except RosgptLocalError as e:
         print(f"rosgpt-local: error: {e}", file=sys.stderr)
         # Bad input of any kind (text, files, model name) is a usage error; a model that fails

@@ -1,0 +1,296 @@
+"""The REST server: ROSGPT's ``POST /rosgpt`` done right, a small JSON API, and the web page.
+
+    app = create_app(ServerConfig(model="smollm2-135m-instruct"))   # uvicorn.run(app, ...)
+
+Endpoints (OpenAPI docs at /docs):
+
+    POST /rosgpt          form field (or JSON key) ``text_command``; answers ROSGPT's
+                          {"text": model reply, "json": command list as a JSON string} plus
+                          "commands" (the parsed list), "valid", "latency_ms", "warnings"
+    POST /api/translate   {"text", "mode"?} -> the translation record
+    POST /api/execute     {"commands"} or {"text", "mode"?} -> the simulator's report + trajectory
+    GET  /api/world       walls, obstacles and places, for drawing
+    GET  /healthz         200 {"status": "ready", ...}; 503 while "loading" or when "failed"
+    GET  /                the web page (plain files shipped in the package)
+
+Errors are JSON ``{"detail": message}``, never a stack trace: 400 malformed JSON, 413 body over
+MAX_BODY_BYTES or text over MAX_TEXT_CHARS, 415 unsupported content type on /rosgpt, 422 missing,
+empty or ill-typed field, 503 model not ready / queue full (with Retry-After) / model failure,
+504 a request that got no result within the timeout.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+from contextlib import asynccontextmanager
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import FileResponse, JSONResponse
+from fastapi.staticfiles import StaticFiles
+from pydantic import BaseModel, Field
+
+from ..errors import InputError, ModelError, RosgptLocalError
+from ..translator import MAX_TEXT_CHARS, MODES
+from .worker import Busy, ModelWorker, NotReady, TimedOut
+
+__all__ = ["create_app", "ServerConfig", "MAX_BODY_BYTES", "MAX_PLAN_COMMANDS"]
+
+log = logging.getLogger("rosgpt_local.server")
+
+MAX_BODY_BYTES = 64 * 1024   # a spoken command is ~100 bytes; a plan of 50 commands ~10 KB
+MAX_PLAN_COMMANDS = 50
+STATIC = Path(__file__).resolve().parent / "static"
+
+
+@dataclass
+class ServerConfig:
+    model: str | None = None          # registry name, directory, .gguf or hub id (None: default)
+    ontology: str | None = None
+    mode: str = "constrained"
+    threads: int | None = None
+    max_pending: int = 8              # requests queued for the model before 503
+    timeout_s: float = 60.0           # per request, queueing included
+    translator_factory: Any = None    # tests inject a Translator built on a tiny model
+
+
+class HTTPError(Exception):
+    def __init__(self, status: int, detail: str, headers: dict | None = None):
+        super().__init__(detail)
+        self.status, self.detail, self.headers = status, detail, headers or {}
+
+
+class TranslateRequest(BaseModel):
+    text: str = Field(description=f"the command, at most {MAX_TEXT_CHARS} characters")
+    mode: str | None = Field(None, description="constrained (default) or free")
+
+
+class ExecuteRequest(BaseModel):
+    commands: list | None = Field(None, description="ROSGPT command list to run")
+    text: str | None = Field(None, description="or a text to translate first")
+    mode: str | None = None
+
+
+def _check_text(text: Any, field: str) -> str:
+    if not isinstance(text, str):
+        raise HTTPError(422, f"field {field!r} must be a string, got {type(text).__name__}")
+    if not text.strip():
+        raise HTTPError(422, f"field {field!r} is empty; give a robot command such as 'move forward 1 meter'")
+    if len(text.strip()) > MAX_TEXT_CHARS:
+        raise HTTPError(413, f"field {field!r} is {len(text.strip())} characters; the limit is {MAX_TEXT_CHARS}")
+    return text.strip()
+
+
+def _check_mode(mode: Any, default: str) -> str:
+    if mode is None:
+        return default
+    if mode not in MODES:
+        raise HTTPError(422, f"unknown mode {mode!r}; allowed: {', '.join(MODES)}")
+    return mode
+
+
+class _BodyLimit:
+    """ASGI middleware: refuse bodies over MAX_BODY_BYTES with 413, by header or while streaming."""
+
+    def __init__(self, app, limit: int):
+        self.app, self.limit = app, limit
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http":
+            return await self.app(scope, receive, send)
+        headers = dict(scope.get("headers") or [])
+        length = headers.get(b"content-length")
+        too_big = JSONResponse({"detail": f"request body over the {self.limit}-byte limit"}, status_code=413)
+        if length is not None and length.isdigit() and int(length) > self.limit:
+            return await too_big(scope, receive, send)
+        if length is not None:
+            return await self.app(scope, receive, send)
+        # No length given (chunked): read the body up to the limit, then hand it on in one piece.
+        body, more = b"", True
+        while more:
+            msg = await receive()
+            if msg["type"] != "http.request":
+                return await self.app(scope, receive, send)
+            body += msg.get("body", b"")
+            more = msg.get("more_body", False)
+            if len(body) > self.limit:
+                return await too_big(scope, receive, send)
+        sent = False
+
+        async def replay():
+            nonlocal sent
+            if not sent:
+                sent = True
+                return {"type": "http.request", "body": body, "more_body": False}
+            return await receive()
+
+        await self.app(scope, replay, send)
+
+
+def create_app(config: ServerConfig | None = None) -> FastAPI:
+    cfg = config or ServerConfig()
+    _check_mode(cfg.mode, "constrained")
+
+    def load():
+        if cfg.translator_factory is not None:
+            tr = cfg.translator_factory()
+        else:
+            from ..translator import Translator
+
+            tr = Translator(cfg.ontology, cfg.model, mode=cfg.mode, threads=cfg.threads)
+        tr.constraint  # compile (or load) the grammar now, not on the first request
+        tr.translate("move forward 1 meter")  # warm the prompt cache
+        return tr
+
+    worker = ModelWorker(load, max_pending=cfg.max_pending, timeout_s=cfg.timeout_s)
+    @asynccontextmanager
+    async def lifespan(app):
+        worker.start()
+        log.info("loading the model in the background; /healthz says when it is ready")
+        yield
+        worker.shutdown()
+
+    app = FastAPI(title="rosgpt_local", version="0.1.0", lifespan=lifespan,
+                  description="Offline, ontology-constrained natural language -> ROSGPT robot commands. "
+                              "ROSGPT-compatible POST /rosgpt plus a JSON API and a web page.")
+    app.state.worker = worker
+    app.state.config = cfg
+
+    # -- errors: always JSON with a message, never a traceback --------------------------------
+    @app.exception_handler(HTTPError)
+    async def _http_error(request, exc: HTTPError):
+        return JSONResponse({"detail": exc.detail}, status_code=exc.status, headers=exc.headers)
+
+    @app.exception_handler(RequestValidationError)
+    async def _validation(request, exc: RequestValidationError):
+        errs = exc.errors()
+        if any(e.get("type") == "json_invalid" for e in errs):
+            return JSONResponse({"detail": "malformed JSON body: " + "; ".join(str(e.get("ctx", {}).get("error", e.get("msg")))
+                                                                          for e in errs)}, status_code=400)
+        parts = []
+        for e in errs:
+            loc = ".".join(str(x) for x in e.get("loc", ()) if x != "body") or "body"
+            parts.append(f"{loc}: {e.get('msg')}")
+        return JSONResponse({"detail": "; ".join(parts)}, status_code=422)
+
+    @app.exception_handler(Exception)
+    async def _unexpected(request, exc: Exception):
+        log.exception("unexpected error on %s", request.url.path)
+        return JSONResponse({"detail": f"internal error ({type(exc).__name__}); see the server log"}, status_code=500)
+
+    async def on_model(fn, *args):
+        try:
+            return await worker.run(fn, *args)
+        except NotReady as e:
+            status = "failed to load" if worker.state == "failed" else "is still loading"
+            raise HTTPError(503, f"the model {status}: {e}", {"Retry-After": "5"}) from None
+        except Busy as e:
+            raise HTTPError(503, f"busy: {e}; retry shortly", {"Retry-After": "2"}) from None
+        except TimedOut as e:
+            raise HTTPError(504, f"timed out: {e}") from None
+        except InputError as e:
+            raise HTTPError(422, str(e)) from None
+        except ModelError as e:
+            raise HTTPError(503, f"the model failed on this request: {e}", {"Retry-After": "1"}) from None
+
+    def _translate(tr, text, mode):
+        return tr.translate(text, mode=mode)
+
+    # -- endpoints ----------------------------------------------------------------------------
+    @app.get("/healthz", summary="readiness: loading, ready or failed")
+    async def healthz():
+        body = {"status": worker.state, "ready": worker.state == "ready", "error": worker.error,
+                "load_seconds": None if worker.load_seconds is None else round(worker.load_seconds, 2),
+                "queued": worker.pending, "max_pending": worker.max_pending, "timeout_s": worker.timeout_s}
+        if worker.state == "ready":
+            tr = worker.obj
+            body.update(model=tr.backend.spec.name, ontology=tr.ontology.name, mode=cfg.mode)
+        return JSONResponse(body, status_code=200 if worker.state == "ready" else 503)
+
+    @app.post("/rosgpt", summary="ROSGPT-compatible: form field text_command",
+              openapi_extra={"requestBody": {"content": {
+                  "application/x-www-form-urlencoded": {"schema": {"type": "object", "required": ["text_command"],
+                                                                   "properties": {"text_command": {"type": "string"}}}},
+                  "application/json": {"schema": {"type": "object", "required": ["text_command"],
+                                                  "properties": {"text_command": {"type": "string"}}}}}}})
+    async def rosgpt(request: Request):
+        ctype = request.headers.get("content-type", "").split(";")[0].strip().lower()
+        if ctype in ("application/x-www-form-urlencoded", "multipart/form-data"):
+            form = await request.form()
+            text = form.get("text_command")
+        elif ctype == "application/json":
+            try:
+                body = json.loads(await request.body())
+            except (json.JSONDecodeError, UnicodeDecodeError) as e:
+                raise HTTPError(400, f"malformed JSON body: {e}") from None
+            if not isinstance(body, dict):
+                raise HTTPError(422, f"JSON body must be an object with 'text_command', got {type(body).__name__}")
+            text = body.get("text_command")
+        elif not ctype and not await request.body():
+            text = None  # an empty POST: the field is simply missing
+        else:
+            raise HTTPError(415, f"unsupported content type {ctype or '(none)'!r}; send a form field "
+                                 "text_command or a JSON body {\"text_command\": ...}")
+        if text is None:
+            raise HTTPError(422, "missing field 'text_command'")
+        text = _check_text(text, "text_command")
+        t = await on_model(_translate, text, cfg.mode)
+        return {"text": "\n".join(t.raw), "json": json.dumps(t.commands) if t.commands is not None else None,
+                "commands": t.commands, "valid": t.valid, "status": t.status, "error": t.error,
+                "latency_ms": round(t.latency_ms, 1), "warnings": t.warnings}
+
+    @app.post("/api/translate", summary="text -> command list, validity, latency")
+    async def api_translate(req: TranslateRequest):
+        text = _check_text(req.text, "text")
+        mode = _check_mode(req.mode, cfg.mode)
+        t = await on_model(_translate, text, mode)
+        return {"text": t.text, "mode": t.mode, "commands": t.commands, "valid": t.valid, "status": t.status,
+                "error": t.error, "latency_ms": round(t.latency_ms, 1), "output_tokens": t.output_tokens,
+                "raw": t.raw, "warnings": t.warnings}
+
+    @app.post("/api/execute", summary="run commands (or a text, translated first) on the simulated robot")
+    async def api_execute(req: ExecuteRequest):
+        if (req.commands is None) == (req.text is None):
+            raise HTTPError(422, "give exactly one of 'commands' (a ROSGPT command list) or 'text'")
+        translation = None
+        commands = req.commands
+        if req.text is not None:
+            text = _check_text(req.text, "text")
+            t = await on_model(_translate, text, _check_mode(req.mode, cfg.mode))
+            translation = {"text": t.text, "commands": t.commands, "valid": t.valid, "status": t.status,
+                           "latency_ms": round(t.latency_ms, 1), "warnings": t.warnings}
+            if not t.valid:
+                return {"translation": translation, "report": None}
+            commands = t.commands
+        if len(commands) > MAX_PLAN_COMMANDS:
+            raise HTTPError(413, f"{len(commands)} commands; the limit is {MAX_PLAN_COMMANDS}")
+        # The simulation is CPU work too: it runs in the model thread, so it queues fairly with
+        # translations and is bounded by the same limits.
+        report = await on_model(_simulate, commands)
+        return {"translation": translation, "report": report}
+
+    def _simulate(tr, commands):
+        from ..sim.executor import execute_plan
+
+        try:
+            return execute_plan(commands, tr.ontology.world).to_dict()
+        except RosgptLocalError as e:
+            raise InputError(str(e)) from e
+
+    @app.get("/api/world", summary="walls, obstacles and places of the robot's world")
+    async def api_world():
+        if worker.state != "ready":
+            raise HTTPError(503, "the model (and its ontology's world) is still loading", {"Retry-After": "5"})
+        return worker.obj.ontology.world.to_dict()
+
+    @app.get("/", include_in_schema=False)
+    async def index():
+        return FileResponse(STATIC / "index.html", media_type="text/html")
+
+    app.mount("/static", StaticFiles(directory=STATIC), name="static")
+    app.add_middleware(_BodyLimit, limit=MAX_BODY_BYTES)
+    return app

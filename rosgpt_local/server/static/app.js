@@ -1,0 +1,185 @@
+// rosgpt_local web page: text or speech -> POST api/execute -> commands, step table, animation.
+// Relative URLs only, so the page works behind any host, port or path prefix; no libraries.
+"use strict";
+
+const $ = (id) => document.getElementById(id);
+const canvas = $("canvas"), ctx = canvas.getContext("2d");
+let world = null, animation = null;
+
+function setStatus(text, isError = false) {
+  $("status").textContent = text;
+  $("status").className = "note" + (isError ? " error" : "");
+}
+
+// -- health: poll until the model is ready -----------------------------------------------------
+async function pollHealth() {
+  try {
+    const r = await fetch("healthz");
+    const h = await r.json();
+    const pill = $("health");
+    pill.className = "pill " + h.status;
+    pill.textContent = h.status === "ready" ? `ready · ${h.model} · ${h.mode}` :
+      h.status === "failed" ? "model failed to load" : "loading the model…";
+    $("send").disabled = h.status !== "ready";
+    if (h.status === "failed") setStatus(h.error || "the model failed to load", true);
+    if (h.status === "ready") { if (!world) await loadWorld(); return; }
+  } catch (e) {
+    $("health").textContent = "server unreachable";
+  }
+  setTimeout(pollHealth, 1000);
+}
+
+// -- drawing -----------------------------------------------------------------------------------
+function transform() {
+  const [x0, y0, x1, y1] = world.bounds, pad = 20;
+  const s = Math.min((canvas.width - 2 * pad) / (x1 - x0), (canvas.height - 2 * pad) / (y1 - y0));
+  return { s, tx: (x) => pad + (x - x0) * s, ty: (y) => canvas.height - pad - (y - y0) * s };
+}
+
+function drawWorld(trail = [], robot = null) {
+  if (!world) return;
+  const { s, tx, ty } = transform();
+  ctx.clearRect(0, 0, canvas.width, canvas.height);
+  ctx.lineCap = "round";
+  ctx.strokeStyle = "#333"; ctx.lineWidth = Math.max(2, world.wall_thickness * s);
+  for (const [x1, y1, x2, y2] of world.walls) {
+    ctx.beginPath(); ctx.moveTo(tx(x1), ty(y1)); ctx.lineTo(tx(x2), ty(y2)); ctx.stroke();
+  }
+  ctx.fillStyle = "#c9b79c";
+  for (const ob of world.obstacles) {
+    ctx.beginPath();
+    ob.polygon.forEach(([x, y], i) => (i ? ctx.lineTo(tx(x), ty(y)) : ctx.moveTo(tx(x), ty(y))));
+    ctx.closePath(); ctx.fill();
+  }
+  ctx.font = "12px system-ui"; ctx.textAlign = "center";
+  for (const p of world.places) {
+    ctx.fillStyle = "#1565c0";
+    ctx.beginPath(); ctx.arc(tx(p.x), ty(p.y), 3, 0, 2 * Math.PI); ctx.fill();
+    ctx.fillText(p.name, tx(p.x), ty(p.y) - 7);
+  }
+  if (trail.length > 1) {
+    ctx.strokeStyle = "#e65100"; ctx.lineWidth = 2;
+    ctx.beginPath();
+    trail.forEach((p, i) => (i ? ctx.lineTo(tx(p[1]), ty(p[2])) : ctx.moveTo(tx(p[1]), ty(p[2]))));
+    ctx.stroke();
+  }
+  if (robot) {
+    const [x, y, yaw] = robot, r = 0.2 * s;
+    ctx.fillStyle = "#43a047"; ctx.strokeStyle = "#1b5e20"; ctx.lineWidth = 2;
+    ctx.beginPath(); ctx.arc(tx(x), ty(y), r, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
+    ctx.beginPath(); ctx.moveTo(tx(x), ty(y));
+    ctx.lineTo(tx(x) + Math.cos(yaw) * r, ty(y) - Math.sin(yaw) * r); ctx.stroke();
+    canvas.dataset.robotX = x.toFixed(3); canvas.dataset.robotY = y.toFixed(3);
+  }
+}
+
+async function loadWorld() {
+  const r = await fetch("api/world");
+  if (!r.ok) return;
+  world = await r.json();
+  const start = world.places.find((p) => p.name === world.start);
+  drawWorld([], start ? [start.x, start.y, start.yaw || 0] : null);
+}
+
+// Replays the trajectory [t, x, y, yaw, step] at 4x real time (long plans: at most ~8 s).
+function animate(traj) {
+  if (animation) cancelAnimationFrame(animation);
+  canvas.dataset.animation = "running";
+  if (!traj.length) { canvas.dataset.animation = "done"; return; }
+  const t0 = traj[0][0], t1 = traj[traj.length - 1][0];
+  const speed = Math.max(4, (t1 - t0) / 8);
+  const wall0 = performance.now();
+  let i = 0;
+  const frame = (now) => {
+    const t = t0 + ((now - wall0) / 1000) * speed;
+    while (i < traj.length - 1 && traj[i + 1][0] <= t) i++;
+    const p = traj[i];
+    drawWorld(traj.slice(0, i + 1), [p[1], p[2], p[3]]);
+    if (i < traj.length - 1) animation = requestAnimationFrame(frame);
+    else { animation = null; canvas.dataset.animation = "done"; }
+  };
+  animation = requestAnimationFrame(frame);
+}
+
+// -- results -----------------------------------------------------------------------------------
+function showSteps(report) {
+  const body = $("steps").querySelector("tbody");
+  body.innerHTML = "";
+  for (const s of report ? report.steps : []) {
+    const tr = document.createElement("tr");
+    const moved = ["rejected", "skipped"].includes(s.status) ? "" :
+      `${s.distance.toFixed(2)} m, ${s.rotation_deg.toFixed(1)}°`;
+    for (const [text, cls] of [[s.index], [s.action], [s.status, s.status], [moved], [s.message || s.warnings.join("; ")]]) {
+      const td = document.createElement("td");
+      td.textContent = text; if (cls) td.className = cls; tr.appendChild(td);
+    }
+    tr.dataset.status = s.status;
+    body.appendChild(tr);
+  }
+  const fp = report && report.final_pose;
+  $("final-pose").textContent = fp ?
+    `final pose: x=${fp.x.toFixed(2)} m, y=${fp.y.toFixed(2)} m, yaw=${fp.yaw_deg.toFixed(0)}° · ` +
+    `${report.sim_time.toFixed(1)} s simulated` : "";
+}
+
+async function send(text) {
+  $("send").disabled = true;
+  setStatus("translating…");
+  $("commands").textContent = "…";
+  try {
+    const r = await fetch("api/execute", {
+      method: "POST", headers: { "Content-Type": "application/json" },
+      body: JSON.stringify({ text, mode: $("free").checked ? "free" : "constrained" }),
+    });
+    let data;
+    try { data = await r.json(); } catch (e) { data = { detail: `HTTP ${r.status}` }; }
+    if (!r.ok) {
+      setStatus(`error ${r.status}: ${data.detail}`, true);
+      $("commands").textContent = "–";
+      return;
+    }
+    const t = data.translation;
+    $("commands").textContent = t.commands === null ? `no valid commands (${t.status})` :
+      JSON.stringify(t.commands, null, 2);
+    showSteps(data.report);
+    setStatus(`translated in ${t.latency_ms.toFixed(0)} ms` + (t.warnings.length ? ` · ${t.warnings.join("; ")}` : ""));
+    if (data.report) animate(data.report.trajectory);
+  } catch (e) {
+    setStatus(`request failed: ${e}`, true);
+  } finally {
+    $("send").disabled = false;
+  }
+}
+
+$("form").addEventListener("submit", (ev) => {
+  ev.preventDefault();
+  const text = $("command").value.trim();
+  if (!text) { setStatus("type or speak a command first", true); return; }
+  send(text);
+});
+
+// -- speech (Web Speech API where the browser has it) ------------------------------------------
+const Recognition = window.SpeechRecognition || window.webkitSpeechRecognition;
+if (!Recognition) {
+  $("mic").disabled = true;
+  $("mic-status").textContent = "Speech input is not available in this browser; type the command instead.";
+} else {
+  const rec = new Recognition();
+  rec.lang = "en-US"; rec.interimResults = false; rec.maxAlternatives = 1;
+  rec.onresult = (ev) => {
+    const text = ev.results[0][0].transcript;
+    $("command").value = text;
+    $("mic-status").textContent = `heard: “${text}”`;
+    send(text);
+  };
+  rec.onerror = (ev) => { $("mic-status").textContent = `speech input failed: ${ev.error}`; };
+  rec.onend = () => { $("mic").textContent = "Speak"; };
+  $("mic").addEventListener("click", () => {
+    $("mic").textContent = "listening…";
+    $("mic-status").textContent = "";
+    rec.start();
+  });
+}
+
+$("send").disabled = true;
+pollHealth();
