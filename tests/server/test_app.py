@@ -1,0 +1,165 @@
+"""The REST API against a real uvicorn server: ROSGPT compatibility, every bad input, concurrency."""
+
+from __future__ import annotations
+
+import json
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import pytest
+import requests
+
+from rosgpt_local.errors import ModelError
+from rosgpt_local.server import MAX_BODY_BYTES, ServerConfig, create_app
+from rosgpt_local.translator import MAX_TEXT_CHARS
+from tests.server.live import LiveServer
+
+MOVE = {"action": "move", "params": {"linear_speed": 0.5, "distance": 1, "is_forward": True, "unit": "meter"}}
+
+
+@pytest.fixture(scope="module")
+def server(tiny_translator):
+    s = LiveServer(create_app(ServerConfig(translator_factory=lambda: tiny_translator, max_pending=2))).start()
+    yield s
+    s.stop()
+
+
+def test_healthz_ready(server):
+    r = requests.get(server.url + "/healthz")
+    assert r.status_code == 200
+    h = r.json()
+    assert h["status"] == "ready" and h["ready"] and h["load_seconds"] >= 0 and h["max_pending"] == 2
+
+
+def test_rosgpt_client_protocol_form_and_json(server):
+    # What ROSGPT's rosgpt_client.py does: a form post, then json.loads(response['json']).
+    r = requests.post(server.url + "/rosgpt", data={"text_command": "Go to the kitchen"})
+    assert r.status_code == 200
+    d = json.loads(r.content.decode("utf-8"))
+    assert isinstance(d["text"], str) and d["valid"] is True
+    assert json.loads(d["json"]) == d["commands"] and isinstance(d["commands"], list)
+    r = requests.post(server.url + "/rosgpt", json={"text_command": "turn left"})
+    assert r.status_code == 200 and json.loads(r.json()["json"]) == r.json()["commands"]
+    r = requests.post(server.url + "/rosgpt", files={"text_command": (None, "turn left")})  # multipart form
+    assert r.status_code == 200
+
+
+def test_translate_and_execute(server):
+    r = requests.post(server.url + "/api/translate", json={"text": "move forward 2 meters"})
+    assert r.status_code == 200
+    d = r.json()
+    assert d["valid"] and d["mode"] == "constrained" and d["latency_ms"] > 0 and isinstance(d["commands"], list)
+    r = requests.post(server.url + "/api/translate", json={"text": "move forward 2 meters", "mode": "free"})
+    assert r.status_code == 200 and r.json()["mode"] == "free"
+    r = requests.post(server.url + "/api/execute", json={"commands": [MOVE]})
+    assert r.status_code == 200
+    rep = r.json()["report"]
+    assert rep["ok"] and rep["steps"][0]["status"] == "done" and abs(rep["steps"][0]["distance"] - 1) < 0.02
+    assert len(rep["trajectory"]) > 10 and r.json()["translation"] is None
+    # a bad command is reported by the executor (rejected), not a server error
+    r = requests.post(server.url + "/api/execute", json={"commands": [{"action": "fly", "params": {}}]})
+    assert r.status_code == 200 and r.json()["report"]["steps"][0]["status"] == "rejected"
+    r = requests.post(server.url + "/api/execute", json={"text": "go to the kitchen"})
+    assert r.status_code == 200 and r.json()["translation"]["valid"]
+
+
+def test_world_page_and_docs(server):
+    w = requests.get(server.url + "/api/world").json()
+    assert len(w["walls"]) > 4 and {"kitchen", "docking station"} <= {p["name"] for p in w["places"]}
+    page = requests.get(server.url + "/")
+    assert page.status_code == 200 and "text/html" in page.headers["content-type"] and 'id="command"' in page.text
+    assert requests.get(server.url + "/static/app.js").status_code == 200
+    assert "http://" not in requests.get(server.url + "/static/app.js").text  # relative URLs only
+    spec = requests.get(server.url + "/openapi.json").json()
+    assert {"/rosgpt", "/api/translate", "/api/execute", "/api/world", "/healthz"} <= set(spec["paths"])
+    assert requests.get(server.url + "/docs").status_code == 200
+
+
+@pytest.mark.parametrize("path,kwargs,status,needle", [
+    ("/rosgpt", {"data": {}}, 422, "missing field 'text_command'"),
+    ("/rosgpt", {"data": {"text_command": "   "}}, 422, "empty"),
+    ("/rosgpt", {"data": {"text_command": "x" * (MAX_TEXT_CHARS + 1)}}, 413, "limit"),
+    ("/rosgpt", {"data": "{not json", "headers": {"Content-Type": "application/json"}}, 400, "malformed JSON"),
+    ("/rosgpt", {"json": ["text_command"]}, 422, "must be an object"),
+    ("/rosgpt", {"json": {"text_command": 5}}, 422, "must be a string"),
+    ("/rosgpt", {"data": "text_command=hi", "headers": {"Content-Type": "text/plain"}}, 415, "unsupported content type"),
+    ("/api/translate", {"json": {}}, 422, "text"),
+    ("/api/translate", {"json": {"text": ""}}, 422, "empty"),
+    ("/api/translate", {"json": {"text": "go", "mode": "creative"}}, 422, "unknown mode 'creative'"),
+    ("/api/translate", {"data": "{\"text\": ", "headers": {"Content-Type": "application/json"}}, 400, "malformed JSON"),
+    ("/api/translate", {"json": {"text": "y" * (MAX_TEXT_CHARS + 5)}}, 413, "limit"),
+    ("/api/translate", {"data": "z" * (MAX_BODY_BYTES + 1), "headers": {"Content-Type": "application/json"}}, 413, "byte limit"),
+    ("/api/execute", {"json": {}}, 422, "exactly one"),
+    ("/api/execute", {"json": {"commands": [MOVE], "text": "go"}}, 422, "exactly one"),
+    ("/api/execute", {"json": {"commands": "move"}}, 422, "commands"),
+    ("/api/execute", {"json": {"commands": [MOVE] * 51}}, 413, "limit is 50"),
+])
+def test_bad_input(server, path, kwargs, status, needle):
+    r = requests.post(server.url + path, **kwargs)
+    assert r.status_code == status, r.text
+    detail = r.json()["detail"]
+    assert needle in detail and "Traceback" not in detail
+
+
+def test_chunked_body_over_limit(server):
+    def chunks():
+        for _ in range(MAX_BODY_BYTES // 1000 + 2):
+            yield b"x" * 1000
+
+    r = requests.post(server.url + "/api/translate", data=chunks(), headers={"Content-Type": "application/json"})
+    assert r.status_code == 413
+
+
+def test_concurrent_requests_answered_or_cleanly_refused(server):
+    def one(i):
+        return requests.post(server.url + "/api/translate", json={"text": f"move forward {i} meters"}, timeout=120)
+
+    with ThreadPoolExecutor(12) as pool:
+        rs = list(pool.map(one, range(12)))
+    codes = [r.status_code for r in rs]
+    assert set(codes) <= {200, 503}, codes
+    assert codes.count(200) >= 2
+    for r in rs:
+        if r.status_code == 503:
+            assert r.headers["Retry-After"] and "busy" in r.json()["detail"]
+    time.sleep(0.5)
+    assert requests.get(server.url + "/healthz").json()["queued"] == 0  # the bound is released
+
+
+def test_model_failure_is_503_with_a_message(tiny_model_dir):
+    from rosgpt_local import Translator
+
+    tr = Translator(model=str(tiny_model_dir))
+    s = LiveServer(create_app(ServerConfig(translator_factory=lambda: tr))).start()
+    try:
+        def broken(*a, **k):
+            raise ModelError("injected failure: out of memory")
+
+        tr.backend.generate = broken
+        r = requests.post(s.url + "/rosgpt", data={"text_command": "go to the kitchen"})
+        assert r.status_code == 503 and "injected failure" in r.json()["detail"] and r.headers["Retry-After"]
+        tr.backend.generate = lambda *a, **k: 1 / 0  # an unexpected bug: 500, a message, no traceback
+        r = requests.post(s.url + "/api/translate", json={"text": "go to the kitchen"})
+        assert r.status_code == 500 and "ZeroDivisionError" in r.json()["detail"] and "Traceback" not in r.text
+    finally:
+        s.stop()
+
+
+def test_timeout_is_504(tiny_translator):
+    s = LiveServer(create_app(ServerConfig(translator_factory=lambda: tiny_translator, timeout_s=0.001))).start()
+    try:
+        r = requests.post(s.url + "/api/translate", json={"text": "move forward 3 meters and turn left"})
+        assert r.status_code == 504 and "timed out" in r.json()["detail"]
+    finally:
+        s.stop()
+
+
+def test_model_that_cannot_load_reports_failed():
+    s = LiveServer(create_app(ServerConfig(model="/nonexistent/model.gguf"))).start()
+    try:
+        h = requests.get(s.url + "/healthz")
+        assert h.status_code == 503 and h.json()["status"] == "failed" and "does not exist" in h.json()["error"]
+        r = requests.post(s.url + "/rosgpt", data={"text_command": "go"})
+        assert r.status_code == 503 and "failed to load" in r.json()["detail"] and r.headers["Retry-After"]
+    finally:
+        s.stop()

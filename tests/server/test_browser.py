@@ -1,0 +1,107 @@
+"""End to end in a real browser: the real server on the real default model, headless Chromium
+(Debian's chromium + chromium-driver) driven by Selenium. Types a command, submits it, and checks
+that the page shows the commands, the steps are done and the drawn robot reached the kitchen.
+The screenshot is kept in out/artifacts/ (CI keeps it as the test artifact)."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import REPO
+from tests.server.live import LiveServer
+
+CHROMIUM, DRIVER = shutil.which("chromium") or "/usr/bin/chromium", shutil.which("chromedriver") or "/usr/bin/chromedriver"
+ARTIFACTS = Path(os.environ.get("ROSGPT_ARTIFACTS", REPO / "out" / "artifacts"))
+
+pytestmark = pytest.mark.slow
+
+
+def _need_browser():
+    if Path(CHROMIUM).exists() and Path(DRIVER).exists():
+        return
+    msg = "Debian chromium + chromium-driver are not installed (apt-get install chromium chromium-driver)"
+    if os.environ.get("ROSGPT_REQUIRE_BROWSER"):
+        pytest.fail(msg)  # CI installs them; a missing browser there is a failure, not a skip
+    pytest.skip(msg)
+
+
+@pytest.fixture(scope="module")
+def real_server():
+    from rosgpt_local.server import ServerConfig, create_app
+
+    s = LiveServer(create_app(ServerConfig(threads=2))).start()
+    yield s
+    s.stop()
+
+
+@pytest.fixture(scope="module")
+def browser():
+    _need_browser()
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = CHROMIUM
+    for a in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+              "--disable-dev-shm-usage", "--window-size=1400,1000"):
+        opts.add_argument(a)
+    opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    driver = webdriver.Chrome(service=Service(DRIVER), options=opts)
+    yield driver
+    driver.quit()
+
+
+def test_type_a_command_and_watch_the_robot_drive(real_server, browser):
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support import expected_conditions as EC
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    browser.get(real_server.url + "/")
+    wait = WebDriverWait(browser, 120)
+    wait.until(EC.text_to_be_present_in_element((By.ID, "health"), "ready"))
+    canvas = browser.find_element(By.ID, "canvas")
+    wait.until(lambda d: canvas.get_attribute("data-robot-x") is not None)
+    start = (float(canvas.get_attribute("data-robot-x")), float(canvas.get_attribute("data-robot-y")))
+
+    box = browser.find_element(By.ID, "command")
+    box.clear()
+    box.send_keys("Go to the kitchen")
+    browser.find_element(By.ID, "send").click()
+    wait.until(lambda d: "go_to_goal" in d.find_element(By.ID, "commands").text)
+    wait.until(lambda d: canvas.get_attribute("data-animation") == "done")
+
+    shown = json.loads(browser.find_element(By.ID, "commands").text)
+    assert shown == [{"action": "go_to_goal", "params": {"location": {"type": "str", "value": "kitchen"}}}]
+    rows = browser.find_elements(By.CSS_SELECTOR, "#steps tbody tr")
+    assert [r.get_attribute("data-status") for r in rows] == ["done"]
+    end = (float(canvas.get_attribute("data-robot-x")), float(canvas.get_attribute("data-robot-y")))
+    world = real_server.app.state.worker.obj.ontology.world
+    kitchen = world.resolve("kitchen")
+    assert abs(end[0] - kitchen.x) < 0.3 and abs(end[1] - kitchen.y) < 0.3, (start, end)
+    assert abs(end[0] - start[0]) + abs(end[1] - start[1]) > 3  # the robot really moved across the house
+    assert "final pose" in browser.find_element(By.ID, "final-pose").text
+    errors = [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+    assert errors == []
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    assert browser.save_screenshot(str(ARTIFACTS / "web_page_go_to_kitchen.png"))
+
+
+def test_bad_input_shows_a_message_in_the_page(real_server, browser):
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    browser.get(real_server.url + "/")
+    wait = WebDriverWait(browser, 60)
+    wait.until(lambda d: d.find_element(By.ID, "send").is_enabled())
+    browser.execute_script("document.getElementById('command').removeAttribute('maxlength')")
+    box = browser.find_element(By.ID, "command")
+    box.clear()
+    browser.execute_script("document.getElementById('command').value = 'x'.repeat(1200)")
+    browser.find_element(By.ID, "send").click()
+    wait.until(lambda d: "413" in d.find_element(By.ID, "status").text)
+    assert "limit is 1000" in browser.find_element(By.ID, "status").text
