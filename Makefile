@@ -7,7 +7,11 @@ BIN := $(VENV)/bin
 TEXT ?= Go to the kitchen, then turn left and move forward 1 meter.
 PNG ?= out/demo.png
 
-.PHONY: setup demo test test-fast bench bench-full clean
+# Debian packages the tests drive for real: headless Chromium (the web page's browser test).
+SYSTEM_PKGS := chromium chromium-driver
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: setup system-deps demo test test-fast bench bench-full clean
 
 $(BIN)/rosgpt-local: pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -25,8 +29,14 @@ setup: $(BIN)/rosgpt-local
 demo: setup
 	$(BIN)/rosgpt-local run "$(TEXT)" --png $(PNG)
 
-test: setup
-	$(BIN)/python -m pytest -q
+# Installs only what is missing, so a second run costs nothing.
+system-deps:
+	@missing=$$(for p in $(SYSTEM_PKGS); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+	if [ -n "$$missing" ]; then echo "installing Debian packages: $$missing"; \
+	  $(SUDO) apt-get update -q && $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q $$missing; fi
+
+test: setup system-deps
+	ROSGPT_REQUIRE_BROWSER=1 $(BIN)/python -m pytest -q
 
 test-fast: setup
 	$(BIN)/python -m pytest -q -m "not slow"
