@@ -208,6 +208,10 @@ def main(argv=None) -> int:
         ("ours constrained, zero-shot", zero, "constrained"),
         ("ours free, zero-shot", zero, "free"),
     ]
+    # Free zero-shot rambles to its token budget on almost every clause (~8 s a command, as much
+    # as all other configurations together), so the full run scores it on every 3rd row only
+    # (the quick run's rows); the report gives every configuration on those rows too.
+    sparse = {"ours free, zero-shot": 3} if args.full else {}
     if args.full:
         raw = Translator(onto, backend=tf, few_shot=True, segment=False, ground=False)
         raw._constraint = few.constraint
@@ -243,13 +247,19 @@ def main(argv=None) -> int:
     t_start = time.perf_counter()
     for i, row in enumerate(rows, 1):
         for name, tr, mode in configs:
-            recs[name].append(run_config(tr, mode, row, world, executable))
+            if (i - 1) % sparse.get(name, 1) == 0:
+                recs[name].append(run_config(tr, mode, row, world, executable))
         if i % 10 == 0 or i == len(rows):
             partial = HERE / "results" / f".bench_{kind}.partial.json"  # insurance for long runs
             partial.write_text(json.dumps({n: r for n, r in recs.items()}) + "\n", encoding="utf-8")
             el = time.perf_counter() - t_start
             print(f"  dev {i}/{len(rows)}  {el:.0f} s elapsed, ~{el / i * (len(rows) - i):.0f} s left", file=sys.stderr)
     results["configs"] = {name: {"summary": summarise(r), "records": r} for name, r in recs.items()}
+    results["sparse_configs"] = sparse
+    if sparse:
+        ids = {r["id"] for r in recs[next(iter(sparse))]}
+        results["configs_on_sparse_rows"] = {name: summarise([x for x in r if x["id"] in ids])
+                                             for name, r in recs.items()}
     results["config_order"] = [name for name, _, _ in configs]
 
     if not args.stress_only:

@@ -29,7 +29,7 @@ from .planner import GridPlanner, NoPathError, _segment_distance
 from .report import ExecutionReport, StepResult
 from .robot import RobotSpec, SimRobot
 
-__all__ = ["execute_plan", "validate_command", "DEFAULTS", "GOAL_SPEED"]
+__all__ = ["execute_plan", "execute_on", "validate_command", "DEFAULTS", "GOAL_SPEED"]
 
 # Used when a command leaves a speed null (ROSGPT's GPT outputs often do); a warning says so.
 DEFAULTS = {"linear_speed": 0.5, "angular_velocity": 30.0}
@@ -285,6 +285,16 @@ def execute_plan(commands, world: World | None = None, spec: RobotSpec | None = 
     spec = spec or RobotSpec()
     t_wall = time.perf_counter()
     run = _Run(world, spec, start_pose)
+    steps, start, final = execute_on(run, commands, world)
+    return ExecutionReport(steps, start, final, run.trajectory, world.name, run.robot.time,
+                           time.perf_counter() - t_wall, run.robot.contacts, run.min_clearance)
+
+
+def execute_on(run, commands, world: World) -> tuple[list[StepResult], tuple, tuple]:
+    """Validate, then run each command on ``run`` (the simulated robot here; the ROS executor passes
+    its own run over cmd_vel/odometry with the same attributes: ``spec``, ``robot.pose``,
+    ``robot.time``, ``robot.touching``, ``tick(v, w)``, ``settle()``, ``planner``, ``trajectory``,
+    ``step_index``, ``_sample()``). Returns (steps, start pose, final pose)."""
     start = run.robot.pose
     if not isinstance(commands, list):
         commands = [commands]
@@ -334,6 +344,4 @@ def execute_plan(commands, world: World | None = None, spec: RobotSpec | None = 
             s.rotation_deg = math.degrees(turned)
             if s.status != "done":
                 stop_reason = f"step {s.index} was {s.status} (safety first: the rest of the plan is not executed)"
-    final = run.robot.pose
-    return ExecutionReport(steps, start, final, run.trajectory, world.name, run.robot.time,
-                           time.perf_counter() - t_wall, run.robot.contacts, run.min_clearance)
+    return steps, start, run.robot.pose
