@@ -29,7 +29,7 @@ from .planner import GridPlanner, NoPathError, _segment_distance
 from .report import ExecutionReport, StepResult
 from .robot import RobotSpec, SimRobot
 
-__all__ = ["execute_plan", "execute_on", "validate_command", "DEFAULTS", "GOAL_SPEED"]
+__all__ = ["execute_plan", "execute_on", "validate_command", "Blocked", "StepTimeout", "DEFAULTS", "GOAL_SPEED"]
 
 # Used when a command leaves a speed null (ROSGPT's GPT outputs often do); a warning says so.
 DEFAULTS = {"linear_speed": 0.5, "angular_velocity": 30.0}
@@ -146,6 +146,10 @@ class _Blocked(Exception):
 
 class _Timeout(Exception):
     pass
+
+
+# Public names for other "runs" (the ROS executor raises Blocked when odometry goes stale).
+Blocked, StepTimeout = _Blocked, _Timeout
 
 
 class _Watch:
