@@ -38,7 +38,7 @@ from ..errors import InputError, ModelError, RosgptLocalError
 from ..translator import MAX_TEXT_CHARS, MODES
 from .worker import Busy, ModelWorker, NotReady, TimedOut
 
-__all__ = ["create_app", "ServerConfig", "MAX_BODY_BYTES", "MAX_PLAN_COMMANDS"]
+__all__ = ["create_app", "make_loader", "ServerConfig", "MAX_BODY_BYTES", "MAX_PLAN_COMMANDS"]
 
 log = logging.getLogger("rosgpt_local.server")
 
@@ -56,6 +56,7 @@ class ServerConfig:
     max_pending: int = 8              # requests queued for the model before 503
     timeout_s: float = 60.0           # per request, queueing included
     translator_factory: Any = None    # tests inject a Translator built on a tiny model
+    on_rosgpt: Any = None             # called with each /rosgpt Translation (the ROS node publishes it)
 
 
 class HTTPError(Exception):
@@ -131,9 +132,8 @@ class _BodyLimit:
         await self.app(scope, replay, send)
 
 
-def create_app(config: ServerConfig | None = None) -> FastAPI:
-    cfg = config or ServerConfig()
-    _check_mode(cfg.mode, "constrained")
+def make_loader(cfg: ServerConfig):
+    """The function the model thread runs once: build the Translator, compile, warm up."""
 
     def load():
         if cfg.translator_factory is not None:
@@ -146,13 +146,26 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
         tr.translate("move forward 1 meter")  # warm the prompt cache
         return tr
 
-    worker = ModelWorker(load, max_pending=cfg.max_pending, timeout_s=cfg.timeout_s)
+    return load
+
+
+def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = None) -> FastAPI:
+    """The app. ``worker``: share a ModelWorker that the caller starts and stops (the ROS
+    translator node does, so its topic and the REST API use one model and one queue)."""
+    cfg = config or ServerConfig()
+    _check_mode(cfg.mode, "constrained")
+    own_worker = worker is None
+    if own_worker:
+        worker = ModelWorker(make_loader(cfg), max_pending=cfg.max_pending, timeout_s=cfg.timeout_s)
+
     @asynccontextmanager
     async def lifespan(app):
-        worker.start()
-        log.info("loading the model in the background; /healthz says when it is ready")
+        if own_worker:
+            worker.start()
+            log.info("loading the model in the background; /healthz says when it is ready")
         yield
-        worker.shutdown()
+        if own_worker:
+            worker.shutdown()
 
     app = FastAPI(title="rosgpt_local", version="0.1.0", lifespan=lifespan,
                   description="Offline, ontology-constrained natural language -> ROSGPT robot commands. "
@@ -239,6 +252,8 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
             raise HTTPError(422, "missing field 'text_command'")
         text = _check_text(text, "text_command")
         t = await on_model(_translate, text, cfg.mode)
+        if cfg.on_rosgpt is not None and t.valid:
+            cfg.on_rosgpt(t)
         return {"text": "\n".join(t.raw), "json": json.dumps(t.commands) if t.commands is not None else None,
                 "commands": t.commands, "valid": t.valid, "status": t.status, "error": t.error,
                 "latency_ms": round(t.latency_ms, 1), "warnings": t.warnings}

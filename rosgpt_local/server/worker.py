@@ -72,8 +72,8 @@ class ModelWorker:
         with self._lock:
             self._pending -= 1
 
-    async def run(self, fn: Callable, *args):
-        """Run ``fn(obj, *args)`` in the model thread. Raises NotReady, Busy or TimedOut."""
+    def submit(self, fn: Callable, *args) -> Future:
+        """Queue ``fn(obj, *args)`` for the model thread. Raises NotReady or Busy at once."""
         if self.state != "ready":
             raise NotReady(self.error or "the model is still loading")
         with self._lock:
@@ -84,6 +84,22 @@ class ModelWorker:
         # Released when the work really ends (or is cancelled while still queued), not when the
         # client stops waiting: the bound counts what the model thread still has to do.
         fut.add_done_callback(self._release)
+        return fut
+
+    def run_sync(self, fn: Callable, *args):
+        """``run`` for threads that are not an event loop (ROS callbacks); same queue and bound."""
+        from concurrent.futures import TimeoutError as FutureTimeout
+
+        fut = self.submit(fn, *args)
+        try:
+            return fut.result(timeout=self.timeout_s)
+        except FutureTimeout:
+            fut.cancel()
+            raise TimedOut(f"no result within {self.timeout_s:g} s") from None
+
+    async def run(self, fn: Callable, *args):
+        """Run ``fn(obj, *args)`` in the model thread. Raises NotReady, Busy or TimedOut."""
+        fut = self.submit(fn, *args)
         try:
             return await asyncio.wait_for(asyncio.wrap_future(fut), self.timeout_s)
         except asyncio.TimeoutError:
