@@ -6,6 +6,7 @@
     rosgpt-local execute PLAN.json [--world F] [--png OUT.png] [--json]
     rosgpt-local run "TEXT" [--png OUT.png] [--json]
     rosgpt-local serve [--host 127.0.0.1] [--port 5000] [--model M]
+    rosgpt-local ros translator|executor|sim-robot [--ros 1|2] [ROS args: _param:=v topic:=/remap]
 
 Exit codes: 0 ok, 1 failure (model, plan, or a step that did not complete), 2 usage / bad input.
 """
@@ -72,6 +73,12 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--max-pending", type=int, default=8, help="requests queued for the model before 503 (default 8)")
     s.add_argument("--timeout", type=float, default=60.0, help="seconds per request, queueing included (default 60)")
     model_opts(s)
+
+    ros = sub.add_parser("ros", help="run a ROS node (needs rospy or rclpy; README 'ROS')")
+    ros.add_argument("node", choices=["translator", "executor", "sim-robot"])
+    ros.add_argument("--ros", type=int, choices=[1, 2], default=None, help="ROS version (default: what is importable)")
+    ros.add_argument("ros_args", nargs=argparse.REMAINDER,
+                     help="ROS 1: _param:=value and name:=remap; ROS 2: --ros-args -p param:=value -r name:=remap")
     return p
 
 
@@ -216,11 +223,33 @@ def _cmd_serve(args) -> int:
     return 0
 
 
+def _cmd_ros(args) -> int:
+    from .ros.adapter import make_adapter
+
+    node_names = {"translator": "rosgpt_translator", "executor": "rosgpt_executor", "sim-robot": "rosgpt_sim_robot"}
+    ad = make_adapter(node_names[args.node], args.ros, [sys.argv[0], *args.ros_args])
+    if args.node == "sim-robot":
+        from .ros.sim_robot_node import SimRobotNode
+
+        SimRobotNode(ad).run()
+        return 0
+    if args.node == "executor":
+        from .ros.executor_node import ExecutorNode
+
+        ExecutorNode(ad)
+    else:
+        from .ros.translator_node import TranslatorNode
+
+        TranslatorNode(ad)
+    ad.spin()
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
         return {"translate": _cmd_translate, "compile": _cmd_compile, "execute": _cmd_execute, "run": _cmd_run,
-                "serve": _cmd_serve}[args.cmd](args)
+                "serve": _cmd_serve, "ros": _cmd_ros}[args.cmd](args)
     except RosgptLocalError as e:
         print(f"rosgpt-local: error: {e}", file=sys.stderr)
         # Bad input of any kind (text, files, model name) is a usage error; a model that fails

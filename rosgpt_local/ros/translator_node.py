@@ -1,0 +1,75 @@
+"""The translator node: text in, ROSGPT JSON on ``/voice_cmd`` out, and the REST API beside it.
+
+Subscribes ``/text_cmd`` (std_msgs/String) and publishes each translated command list on
+``/voice_cmd`` (std_msgs/String, the JSON), as ROSGPT's node did for its REST requests. It also
+serves the REST API and web page (server/app.py) on ``_host``/``_port`` (default 127.0.0.1:5000;
+``_serve:=false`` turns it off); a ``POST /rosgpt`` is published on ``/voice_cmd`` too. Topic and
+REST requests share one model and one bounded queue (server/worker.py).
+"""
+
+from __future__ import annotations
+
+import json
+import threading
+
+from ..server.app import ServerConfig, create_app, make_loader
+from ..server.worker import Busy, ModelWorker, NotReady, TimedOut
+from .adapter import RosAdapter
+
+__all__ = ["TranslatorNode"]
+
+
+def _bool(v) -> bool:
+    return v if isinstance(v, bool) else str(v).strip().lower() in ("1", "true", "yes", "on")
+
+
+class TranslatorNode:
+    def __init__(self, ad: RosAdapter):
+        self.ad = ad
+        self.cfg = ServerConfig(model=ad.param("model", "") or None, ontology=ad.param("ontology", "") or None,
+                                mode=ad.param("mode", "constrained"), threads=int(ad.param("threads", 0)) or None,
+                                max_pending=int(ad.param("max_pending", 8)), timeout_s=float(ad.param("timeout", 60.0)),
+                                on_rosgpt=self.publish_translation)
+        self._voice = ad.publisher(ad.param("voice_topic", "/voice_cmd"), "string")
+        self._status = ad.publisher(ad.param("translation_topic", "rosgpt_translation"), "string")
+        self.worker = ModelWorker(make_loader(self.cfg), max_pending=self.cfg.max_pending, timeout_s=self.cfg.timeout_s)
+        self.server = None
+        ad.on_shutdown(self.stop)
+        load = self.worker.start()
+        if _bool(ad.param("serve", True)):
+            self._serve(ad.param("host", "127.0.0.1"), int(ad.param("port", 5000)))
+        ad.subscribe(ad.param("text_topic", "/text_cmd"), "string", self.on_text)
+        load.add_done_callback(lambda _f: ad.log(f"translator: model {self.worker.state} "
+                                                 f"in {self.worker.load_seconds:.1f} s {self.worker.error or ''}"))
+
+    def _serve(self, host: str, port: int) -> None:
+        import uvicorn
+
+        app = create_app(self.cfg, worker=self.worker)
+        self.server = uvicorn.Server(uvicorn.Config(app, host=host, port=port, log_level="warning"))
+        threading.Thread(target=self.server.run, name="rosgpt-rest", daemon=True).start()
+        self.ad.log(f"translator: REST API and web page on http://{host}:{port}/")
+
+    def publish_translation(self, t) -> None:
+        self._voice(json.dumps(t.commands))
+        self._status(json.dumps({"text": t.text, "commands": t.commands, "latency_ms": round(t.latency_ms, 1),
+                                 "warnings": t.warnings}))
+
+    def on_text(self, text: str) -> None:
+        try:
+            t = self.worker.run_sync(lambda tr, s: tr.translate(s), text)
+        except (NotReady, Busy, TimedOut) as e:
+            self._status(json.dumps({"text": text, "error": f"{type(e).__name__}: {e}"}))
+            return
+        except Exception as e:  # noqa: BLE001 - a bad text must not kill the node
+            self._status(json.dumps({"text": text, "error": f"{type(e).__name__}: {e}"}))
+            return
+        if t.valid:
+            self.publish_translation(t)
+        else:
+            self._status(json.dumps({"text": text, "error": f"{t.status}: {t.error}"}))
+
+    def stop(self) -> None:
+        if self.server is not None:
+            self.server.should_exit = True
+        self.worker.shutdown()
