@@ -7,11 +7,17 @@ BIN := $(VENV)/bin
 TEXT ?= Go to the kitchen, then turn left and move forward 1 meter.
 PNG ?= out/demo.png
 
-# Debian packages the tests drive for real: headless Chromium (the web page's browser test).
-SYSTEM_PKGS := chromium chromium-driver
+# Debian packages the tests drive for real: headless Chromium (the web page's browser test) and
+# ROS 1 (roscore, rospy and the message packages: the ROS bridge's integration test).
+SYSTEM_PKGS := chromium chromium-driver ros-core python3-rospy python3-std-msgs python3-geometry-msgs python3-nav-msgs
+# The ROS nodes run on Debian's python3, where rospy lives, in .venv-ros: a venv with the system
+# site-packages whose one .pth file adds .venv's site-packages (same Python minor version, same
+# ABI), so nothing is installed twice and .venv's pinned packages win over Debian's.
+ROS_PY := /usr/bin/python3
+ROS_VENV := .venv-ros
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup system-deps demo test test-fast bench bench-full clean
+.PHONY: setup system-deps ros-setup demo test test-fast bench bench-full clean
 
 $(BIN)/rosgpt-local: pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -35,8 +41,18 @@ system-deps:
 	if [ -n "$$missing" ]; then echo "installing Debian packages: $$missing"; \
 	  $(SUDO) apt-get update -q && $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q $$missing; fi
 
-test: setup system-deps
-	ROSGPT_REQUIRE_BROWSER=1 $(BIN)/python -m pytest -q
+ros-setup: setup system-deps
+	@want=$$($(BIN)/python -c 'import sys; print("%d.%d" % sys.version_info[:2])'); \
+	got=$$($(ROS_PY) -c 'import sys; print("%d.%d" % sys.version_info[:2])'); \
+	if [ "$$want" != "$$got" ]; then echo "$(ROS_PY) is Python $$got but .venv is $$want: the ROS nodes need the same minor version"; exit 1; fi
+	$(ROS_PY) -m venv --system-site-packages --without-pip --clear $(ROS_VENV)
+	@site=$$($(ROS_VENV)/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])'); \
+	main=$$($(BIN)/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])'); \
+	echo "import site; site.addsitedir('$$main')" > $$site/rosgpt_local_main_venv.pth
+	$(ROS_VENV)/bin/python -c 'import rospy, torch, rosgpt_local; print("ROS python ready:", rospy.__file__)'
+
+test: setup system-deps ros-setup
+	ROSGPT_REQUIRE_BROWSER=1 ROSGPT_REQUIRE_ROS=1 $(BIN)/python -m pytest -q
 
 test-fast: setup
 	$(BIN)/python -m pytest -q -m "not slow"
@@ -51,4 +67,4 @@ bench-full: setup
 	$(BIN)/python benchmarks/run_benchmarks.py --full
 
 clean:
-	rm -rf $(VENV) out .pytest_cache .hypothesis
+	rm -rf $(VENV) $(ROS_VENV) out .pytest_cache .hypothesis

@@ -1,0 +1,172 @@
+"""The ROS bridge in a real ROS 1 graph: roscore on a free port, our simulated base, the executor
+and the translator (real default model) as separate node processes on Debian's python3 with
+rospy (.venv-ros, see the Makefile), and a probe node that publishes and records."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import REPO
+
+ROS_PY = Path(os.environ.get("ROSGPT_ROS_PYTHON", REPO / ".venv-ros" / "bin" / "python"))
+PROBE = Path(__file__).with_name("probe.py")
+KITCHEN = [{"action": "go_to_goal", "params": {"location": {"type": "str", "value": "kitchen"}}}]
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _need_ros():
+    why = None
+    if not shutil.which("roscore"):
+        why = "roscore not found (Debian ros-core)"
+    elif not ROS_PY.exists():
+        why = f"{ROS_PY} not found (make ros-setup)"
+    elif subprocess.run([str(ROS_PY), "-c", "import rospy, rosgpt_local"], capture_output=True).returncode:
+        why = f"{ROS_PY} cannot import rospy and rosgpt_local"
+    if why:
+        if os.environ.get("ROSGPT_REQUIRE_ROS"):
+            pytest.fail(why)  # CI installs ROS; missing there is a failure, not a skip
+        pytest.skip(why)
+
+
+class Graph:
+    def __init__(self, tmp: Path):
+        self.port = _free_port()
+        self.env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{self.port}", ROS_IP="127.0.0.1",
+                        ROS_HOME=str(tmp), ROS_LOG_DIR=str(tmp / "log"), PYTHONUNBUFFERED="1")
+        self.env.pop("ROS_HOSTNAME", None)
+        self.tmp = tmp
+        self.procs: dict[str, subprocess.Popen] = {}
+
+    def start(self, name: str, cmd: list[str]) -> subprocess.Popen:
+        log = open(self.tmp / f"{name}.log", "w")
+        p = subprocess.Popen(cmd, env=self.env, stdout=log, stderr=subprocess.STDOUT, cwd=REPO)
+        self.procs[name] = p
+        return p
+
+    def node(self, name: str, *args: str) -> subprocess.Popen:
+        return self.start(name, [str(ROS_PY), "-m", "rosgpt_local", "ros", name, *args])
+
+    def probe(self, *args: str, timeout: float = 300, may_die: tuple = ()) -> dict:
+        """Run the probe; fail at once, with the logs, if a node dies meanwhile."""
+        p = subprocess.Popen([str(ROS_PY), str(PROBE), *args], env=self.env, stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True, cwd=REPO)
+        t0 = time.time()
+        while p.poll() is None:
+            dead = [n for n, q in self.procs.items() if q.poll() is not None and n not in may_die]
+            if dead or time.time() - t0 > timeout:
+                p.kill()
+                pytest.fail((f"node(s) {dead} exited" if dead else f"probe timed out after {timeout} s") + self.logs())
+            time.sleep(0.2)
+        stdout, stderr = p.communicate()
+        assert p.returncode == 0, stderr[-3000:] + self.logs()
+        return json.loads(stdout.strip().splitlines()[-1])
+
+    def logs(self) -> str:
+        return "".join(f"\n--- {f.name}\n" + f.read_text()[-1500:] for f in self.tmp.glob("*.log"))
+
+    def wait_master(self) -> None:
+        t0 = time.time()
+        while time.time() - t0 < 30:
+            with socket.socket() as s:
+                if s.connect_ex(("127.0.0.1", self.port)) == 0:
+                    return
+            time.sleep(0.2)
+        raise TimeoutError("roscore did not start" + self.logs())
+
+    def stop(self) -> None:
+        for p in reversed(list(self.procs.values())):
+            if p.poll() is None:
+                p.terminate()
+        for p in self.procs.values():
+            try:
+                p.wait(timeout=15)
+            except subprocess.TimeoutExpired:
+                p.kill()
+
+
+@pytest.fixture
+def graph(tmp_path):
+    _need_ros()
+    g = Graph(tmp_path)
+    g.start("roscore", ["roscore", "-p", str(g.port)])
+    g.wait_master()
+    g.node("sim-robot")
+    g.node("executor")
+    yield g
+    g.stop()
+
+
+@pytest.mark.slow
+def test_text_topic_to_voice_cmd_to_cmd_vel_reaches_the_kitchen(graph):
+    rest = _free_port()
+    graph.node("translator", f"_port:={rest}", "_threads:=2")
+    out = graph.probe("text", "Go to the kitchen", "--rest-port", str(rest))
+    assert out["voice"], "nothing on /voice_cmd" + graph.logs()
+    assert json.loads(out["voice"][0]["data"]) == KITCHEN
+    assert out["status"], "no executor report" + graph.logs()
+    rep = out["status"][-1]["report"]
+    assert rep["ok"] and [s["status"] for s in rep["steps"]] == ["done"], rep
+    x, y, _ = out["pose"]  # ground truth from the simulated base, in map coordinates
+    assert abs(x - 10.0) < 0.1 and abs(y - 1.5) < 0.1, out["pose"]
+    assert out["first_nonzero_twist_s"] is not None and out["twists"][-1] == [0.0, 0.0]
+    print(f"\nROS end-to-end: text on /text_cmd -> /voice_cmd {out['voice'][0]['t']:.3f} s, "
+          f"-> first non-zero twist on cmd_vel {out['first_nonzero_twist_s']:.3f} s")
+    # the REST API of the same node publishes too (ROSGPT's behaviour)
+    import requests
+
+    r = requests.post(f"http://127.0.0.1:{rest}/rosgpt", data={"text_command": "turn right"})
+    assert r.status_code == 200 and json.loads(r.json()["json"])[0]["action"] == "rotate"
+
+
+def test_voice_cmd_plan_runs_closed_loop_on_odometry(graph):
+    plan = [{"action": "move", "params": {"linear_speed": 0.5, "distance": 1.0, "is_forward": True, "unit": "meter"}},
+            {"action": "rotate", "params": {"angular_velocity": 30, "angle": 90, "is_clockwise": False, "unit": "degrees"}}]
+    out = graph.probe("voice", json.dumps(plan), timeout=120)
+    rep = out["status"][-1]["report"]
+    assert rep["ok"], rep
+    x, y, yaw = out["pose"]
+    assert abs(x - 2.0) < 0.03 and abs(y - 1.0) < 0.03 and abs(yaw - 1.5708) < 0.03, out["pose"]
+    assert out["twists"][-1] == [0.0, 0.0]
+
+
+def test_bad_voice_cmd_is_reported_and_nothing_moves(graph):
+    out = graph.probe("voice", "not json at all", timeout=60)
+    rep = out["status"][-1]["report"]
+    assert not rep["ok"] and "not JSON" in rep["error"]
+    out = graph.probe("voice", json.dumps([{"action": "fly", "params": {}}]), timeout=60)
+    rep = out["status"][-1]["report"]
+    assert rep["steps"][0]["status"] == "rejected" and "unknown action 'fly'" in rep["steps"][0]["message"]
+    assert out["first_nonzero_twist_s"] is None
+
+
+def test_base_disappearing_mid_plan_stops_the_executor(graph):
+    plan = [{"action": "move", "params": {"linear_speed": 0.5, "distance": 3.0, "is_forward": True, "unit": "meter"}},
+            {"action": "rotate", "params": {"angular_velocity": 30, "angle": 90, "is_clockwise": True, "unit": "degrees"}}]
+    out = graph.probe("voice", json.dumps(plan), "--kill-pid", str(graph.procs["sim-robot"].pid),
+                      "--kill-after", "1.5", timeout=60, may_die=("sim-robot",))
+    rep = out["status"][-1]["report"]
+    assert [s["status"] for s in rep["steps"]] == ["blocked", "skipped"], rep
+    assert "no odometry" in rep["steps"][0]["message"]
+    assert out["twists"][-1] == [0.0, 0.0]  # the executor's last word is a stop
+
+
+def test_ros2_adapter_is_covered_where_rclpy_exists():
+    pytest.importorskip("rclpy", reason="ROS 2 (rclpy) is not installable on this machine; the ROS 2 adapter "
+                                        "shares every node's logic with ROS 1 and is only a message-conversion layer")
+    from rosgpt_local.ros.adapter import make_adapter
+
+    assert make_adapter("rosgpt_test", 2, [sys.argv[0]]).version == 2
