@@ -3,10 +3,7 @@ for constrained and free decoding with the same model and prompt, latency over >
 peak RSS, and cold start (a fresh process, start -> first result). Prints numbers and writes
 benchmarks/results/quick_translate.json. Usage: python benchmarks/quick_translate.py [--no-cold]
 
-Labelling rules used for the gold lists: unspecified speeds take the ontology defaults (0.5 m/s,
-30 deg/s); "turn left/right" is 90 degrees; an unspecified turn direction is counterclockwise
-(the ontology default); duration-only commands keep distance/angle null; parts outside the
-ontology are dropped; "home" is the docking station.
+The gold lists are the dev set's (benchmarks/devset.py, labelling rules in its docstring).
 """
 
 from __future__ import annotations
@@ -24,59 +21,16 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 
 
-def M(d=None, fwd=True, v=0.5, t=None):
-    p = {"is_forward": fwd, "distance": d}
-    if t is not None:
-        p["duration"] = t
-    p.update(linear_speed=v, unit="meter")
-    return {"action": "move", "params": p}
+sys.path.insert(0, str(HERE))
+from devset import PAPER  # noqa: E402  (the labels live in one place: the dev set)
+from metrics import exact_match  # noqa: E402
+
+PAPER_GOLD = [(text, gold) for text, gold, _tags in PAPER]
 
 
-def R(a=None, cw=False, w=30, t=None):
-    p = {"is_clockwise": cw, "angle": a}
-    if t is not None:
-        p["duration"] = t
-    p.update(angular_velocity=w, unit="degrees")
-    return {"action": "rotate", "params": p}
-
-
-def G(place):
-    return {"action": "go_to_goal", "params": {"location": {"type": "str", "value": place}}}
-
-
-PAPER_GOLD = [
-    ("Move 1 meter forward for two seconds.", [M(1, v=0.5, t=2)]),
-    ("Rotate clockwise by 45 degrees.", [R(45, True)]),
-    ("Turn right and move forward for 3 meters.", [R(90, True), M(3)]),
-    ("Go to the kitchen and stop.", [G("kitchen")]),
-    ("Move forward for 1 meter at a speed of 0.5 meters per second.", [M(1, v=0.5)]),
-    ("Rotate 60 degree in clockwise direction at 10 degrees per second and make pizza.", [R(60, True, 10)]),
-    ("Hey robot, I want you to go to the living room.", [G("living room")]),
-    ("move 10 meter away and take some picture then rotate", [M(10), R(90)]),
-    ("Move 2.4 meters for 2 seconds", [M(2.4, v=1.2, t=2)]),
-    ("Move backward 15 meters at 20 km per hour", [M(15, False, 5.5556)]),
-    ("go to the bathroom", [G("bathroom")]),
-    ("Go straight for 3 meters, then turn right and move for 2 meters.", [M(3), R(90, True), M(2)]),
-    ("go to the living room, rotate in place for 5 seconds, drink some water and go back home.",
-     [G("living room"), R(None, t=5), G("docking station")]),
-    ("hello my robot, would you go to the bedroom, check if there is someone and get back to the kitchen. "
-     "when you reach the kitchen, rotate for 2 seconds.", [G("bedroom"), G("kitchen"), R(None, t=2)]),
-    ("move backward for 2 meter then rotate 20 second unlike the earth around the sun.",
-     [M(2, False), R(None, True, t=20)]),
-]
-
-
-def same(a, b) -> bool:
-    """Exact sequence match; numbers within 1% (or 0.01 absolute)."""
-    if isinstance(a, dict) and isinstance(b, dict):
-        return a.keys() == b.keys() and all(same(a[k], b[k]) for k in a)
-    if isinstance(a, list) and isinstance(b, list):
-        return len(a) == len(b) and all(same(x, y) for x, y in zip(a, b))
-    if isinstance(a, bool) or isinstance(b, bool):
-        return a is b
-    if isinstance(a, (int, float)) and isinstance(b, (int, float)):
-        return abs(a - b) <= max(0.01, 0.01 * abs(b))
-    return a == b
+def same(pred, gold) -> bool:
+    """Exact sequence match under the dev set's tolerances (metrics.py)."""
+    return exact_match(pred, {"gold": gold})
 
 
 def cold_start() -> float:

@@ -20,7 +20,8 @@ import math
 from dataclasses import dataclass
 from typing import Callable, Protocol
 
-__all__ = ["Odom", "RosAdapter", "make_adapter", "yaw_from_quaternion", "quaternion_from_yaw", "KINDS"]
+__all__ = ["Odom", "RosAdapter", "make_adapter", "yaw_from_quaternion", "quaternion_from_yaw", "fill_odometry",
+           "odom_from_msg", "KINDS"]
 
 KINDS = ("string", "twist", "odom", "pose2d", "turtle")
 
@@ -56,6 +57,21 @@ def yaw_from_quaternion(x: float, y: float, z: float, w: float) -> float:
 
 def quaternion_from_yaw(yaw: float) -> tuple[float, float, float, float]:
     return (0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))
+
+
+def fill_odometry(m, value: Odom) -> None:
+    """Write ``value`` into a nav_msgs/Odometry (ROS 1 and ROS 2 messages have the same fields);
+    the caller sets the header stamp, which differs between the two."""
+    m.header.frame_id, m.child_frame_id = "odom", "base_link"
+    m.pose.pose.position.x, m.pose.pose.position.y = value.x, value.y
+    o = m.pose.pose.orientation
+    o.x, o.y, o.z, o.w = quaternion_from_yaw(value.yaw)
+    m.twist.twist.linear.x, m.twist.twist.angular.z = value.v, value.w
+
+
+def odom_from_msg(m, stamp: float) -> Odom:
+    p, o = m.pose.pose.position, m.pose.pose.orientation
+    return Odom(p.x, p.y, yaw_from_quaternion(o.x, o.y, o.z, o.w), m.twist.twist.linear.x, m.twist.twist.angular.z, stamp)
 
 
 def make_adapter(node_name: str, version: int | None = None, argv: list[str] | None = None) -> RosAdapter:

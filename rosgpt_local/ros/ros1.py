@@ -8,7 +8,7 @@ from geometry_msgs.msg import Pose2D, Twist
 from nav_msgs.msg import Odometry
 from std_msgs.msg import String
 
-from .adapter import Odom, quaternion_from_yaw, yaw_from_quaternion
+from .adapter import Odom, fill_odometry, odom_from_msg
 
 __all__ = ["Ros1Adapter"]
 
@@ -31,12 +31,7 @@ def _to_msg(kind: str, value):
     if kind == "odom":
         m = Odometry()
         m.header.stamp = rospy.Time.from_sec(value.stamp) if value.stamp else rospy.Time.now()
-        m.header.frame_id, m.child_frame_id = "odom", "base_link"
-        m.pose.pose.position.x, m.pose.pose.position.y = value.x, value.y
-        q = quaternion_from_yaw(value.yaw)
-        o = m.pose.pose.orientation
-        o.x, o.y, o.z, o.w = q
-        m.twist.twist.linear.x, m.twist.twist.angular.z = value.v, value.w
+        fill_odometry(m, value)
         return m
     raise ValueError(f"cannot publish kind {kind!r}")
 
@@ -49,9 +44,7 @@ def _from_msg(kind: str, m):
     if kind == "pose2d":
         return (m.x, m.y, m.theta)
     if kind == "odom":
-        p, o = m.pose.pose.position, m.pose.pose.orientation
-        return Odom(p.x, p.y, yaw_from_quaternion(o.x, o.y, o.z, o.w), m.twist.twist.linear.x,
-                    m.twist.twist.angular.z, m.header.stamp.to_sec())
+        return odom_from_msg(m, m.header.stamp.to_sec())
     if kind == "turtle":
         return Odom(m.x, m.y, m.theta, m.linear_velocity, m.angular_velocity, rospy.get_time())
     raise ValueError(f"cannot subscribe to kind {kind!r}")

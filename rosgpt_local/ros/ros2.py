@@ -13,7 +13,7 @@ from nav_msgs.msg import Odometry
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from std_msgs.msg import String
 
-from .adapter import Odom, quaternion_from_yaw, yaw_from_quaternion
+from .adapter import Odom, fill_odometry, odom_from_msg
 
 __all__ = ["Ros2Adapter"]
 
@@ -55,11 +55,7 @@ class Ros2Adapter:
             else:
                 m = Odometry()
                 m.header.stamp = self.node.get_clock().now().to_msg()
-                m.header.frame_id, m.child_frame_id = "odom", "base_link"
-                m.pose.pose.position.x, m.pose.pose.position.y = value.x, value.y
-                o = m.pose.pose.orientation
-                o.x, o.y, o.z, o.w = quaternion_from_yaw(value.yaw)
-                m.twist.twist.linear.x, m.twist.twist.angular.z = value.v, value.w
+                fill_odometry(m, value)
             pub.publish(m)
 
         return publish
@@ -74,10 +70,7 @@ class Ros2Adapter:
                 return (m.x, m.y, m.theta)
             if kind == "turtle":
                 return Odom(m.x, m.y, m.theta, m.linear_velocity, m.angular_velocity, self.now())
-            p, o = m.pose.pose.position, m.pose.pose.orientation
-            st = m.header.stamp
-            return Odom(p.x, p.y, yaw_from_quaternion(o.x, o.y, o.z, o.w), m.twist.twist.linear.x,
-                        m.twist.twist.angular.z, st.sec + st.nanosec * 1e-9)
+            return odom_from_msg(m, m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)
 
         self.node.create_subscription(self._cls(kind), topic, lambda m: callback(conv(m)), 10)
 
