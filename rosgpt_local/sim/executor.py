@@ -156,7 +156,7 @@ class _Watch:
     """Contact and progress watchdog for one step."""
 
     def __init__(self, run: _Run, timeout: float):
-        self.run, self.deadline = run, run.robot.time + timeout
+        self.run, self.deadline, self.timeout = run, run.robot.time + timeout, timeout
         self.window_start = run.robot.time
         self.window_pose = run.robot.pose
 
@@ -166,7 +166,7 @@ class _Watch:
             x, y, _ = r.pose
             raise _Blocked(f"contact with a wall at ({x:.2f}, {y:.2f})")
         if r.time > self.deadline:
-            raise _Timeout(f"step did not finish within its {self.deadline - self.window_start:.0f} s timeout")
+            raise _Timeout(f"step did not finish within its {self.timeout:.0f} s timeout")
         if not commanded:
             self.window_start, self.window_pose = r.time, r.pose
         elif r.time - self.window_start >= 1.0:

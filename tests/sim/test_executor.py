@@ -125,3 +125,4 @@ def test_timeout_is_reported():
     slow = RobotSpec(max_accel=0.02)  # accelerates so slowly that 1 m cannot finish in its 8 s timeout
     r = execute_plan([move(1.0), move(1.0)], WORLD, spec=slow, start_pose=FREE)
     assert [s.status for s in r.steps] == ["timeout", "skipped"]
+    assert "within its 8 s timeout" in r.steps[0].message  # the step's own timeout, not the progress window
