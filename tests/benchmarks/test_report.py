@@ -1,0 +1,40 @@
+"""REPORT.md is generated from a results file: every configuration becomes a table row."""
+
+from __future__ import annotations
+
+import sys
+
+from tests.conftest import REPO
+
+sys.path.insert(0, str(REPO / "benchmarks"))
+from devset import M, R  # noqa: E402
+from metrics import summarise  # noqa: E402
+from report import write_report  # noqa: E402
+
+
+def _rec(id_, exact, valid=True, status="valid", lat=1000.0, cmds=None):
+    return {"id": id_, "text": f"text of {id_}", "parsed": status != "invalid_json", "valid": valid,
+            "invented": status == "invented_action", "executable": valid, "exact": exact, "latency_ms": lat,
+            "tokens": 30, "status": status, "commands": cmds, "fields": {"move.distance": [int(exact), 1]}}
+
+
+def test_report_has_every_configuration_machine_and_plots(tmp_path):
+    a = [_rec("own-001", True, cmds=[M(0.5)]), _rec("own-019", False, cmds=[R(90)])]
+    b = [_rec("own-001", False, False, "invented_action", 800.0), _rec("own-019", False, False, "invalid_json", 900.0)]
+    results = {
+        "kind": "test", "dev_rows_total": 228, "dev_rows_scored": 2, "every": 1,
+        "machine": {"cpus": 2, "cpu": "test cpu", "machine": "x86_64", "python": "3.11", "torch_threads": 2,
+                    "versions": {"torch": "2.13.0"}, "date": "today"},
+        "load_seconds": {"transformers": 1.0}, "cold_start_seconds": 5.0, "peak_rss_mb_transformers": 400,
+        "peak_rss_mb_all": 500, "config_order": ["A constrained", "B free"],
+        "configs": {"A constrained": {"summary": summarise(a), "records": a},
+                    "B free": {"summary": summarise(b), "records": b}},
+    }
+    out = write_report(results, tmp_path / "REPORT.md")
+    text = out.read_text()
+    assert "| A constrained | 2 | 100.0 | 100.0 | 0.0 | 50.0 |" in text
+    assert "| B free | 2 | 50.0 | 0.0 | 50.0 | 0.0 |" in text
+    assert "torch.get_num_threads()` = 2" in text and "test cpu" in text
+    assert "not valid (invented_action): 1" in text and "| own-019 |" in text
+    assert (tmp_path / "results" / "latency_test.png").stat().st_size > 1000
+    assert (tmp_path / "results" / "accuracy_test.png").stat().st_size > 1000
