@@ -57,7 +57,7 @@ test: setup system-deps ros-setup
 test-fast: setup
 	$(BIN)/python -m pytest -q -m "not slow"
 
-# Benchmarks (benchmarks/REPORT.md): quick = every 3rd dev row, all configurations (~15 min);
+# Benchmarks (benchmarks/REPORT.md): quick = every 4th dev row, all configurations (~12 min);
 # full = every dev row, the ablation and the 1000-command stress run (~2 h). The llama.cpp peer
 # runs when llama-cpp-python is installed (build flags in DEVELOPERS.md).
 bench: setup

@@ -183,7 +183,7 @@ def write_report(results: dict, path: Path | None = None) -> Path:
           f"(`benchmarks/data/ground_robot_dev.jsonl`" + (f", rows 1, {1 + results['every']}, {1 + 2 * results['every']}, ..." if results["every"] > 1 else "") + ").", ""]
     L += _table([(n, configs[n]["summary"]) for n in names])
     if results.get("configs_on_sparse_rows"):
-        sp = ", ".join(f"{n} (every {k}rd row)" for n, k in results["sparse_configs"].items())
+        sp = ", ".join(f"{n} (rows 1, {1 + k}, {1 + 2 * k}, ...)" for n, k in results["sparse_configs"].items())
         L += ["", f"Scored on fewer rows to keep the run within time: {sp}. Every configuration on exactly those rows:", ""]
         L += _table(list(results["configs_on_sparse_rows"].items()))
     L += ["", "Columns: *JSON parse*: a JSON value could be read from the reply; *schema-valid*: the reply "

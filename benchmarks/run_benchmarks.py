@@ -2,7 +2,7 @@
 reference rows from ROSGPT's GPT-4/GPT-3.5 outputs; a stress run over all 1000 ground-robot
 commands; then REPORT.md and the plots (report.py).
 
-    python benchmarks/run_benchmarks.py            # quick: every 3rd dev row, no stress (~10 min)
+    python benchmarks/run_benchmarks.py            # quick: every 4th dev row, no stress (~12 min)
     python benchmarks/run_benchmarks.py --full     # all dev rows, ablation, stress run (~2 h)
 
 Fairness: one process, torch on 2 threads, one loaded model shared by the transformers
@@ -162,7 +162,7 @@ def cold_start() -> float:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--full", action="store_true", help="all dev rows, the ablation and the 1000-command stress run")
-    ap.add_argument("--every", type=int, default=None, help="score every Nth dev row (quick default 3, full 1)")
+    ap.add_argument("--every", type=int, default=None, help="score every Nth dev row (quick default 4, full 1)")
     ap.add_argument("--stress", type=int, default=None, help="stress-run this many evaluation lines (full: 1000)")
     ap.add_argument("--stress-only", action="store_true",
                     help="only the stress run (writes bench_stress.json; REPORT.md merges it into the full report)")
@@ -170,7 +170,7 @@ def main(argv=None) -> int:
     ap.add_argument("--threads", type=int, default=2)
     args = ap.parse_args(argv)
     kind = "stress" if args.stress_only else "full" if args.full else "quick"
-    every = args.every or (1 if args.full else 3)
+    every = args.every or (1 if args.full else 4)
     stress_n = args.stress if args.stress is not None else (1000 if args.full or args.stress_only else 0)
 
     import torch
@@ -209,8 +209,8 @@ def main(argv=None) -> int:
         ("ours free, zero-shot", zero, "free"),
     ]
     # Free zero-shot rambles to its token budget on almost every clause (~8 s a command, as much
-    # as all other configurations together), so the full run scores it on every 3rd row only
-    # (the quick run's rows); the report gives every configuration on those rows too.
+    # as all other configurations together), so the full run scores it on every 3rd row only;
+    # the report gives every configuration on those rows too.
     sparse = {"ours free, zero-shot": 3} if args.full else {}
     if args.full:
         raw = Translator(onto, backend=tf, few_shot=True, segment=False, ground=False)
