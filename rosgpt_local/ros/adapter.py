@@ -24,6 +24,7 @@ __all__ = ["Odom", "RosAdapter", "make_adapter", "yaw_from_quaternion", "quatern
            "odom_from_msg", "KINDS"]
 
 KINDS = ("string", "twist", "odom", "pose2d", "turtle")
+CONTROL_KINDS = ("twist", "odom", "pose2d", "turtle")  # subscribed keep-newest-only, no Nagle delay
 
 
 @dataclass(frozen=True)

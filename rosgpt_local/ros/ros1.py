@@ -8,7 +8,7 @@ from geometry_msgs.msg import Pose2D, Twist
 from nav_msgs.msg import Odometry
 from std_msgs.msg import String
 
-from .adapter import Odom, fill_odometry, odom_from_msg
+from .adapter import CONTROL_KINDS, Odom, fill_odometry, odom_from_msg
 
 __all__ = ["Ros1Adapter"]
 
@@ -64,11 +64,15 @@ class Ros1Adapter:
         return rospy.get_param("~" + name, default)
 
     def publisher(self, topic: str, kind: str, latch: bool = False):
-        pub = rospy.Publisher(topic, _CLASSES[kind](), queue_size=10, latch=latch)
+        pub = rospy.Publisher(topic, _CLASSES[kind](), queue_size=10, latch=latch, tcp_nodelay=True)
         return lambda value: pub.publish(_to_msg(kind, value))
 
     def subscribe(self, topic: str, kind: str, callback) -> None:
-        rospy.Subscriber(topic, _CLASSES[kind](), lambda m: callback(_from_msg(kind, m)), queue_size=10)
+        # Control streams (odometry, twists, poses): only the newest message matters and it must not
+        # wait for Nagle's algorithm; a queue of stale odometry made the executor overshoot by 5 cm.
+        control = kind in CONTROL_KINDS
+        rospy.Subscriber(topic, _CLASSES[kind](), lambda m: callback(_from_msg(kind, m)),
+                         queue_size=1 if control else 10, tcp_nodelay=True)
 
     def now(self) -> float:
         return rospy.get_time()

@@ -13,7 +13,7 @@ from nav_msgs.msg import Odometry
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from std_msgs.msg import String
 
-from .adapter import Odom, fill_odometry, odom_from_msg
+from .adapter import CONTROL_KINDS, Odom, fill_odometry, odom_from_msg
 
 __all__ = ["Ros2Adapter"]
 
@@ -72,7 +72,8 @@ class Ros2Adapter:
                 return Odom(m.x, m.y, m.theta, m.linear_velocity, m.angular_velocity, self.now())
             return odom_from_msg(m, m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)
 
-        self.node.create_subscription(self._cls(kind), topic, lambda m: callback(conv(m)), 10)
+        depth = 1 if kind in CONTROL_KINDS else 10  # control streams: only the newest message matters
+        self.node.create_subscription(self._cls(kind), topic, lambda m: callback(conv(m)), depth)
 
     def now(self) -> float:
         return self.node.get_clock().now().nanoseconds * 1e-9
