@@ -199,8 +199,8 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         try:
             return await worker.run(fn, *args)
         except NotReady as e:
-            status = "failed to load" if worker.state == "failed" else "is still loading"
-            raise HTTPError(503, f"the model {status}: {e}", {"Retry-After": "5"}) from None
+            detail = f"the model failed to load: {e}" if worker.state == "failed" else "the model is still loading"
+            raise HTTPError(503, detail, {"Retry-After": "5"}) from None
         except Busy as e:
             raise HTTPError(503, f"busy: {e}; retry shortly", {"Retry-After": "2"}) from None
         except TimedOut as e:
