@@ -245,7 +245,7 @@ def main(argv=None) -> int:
     print(f"{kind}: {len(rows)} dev rows x {len(configs)} configurations, interleaved", file=sys.stderr)
     recs: dict[str, list] = {name: [] for name, _, _ in configs}
     t_start = time.perf_counter()
-    for i, row in enumerate(rows, 1):
+    for i, row in enumerate(rows if configs else [], 1):  # --stress-only has no dev configurations
         for name, tr, mode in configs:
             if (i - 1) % sparse.get(name, 1) == 0:
                 recs[name].append(run_config(tr, mode, row, world, executable))

@@ -13,7 +13,7 @@ import json
 import threading
 
 from ..server.app import ServerConfig, create_app, make_loader
-from ..server.worker import Busy, ModelWorker, NotReady, TimedOut
+from ..server.worker import ModelWorker
 from .adapter import RosAdapter
 
 __all__ = ["TranslatorNode"]
@@ -58,10 +58,7 @@ class TranslatorNode:
     def on_text(self, text: str) -> None:
         try:
             t = self.worker.run_sync(lambda tr, s: tr.translate(s), text)
-        except (NotReady, Busy, TimedOut) as e:
-            self._status(json.dumps({"text": text, "error": f"{type(e).__name__}: {e}"}))
-            return
-        except Exception as e:  # noqa: BLE001 - a bad text must not kill the node
+        except Exception as e:  # noqa: BLE001 - NotReady, Busy, TimedOut or a bad text: report, never die
             self._status(json.dumps({"text": text, "error": f"{type(e).__name__}: {e}"}))
             return
         if t.valid:
