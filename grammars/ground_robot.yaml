@@ -45,6 +45,31 @@ actions:
       - name: unit
         type: const
         value: meter
+    # How people say it: the training-data generator (rosgpt_local/training/data.py) composes
+    # sentences from these lists; nothing about a robot's wording lives in code. Keys are
+    # parameter names; "{q}" is a quantity as the text writes it ("2 feet", "forty-five degrees").
+    phrasing:
+      verbs: [move, move, go, drive, travel, roll, proceed, head, walk]
+      words:                          # how each value is said, besides the grammar's own words
+        is_forward:
+          "true": [forward, forward, ahead, straight, straight ahead, forwards, to the front]
+          "false": [backward, backward, back, backwards, in reverse]
+      value_verbs:                    # verbs that also say a value ("back up" = backward)
+        is_forward:
+          "true": [advance, roll ahead, go straight, push forward, drive on, move ahead]
+          "false": [back up, retreat, reverse, move back, drive back, roll back, back off]
+      quantity:
+        distance:
+          typical: [0.2, 12]          # in the base unit (meters)
+          say: ["{q}", "{q}", "{q}", "for {q}", "by {q}", "a distance of {q}"]
+        duration:
+          typical: [1, 60]
+          say: ["for {q}", "for {q}", "during {q}", "for a duration of {q}", "{q}"]
+          with: {distance: ["in {q}", "for {q}", "within {q}", "over {q}"]}
+        linear_speed:
+          typical: [0.1, 2]
+          say: ["at {q}", "at {q}", "at a speed of {q}", "with a speed of {q}", "at a velocity of {q}"]
+      manner: [quickly, slowly, carefully, at full speed, at top speed, gently, fast]   # no number: default speed
 
   - name: rotate
     description: turn in place clockwise or counterclockwise, by an angle or for a time
@@ -84,6 +109,37 @@ actions:
       - name: unit
         type: const
         value: degrees
+    phrasing:
+      verbs: [rotate, turn, spin, pivot, yaw, swivel]
+      words:
+        is_clockwise:
+          "true": [clockwise, right, to the right, to your right, in a clockwise direction, right-hand]
+          "false": [counterclockwise, left, to the left, to your left, anticlockwise, counter-clockwise,
+                    in a counterclockwise direction]
+      quantity:
+        angle:
+          typical: [10, 720]
+          say: ["{q}", "{q}", "by {q}", "through {q}"]
+        duration:
+          typical: [1, 30]
+          say: ["for {q}", "for {q}", "during {q}", "{q}"]
+          with: {angle: ["in {q}", "for {q}", "over {q}"]}
+        angular_velocity:
+          typical: [5, 90]
+          say: ["at {q}", "at {q}", "at a speed of {q}", "with an angular speed of {q}", "at a rate of {q}"]
+      value_verbs:
+        is_clockwise:
+          "true": [make a right turn, take a right, hang a right, turn rightwards]
+          "false": [make a left turn, take a left, hang a left, turn leftwards]
+      nouns: ["make a {q} turn", "do a {q} rotation", "perform a {q} turn", "execute a {q} rotation",
+              "make a {q} rotation", "do a {q} spin"]      # the first one_of quantity, said as "90-degree"
+      manner: [slowly, quickly, carefully, in place, on the spot]
+      idioms:                          # whole phrases that mean fixed values
+        - say: [turn around, do a u-turn, make a u-turn, about-face, face the other way, turn back]
+          set: {angle: "180 degrees"}
+        - say: [do a full circle, make a complete turn, do a full rotation, turn all the way around,
+                spin in a full circle, do a complete revolution, make one full turn]
+          set: {angle: "360 degrees"}
 
   - name: go_to_goal
     description: drive to a named place of the house, avoiding walls
@@ -92,6 +148,114 @@ actions:
         type: place
         extract_as: place
         description: one of the known places
+    phrasing:
+      say: ["go to {location}", "go to {location}", "head to {location}", "navigate to {location}",
+            "make your way to {location}", "drive to {location}", "move to {location}",
+            "go over to {location}", "get to {location}", "proceed to {location}", "travel to {location}",
+            "return to {location}", "go back to {location}", "come to {location}",
+            "I need you in {location}", "take me to {location}", "find your way to {location}",
+            "drive over to {location}", "roll over to {location}", "head over to {location}",
+            "bring yourself to {location}", "get yourself to {location}", "come back to {location}"]
+      place: ["the {name}", "the {name}", "the {name}", "{name}"]   # how a place word is said
+      no_article: [home, base]                                      # "go home", not "go to the home"
+      idioms:
+        - say: [go home, head home, return home, come back home, go back home, get back home,
+                return to your dock, go back to base, dock yourself, go and recharge]
+          set: {location: docking station}
+
+# Sentence-level phrasing for the training-data generator: filler around a command, the words
+# that join steps, and what is outside the ontology (dropped) or asks for nothing ([]).
+phrasing:
+  prefix: ["please ", "could you please ", "can you ", "robot, ", "hey robot, ", "I want you to ",
+           "I'd like you to ", "would you ", "kindly ", "okay robot, ", "now ", "go ahead and ",
+           "hi robot, could you ", "robot, please ", "I need you to ", "alright, ", "listen, "]
+  suffix: [" please", " now", ", thanks", " for me", ", thank you", " right away", " when you can"]
+  joiners: [", then ", " then ", " and then ", " and ", ", ", ". Then ", ". After that, ", ", after that ",
+            "; ", ", next ", ". Next, ", " and after that ", ", and then ", ". "]
+  first: ["first ", "first, ", "to begin, ", "start by "]                 # "first A, then B"
+  last: [", finally ", ". Finally, ", " and finally "]
+  arrived: [". Once you are there, ", ", and once you are there ", ". When you get there, ",
+            ", then when you arrive ", ". When you reach {place}, "]    # after a place step
+  after: ["after you {a}, {b}", "{b} after you {a}", "once you {a}, {b}",
+          "before you {b}, {a}", "{a} before you {b}", "after {a_ing}, {b}", "{b} after {a_ing}"]
+  outside:                              # parts no action covers: dropped, the rest keeps its order
+    - take a photo
+    - make pizza
+    - water the plants
+    - vacuum the floor
+    - fetch my keys
+    - play some music
+    - call my mother
+    - bake a cake
+    - wash the dishes
+    - feed the cat
+    - turn on the radio
+    - turn the volume down
+    - raise your arm
+    - fly to the roof
+    - climb the stairs
+    - blink your lights
+    - say hello to everyone
+    - count to ten
+    - look for my phone
+    - check the temperature
+    - scan the room
+    - grab a soda from the fridge
+    - wait for me
+    - film the living room
+    - tell me what you see
+    - close the window
+    - charge your phone
+    - dance for a bit
+    - draw a square on the floor
+    - lift the box
+    - hover for 5 seconds
+    - jump over the cable
+    - stop
+    - stop there
+    - come to a stop
+    - halt there
+    - go to the {absent}
+    - visit the {absent}
+  absent_places: [garage, garden, attic, basement, balcony, backyard, laundry room, hallway, pantry, patio]
+  nothing:                              # texts that ask for no action at all
+    - good morning
+    - how are you doing today?
+    - what's your name?
+    - what is the weather like outside?
+    - I'm so tired today
+    - are you listening?
+    - nice job, robot
+    - who built you?
+    - what can you do?
+    - can you hear me?
+    - where is the bathroom?
+    - is the kitchen clean?
+    - how big is the office?
+    - the bedroom is upstairs
+    - that was great, thanks
+    - forget it
+    - wait
+    - halt
+    - stop
+    - stay still
+    - freeze
+    - do nothing
+    - cancel that
+    - remain where you are
+    - hold your position
+    - what did you say?
+    - I'm going to the kitchen
+    - my friend is in the living room
+    - do you like music?
+    - play a song
+    - sing happy birthday
+    - take a photo of me
+    - make me a sandwich
+    - explain how you work
+    - don't go anywhere
+    - do not turn yet
+    - please do not move to the kitchen
 
 # Few-shot examples, written in the decoding format (what the model writes). They are validated
 # against the compiled grammar when the ontology loads, and are never scored (benchmarks/README).

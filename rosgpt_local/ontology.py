@@ -36,8 +36,13 @@ _PARAM_KEYS = {
     "const": {"name", "type", "value", "description"},
     "place": {"name", "type", "description", "extract_as"},
 }
-_ACTION_KEYS = {"name", "description", "params", "one_of", "rate"}
-_TOP_KEYS = {"name", "description", "world", "max_steps", "actions", "examples", "instructions"}
+_ACTION_KEYS = {"name", "description", "params", "one_of", "rate", "phrasing"}
+_TOP_KEYS = {"name", "description", "world", "max_steps", "actions", "examples", "instructions", "phrasing"}
+# ``phrasing``: how people say things, read by the training-data generator (training/data.py).
+# Lists of strings unless noted; "{q}" stands for a quantity, "{param}" for a place.
+_ACTION_PHRASING = {"verbs", "words", "value_verbs", "quantity", "manner", "idioms", "say", "place", "no_article", "nouns"}
+_TOP_PHRASING = {"prefix", "suffix", "joiners", "first", "last", "arrived", "after", "outside",
+                 "absent_places", "nothing"}
 
 
 @dataclass(frozen=True)
@@ -66,6 +71,7 @@ class Action:
     params: tuple[Param, ...]
     one_of: tuple[str, ...] = ()
     rate: dict[str, str] | None = None
+    phrasing: dict = field(default_factory=dict, compare=False)
 
     def param(self, name: str) -> Param:
         return next(p for p in self.params if p.name == name)
@@ -87,6 +93,7 @@ class Ontology:
     examples: tuple[Example, ...]
     instructions: tuple[str, ...]
     source: str
+    phrasing: dict = field(default_factory=dict, compare=False)
 
     @property
     def action_names(self) -> list[str]:
@@ -198,7 +205,91 @@ def _parse_action(src: str, i: int, d: Any) -> Action:
         for k, n in rate.items():
             if n not in names:
                 _fail(src, f"{where}.rate.{k}", f"{n!r} is not a parameter; parameters: {names}")
-    return Action(name, str(d.get("description", "")), ps, one_of, rate)
+    phrasing = _parse_action_phrasing(src, f"{where}.phrasing", d.get("phrasing") or {}, ps)
+    return Action(name, str(d.get("description", "")), ps, one_of, rate, phrasing)
+
+
+def _strings(src, where, v, need: str | None = None) -> list[str]:
+    if not isinstance(v, list) or not v or not all(isinstance(s, str) and s.strip() for s in v):
+        _fail(src, where, f"expected a non-empty list of strings, got {v!r}")
+    if need is not None:
+        bad = [s for s in v if need not in s]
+        if bad:
+            _fail(src, where, f"every entry must contain {need}; these do not: {bad}")
+    return list(v)
+
+
+def _bool_lists(src, where, v, ps, want: set) -> dict:
+    if not isinstance(v, dict):
+        _fail(src, where, "expected a mapping from bool parameter names to {\"true\": [...], \"false\": [...]}")
+    out = {}
+    for name, vals in v.items():
+        if name not in {p.name for p in ps if p.type == "bool"}:
+            _fail(src, f"{where}.{name}", "not a bool parameter of this action")
+        if not isinstance(vals, dict) or not {str(k).lower() for k in vals} <= want:
+            _fail(src, f"{where}.{name}", "expected keys \"true\" and/or \"false\"")
+        out[name] = {str(k).lower() == "true": _strings(src, f"{where}.{name}.{k}", ws) for k, ws in vals.items()}
+    return out
+
+
+def _parse_action_phrasing(src: str, where: str, d: Any, ps: tuple[Param, ...]) -> dict:
+    if not isinstance(d, dict):
+        _fail(src, where, f"expected a mapping, got {d!r}")
+    unknown = set(d) - _ACTION_PHRASING
+    if unknown:
+        _fail(src, where, f"unknown key(s) {sorted(unknown)}; allowed: {sorted(_ACTION_PHRASING)}")
+    by_name = {p.name: p for p in ps}
+    out: dict[str, Any] = {}
+    for k in ("verbs", "manner", "place", "no_article", "nouns"):
+        if k in d:
+            out[k] = _strings(src, f"{where}.{k}", d[k], {"place": "{name}", "nouns": "{q}"}.get(k))
+    places = [p.name for p in ps if p.type == "place"]
+    if "say" in d:
+        out["say"] = _strings(src, f"{where}.say", d["say"], "{" + places[0] + "}" if places else None)
+    for k in ("words", "value_verbs"):
+        if k in d:
+            out[k] = _bool_lists(src, f"{where}.{k}", d[k], ps, {"true", "false"})
+    quantity = {}
+    for name, q in (d.get("quantity") or {}).items():
+        w = f"{where}.quantity.{name}"
+        if name not in by_name or by_name[name].type != "quantity":
+            _fail(src, w, "not a quantity parameter of this action")
+        if not isinstance(q, dict) or set(q) - {"typical", "say", "with"} or "say" not in q:
+            _fail(src, w, "expected {typical: [lo, hi], say: [...], with: {param: [...]}}")
+        typ = q.get("typical")
+        if not (isinstance(typ, list) and len(typ) == 2 and all(isinstance(x, (int, float)) for x in typ)
+                and 0 < typ[0] < typ[1]):
+            _fail(src, f"{w}.typical", f"expected [lo, hi] with 0 < lo < hi, got {typ!r}")
+        with_ = {}
+        for other, says in (q.get("with") or {}).items():
+            if other not in by_name:
+                _fail(src, f"{w}.with.{other}", "not a parameter of this action")
+            with_[other] = _strings(src, f"{w}.with.{other}", says, "{q}")
+        quantity[name] = {"typical": tuple(map(float, typ)), "say": _strings(src, f"{w}.say", q["say"], "{q}"),
+                          "with": with_}
+    if quantity:
+        out["quantity"] = quantity
+    idioms = []
+    for i, idiom in enumerate(d.get("idioms") or []):
+        w = f"{where}.idioms[{i}]"
+        if not isinstance(idiom, dict) or set(idiom) != {"say", "set"} or not isinstance(idiom["set"], dict):
+            _fail(src, w, "expected {say: [...], set: {param: value}}")
+        for name in idiom["set"]:
+            if name not in by_name:
+                _fail(src, f"{w}.set.{name}", "not a parameter of this action")
+        idioms.append({"say": _strings(src, f"{w}.say", idiom["say"]), "set": dict(idiom["set"])})
+    if idioms:
+        out["idioms"] = idioms
+    return out
+
+
+def _parse_top_phrasing(src: str, d: Any) -> dict:
+    if not isinstance(d, dict):
+        _fail(src, "phrasing", f"expected a mapping, got {d!r}")
+    unknown = set(d) - _TOP_PHRASING
+    if unknown:
+        _fail(src, "phrasing", f"unknown key(s) {sorted(unknown)}; allowed: {sorted(_TOP_PHRASING)}")
+    return {k: _strings(src, f"phrasing.{k}", v) for k, v in d.items()}
 
 
 def load_ontology(path: str | Path | None = None) -> Ontology:
@@ -249,7 +340,7 @@ def load_ontology(path: str | Path | None = None) -> Ontology:
     if not isinstance(instructions, list) or not all(isinstance(s, str) for s in instructions):
         _fail(src, "instructions", "expected a list of strings")
     onto = Ontology(name, str(data.get("description", "")), acts, world, max_steps, tuple(examples),
-                    tuple(instructions), src)
+                    tuple(instructions), src, _parse_top_phrasing(src, data.get("phrasing") or {}))
     # Examples must be valid in the decoding grammar: a stale example would teach the model
     # a format the grammar then forbids.
     from .compiler import compile_ontology
