@@ -17,7 +17,7 @@ ROS_PY := /usr/bin/python3
 ROS_VENV := .venv-ros
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup system-deps ros-setup demo test test-fast bench bench-full clean
+.PHONY: setup system-deps ros-setup demo test test-fast bench bench-full train clean
 
 $(BIN)/rosgpt-local: pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -65,6 +65,14 @@ bench: setup
 
 bench-full: setup
 	$(BIN)/python benchmarks/run_benchmarks.py --full
+
+# The shipped model's recipe (README "The specialised model"): generated data, LoRA on the CPU,
+# ~45 min on 2 cores, resumable (run it again after an interruption); then installs
+# models/adapters/$(TUNED).safetensors and models/$(TUNED).yaml. Needs ../shared (ROSGPT_EVAL_DIR):
+# the evaluation commands are kept out of the training data.
+TUNED ?= smollm2-135m-rosgpt
+train: setup
+	$(BIN)/rosgpt-local train --out out/train-$(TUNED) --resume --install $(TUNED)
 
 clean:
 	rm -rf $(VENV) $(ROS_VENV) out .pytest_cache .hypothesis

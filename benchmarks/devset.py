@@ -43,7 +43,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 import re
 import sys
 from pathlib import Path
@@ -255,7 +254,9 @@ def _norm(text: str) -> str:
 
 
 def eval_dir() -> Path:
-    return Path(os.environ.get("ROSGPT_EVAL_DIR", ROOT.parent / "shared" / "data" / "rosgpt_eval"))
+    from rosgpt_local.training.heldout import eval_dir as _eval_dir  # the one rule for where it lives
+
+    return _eval_dir()
 
 
 def _sha(text: str) -> str:

@@ -7,6 +7,7 @@
     rosgpt-local run "TEXT" [--png OUT.png] [--json]
     rosgpt-local serve [--host 127.0.0.1] [--port 5000] [--model M]
     rosgpt-local ros translator|executor|sim-robot [--ros 1|2] [ROS args: _param:=v topic:=/remap]
+    rosgpt-local train --out DIR [--resume] [--samples N] [--install NAME]
 
 Exit codes: 0 ok, 1 failure (model, plan, or a step that did not complete), 2 usage / bad input.
 """
@@ -35,7 +36,7 @@ def _parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
 
     def model_opts(sp):
-        sp.add_argument("--model", default=None, help="registry name (default smollm2-135m-instruct), model dir, .gguf file or hub id")
+        sp.add_argument("--model", default=None, help="registry name (default smollm2-135m-rosgpt, the tuned model; smollm2-135m-instruct is the base), model dir, .gguf file or hub id")
         sp.add_argument("--ontology", default=None, help="ontology file (default grammars/ground_robot.yaml)")
         sp.add_argument("--mode", default="constrained", help="constrained (default) or free")
         sp.add_argument("--threads", type=int, default=None, help="torch threads (default: torch's choice)")
@@ -79,7 +80,42 @@ def _parser() -> argparse.ArgumentParser:
     ros.add_argument("--ros", type=int, choices=[1, 2], default=None, help="ROS version (default: what is importable)")
     ros.add_argument("ros_args", nargs=argparse.REMAINDER,
                      help="ROS 1: _param:=value and name:=remap; ROS 2: --ros-args -p param:=value -r name:=remap")
+    tr = sub.add_parser("train", help="fine-tune the model on data generated from the ontology (LoRA, CPU)")
+    tr.add_argument("--out", type=Path, required=True, help="run folder: checkpoint, adapter, log, loss curve")
+    tr.add_argument("--resume", action="store_true", help="go on from the run folder's checkpoint")
+    from .training.train import Recipe
+
+    d = Recipe()
+    for name, typ in (("samples", int), ("seed", int), ("epochs", int), ("batch", int), ("lr", float),
+                      ("rank", int), ("alpha", float), ("threads", int)):
+        tr.add_argument(f"--{name}", type=typ, default=getattr(d, name), help=f"(default {getattr(d, name)})")
+    tr.add_argument("--base", default=d.base, help=f"base model (default {d.base})")
+    tr.add_argument("--ontology", default=None, help="ontology file (default grammars/ground_robot.yaml)")
+    tr.add_argument("--max-steps", type=int, default=None, help="stop after this many steps (smoke runs)")
+    tr.add_argument("--install", default=None, metavar="NAME",
+                    help="copy the adapter to models/adapters/NAME.safetensors and write models/NAME.yaml")
     return p
+
+
+def _cmd_train(args) -> int:
+    from .training.heldout import heldout_texts
+    from .training.train import Recipe, install, train
+
+    for name in ("samples", "epochs", "batch", "rank", "threads"):
+        if getattr(args, name) < 1:
+            raise InputError(f"--{name} must be >= 1, got {getattr(args, name)}")
+    if not (args.lr > 0 and args.alpha > 0):
+        raise InputError("--lr and --alpha must be > 0")
+    recipe = Recipe(base=args.base, ontology=args.ontology, samples=args.samples, seed=args.seed,
+                    epochs=args.epochs, batch=args.batch, lr=args.lr, rank=args.rank, alpha=args.alpha,
+                    threads=args.threads)
+    log = train(recipe, args.out, exclude=heldout_texts(), resume=args.resume, max_steps=args.max_steps)
+    print(f"{log['samples']} samples, {log['steps']} steps, {log['train_seconds']:.0f} s, "
+          f"final loss {log['final_loss_mean20']}; {args.out}/adapter.safetensors", file=sys.stderr)
+    if args.install:
+        for path in install(args.out, args.install):
+            print(f"wrote {path}", file=sys.stderr)
+    return 0
 
 
 def _translator(args):
@@ -249,7 +285,7 @@ def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
         return {"translate": _cmd_translate, "compile": _cmd_compile, "execute": _cmd_execute, "run": _cmd_run,
-                "serve": _cmd_serve, "ros": _cmd_ros}[args.cmd](args)
+                "serve": _cmd_serve, "ros": _cmd_ros, "train": _cmd_train}[args.cmd](args)
     except RosgptLocalError as e:
         print(f"rosgpt-local: error: {e}", file=sys.stderr)
         # Bad input of any kind (text, files, model name) is a usage error; a model that fails

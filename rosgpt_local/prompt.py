@@ -7,7 +7,9 @@ import json
 from .ontology import Ontology
 from .units import DIMENSIONS
 
-__all__ = ["system_prompt", "build_messages", "render_steps"]
+__all__ = ["system_prompt", "short_system_prompt", "build_messages", "render_steps", "PROMPT_STYLES"]
+
+PROMPT_STYLES = ("full", "short")
 
 
 def render_steps(steps) -> str:
@@ -43,9 +45,20 @@ def system_prompt(onto: Ontology) -> str:
     return "\n".join(lines)
 
 
-def build_messages(onto: Ontology, text: str, few_shot: bool = True) -> list[dict]:
-    """Chat messages: system, then (few-shot) user/assistant pairs from the ontology, then the text."""
-    msgs = [{"role": "system", "content": system_prompt(onto)}]
+def short_system_prompt(onto: Ontology) -> str:
+    """One line for a model trained on this ontology (training/): it knows the format already, so
+    the prompt only names the task; ~30 tokens instead of ~400 with the few-shot turns."""
+    return (f"Translate the command for {onto.description or 'a robot'} into a JSON list of "
+            f"{', '.join(onto.action_names)} steps; answer [] if it asks for none of them.")
+
+
+def build_messages(onto: Ontology, text: str, few_shot: bool = True, style: str = "full") -> list[dict]:
+    """Chat messages: system, then (few-shot) user/assistant pairs from the ontology, then the text.
+    ``style`` "short" is the one-line prompt a specialised model was trained with."""
+    if style not in PROMPT_STYLES:
+        raise ValueError(f"unknown prompt style {style!r}; allowed: {', '.join(PROMPT_STYLES)}")
+    system = short_system_prompt(onto) if style == "short" else system_prompt(onto)
+    msgs = [{"role": "system", "content": system}]
     if few_shot:
         for ex in onto.examples:
             msgs.append({"role": "user", "content": ex.text})

@@ -24,7 +24,7 @@ from .convert import to_wire
 from .errors import InputError, ModelError
 from .ontology import Ontology, load_ontology
 from .parsing import STATUSES, parse_reply
-from .prompt import build_messages
+from .prompt import PROMPT_STYLES, build_messages
 from .registry import resolve_model
 
 __all__ = ["Translator", "Translation", "MODES", "MAX_TEXT_CHARS"]
@@ -79,22 +79,33 @@ class Translator:
     """Holds one model, one ontology and its compiled grammar; reuse it for many commands.
 
     Options (all measured in benchmarks/): ``few_shot`` puts the ontology's examples in the
-    prompt; ``segment`` translates clause by clause; ``ground`` drops quantities the text never
-    stated. ``backend`` lets several Translators share one loaded model.
+    prompt; ``prompt`` is "full" (the ontology spelt out) or "short" (the one line a specialised
+    model was trained with); ``segment`` translates clause by clause; ``ground`` drops quantities
+    the text never stated. Left as None, each takes the model's registry setting (models/*.yaml,
+    ``translator:``), else the base model's defaults (few-shot, full prompt, segment, ground).
+    ``backend`` lets several Translators share one loaded model.
     """
 
     def __init__(self, ontology: Ontology | str | Path | None = None, model: str | None = None, *,
-                 mode: str = "constrained", few_shot: bool = True, segment: bool = True,
-                 ground: bool = True, threads: int | None = None, backend=None):
+                 mode: str = "constrained", few_shot: bool | None = None, segment: bool | None = None,
+                 ground: bool | None = None, prompt: str | None = None, threads: int | None = None, backend=None):
         self.ontology = ontology if isinstance(ontology, Ontology) else load_ontology(ontology)
         self.compiled = compile_ontology(self.ontology)
         self.mode = check_mode(mode)
-        self.few_shot, self.segment, self.ground = few_shot, segment, ground
         if backend is None:
             from .backends.transformers_backend import TransformersBackend
 
             backend = TransformersBackend(resolve_model(model), threads=threads)
         self.backend = backend
+        spec = getattr(backend, "spec", None)
+        tuned = dict(getattr(spec, "translator", None) or {})
+        pick = lambda name, given, default: given if given is not None else tuned.get(name, default)  # noqa: E731
+        self.few_shot = bool(pick("few_shot", few_shot, True))
+        self.segment = bool(pick("segment", segment, True))
+        self.ground = bool(pick("ground", ground, True))
+        self.prompt = pick("prompt", prompt, "full")
+        if self.prompt not in PROMPT_STYLES:
+            raise InputError(f"unknown prompt style {self.prompt!r}; allowed: {', '.join(PROMPT_STYLES)}")
         self._constraint = None
 
     @property
@@ -117,7 +128,7 @@ class Translator:
         worst = "valid"
         errors: list[str] = []
         for clause in clauses or [text]:
-            prefix, suffix = self.backend.split_prompt(build_messages(self.ontology, clause, self.few_shot))
+            prefix, suffix = self.backend.split_prompt(build_messages(self.ontology, clause, self.few_shot, self.prompt))
             gen = self.backend.generate(prefix, suffix, constraint)
             raws.append(gen.text)
             tokens += len(gen.token_ids)
@@ -152,7 +163,7 @@ class Translator:
         """Drop quantities the text never stated (they become defaults) and steps whose place the
         text never names (ROSGPT's "locations copied from the examples" failure)."""
         stated = text_quantities(text)
-        words = " " + " ".join(re.findall(r"[a-z]+", text.lower())) + " "
+        named = self._named_places(text)
         out = []
         for i, step in enumerate(steps):
             step = dict(step)
@@ -162,12 +173,20 @@ class Translator:
                 if p.type == "quantity" and v is not None and not is_grounded(v, p.dimension, stated):
                     warnings.append(f"step {i + 1} ({step['action']}): dropped {p.key}={v!r}, not stated in the text")
                     step[p.key] = None
-                if p.type == "place" and f" {v.lower()} " not in words:
+                if p.type == "place" and self.ontology.world.resolve(v).name not in named:
                     warnings.append(f"step {i + 1} ({step['action']}): dropped, place {v!r} is not named in the text")
                     keep = False
             if keep:
                 out.append(step)
         return out
+
+    def _named_places(self, text: str) -> set[str]:
+        """Canonical names of the places the text names, by name or alias: "return to your
+        docking station" names the docking station whether the model wrote "dock" or not."""
+        words = " " + " ".join(re.findall(r"[a-z]+", text.lower())) + " "
+        world = self.ontology.world
+        return {world.resolve(w).name for w in world.all_place_words()
+                if " " + " ".join(re.findall(r"[a-z]+", w.lower())) + " " in words}
 
     def _collapse_repeats(self, steps: list[dict]) -> list[dict]:
         """"go to the kitchen ... when you reach the kitchen" yields the same goal twice in a row.

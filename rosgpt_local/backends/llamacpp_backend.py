@@ -35,6 +35,10 @@ class LlamaCppBackend:
         if not spec.gguf_file:
             raise ModelNotFoundError(f"the llama.cpp backend needs a GGUF file; model {spec.name!r} is "
                                      f"a {spec.origin} model at {spec.path}")
+        if spec.adapter:
+            raise ModelNotFoundError(f"model {spec.name!r} is a base GGUF plus a LoRA adapter, which this "
+                                     "backend does not apply; use the transformers backend, or the base model "
+                                     "(--model smollm2-135m-instruct)")
         self.spec = spec
         t0 = time.perf_counter()
         n = threads or os.cpu_count() or 1

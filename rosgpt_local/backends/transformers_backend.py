@@ -31,6 +31,10 @@ class TransformersBackend:
             torch.set_num_threads(threads)
         t0 = time.perf_counter()
         self.tokenizer, self.model = _load(spec)
+        if spec.adapter:
+            from ..training.lora import merge_adapter
+
+            merge_adapter(self.model, spec.adapter["path"], spec.adapter.get("sha256"))  # once, not per token
         self.model.eval()
         self.load_seconds = time.perf_counter() - t0
         tok = self.tokenizer

@@ -1,0 +1,426 @@
+"""Training data generated from an ontology and its world: (text, decode-format steps) pairs.
+
+Nothing here is hand-written per robot. The actions, parameters, ranges and words come from the
+ontology; the places and aliases from the world file; the units and number words from
+``units.py``; how people say things from the ontology's ``phrasing`` sections. A new robot's
+ontology brings its own phrasing and this code does not change.
+
+    >>> from rosgpt_local import load_ontology
+    >>> from rosgpt_local.training.data import generate
+    >>> s = generate(load_ontology(), 3, seed=7)
+    >>> s[0].text, s[0].steps                               # doctest: +SKIP
+    ('Turn right by 45 degrees, then head to the office',
+     ({'action': 'rotate', 'direction': 'clockwise', 'angle': '45 degrees', ...}, ...))
+
+What the model learns to write (the targets):
+- quantities as "DIGITS UNIT", the unit as the text wrote it and the number in digits
+  ("forty-five degrees" -> "45 degrees", "half a meter" -> "0.5 meter"); ``convert.py`` does the
+  unit arithmetic, as before;
+- booleans and places as their canonical word: the first of the grammar's words for the value
+  ("left" -> "counterclockwise"), the place's own name ("home" -> "docking station"); one target
+  per meaning is easier to learn than copying, and the grammar still holds it to the ontology;
+- ``null`` for anything unsaid (the ontology's defaults apply in ``convert.py``); ``[]`` when
+  nothing asked for is an action; parts outside the ontology leave no step.
+
+Every sample is validated against the compiled decode schema and converted to the wire format
+before it is kept; the same seed gives the same samples.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+import re
+from dataclasses import dataclass
+
+from ..compiler import compile_ontology
+from ..convert import to_wire
+from ..errors import OntologyError
+from ..ontology import Action, Ontology, Param
+from ..units import DIMENSIONS
+
+__all__ = ["Sample", "Generator", "generate", "normalise", "number_words", "format_number"]
+
+
+@dataclass(frozen=True)
+class Sample:
+    text: str
+    steps: tuple[dict, ...]       # decode format, keys in ontology order
+
+
+def normalise(text: str) -> str:
+    """Case, punctuation and whitespace folded: what the leakage check compares."""
+    return " ".join(re.sub(r"[^\w\s]", " ", text.lower()).split())
+
+
+# -- numbers ---------------------------------------------------------------------------------
+_ONES = ("zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen "
+         "fifteen sixteen seventeen eighteen nineteen").split()
+_TENS = "_ _ twenty thirty forty fifty sixty seventy eighty ninety".split()
+
+
+def _int_words(n: int, rnd: random.Random) -> str:
+    if n < 20:
+        return _ONES[n]
+    if n < 100:
+        t, o = divmod(n, 10)
+        return _TENS[t] + (rnd.choice(["-", " "]) + _ONES[o] if o else "")
+    if n < 1000:
+        h, r = divmod(n, 100)
+        head = rnd.choice(["a hundred", "one hundred"]) if h == 1 else f"{_ONES[h]} hundred"
+        return head + (rnd.choice([" and ", " "]) + _int_words(r, rnd) if r else "")
+    th, r = divmod(n, 1000)
+    return f"{_int_words(th, rnd)} thousand" + (" " + _int_words(r, rnd) if r else "")
+
+
+def number_words(value: float, rnd: random.Random) -> tuple[str, bool] | None:
+    """One way to say ``value`` in words, and whether the unit after it is singular;
+    None when it has no usual spoken form (2.37)."""
+    if value == int(value) and 0 < value < 10000:
+        n = int(value)
+        if n == 1:
+            return rnd.choice(["one", "a"]), True
+        return _int_words(n, rnd), False
+    whole, frac = int(value), round(value - int(value), 4)
+    if frac == 0.5:
+        if whole == 0:
+            return rnd.choice(["half a", "a half"]), True
+        return f"{_int_words(whole, rnd)} and a half", False
+    if frac == 0.25 and whole == 0:
+        return "a quarter", True
+    if value < 100 and round(value * 10) == value * 10:   # "two point four"
+        return f"{_int_words(whole, rnd)} point {_ONES[int(round(frac * 10))]}", False
+    return None
+
+
+def format_number(value: float) -> str:
+    """Digits as the grammar takes them: no exponent, no trailing zeros ("2.5", "120")."""
+    s = f"{value:.5f}".rstrip("0").rstrip(".")
+    return s
+
+
+def _nice(lo: float, hi: float, rnd: random.Random) -> float:
+    """A number a person would say between ``lo`` and ``hi``: round when large, a decimal or a
+    quarter when small (2 meters, 150 cm, 45 degrees, 1500 ms, 0.3 m/s)."""
+    v = math.exp(rnd.uniform(math.log(lo), math.log(hi)))
+    if v >= 20:
+        step = rnd.choice([100, 500, 1000]) if v >= 1000 else rnd.choice([10, 25, 50, 100]) if v >= 100 \
+            else rnd.choice([5, 5, 10, 1])
+        return float(max(step, round(v / step) * step))
+    if v >= 2:
+        return float(round(v)) if rnd.random() < 0.75 else round(v * 2) / 2 if rnd.random() < 0.5 else round(v, 1)
+    return rnd.choice([round(v, 1), round(v, 1), round(v * 4) / 4, round(v, 2)]) or 0.5
+
+
+def _is_plural(form: str) -> bool:
+    w = form.split()[0]
+    return w.endswith("s") and len(w) > 3 or w == "feet"
+
+
+def _is_abbrev(form: str) -> bool:
+    return "/" in form or len(form.split()[0]) <= 3 and " " not in form
+
+
+# -- the generator ------------------------------------------------------------------------------
+class Generator:
+    """Draws samples for one ontology; ``Generator(onto, seed).sample()`` is one (text, steps)."""
+
+    def __init__(self, onto: Ontology, seed: int = 0):
+        self.onto, self.rnd = onto, random.Random(seed)
+        self.compiled = compile_ontology(onto)
+        self.ph = onto.phrasing
+        self.world = onto.world
+        self.actions = [a for a in onto.actions if a.phrasing]
+        if not self.actions:
+            raise OntologyError(f"{onto.source}: no action has a phrasing section; the generator needs "
+                                "at least one (README 'Ontology files')")
+        for a in self.actions:
+            if "verbs" not in a.phrasing and "say" not in a.phrasing and "idioms" not in a.phrasing:
+                raise OntologyError(f"{onto.source}: action {a.name}: phrasing needs verbs, say or idioms")
+            missing = [n for n in a.one_of if n not in a.phrasing.get("quantity", {})] if "verbs" in a.phrasing else []
+            if missing:
+                raise OntologyError(f"{onto.source}: action {a.name}: phrasing.quantity lacks {missing} (one_of)")
+
+    # ---- values ----
+    def quantity(self, p: Param, typical: tuple[float, float], modifier: bool = False) -> tuple[str, str]:
+        """(as said in the text, as the model writes it) for one quantity parameter;
+        ``modifier``: said before a noun, unit singular, maybe hyphenated ("a 90-degree turn")."""
+        rnd = self.rnd
+        units = DIMENSIONS[p.dimension]["units"]
+        groups: dict[float, list[str]] = {}
+        for form, f in units.items():
+            groups.setdefault(f, []).append(form)
+        factors = list(groups)
+        lo, hi = typical
+        for _ in range(50):
+            f = factors[0] if modifier or rnd.random() < 0.45 else rnd.choice(factors)
+            v = _nice(lo / f, hi / f, rnd)
+            wire, digits = v * f, format_number(v)
+            ok_range = (p.minimum is None or wire >= p.minimum) and (p.maximum is None or wire <= p.maximum)
+            # other units are said in round numbers or halves/quarters ("3 feet", "half a turn")
+            said_ok = f == factors[0] or v in (0.25, 0.5, 0.75) or (v >= 1 and v * 2 == int(v * 2))
+            if v > 0 and ok_range and said_ok and re.fullmatch(r"[0-9]{1,4}([.][0-9]{1,5})?", digits):
+                break
+        words = number_words(v, rnd) if rnd.random() < 0.3 and v < 1000 else None
+        forms = groups[f]
+        if words:
+            said, singular = words
+            forms = [u for u in forms if not _is_abbrev(u)] or forms
+        else:
+            said, singular = digits, v == 1
+        if modifier:
+            said = digits if rnd.random() < 0.8 else said
+            singular = True
+        fitting = [u for u in forms if _is_abbrev(u) or _is_plural(u) != singular] or forms
+        unit = rnd.choice(fitting if rnd.random() < 0.92 else forms)   # people say "10 meter" too
+        if modifier:
+            return f"{said}{rnd.choice(['-', ' '])}{unit}", f"{digits} {unit}"
+        return f"{said} {unit}", f"{digits} {unit}"
+
+    def _canonical(self, p: Param, value: bool) -> str:
+        return p.words[value][0]
+
+    def _say_bool(self, a: Action, p: Param, value: bool) -> str:
+        extra = a.phrasing.get("words", {}).get(p.name, {}).get(value, [])
+        return self.rnd.choice(list(p.words[value]) + extra)
+
+    # ---- one action ----
+    def step_clause(self, a: Action) -> tuple[str, dict]:
+        """One clause that asks for one step of ``a``, and that step."""
+        step: dict = {"action": a.name}
+        for p in a.params:
+            if p.type != "const":
+                step[p.key] = None
+        ph, rnd = a.phrasing, self.rnd
+        idioms = ph.get("idioms", [])
+        if idioms and rnd.random() < (0.15 if "say" not in ph else 0.1):
+            idiom = rnd.choice(idioms)
+            for name, v in idiom["set"].items():
+                step[a.param(name).key] = v
+            text = rnd.choice(idiom["say"])
+            if "verbs" in ph:  # a movement idiom may still say a speed
+                text = self._maybe_speed(a, step, [text], exclude=set(idiom["set"]))
+            return text, step
+        if "say" in ph:
+            return self._template_clause(a, step)
+        if "verbs" not in ph:
+            idiom = rnd.choice(idioms)
+            for name, v in idiom["set"].items():
+                step[a.param(name).key] = v
+            return rnd.choice(idiom["say"]), step
+        if ph.get("nouns") and a.one_of and rnd.random() < 0.12:
+            return self._noun_clause(a, step)
+        return self._verb_clause(a, step)
+
+    def _noun_clause(self, a: Action, step: dict) -> tuple[str, dict]:
+        """"make a 90-degree turn to the left": the quantity as a modifier, unit singular."""
+        rnd = self.rnd
+        p = a.param(a.one_of[0])
+        said, target = self.quantity(p, a.phrasing["quantity"][p.name]["typical"], modifier=True)
+        step[p.key] = target
+        text = rnd.choice(a.phrasing["nouns"]).replace("{q}", said)
+        parts = [text]
+        for b in (q for q in a.params if q.type == "bool"):
+            if rnd.random() < 0.7:
+                value = rnd.random() < 0.5
+                parts.append(self._say_bool(a, b, value))
+                step[b.key] = self._canonical(b, value)
+        return self._maybe_speed(a, step, parts, exclude=set(a.one_of)), step
+
+    def _template_clause(self, a: Action, step: dict) -> tuple[str, dict]:
+        text = self.rnd.choice(a.phrasing["say"])
+        for p in a.params:
+            if p.type == "place":
+                word = self.rnd.choice(self.world.all_place_words())
+                bare = word in a.phrasing.get("no_article", [])
+                form = "{name}" if bare else self.rnd.choice(a.phrasing.get("place", ["the {name}"]))
+                text = text.replace("{" + p.name + "}", form.replace("{name}", word))
+                step[p.key] = self.world.resolve(word).name
+        return text, step
+
+    def _verb_clause(self, a: Action, step: dict) -> tuple[str, dict]:
+        ph, rnd = a.phrasing, self.rnd
+        verb = None
+        bools = [p for p in a.params if p.type == "bool"]
+        parts: list[str] = []
+        for p in bools:
+            vv = ph.get("value_verbs", {}).get(p.name)
+            if vv and verb is None and rnd.random() < 0.25:
+                value = rnd.choice(sorted(vv))
+                verb, step[p.key] = rnd.choice(vv[value]), self._canonical(p, value)
+        verb = verb or rnd.choice(ph["verbs"])
+        for p in bools:
+            if step[p.key] is None and rnd.random() < 0.75:
+                value = rnd.random() < 0.5
+                parts.append(self._say_bool(a, p, value))
+                step[p.key] = self._canonical(p, value)
+        # which of the one_of quantities the text states: the first alone most often
+        stated: list[str] = []
+        if a.one_of:
+            first, *rest = a.one_of
+            r = rnd.random()
+            if r < 0.5:
+                stated = [first]
+            elif r < 0.7 and rest:
+                stated = [rnd.choice(rest)]
+            elif r < 0.8:
+                stated = list(a.one_of)
+        quantities = ph.get("quantity", {})
+        for name in stated:
+            parts.append(self._say_quantity(a, name, step, stated))
+        if not stated and not parts and verb in ph["verbs"] and bools and rnd.random() < 0.7:
+            p = bools[0]   # a bare verb ("head") says little: mostly add a direction
+            value = rnd.random() < 0.5
+            parts.append(self._say_bool(a, p, value))
+            step[p.key] = self._canonical(p, value)
+        rnd.shuffle(parts) if rnd.random() < 0.35 else None
+        return self._maybe_speed(a, step, [verb] + parts, exclude=set(a.one_of), quantities=quantities), step
+
+    def _say_quantity(self, a: Action, name: str, step: dict, stated: list[str]) -> str:
+        q = a.phrasing["quantity"][name]
+        p = a.param(name)
+        said, target = self.quantity(p, q["typical"])
+        step[p.key] = target
+        withs = [w for other, ws in q["with"].items() if other in stated for w in ws]
+        return self.rnd.choice(withs or q["say"]).replace("{q}", said)
+
+    def _maybe_speed(self, a: Action, step: dict, parts: list[str], exclude: set, quantities=None) -> str:
+        """Optionally state the other quantities (a speed), or a speed word that is no number."""
+        quantities = quantities if quantities is not None else a.phrasing.get("quantity", {})
+        rnd = self.rnd
+        for name in quantities:
+            if name in exclude or step[a.param(name).key] is not None:
+                continue
+            if rnd.random() < 0.28:
+                phrase = self._say_quantity(a, name, step, [])
+                if rnd.random() < 0.15:
+                    parts.insert(1 if len(parts) > 1 else len(parts), phrase)
+                else:
+                    parts.append(phrase)
+            elif a.phrasing.get("manner") and rnd.random() < 0.12:
+                parts.append(rnd.choice(a.phrasing["manner"]))
+        return " ".join(parts)
+
+    def _elide(self, a: Action, text: str) -> str:
+        """The same action again without its verb: "... then backward 1 meter", "... then the office"."""
+        for verb in sorted(a.phrasing.get("verbs", []), key=len, reverse=True):
+            if text.startswith(verb + " "):
+                return text[len(verb) + 1:]
+        for tpl in a.phrasing.get("say", []):
+            head = tpl.split("{", 1)[0]
+            if head and text.startswith(head) and len(text) > len(head):
+                return self.rnd.choice(["", "to "]) + text[len(head):]
+        return text
+
+    # ---- sentences ----
+    def outside_clause(self) -> str:
+        text = self.rnd.choice(self.ph["outside"])
+        return text.replace("{absent}", self.rnd.choice(self.ph.get("absent_places", ["garage"])))
+
+    def sample(self) -> Sample:
+        rnd, ph = self.rnd, self.ph
+        r = rnd.random()
+        if r < 0.07 and ph.get("nothing"):
+            return Sample(self._decorate(rnd.choice(ph["nothing"])), ())
+        if r < 0.11 and ph.get("outside"):
+            n_out = rnd.choice([1, 1, 2])
+            return Sample(self._decorate(self._join([(self.outside_clause(), None) for _ in range(n_out)])), ())
+        n = rnd.choices([1, 2, 3, 4, 5], weights=[34, 30, 20, 10, 6])[0]
+        actions = self.actions
+        weights = [1.0 if "say" not in a.phrasing else 0.75 for a in actions]
+        clauses: list[tuple[str, dict | None]] = []
+        for _ in range(n):
+            a = rnd.choices(actions, weights)[0]
+            text, step = self.step_clause(a)
+            if clauses and clauses[-1][1] == step and "say" in a.phrasing:
+                continue  # "go to the kitchen, then go to the kitchen": collapsed anyway
+            prev = clauses[-1][1] if clauses else None
+            if prev and prev["action"] == a.name and rnd.random() < 0.2:
+                text = self._elide(a, text)   # "go to the kitchen and then the bedroom"
+            clauses.append((text, step))
+        if ph.get("outside") and rnd.random() < 0.2:
+            clauses.insert(rnd.randrange(len(clauses) + 1), (self.outside_clause(), None))
+        if len(clauses) == 2 and all(c[1] for c in clauses) and rnd.random() < 0.12 and ph.get("after"):
+            text = self._ordered(clauses)
+        else:
+            text = self._join(clauses)
+        steps = tuple(c[1] for c in clauses if c[1] is not None)
+        return Sample(self._decorate(text), steps)
+
+    def _ordered(self, clauses) -> str:
+        """"after you A, B" / "B before ..." : two steps whose order the words give."""
+        (a, _), (b, _) = clauses
+        tpl = self.rnd.choice(self.ph["after"])
+        words = a.split(" ", 1)
+        return tpl.format(a=a, b=b, a_ing=" ".join([_gerund(words[0])] + words[1:]))
+
+    def _join(self, clauses) -> str:
+        rnd, ph = self.rnd, self.ph
+        out = clauses[0][0]
+        joiners = ph.get("joiners", [", then ", " and "])
+        if len(clauses) > 1 and ph.get("first") and rnd.random() < 0.12:
+            out = rnd.choice(ph["first"]) + out
+        same = rnd.choice(joiners) if rnd.random() < 0.5 else None
+        for i, (text, _) in enumerate(clauses[1:], 1):
+            prev = clauses[i - 1][1]
+            place = next((v for k, v in (prev or {}).items() if k != "action" and v in self.world.place_names), None)
+            if place and ph.get("arrived") and rnd.random() < 0.25:
+                joiner = rnd.choice(ph["arrived"]).replace("{place}", "the " + place)
+            elif i == len(clauses) - 1 and i > 1 and ph.get("last") and rnd.random() < 0.25:
+                joiner = rnd.choice(ph["last"])
+            else:
+                joiner = same or rnd.choice(joiners)
+            if joiner.rstrip().endswith("."):
+                text = text[:1].upper() + text[1:]
+            out += joiner + text
+        return out
+
+    def _decorate(self, text: str) -> str:
+        rnd, ph = self.rnd, self.ph
+        question = False
+        if ph.get("prefix") and rnd.random() < 0.25:
+            pre = rnd.choice(ph["prefix"])
+            question = pre.strip().split()[0].lower() in {"can", "could", "would"}
+            text = pre + text
+        if ph.get("suffix") and rnd.random() < 0.12:
+            text += rnd.choice(ph["suffix"])
+        if rnd.random() < 0.6:
+            text = text[:1].upper() + text[1:]
+        if not text.rstrip().endswith(("?", ".", "!")):
+            end = rnd.random()
+            text += "?" if question and end < 0.6 else "." if end < 0.4 else "!" if end < 0.45 else ""
+        return text
+
+
+def _gerund(verb: str) -> str:
+    v = verb.lower()
+    if v.endswith("ie"):
+        return v[:-2] + "ying"
+    if v.endswith("e") and not v.endswith("ee"):
+        return v[:-1] + "ing"
+    if re.fullmatch(r"[^aeiou]*[aeiou][bdgmnprt]", v) and len(v) <= 4:
+        return v + v[-1] + "ing"
+    return v + "ing"
+
+
+def generate(onto: Ontology, n: int, seed: int = 0, exclude=()) -> list[Sample]:
+    """``n`` distinct samples, each valid in the decode grammar and convertible to the wire
+    format; texts whose normalised form is in ``exclude`` (held-out data) are never produced."""
+    gen = Generator(onto, seed)
+    banned = {normalise(t) for t in exclude}
+    seen: set[str] = set()
+    out: list[Sample] = []
+    attempts = 0
+    while len(out) < n:
+        attempts += 1
+        if attempts > 20 * n + 1000:
+            raise RuntimeError(f"could only generate {len(out)} distinct samples of {n}; the phrasing is too small")
+        s = gen.sample()
+        key = normalise(s.text)
+        if not key or key in banned or key in seen or len(s.steps) > onto.max_steps:
+            continue
+        gen.compiled.validate_decoded(list(s.steps))   # the grammar the model will be held to
+        to_wire(onto, list(s.steps))                    # and what the robot then receives
+        seen.add(key)
+        out.append(s)
+    return out

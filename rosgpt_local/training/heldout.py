@@ -1,0 +1,45 @@
+"""The texts a model is measured on, which training data must never contain.
+
+Two sources: the labelled dev set (``benchmarks/data/*.jsonl``: its own and paper rows carry
+their text; its evaluation rows point into the evaluation files) and every line of ROSGPT's
+evaluation command files (``ROSGPT_EVAL_DIR``, default ``../shared/data/rosgpt_eval`` beside the
+repository: the data has no licence, so it is read there and never copied).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+from ..errors import InputError
+
+__all__ = ["eval_dir", "heldout_texts", "REPO_ROOT", "EVAL_COMMAND_FILES"]
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+EVAL_COMMAND_FILES = ("ground_robot_commands.txt", "uav_commands.txt", "robotic_arm_commands.txt")
+
+
+def eval_dir() -> Path:
+    """Where ROSGPT's evaluation data lives (one rule: the benchmarks use it too)."""
+    return Path(os.environ.get("ROSGPT_EVAL_DIR", REPO_ROOT.parent / "shared" / "data" / "rosgpt_eval"))
+
+
+def heldout_texts(root: Path = REPO_ROOT, require_eval: bool = True) -> list[str]:
+    """Every dev-set text and every evaluation command. Without the evaluation folder this
+    raises InputError (training would not know what to keep out), unless ``require_eval`` is off."""
+    texts: list[str] = []
+    for f in sorted((root / "benchmarks" / "data").glob("*.jsonl")):
+        for line in f.read_text(encoding="utf-8").splitlines():
+            if line.strip():
+                t = json.loads(line).get("text")
+                if t:
+                    texts.append(t)
+    d = eval_dir()
+    found = [d / name for name in EVAL_COMMAND_FILES if (d / name).is_file()]
+    if not found and require_eval:
+        raise InputError(f"no ROSGPT evaluation commands in {d}: training must know them to keep them out "
+                         "of its data; set ROSGPT_EVAL_DIR to the evaluation folder")
+    for f in found:
+        texts += [ln.strip() for ln in f.read_text(encoding="utf-8").splitlines() if ln.strip()]
+    return texts

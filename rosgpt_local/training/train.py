@@ -1,0 +1,259 @@
+"""The training recipe: generated data -> LoRA fine-tune on the CPU -> an adapter in models/.
+
+    rosgpt-local train --out out/train            # the shipped recipe (~40 min on 2 cores)
+    rosgpt-local train --out out/train --resume   # go on from the last checkpoint
+
+Loss is on the answer tokens only, with the one-line prompt the tuned model serves with
+(``prompt.build_messages(..., few_shot=False, style="short")``), tokenised by the backend's own
+``split_prompt`` so training and serving see the same tokens. Batches group samples of similar
+length (less padding), the LM head runs only where a loss is taken, a checkpoint is written every
+``checkpoint_every`` steps and the run resumes from it, bit for bit in its data order.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import random
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from ..errors import InputError
+from .data import Sample, generate
+
+__all__ = ["Recipe", "train", "encode"]
+
+
+@dataclass(frozen=True)
+class Recipe:
+    base: str = "smollm2-135m-instruct"   # registry.BASE_MODEL
+    ontology: str | None = None        # default: grammars/ground_robot.yaml
+    samples: int = 4000
+    seed: int = 0
+    epochs: int = 1
+    batch: int = 8
+    lr: float = 1e-3
+    warmup: float = 0.05               # share of the steps
+    rank: int = 16
+    alpha: float = 32
+    threads: int = 2
+    checkpoint_every: int = 20
+
+    def key(self) -> str:
+        from ..cache import key
+
+        return key(*sorted(asdict(self).items()))
+
+
+def encode(backend, onto, sample: Sample) -> tuple[list[int], int]:
+    """Token ids of prompt + answer + end-of-turn, and where the answer starts."""
+    from ..prompt import build_messages, render_steps
+
+    prefix, suffix = backend.split_prompt(build_messages(onto, sample.text, few_shot=False, style="short"))
+    tok = backend.tokenizer
+    answer = tok(render_steps(sample.steps), add_special_tokens=False)["input_ids"]
+    end = tok.convert_tokens_to_ids("<|im_end|>")
+    end = end if isinstance(end, int) and end >= 0 else tok.eos_token_id
+    return prefix + suffix + answer + [end], len(prefix) + len(suffix)
+
+
+def _batches(lengths: list[int], batch: int, epochs: int, seed: int) -> list[list[int]]:
+    """Deterministic batches of similar length: shuffle, sort within windows, shuffle batches."""
+    rnd = random.Random(seed)
+    out = []
+    for _ in range(epochs):
+        idx = list(range(len(lengths)))
+        rnd.shuffle(idx)
+        window = batch * 16
+        epoch = []
+        for i in range(0, len(idx), window):
+            chunk = sorted(idx[i:i + window], key=lambda j: lengths[j])
+            epoch += [chunk[k:k + batch] for k in range(0, len(chunk), batch)]
+        rnd.shuffle(epoch)
+        out += epoch
+    return out
+
+
+def _plot(losses: list[float], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 3.2), dpi=110)
+    ax.plot(range(1, len(losses) + 1), losses, lw=0.7, alpha=0.5, label="per step")
+    k = 20
+    if len(losses) >= k:
+        avg = [sum(losses[i - k:i]) / k for i in range(k, len(losses) + 1)]
+        ax.plot(range(k, len(losses) + 1), avg, lw=1.6, label=f"mean of {k}")
+    ax.set_yscale("log")
+    ax.set_xlabel("step")
+    ax.set_ylabel("loss (answer tokens)")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def train(recipe: Recipe, out: Path, exclude=(), resume: bool = False, progress: bool = True,
+          max_steps: int | None = None) -> dict:
+    """Run the recipe; writes out/adapter.safetensors, out/train_log.json, out/loss.png.
+
+    ``exclude``: held-out texts (dev set, evaluation data) that must not be generated.
+    ``max_steps`` stops early (smoke tests); the log says so."""
+    import torch
+
+    from ..backends.transformers_backend import TransformersBackend
+    from ..ontology import load_ontology
+    from ..registry import resolve_model
+    from .lora import add_lora, save_adapter
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    ckpt_path = out / "checkpoint.pt"
+    if ckpt_path.exists() and not resume:
+        raise InputError(f"{ckpt_path} exists: pass --resume to go on from it, or choose another --out")
+    torch.manual_seed(recipe.seed)
+    onto = load_ontology(recipe.ontology)
+    t0 = time.perf_counter()
+    samples = generate(onto, recipe.samples, recipe.seed, exclude)
+    gen_seconds = time.perf_counter() - t0
+    data = "".join(json.dumps({"text": s.text, "steps": list(s.steps)}, ensure_ascii=False) + "\n" for s in samples)
+    (out / "data.jsonl").write_text(data, encoding="utf-8")   # what was trained on, for reading
+    data_sha = hashlib.sha256(data.encode("utf-8")).hexdigest()
+    backend = TransformersBackend(resolve_model(recipe.base), threads=recipe.threads)
+    torch.set_num_threads(recipe.threads)
+    model = backend.model
+    encoded = [encode(backend, onto, s) for s in samples]
+    lengths = [len(ids) for ids, _ in encoded]
+    batches = _batches(lengths, recipe.batch, recipe.epochs, recipe.seed)
+    total = len(batches) if max_steps is None else min(max_steps, len(batches))
+    wrapped = add_lora(model, recipe.rank, recipe.alpha)
+    params = [p for m in wrapped.values() for p in (m.lora_A, m.lora_B)]
+    opt = torch.optim.AdamW(params, lr=recipe.lr, weight_decay=0.0)
+    warm = max(1, int(recipe.warmup * len(batches)))
+    sched = torch.optim.lr_scheduler.LambdaLR(opt, lambda s: min(1.0, (s + 1) / warm) * 0.5 * (
+        1 + math.cos(math.pi * min(1.0, max(0, s - warm) / max(1, len(batches) - warm)))))
+    step, losses, seconds = 0, [], 0.0
+    if ckpt_path.exists():
+        ck = torch.load(ckpt_path, weights_only=False)
+        if ck["recipe_key"] != recipe.key():
+            raise InputError(f"{ckpt_path} was written by another recipe; choose another --out")
+        for m_name, m in wrapped.items():
+            m.lora_A.data.copy_(ck["lora"][m_name + ".A"])
+            m.lora_B.data.copy_(ck["lora"][m_name + ".B"])
+        opt.load_state_dict(ck["opt"])
+        sched.load_state_dict(ck["sched"])
+        step, losses, seconds = ck["step"], ck["losses"], ck["seconds"]
+
+    def checkpoint():
+        tmp = ckpt_path.with_suffix(".tmp")
+        torch.save({"recipe_key": recipe.key(), "step": step, "losses": losses, "seconds": seconds,
+                    "lora": {f"{n}.{w}": getattr(m, f"lora_{w}").detach().clone()
+                             for n, m in wrapped.items() for w in "AB"},
+                    "opt": opt.state_dict(), "sched": sched.state_dict()}, tmp)
+        os.replace(tmp, ckpt_path)
+        _plot(losses, out / "loss.png")
+
+    pad = backend.tokenizer.pad_token_id
+    pad = pad if pad is not None else 0
+    model.train()
+    from tqdm import tqdm
+
+    bar = tqdm(total=total, initial=step, disable=not progress, unit="step", desc="train")
+    t_run = t_this = time.perf_counter()
+    tokens_run = 0
+    while step < total:
+        ids_b = [encoded[j] for j in batches[step]]
+        width = max(len(ids) for ids, _ in ids_b)
+        ids = torch.full((len(ids_b), width), pad, dtype=torch.long)
+        att = torch.zeros_like(ids)
+        target = torch.full_like(ids, -100)
+        for r, (seq, start) in enumerate(ids_b):
+            ids[r, :len(seq)] = torch.tensor(seq)
+            att[r, :len(seq)] = 1
+            target[r, start:len(seq)] = torch.tensor(seq[start:])
+        # position t predicts token t+1: keep the positions whose next token is an answer token
+        nxt = target[:, 1:]
+        where = nxt != -100
+        hidden = model.model(input_ids=ids, attention_mask=att).last_hidden_state[:, :-1][where]
+        logits = model.lm_head(hidden)
+        loss = torch.nn.functional.cross_entropy(logits.float(), nxt[where])
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(params, 1.0)
+        opt.step()
+        sched.step()
+        step += 1
+        losses.append(round(float(loss.detach()), 5))
+        tokens_run += int(att.sum())
+        bar.update(1)
+        bar.set_postfix(loss=f"{sum(losses[-20:]) / len(losses[-20:]):.4f}")
+        if step % recipe.checkpoint_every == 0 or step == total:
+            seconds += time.perf_counter() - t_run
+            t_run = time.perf_counter()
+            checkpoint()
+    bar.close()
+    model.eval()
+    sha = save_adapter(wrapped, out / "adapter.safetensors", recipe.rank, recipe.alpha)
+    log = {
+        "recipe": asdict(recipe), "samples": len(samples), "steps": step, "planned_steps": len(batches),
+        "stopped_early": step < len(batches), "train_tokens": sum(lengths),
+        "answer_tokens": sum(len(ids) - s for ids, s in encoded),
+        "train_seconds": round(seconds, 1), "generate_seconds": round(gen_seconds, 2),
+        "tokens_per_second_this_run": round(tokens_run / max(time.perf_counter() - t_this, 1e-9), 1),
+        "final_loss_mean20": round(sum(losses[-20:]) / max(1, len(losses[-20:])), 5),
+        "first_loss": losses[0] if losses else None, "losses": losses,
+        "data_sha256": data_sha, "adapter_sha256": sha, "adapter_bytes": (out / "adapter.safetensors").stat().st_size,
+        "torch_threads": torch.get_num_threads(), "cpus": os.cpu_count(),
+    }
+    (out / "train_log.json").write_text(json.dumps(log, indent=1) + "\n", encoding="utf-8")
+    return log
+
+
+def install(run: Path, name: str) -> list[Path]:
+    """Copy a run's adapter into models/ and write its registry entry (models/NAME.yaml)."""
+    import shutil
+
+    import yaml
+
+    from .. import registry
+    from ..registry import _registry
+    from .lora import sha256_file
+
+    run = Path(run)
+    log = json.loads((run / "train_log.json").read_text(encoding="utf-8"))
+    recipe = log["recipe"]
+    base = _registry().get(recipe["base"])
+    if base is None:  # a local transformers directory
+        if not (Path(recipe["base"]) / "config.json").is_file():
+            raise InputError(f"base model {recipe['base']!r} is neither a registry model nor a model directory")
+        base = {"description": Path(recipe["base"]).name, "source": {"path": str(Path(recipe["base"]).resolve())}}
+    dst = registry.MODELS_DIR / "adapters" / f"{name}.safetensors"
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(run / "adapter.safetensors", dst)
+    entry = {
+        "name": name,
+        "description": f"{base['description']}, LoRA-specialised to the "
+                       f"{Path(recipe['ontology'] or 'ground_robot.yaml').stem} ontology",
+        "source": base["source"],
+        "install": base.get("install"),
+        "prompt_format": base.get("prompt_format", "chat_template"),
+        "generation": base.get("generation", {}),
+        "adapter": {"file": f"adapters/{name}.safetensors", "sha256": sha256_file(dst),
+                    "r": recipe["rank"], "lora_alpha": recipe["alpha"], "merge": "once at load"},
+        "translator": {"prompt": "short", "few_shot": False},
+        "recipe": {k: log[k] for k in ("samples", "steps", "train_tokens", "answer_tokens", "train_seconds",
+                                       "final_loss_mean20", "torch_threads", "data_sha256") if k in log}
+                  | {"settings": recipe, "command": "rosgpt-local train --out RUN " + " ".join(
+                      f"--{k} {v}" for k, v in recipe.items() if v is not None and k not in ("base", "ontology")
+                      and k != "checkpoint_every" and k != "warmup") + f" --install {name}"},
+    }
+    path = registry.MODELS_DIR / f"{name}.yaml"
+    path.write_text(f"# Written by `rosgpt-local train --install {name}`; the recipe below rebuilds it.\n"
+                    + yaml.safe_dump(entry, sort_keys=False, width=100), encoding="utf-8")
+    return [dst, path]

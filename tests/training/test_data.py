@@ -1,0 +1,192 @@
+"""The training-data generator: valid samples, full coverage of the ontology, determinism, no leakage."""
+
+import re
+
+import pytest
+
+from rosgpt_local import OntologyError, load_ontology
+from rosgpt_local.convert import to_wire
+from rosgpt_local.training.data import Generator, format_number, generate, normalise, number_words
+from rosgpt_local.training.heldout import heldout_texts
+from rosgpt_local.training.train import Recipe
+from rosgpt_local.units import DIMENSIONS, parse_number
+
+
+@pytest.fixture(scope="module")
+def onto():
+    return load_ontology()
+
+
+@pytest.fixture(scope="module")
+def heldout():
+    return heldout_texts()   # CI has ../shared: this fails, not skips, where the evaluation data is missing
+
+
+@pytest.fixture(scope="module")
+def shipped(onto, heldout):
+    """Exactly the data set the shipped recipe trains on."""
+    r = Recipe()
+    return generate(onto, r.samples, r.seed, heldout)
+
+
+def test_every_sample_validates_and_converts(onto, shipped):
+    from rosgpt_local.compiler import compile_ontology
+
+    c = compile_ontology(onto)
+    for s in shipped:
+        c.validate_decoded(list(s.steps))
+        c.validate_wire(to_wire(onto, list(s.steps))[0])
+
+
+def test_coverage_of_actions_words_units_places_and_phrasing(onto, shipped):
+    steps = [st for s in shipped for st in s.steps]
+    texts = " || ".join(s.text.lower() for s in shipped)
+    assert {st["action"] for st in steps} == set(onto.action_names)
+    for a in onto.actions:
+        mine = [st for st in steps if st["action"] == a.name]
+        for p in a.params:
+            if p.type == "bool":   # each value, and each word people use for it, appears
+                assert {st[p.key] for st in mine} >= {p.words[True][0], p.words[False][0], None}
+                for value, ws in p.words.items():
+                    extra = a.phrasing.get("words", {}).get(p.name, {}).get(value, [])
+                    for w in list(ws) + extra:
+                        assert re.search(rf"\b{re.escape(w.lower())}\b", texts), (a.name, p.name, w)
+            if p.type == "quantity":  # stated and unstated; every unit of its dimension
+                said = [st[p.key] for st in mine if st[p.key] is not None]
+                assert said and any(st[p.key] is None for st in mine)
+                units = {q.split(" ", 1)[1] for q in said}
+                assert units >= set(DIMENSIONS[p.dimension]["units"]), set(DIMENSIONS[p.dimension]["units"]) - units
+            if p.type == "place":
+                assert {st[p.key] for st in mine} == set(onto.world.place_names)
+                for w in onto.world.all_place_words():
+                    assert w.lower() in texts, w
+        if a.one_of:  # distance alone, duration alone, both, neither
+            combos = {tuple(st[a.param(n).key] is not None for n in a.one_of) for st in mine}
+            assert len(combos) == 2 ** len(a.one_of)
+        for idiom in a.phrasing.get("idioms", []):
+            assert any(w.lower() in texts for w in idiom["say"]), idiom
+    assert sum(1 for s in shipped if not s.steps) > 100                     # [] texts
+    assert {len(s.steps) for s in shipped} >= {0, 1, 2, 3, 4, 5}
+    for j in onto.phrasing["joiners"]:
+        assert j.lower() in texts, j
+    numbers_in_words = [s for s in shipped if re.search(r"\b(two|three|forty|half a|one hundred)\b", s.text.lower())]
+    assert len(numbers_in_words) > 200
+    outside = [o for o in onto.phrasing["outside"] if "{" not in o]
+    assert sum(o in texts for o in outside) > len(outside) * 0.8
+
+
+def test_targets_write_digits_and_canonical_words(onto, shipped):
+    for s in shipped[:500]:
+        for st in s.steps:
+            for k, v in st.items():
+                if isinstance(v, str) and k not in ("action", "place", "direction"):
+                    assert re.fullmatch(r"[0-9]+([.][0-9]+)? \S.*", v), v
+            if st.get("place"):
+                assert st["place"] in onto.world.place_names
+
+
+def test_same_seed_same_data_other_seed_other_data(onto):
+    a, b, c = generate(onto, 300, 5), generate(onto, 300, 5), generate(onto, 300, 6)
+    assert a == b and a != c
+    assert len({normalise(s.text) for s in a}) == 300   # distinct
+
+
+def test_no_heldout_text_in_training_data(shipped, heldout):
+    assert len(heldout) > 3000      # the dev set's own rows and ~3000 evaluation commands
+    banned = {normalise(t) for t in heldout}
+    leaked = [s.text for s in shipped if normalise(s.text) in banned]
+    assert not leaked, leaked[:5]
+
+
+def test_exclude_removes_what_would_be_generated(onto):
+    first = generate(onto, 50, 11)
+    again = generate(onto, 50, 11, exclude=[first[0].text.upper() + "  "])
+    assert normalise(first[0].text) not in {normalise(s.text) for s in again}
+
+
+@pytest.mark.parametrize("value", [1, 2, 7, 13, 45, 90, 120, 270, 0.5, 2.5, 0.25, 1.5])
+def test_number_words_say_the_number(value):
+    import random
+
+    rnd = random.Random(0)
+    for _ in range(5):
+        words, _singular = number_words(value, rnd)
+        assert _words_value(words) == pytest.approx(value), words
+    assert format_number(value) == (str(int(value)) if value == int(value) else str(value))
+
+
+def _words_value(words: str) -> float:
+    """An independent reading of the generator's number words (units.NUMBER_WORDS + composition)."""
+    w = words.replace("-", " ").replace(" and a half", " +0.5").replace(" and ", " ")
+    total, cur = 0.0, 0.0
+    for tok in w.split():
+        if tok == "+0.5":
+            cur += 0.5
+        elif tok == "hundred":
+            cur = (cur or 1) * 100
+        else:
+            cur += parse_number(tok) if tok not in ("a", "quarter", "half") else {"a": 1, "quarter": 0.25, "half": 0.5}[tok]
+    total += cur
+    if words in ("half a", "a half"):
+        return 0.5
+    if words == "a quarter":
+        return 0.25
+    return total
+
+
+def test_new_robot_brings_its_own_phrasing(tmp_path):
+    import yaml
+
+    d = {"name": "lamp_bot", "description": "a lamp robot",
+         "actions": [{"name": "dim", "description": "dim the light",
+                      "params": [{"name": "seconds", "type": "quantity", "dimension": "time", "default": 1.0},
+                                 {"name": "on", "type": "bool", "default": True,
+                                  "words": {"true": ["on"], "false": ["off"]}}],
+                      "phrasing": {"verbs": ["dim", "lower"],
+                                   "quantity": {"seconds": {"typical": [1, 60], "say": ["for {q}"]}}}}],
+         "phrasing": {"nothing": ["hello lamp"]}}
+    f = tmp_path / "lamp.yaml"
+    f.write_text(yaml.safe_dump(d))
+    samples = generate(load_ontology(f), 40, 0)
+    assert all(st["action"] == "dim" for s in samples for st in s.steps)
+    assert any(s.steps and s.steps[0]["seconds"] for s in samples)
+
+
+@pytest.mark.parametrize("phrasing, match", [
+    ({"verbs": "move"}, "expected a non-empty list of strings"),
+    ({"colour": ["red"]}, "unknown key"),
+    ({"quantity": {"distance": {"typical": [5, 1], "say": ["{q}"]}}}, "0 < lo < hi"),
+    ({"quantity": {"distance": {"typical": [1, 5], "say": ["far"]}}}, "must contain {q}"),
+    ({"quantity": {"is_forward": {"typical": [1, 5], "say": ["{q}"]}}}, "not a quantity parameter"),
+    ({"idioms": [{"say": ["zoom"], "set": {"warp": 9}}]}, "not a parameter"),
+])
+def test_bad_phrasing_is_refused_with_its_place(tmp_path, phrasing, match):
+    import yaml
+
+    d = yaml.safe_load(open(load_ontology().source))
+    d["actions"][0]["phrasing"] = phrasing
+    d["world"] = "default"
+    f = tmp_path / "o.yaml"
+    f.write_text(yaml.safe_dump(d))
+    with pytest.raises(OntologyError, match=match) as e:
+        load_ontology(f)
+    assert "actions[0] (move).phrasing" in str(e.value)
+
+
+def test_ontology_without_phrasing_cannot_generate(tmp_path):
+    import yaml
+
+    d = {"name": "x", "actions": [{"name": "beep", "params": []}]}
+    f = tmp_path / "x.yaml"
+    f.write_text(yaml.safe_dump(d))
+    with pytest.raises(OntologyError, match="no action has a phrasing section"):
+        Generator(load_ontology(f))
+
+
+def test_heldout_needs_the_evaluation_folder(monkeypatch, tmp_path):
+    from rosgpt_local import InputError
+
+    monkeypatch.setenv("ROSGPT_EVAL_DIR", str(tmp_path))
+    with pytest.raises(InputError, match="set ROSGPT_EVAL_DIR"):
+        heldout_texts()
+    assert heldout_texts(require_eval=False)   # the dev set's own rows are still there

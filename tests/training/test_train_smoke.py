@@ -1,0 +1,104 @@
+"""The training recipe end to end on the tiny random model: it learns, saves, resumes, installs,
+and the installed entry loads with the adapter merged. Seconds, so it runs in CI."""
+
+import pytest
+import torch
+
+from rosgpt_local import ModelError
+from rosgpt_local.training.train import Recipe, install, train
+
+
+@pytest.fixture(scope="module")
+def recipe(tiny_model_dir):
+    return Recipe(base=str(tiny_model_dir), samples=48, epochs=4, batch=8, lr=2e-2, rank=4, alpha=8,
+                  threads=1, checkpoint_every=5)
+
+
+@pytest.fixture(scope="module")
+def run(recipe, tmp_path_factory):
+    out = tmp_path_factory.mktemp("run")
+    return out, train(recipe, out, progress=False)
+
+
+def test_loss_goes_down_and_everything_is_written(run):
+    out, log = run
+    assert log["steps"] == log["planned_steps"] == 24 and not log["stopped_early"]
+    first, last = sum(log["losses"][:3]) / 3, sum(log["losses"][-3:]) / 3
+    assert last < 0.8 * first, (first, last)
+    for f in ("adapter.safetensors", "checkpoint.pt", "loss.png", "train_log.json", "data.jsonl"):
+        assert (out / f).stat().st_size > 0, f
+    assert len((out / "data.jsonl").read_text().splitlines()) == 48
+
+
+def test_a_run_stopped_and_resumed_ends_where_an_unbroken_one_does(recipe, run, tmp_path):
+    from safetensors.torch import load_file
+
+    train(recipe, tmp_path, progress=False, max_steps=7)
+    with pytest.raises(Exception, match="--resume"):
+        train(recipe, tmp_path, progress=False)
+    log = train(recipe, tmp_path, progress=False, resume=True)
+    assert log["steps"] == 24
+    a, b = load_file(run[0] / "adapter.safetensors"), load_file(tmp_path / "adapter.safetensors")
+    assert a.keys() == b.keys() and all(torch.allclose(a[k].float(), b[k].float(), atol=1e-3) for k in a)
+
+
+def test_installed_entry_resolves_and_merges(run, tmp_path, monkeypatch, tiny_model_dir):
+    from rosgpt_local import Translator, registry
+    from rosgpt_local.backends.transformers_backend import TransformersBackend
+
+    monkeypatch.setattr(registry, "MODELS_DIR", tmp_path)
+    paths = install(run[0], "tiny-tuned")
+    entry = (tmp_path / "tiny-tuned.yaml").read_text()
+    assert "sha256" in entry and "rosgpt-local train" in entry
+    spec = registry.resolve_model("tiny-tuned")
+    assert spec.adapter and spec.translator == {"prompt": "short", "few_shot": False}
+    tuned = TransformersBackend(spec)
+    base = TransformersBackend(registry.resolve_model(str(tiny_model_dir)))
+    ids = torch.tensor([[1, 2, 3, 4]])
+    with torch.no_grad():
+        assert not torch.allclose(tuned.model(ids).logits, base.model(ids).logits)   # the adapter is in
+    tr = Translator(backend=tuned)
+    assert (tr.prompt, tr.few_shot) == ("short", False)        # the registry's settings apply
+    assert Translator(backend=tuned, prompt="full").prompt == "full"   # explicit arguments win
+    assert tr.translate("turn left").valid
+    # an altered adapter is refused by its sha256, naming the file
+    paths[0].write_bytes(paths[0].read_bytes()[:-8] + b"\0" * 8)
+    with pytest.raises(ModelError, match="does not match its sha256"):
+        TransformersBackend(registry.resolve_model("tiny-tuned"))
+
+
+def test_merge_equals_the_wrapped_model(run, tiny_model_dir):
+    """Serving merges B @ A into W; it must compute what training's LoRA layers computed."""
+    from safetensors.torch import load_file
+
+    from rosgpt_local.backends.transformers_backend import TransformersBackend
+    from rosgpt_local.registry import resolve_model
+    from rosgpt_local.training.lora import add_lora, merge_adapter
+
+    wrapped_b = TransformersBackend(resolve_model(str(tiny_model_dir)))
+    layers = add_lora(wrapped_b.model, 4, 8)
+    t = load_file(run[0] / "adapter.safetensors")
+    for name, m in layers.items():
+        m.lora_A.data.copy_(t[f"base_model.model.{name}.lora_A.weight"].float())
+        m.lora_B.data.copy_(t[f"base_model.model.{name}.lora_B.weight"].float())
+    merged_b = TransformersBackend(resolve_model(str(tiny_model_dir)))
+    assert merge_adapter(merged_b.model, run[0] / "adapter.safetensors") == len(layers)
+    ids = torch.tensor([[5, 6, 7, 8, 9]])
+    with torch.no_grad():
+        assert torch.allclose(wrapped_b.model(ids).logits, merged_b.model(ids).logits, atol=1e-4)
+
+
+def test_adapter_for_another_model_is_refused(run, tmp_path):
+    from rosgpt_local.training.lora import merge_adapter
+
+    with pytest.raises(ModelError, match="which this model does not have"):
+        merge_adapter(torch.nn.Sequential(torch.nn.Linear(2, 2)), run[0] / "adapter.safetensors")
+    with pytest.raises(ModelError, match="is missing"):
+        merge_adapter(torch.nn.Linear(2, 2), tmp_path / "none.safetensors")
+
+
+def test_cli_train_refuses_bad_numbers(capsys):
+    from rosgpt_local.cli import main
+
+    assert main(["train", "--out", "/tmp/x", "--samples", "0"]) == 2
+    assert "--samples must be >= 1" in capsys.readouterr().err
