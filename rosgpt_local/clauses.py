@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 
-from .units import DIMENSIONS, parse_quantity, quantity_regex
+from .units import DIMENSIONS, parse_quantity, quantity_regex, spoken_to_digits
 
 __all__ = ["split_clauses", "text_quantities", "is_grounded"]
 
@@ -31,7 +31,7 @@ def split_clauses(text: str) -> list[str]:
 def text_quantities(text: str) -> set[tuple[str, float]]:
     """Every (dimension, value in base unit) the text states. Longest match wins, so
     "10 degrees per second" is an angular speed, not also an angle of 10 degrees."""
-    low = text.lower()
+    low = spoken_to_digits(text.lower())
     found = []
     for dim in DIMENSIONS:
         for m in re.finditer(rf"(?<![\w.]){quantity_regex(dim)}(?![\w/])", low):

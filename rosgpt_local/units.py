@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 import re
 
-__all__ = ["DIMENSIONS", "NUMBER_WORDS", "quantity_regex", "parse_quantity", "parse_number"]
+__all__ = ["DIMENSIONS", "NUMBER_WORDS", "quantity_regex", "parse_quantity", "parse_number", "spoken_to_digits"]
 
 # surface form -> factor to the dimension's base unit. Longest forms first in the regex so
 # "meters per second" never stops at "meters".
@@ -119,3 +119,45 @@ def parse_quantity(text: str, dimension: str) -> float:
         raise ValueError(f"{text!r} is not a quantity of {dimension} (number then one of: {allowed})")
     number = parse_number(m.group(1))
     return number * DIMENSIONS[dimension]["units"][m.group(3)]
+
+
+_SMALL = {w: int(v) for w, v in NUMBER_WORDS.items() if " " not in w and v == int(v) and 0 <= v < 100
+          and w not in ("a", "an", "hundred")}
+_RUN = re.compile(r"\b(?:%s)(?:(?:[\s-]+|\s+and\s+)(?:%s|hundred|thousand|point))*\b(?:\s+point(?:\s+(?:%s))+)?"
+                  % ("|".join(_SMALL), "|".join(_SMALL), "|".join(w for w, v in _SMALL.items() if v < 10)),
+                  re.IGNORECASE)
+
+
+def _run_value(run: str) -> float | None:
+    words = [w for w in re.split(r"[\s-]+", run.lower()) if w and w != "and"]
+    if "point" in words:
+        i = words.index("point")
+        whole, frac = words[:i], words[i + 1:]
+        if not frac or any(_SMALL.get(w, 10) > 9 for w in frac):
+            return None
+        head = _run_value(" ".join(whole)) if whole else 0
+        return None if head is None else float(f"{int(head)}.{''.join(str(_SMALL[w]) for w in frac)}")
+    total, cur = 0, 0
+    for w in words:
+        if w == "hundred":
+            cur = (cur or 1) * 100
+        elif w == "thousand":
+            total, cur = total + (cur or 1) * 1000, 0
+        elif w in _SMALL:
+            cur += _SMALL[w]
+        else:
+            return None
+    return float(total + cur)
+
+
+def spoken_to_digits(text: str) -> str:
+    """Compound number words as digits: "forty-five degrees" -> "45 degrees", "one hundred and
+    twenty" -> "120", "two point four" -> "2.4". Single words ("two") are left as they are: the
+    grammar's NUMBER_WORDS read them already."""
+    def sub(m):
+        run = m.group(0)
+        if not re.search(r"[\s-]", run.strip()):
+            return run
+        v = _run_value(run)
+        return run if v is None else (str(int(v)) if v == int(v) else str(v))
+    return _RUN.sub(sub, text)

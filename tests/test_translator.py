@@ -84,3 +84,14 @@ def test_llamacpp_backend_same_gguf_same_grammar():
     for text in ("go to the bathroom", "Move backward 15 meters at 20 km per hour", "tell me a joke"):
         r = tr.translate(text)
         assert r.valid and r.status == "valid", (text, r.raw)
+
+
+def test_grounding_compares_canonical_places(tiny_translator):
+    """"Return to your docking station" -> the model writes "dock": the text names that place
+    (by another of its words), so the step stays; a place the text never names is dropped."""
+    tr, w = tiny_translator, []
+    dock = [{"action": "go_to_goal", "place": "dock"}]
+    assert tr._ground("Return to your docking station", dock, w) == dock and not w
+    assert tr._ground("go home", [{"action": "go_to_goal", "place": "docking station"}], w)
+    assert tr._ground("Turn left and move 5 meters", [{"action": "go_to_goal", "place": "bedroom"}], w) == []
+    assert "place 'bedroom' is not named in the text" in w[-1]

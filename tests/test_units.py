@@ -19,3 +19,24 @@ def test_parse_quantity(text, dim, expected):
 def test_parse_quantity_rejects_wrong_dimension_and_names_the_text():
     with pytest.raises(ValueError, match="'2 seconds' is not a quantity of length"):
         parse_quantity("2 seconds", "length")
+
+
+@pytest.mark.parametrize("text, want", [
+    ("turn right by forty five degrees", "turn right by 45 degrees"),
+    ("rotate forty-five degrees", "rotate 45 degrees"),
+    ("one hundred and twenty cm", "120 cm"),
+    ("two point four meters", "2.4 meters"),
+    ("three hundred seventy-three degrees", "373 degrees"),
+    ("move two meters", "move two meters"),                  # single words: the grammar reads them
+    ("one and a half meters", "one and a half meters"),
+])
+def test_spoken_numbers_become_digits(text, want):
+    from rosgpt_local.units import spoken_to_digits
+
+    assert spoken_to_digits(text) == want
+
+
+def test_grounding_sees_compound_number_words():
+    from rosgpt_local.clauses import text_quantities
+
+    assert text_quantities("Turn right by forty five degrees") == {("angle", 45.0)}
