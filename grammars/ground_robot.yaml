@@ -61,14 +61,18 @@ actions:
       quantity:
         distance:
           typical: [0.2, 12]          # in the base unit (meters)
-          say: ["{q}", "{q}", "{q}", "for {q}", "by {q}", "a distance of {q}"]
+          say: ["{q}", "{q}", "{q}", "for {q}", "by {q}", "a distance of {q}", ", covering {q}",
+                "a total of {q}"]
         duration:
           typical: [1, 60]
-          say: ["for {q}", "for {q}", "during {q}", "for a duration of {q}", "{q}"]
+          say: ["for {q}", "for {q}", "during {q}", "for a duration of {q}", "{q}", "for a period of {q}",
+                "for a time of {q}"]
           with: {distance: ["in {q}", "for {q}", "within {q}", "over {q}"]}
         linear_speed:
           typical: [0.1, 2]
-          say: ["at {q}", "at {q}", "at a speed of {q}", "with a speed of {q}", "at a velocity of {q}"]
+          say: ["at {q}", "at {q}", "at a speed of {q}", "with a speed of {q}", "at a velocity of {q}",
+                "at a constant speed of {q}", ", keeping a speed of {q}", "while holding a velocity of {q}",
+                ", going {q}", "at a rate of {q}", "with a steady velocity of {q}"]
       manner: [quickly, slowly, carefully, at full speed, at top speed, gently, fast]   # no number: default speed
 
   - name: rotate
@@ -126,7 +130,8 @@ actions:
           with: {angle: ["in {q}", "for {q}", "over {q}"]}
         angular_velocity:
           typical: [5, 90]
-          say: ["at {q}", "at {q}", "at a speed of {q}", "with an angular speed of {q}", "at a rate of {q}"]
+          say: ["at {q}", "at {q}", "at a speed of {q}", "with an angular speed of {q}", "at a rate of {q}",
+                ", keeping a rate of {q}", "at a constant {q}"]
       value_verbs:
         is_clockwise:
           "true": [make a right turn, take a right, hang a right, turn rightwards]
@@ -140,6 +145,10 @@ actions:
         - say: [do a full circle, make a complete turn, do a full rotation, turn all the way around,
                 spin in a full circle, do a complete revolution, make one full turn]
           set: {angle: "360 degrees"}
+        - say: ["spin in a circle {n} times", "do {n} full circles", "make {n} complete turns",
+                "rotate all the way around {n} times", "turn a full circle {n} times", "do a full rotation {n} times",
+                "go around in circles {n} times", "complete {n} full revolutions"]
+          set: {angle: "{n} circles"}         # {n}: a count, said as "three", "3" or "twice"
 
   - name: go_to_goal
     description: drive to a named place of the house, avoiding walls
@@ -176,6 +185,8 @@ phrasing:
   last: [", finally ", ". Finally, ", " and finally "]
   arrived: [". Once you are there, ", ", and once you are there ", ". When you get there, ",
             ", then when you arrive ", ". When you reach {place}, "]    # after a place step
+  ending: [stop, stop there, come to a stop, halt, stay there, stand still, stop moving, wait there,
+           come to a complete stop, hold still, remain there, freeze in place, stay put, then rest]
   after: ["after you {a}, {b}", "{b} after you {a}", "once you {a}, {b}",
           "before you {b}, {a}", "{a} before you {b}", "after {a_ing}, {b}", "{b} after {a_ing}"]
   outside:                              # parts no action covers: dropped, the rest keeps its order
@@ -211,10 +222,18 @@ phrasing:
     - lift the box
     - hover for 5 seconds
     - jump over the cable
-    - stop
-    - stop there
-    - come to a stop
-    - halt there
+    - look behind you
+    - wave your right arm
+    - point to the left
+    - release the balloon behind you
+    - signal to the right
+    - fly up 2 meters
+    - rise 50 centimeters
+    - move diagonally
+    - drive in a circle for 10 seconds
+    - follow a curved path
+    - move in a wavy line for 4 seconds
+    - float upward 3 feet
     - go to the {absent}
     - visit the {absent}
   absent_places: [garage, garden, attic, basement, balcony, backyard, laundry room, hallway, pantry, patio]

@@ -42,7 +42,7 @@ _TOP_KEYS = {"name", "description", "world", "max_steps", "actions", "examples",
 # Lists of strings unless noted; "{q}" stands for a quantity, "{param}" for a place.
 _ACTION_PHRASING = {"verbs", "words", "value_verbs", "quantity", "manner", "idioms", "say", "place", "no_article", "nouns"}
 _TOP_PHRASING = {"prefix", "suffix", "joiners", "first", "last", "arrived", "after", "outside",
-                 "absent_places", "nothing"}
+                 "absent_places", "nothing", "ending"}
 
 
 @dataclass(frozen=True)

@@ -195,22 +195,29 @@ class Generator:
         idioms = ph.get("idioms", [])
         if idioms and rnd.random() < (0.15 if "say" not in ph else 0.1):
             idiom = rnd.choice(idioms)
-            for name, v in idiom["set"].items():
-                step[a.param(name).key] = v
-            text = rnd.choice(idiom["say"])
+            text = self._idiom(a, idiom, step)
             if "verbs" in ph:  # a movement idiom may still say a speed
                 text = self._maybe_speed(a, step, [text], exclude=set(idiom["set"]))
             return text, step
         if "say" in ph:
             return self._template_clause(a, step)
         if "verbs" not in ph:
-            idiom = rnd.choice(idioms)
-            for name, v in idiom["set"].items():
-                step[a.param(name).key] = v
-            return rnd.choice(idiom["say"]), step
+            return self._idiom(a, rnd.choice(idioms), step), step
         if ph.get("nouns") and a.one_of and rnd.random() < 0.12:
             return self._noun_clause(a, step)
         return self._verb_clause(a, step)
+
+    def _idiom(self, a: Action, idiom: dict, step: dict) -> str:
+        """A fixed phrase and its values; "{n}" is a count ("spin in a circle three times")."""
+        rnd = self.rnd
+        text = rnd.choice(idiom["say"])
+        n = rnd.randint(2, 5)
+        said = str(n) if rnd.random() < 0.3 else _ONES[n]
+        if n == 2 and "{n} times" in text and rnd.random() < 0.5:
+            text, said = text.replace("{n} times", "twice"), ""
+        for name, v in idiom["set"].items():
+            step[a.param(name).key] = str(v).replace("{n}", str(n))
+        return text.replace("{n}", said)
 
     def _noun_clause(self, a: Action, step: dict) -> tuple[str, dict]:
         """"make a 90-degree turn to the left": the quantity as a modifier, unit singular."""
@@ -299,7 +306,8 @@ class Generator:
                     parts.append(phrase)
             elif a.phrasing.get("manner") and rnd.random() < 0.12:
                 parts.append(rnd.choice(a.phrasing["manner"]))
-        return " ".join(parts)
+        text = " ".join(parts).replace(" ,", ",")
+        return text[2:] if text.startswith(", ") else text
 
     def _elide(self, a: Action, text: str) -> str:
         """The same action again without its verb: "... then backward 1 meter", "... then the office"."""
@@ -339,8 +347,15 @@ class Generator:
                 text = self._elide(a, text)   # "go to the kitchen and then the bedroom"
             clauses.append((text, step))
         if ph.get("outside") and rnd.random() < 0.2:
-            clauses.insert(rnd.randrange(len(clauses) + 1), (self.outside_clause(), None))
-        if len(clauses) == 2 and all(c[1] for c in clauses) and rnd.random() < 0.12 and ph.get("after"):
+            at = rnd.randrange(len(clauses) + 1)
+            text = self.outside_clause()
+            if at and "{absent}" in " ".join(ph["outside"]) and rnd.random() < 0.3 and \
+                    any(p.type == "place" for p in self.onto.action(clauses[at - 1][1]["action"]).params):
+                text = rnd.choice(["to the ", "the "]) + rnd.choice(ph.get("absent_places", ["garage"]))
+            clauses.insert(at, (text, None))   # "go to the office and then to the garden"
+        if clauses and clauses[-1][1] and ph.get("ending") and rnd.random() < 0.1:
+            clauses.append((rnd.choice(ph["ending"]), None))     # "... and stop": no step
+        if len(clauses) == 2 and all(c[1] for c in clauses) and rnd.random() < 0.2 and ph.get("after"):
             text = self._ordered(clauses)
         else:
             text = self._join(clauses)

@@ -64,7 +64,8 @@ def test_coverage_of_actions_words_units_places_and_phrasing(onto, shipped):
             combos = {tuple(st[a.param(n).key] is not None for n in a.one_of) for st in mine}
             assert len(combos) == 2 ** len(a.one_of)
         for idiom in a.phrasing.get("idioms", []):
-            assert any(w.lower() in texts for w in idiom["say"]), idiom
+            pats = [re.escape(w.lower()).replace(r"\{n\}", r"\w+") for w in idiom["say"]]
+            assert any(re.search(p, texts) for p in pats), idiom
     assert sum(1 for s in shipped if not s.steps) > 100                     # [] texts
     assert {len(s.steps) for s in shipped} >= {0, 1, 2, 3, 4, 5}
     for j in onto.phrasing["joiners"]:
