@@ -91,7 +91,10 @@ def lenient_skip(text: str, onto) -> frozenset:
 def run_config(tr, mode: str, row: dict, world, executable) -> dict:
     from rosgpt_local.errors import ModelError
 
-    rec = {"id": row.get("id"), "text": row["text"]}
+    # The evaluation file has no licence: its rows are identified by id (line number), never by text.
+    rec = {"id": row.get("id")}
+    if row.get("source") in ("paper", "own"):
+        rec["text"] = row["text"]
     try:
         t = tr.translate(row["text"], mode=mode)
     except Exception as e:  # noqa: BLE001 - any failure is a scored finding; the run goes on
@@ -127,7 +130,7 @@ def gpt_reference(world, compiled, onto, dev_by_line, executable) -> dict:
         all_recs, dev_recs = [], []
         for line_no, line in enumerate(f.read_text(encoding="utf-8").splitlines(), 1):
             text, cmds, err = parse_gpt_line(line)
-            rec = {"line": line_no, "text": text, "parsed": cmds is not None, "error": err}
+            rec = {"line": line_no, "parsed": cmds is not None, "error": err}   # no text: unlicensed
             if cmds is not None:
                 rec["invented"] = any(isinstance(c, dict) and c.get("action") not in known for c in cmds)
                 try:
@@ -166,6 +169,8 @@ def main(argv=None) -> int:
     ap.add_argument("--stress", type=int, default=None, help="stress-run this many evaluation lines (full: 1000)")
     ap.add_argument("--stress-only", action="store_true",
                     help="only the stress run (writes bench_stress.json; REPORT.md merges it into the full report)")
+    ap.add_argument("--stress-every", type=int, default=1,
+                    help="stress-run every Nth evaluation line (free decoding: every 4N-th)")
     ap.add_argument("--no-llamacpp", action="store_true", help="skip the llama.cpp peer even if installed")
     ap.add_argument("--threads", type=int, default=2)
     args = ap.parse_args(argv)
@@ -179,7 +184,7 @@ def main(argv=None) -> int:
     from rosgpt_local import Translator, load_ontology
     from rosgpt_local.backends.transformers_backend import TransformersBackend
     from rosgpt_local.compiler import compile_ontology
-    from rosgpt_local.registry import resolve_model
+    from rosgpt_local.registry import BASE_MODEL, resolve_model
 
     dev = load_dev()
     if dev.missing:
@@ -192,30 +197,50 @@ def main(argv=None) -> int:
     results: dict = {"kind": kind, "machine": machine(), "dev_rows_total": len(dev), "dev_rows_scored": len(rows),
                      "every": every}
 
+    # Two models side by side: the tuned default (base + LoRA adapter, short prompt, its registry
+    # settings) and the base model with the few-shot prompt, the previous default.
     spec = resolve_model(None)
+    base_spec = resolve_model(BASE_MODEL)
     t0 = time.perf_counter()
-    tf = TransformersBackend(spec, threads=args.threads)
-    results["load_seconds"] = {"transformers": round(time.perf_counter() - t0, 2)}
+    tuned_b = TransformersBackend(spec, threads=args.threads)
+    results["load_seconds"] = {"transformers_tuned": round(time.perf_counter() - t0, 2)}
+    t0 = time.perf_counter()
+    tf = TransformersBackend(base_spec, threads=args.threads)
+    results["load_seconds"]["transformers_base"] = round(time.perf_counter() - t0, 2)
+    from rosgpt_local.registry import _registry
+
+    entry = _registry().get(spec.name, {})
+    results["models"] = {"default": spec.name, "base": base_spec.name, "default_translator": dict(spec.translator),
+                         "recipe": entry.get("recipe"), "adapter": entry.get("adapter"),
+                         "adapter_bytes": os.path.getsize(spec.adapter["path"]) if spec.adapter else None}
+    tuned = Translator(onto, backend=tuned_b)
     few = Translator(onto, backend=tf, few_shot=True)
     zero = Translator(onto, backend=tf, few_shot=False)
     t0 = time.perf_counter()
     few.constraint
-    zero._constraint = few.constraint  # same schema, same tokenizer: the same compiled grammar
     results["load_seconds"]["grammar_index"] = round(time.perf_counter() - t0, 2)
+    for tr in (tuned, zero):
+        tr._constraint = few.constraint  # same schema, same tokenizer: the same compiled grammar
+    d = f"split {'on' if tuned.segment else 'off'}, grounding {'on' if tuned.ground else 'off'}"
     configs = [
-        ("ours constrained, few-shot", few, "constrained"),
-        ("ours free, few-shot", few, "free"),
-        ("ours constrained, zero-shot", zero, "constrained"),
-        ("ours free, zero-shot", zero, "free"),
+        (f"tuned constrained ({d}; default)", tuned, "constrained"),
+        (f"tuned free ({d})", tuned, "free"),
+        ("base constrained, few-shot (previous default)", few, "constrained"),
+        ("base free, few-shot", few, "free"),
+        ("base constrained, zero-shot", zero, "constrained"),
     ]
-    # Free zero-shot rambles to its token budget on almost every clause (~8 s a command, as much
-    # as all other configurations together), so the full run scores it on every 3rd row only;
-    # the report gives every configuration on those rows too.
-    sparse = {"ours free, zero-shot": 3} if args.full else {}
+    # Rows scored by configurations that are not the point of the run, every k-th only (the report
+    # also gives every configuration on exactly those rows), so a full run fits a session.
+    sparse: dict[str, int] = {"tuned free (" + d + ")": 2, "base free, few-shot": 4, "base constrained, zero-shot": 4} \
+        if args.full else {}
     if args.full:
-        raw = Translator(onto, backend=tf, few_shot=True, segment=False, ground=False)
-        raw._constraint = few.constraint
-        configs.append(("ablation: constrained, few-shot, no clause split/grounding", raw, "constrained"))
+        # the deterministic help, re-measured on the tuned model: each switch flipped alone
+        for seg, gr in ((not tuned.segment, tuned.ground), (tuned.segment, not tuned.ground)):
+            v = Translator(onto, backend=tuned_b, segment=seg, ground=gr)
+            v._constraint = few.constraint
+            name = f"tuned constrained, split {'on' if seg else 'off'}, grounding {'on' if gr else 'off'}"
+            configs.append((name, v, "constrained"))
+            sparse[name] = 2
     results["peak_rss_mb_transformers"] = rss_mb()
     if args.stress_only:
         configs = []
@@ -224,7 +249,7 @@ def main(argv=None) -> int:
             from rosgpt_local.backends.llamacpp_backend import LlamaCppBackend
 
             t0 = time.perf_counter()
-            lb = LlamaCppBackend(spec, threads=args.threads)
+            lb = LlamaCppBackend(base_spec, threads=args.threads)   # the base GGUF: it applies no adapter
             results["load_seconds"]["llama.cpp"] = round(time.perf_counter() - t0, 2)
             lfew = Translator(onto, backend=lb, few_shot=True)
             t0 = time.perf_counter()
@@ -239,7 +264,7 @@ def main(argv=None) -> int:
     # One warm-up command per configuration (first-call costs: prompt-prefix cache, allocator) so
     # that the first scored command is not charged for them; the prefix costs are in load_seconds.
     t0 = time.perf_counter()
-    for _, tr, mode in configs or [("", few, "constrained"), ("", few, "free")]:
+    for _, tr, mode in configs or [("", tuned, "constrained"), ("", tuned, "free")]:
         tr.translate("move forward 1 meter", mode=mode)
     results["load_seconds"]["warmup_all_configs"] = round(time.perf_counter() - t0, 2)
     print(f"{kind}: {len(rows)} dev rows x {len(configs)} configurations, interleaved", file=sys.stderr)
@@ -256,10 +281,12 @@ def main(argv=None) -> int:
             print(f"  dev {i}/{len(rows)}  {el:.0f} s elapsed, ~{el / i * (len(rows) - i):.0f} s left", file=sys.stderr)
     results["configs"] = {name: {"summary": summarise(r), "records": r} for name, r in recs.items()}
     results["sparse_configs"] = sparse
-    if sparse:
-        ids = {r["id"] for r in recs[next(iter(sparse))]}
-        results["configs_on_sparse_rows"] = {name: summarise([x for x in r if x["id"] in ids])
-                                             for name, r in recs.items()}
+    # for each sparseness k: every configuration on exactly the rows scored by those every k-th
+    results["configs_on_sparse_rows"] = {}
+    for k in sorted(set(sparse.values())):
+        ids = {r["id"] for r in recs[next(n for n, v in sparse.items() if v == k)]}
+        results["configs_on_sparse_rows"][str(k)] = {name: summarise([x for x in r if x["id"] in ids])
+                                                     for name, r in recs.items() if sparse.get(name, 1) <= k}
     results["config_order"] = [name for name, _, _ in configs]
 
     if not args.stress_only:
@@ -268,12 +295,16 @@ def main(argv=None) -> int:
 
     if stress_n:
         lines = (eval_dir() / EVAL_FILE).read_text(encoding="utf-8").splitlines()[:stress_n]
-        stress = {"ours constrained, few-shot": (few, "constrained"), "ours free, few-shot": (few, "free")}
+        # free decoding on every 4th line: validity rates need no more, and the run fits a session
+        k = args.stress_every
+        stress = {"tuned constrained (default)": (tuned, "constrained", k), "tuned free": (tuned, "free", 4 * k)}
         srecs: dict[str, list] = {k: [] for k in stress}
         t_start = time.perf_counter()
         for i, text in enumerate(lines, 1):
-            for name, (tr, mode) in stress.items():
-                srecs[name].append(run_config(tr, mode, {"id": f"line-{i}", "text": text}, world, executable))
+            for name, (tr, mode, every_n) in stress.items():
+                if (i - 1) % every_n == 0:
+                    row = {"id": f"line-{i}", "text": text, "source": "rosgpt_eval"}
+                    srecs[name].append(run_config(tr, mode, row, world, executable))
             if i % 50 == 0:
                 el = time.perf_counter() - t_start
                 print(f"  stress {i}/{len(lines)}  {el:.0f} s elapsed, ~{el / i * (len(lines) - i):.0f} s left",
@@ -283,6 +314,7 @@ def main(argv=None) -> int:
                                     "failures": [x for x in r if not x["executable"]][:60]}
                              for name, r in srecs.items()}
         results["stress_lines"] = len(lines)
+        results["stress_every"] = {name: e for name, (_, _, e) in stress.items()}
     results["peak_rss_mb_all"] = rss_mb()
     results["cold_start_seconds"] = cold_start()
     out = HERE / "results" / f"bench_{kind}.json"

@@ -21,18 +21,27 @@ def _rec(id_, exact, valid=True, status="valid", lat=1000.0, cmds=None):
 def test_report_has_every_configuration_machine_and_plots(tmp_path):
     a = [_rec("own-001", True, cmds=[M(0.5)]), _rec("own-019", False, cmds=[R(90)])]
     b = [_rec("own-001", False, False, "invented_action", 800.0), _rec("own-019", False, False, "invalid_json", 900.0)]
+    ev = _rec("eval-0036", False, cmds=[M(1)])
+    del ev["text"]                       # evaluation rows carry no text (the file has no licence)
+    a.append(ev)
     results = {
         "kind": "test", "dev_rows_total": 228, "dev_rows_scored": 2, "every": 1,
         "machine": {"cpus": 2, "cpu": "test cpu", "machine": "x86_64", "python": "3.11", "torch_threads": 2,
                     "versions": {"torch": "2.13.0"}, "date": "today"},
         "load_seconds": {"transformers": 1.0}, "cold_start_seconds": 5.0, "peak_rss_mb_transformers": 400,
         "peak_rss_mb_all": 500, "config_order": ["A constrained", "B free"],
+        "models": {"default": "tuned", "recipe": {"samples": 4000, "steps": 500, "train_seconds": 2587,
+                                                  "settings": {"rank": 16}, "command": "rosgpt-local train"},
+                   "adapter_bytes": 9823672},
         "configs": {"A constrained": {"summary": summarise(a), "records": a},
                     "B free": {"summary": summarise(b), "records": b}},
     }
     out = write_report(results, tmp_path / "REPORT.md")
     text = out.read_text()
-    assert "| A constrained | 2 | 100.0 | 100.0 | 0.0 | 50.0 |" in text
+    assert "| A constrained | 3 | 100.0 | 100.0 | 0.0 | 33.3 |" in text
+    assert "| eval-0036 | (evaluation line 36) |" in text and "text of eval" not in text
+    assert "| gold has move | 33.3 (3) |" in text          # exact by action: own-001 right, 2 wrong
+    assert "4000 generated samples" in text and "43.1 min" in text and "9.8 MB" in text
     assert "| B free | 2 | 50.0 | 0.0 | 50.0 | 0.0 |" in text
     assert "torch.get_num_threads()` = 2" in text and "test cpu" in text
     assert "not valid (invented_action): 1" in text and "| own-019 |" in text
