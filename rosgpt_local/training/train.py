@@ -246,7 +246,8 @@ def install(run: Path, name: str) -> list[Path]:
         "generation": base.get("generation", {}),
         "adapter": {"file": f"adapters/{name}.safetensors", "sha256": sha256_file(dst),
                     "r": recipe["rank"], "lora_alpha": recipe["alpha"], "merge": "once at load"},
-        "translator": {"prompt": "short", "few_shot": False},
+        # Whole sentences, no grounding: measured best for a tuned model (benchmarks/REPORT.md)
+        "translator": {"prompt": "short", "few_shot": False, "segment": False, "ground": False},
         "recipe": {k: log[k] for k in ("samples", "steps", "train_tokens", "answer_tokens", "train_seconds",
                                        "final_loss_mean20", "torch_threads", "data_sha256") if k in log}
                   | {"settings": recipe, "command": "rosgpt-local train --out RUN " + " ".join(

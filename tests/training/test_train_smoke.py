@@ -51,7 +51,8 @@ def test_installed_entry_resolves_and_merges(run, tmp_path, monkeypatch, tiny_mo
     entry = (tmp_path / "tiny-tuned.yaml").read_text()
     assert "sha256" in entry and "rosgpt-local train" in entry
     spec = registry.resolve_model("tiny-tuned")
-    assert spec.adapter and spec.translator == {"prompt": "short", "few_shot": False}
+    assert spec.adapter and spec.translator == {"prompt": "short", "few_shot": False, "segment": False,
+                                                "ground": False}
     tuned = TransformersBackend(spec)
     base = TransformersBackend(registry.resolve_model(str(tiny_model_dir)))
     ids = torch.tensor([[1, 2, 3, 4]])
