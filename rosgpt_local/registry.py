@@ -23,7 +23,7 @@ from .errors import ModelNotFoundError
 __all__ = ["ModelSpec", "resolve_model", "registry_names", "MODELS_DIR", "DEFAULT_MODEL", "BASE_MODEL"]
 
 MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
-DEFAULT_MODEL = "smollm2-135m-instruct"
+DEFAULT_MODEL = "smollm2-135m-rosgpt"
 BASE_MODEL = "smollm2-135m-instruct"
 TRANSLATOR_KEYS = {"prompt", "few_shot", "segment", "ground"}
 

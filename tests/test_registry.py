@@ -4,9 +4,24 @@ from rosgpt_local import ModelNotFoundError
 from rosgpt_local.registry import resolve_model
 
 
-def test_default_model_resolves_to_installed_gguf():
+def test_default_model_resolves_to_installed_gguf_and_shipped_adapter():
+    from rosgpt_local.training.lora import sha256_file
+
     spec = resolve_model()
     assert spec.gguf_file == "SmolLM2-135M-Instruct.Q4_1.gguf" and spec.origin == "registry"
+    assert spec.name == "smollm2-135m-rosgpt" and spec.translator["prompt"] == "short"
+    assert sha256_file(spec.adapter["path"]) == spec.adapter["sha256"]   # the file in git is the one trained
+    base = resolve_model("smollm2-135m-instruct")
+    assert base.adapter is None and base.path == spec.path
+
+
+def test_missing_adapter_says_where_it_ships(tmp_path, monkeypatch):
+    from rosgpt_local import registry
+
+    (tmp_path / "m.yaml").write_text("name: m\nsource: {path: %s}\nadapter: {file: adapters/none.safetensors}\n" % tmp_path)
+    monkeypatch.setattr(registry, "MODELS_DIR", tmp_path)
+    with pytest.raises(ModelNotFoundError, match="adapter file .*none.safetensors is missing"):
+        resolve_model("m")
 
 
 def test_unknown_model_says_how_to_install():

@@ -1,7 +1,8 @@
-"""The real default model (SmolLM2-135M-Instruct) on the ROSGPT paper's example commands.
+"""The shipped default model (SmolLM2-135M-Instruct + the LoRA adapter in models/) on the ROSGPT
+paper's example commands.
 
-Asserts what the grammar guarantees (every constrained reply is valid, 'make pizza' is dropped);
-*reports* accuracy, which is a measurement, not a pass/fail property (see benchmarks/)."""
+Asserts what the grammar guarantees (every constrained reply is valid and executable) and what the
+paper's headline example must give; accuracy over many commands is a measurement (benchmarks/)."""
 
 import pytest
 
@@ -39,17 +40,32 @@ def test_paper_commands_constrained_always_valid(real):
 
 
 @pytest.mark.slow
-def test_pizza_example_is_rotate_only(real):
-    r = real.translate(PAPER[5])
-    assert [c["action"] for c in r.commands] == ["rotate"]
-    p = r.commands[0]["params"]
-    print(p)
+def test_default_is_the_tuned_model(real):
+    assert real.backend.spec.name == "smollm2-135m-rosgpt" and real.backend.spec.adapter
+    assert real.prompt == "short" and not real.few_shot
 
 
 @pytest.mark.slow
-def test_free_mode_is_classified(real):
-    from rosgpt_local.parsing import STATUSES
+def test_pizza_example_is_exactly_the_rotate(real):
+    r = real.translate(PAPER[5])
+    assert r.commands == [{"action": "rotate", "params": {"is_clockwise": True, "angle": 60,
+                                                           "angular_velocity": 10, "unit": "degrees"}}]
+
+
+@pytest.mark.slow
+def test_free_mode_status_agrees_with_the_grammar(real):
+    """Free replies are classified by parsing them; check that against the grammar directly."""
+    from pydantic import ValidationError
+
+    from rosgpt_local.parsing import _first_json
 
     for text in PAPER[:5]:
         r = real.translate(text, mode="free")
-        assert r.status in STATUSES
+        grammatical = True
+        for raw in r.raw:   # one reply per clause
+            try:
+                value = _first_json(raw)
+                real.compiled.validate_decoded(value if isinstance(value, list) else [value])
+            except (ValueError, ValidationError):
+                grammatical = False
+        assert (r.status == "valid") == grammatical, (text, r.raw, r.status)

@@ -1,6 +1,6 @@
 """The REST server: ROSGPT's ``POST /rosgpt`` done right, a small JSON API, and the web page.
 
-    app = create_app(ServerConfig(model="smollm2-135m-instruct"))   # uvicorn.run(app, ...)
+    app = create_app(ServerConfig(model="smollm2-135m-rosgpt"))   # uvicorn.run(app, ...)
 
 Endpoints (OpenAPI docs at /docs):
 
