@@ -224,7 +224,8 @@ def write_report(results: dict, path: Path | None = None) -> Path:
         sparse_rows = {str(max(results["sparse_configs"].values())): sparse_rows}   # results of older runs
     for k, rows in sparse_rows.items():
         sp = ", ".join(n for n, kk in results["sparse_configs"].items() if str(kk) == k)
-        L += ["", f"Scored on every {k}th row only, to keep the run within a session: {sp}. Every configuration "
+        nth = {"2": "2nd", "3": "3rd"}.get(k, f"{k}th")
+        L += ["", f"Scored on every {nth} row only, to keep the run within a session: {sp}. Every configuration "
               f"on exactly those rows (1, {1 + int(k)}, {1 + 2 * int(k)}, ...):", ""]
         L += _table(list(rows.items()))
     L += ["", "Columns: *JSON parse*: a JSON value could be read from the reply; *schema-valid*: the reply "
@@ -251,7 +252,10 @@ def write_report(results: dict, path: Path | None = None) -> Path:
         L += _table(ours)
         L += [""]
     if "stress" in results:
-        L += [f"## Stress run: {results['stress_lines']} ground-robot commands of the ROSGPT evaluation", "",
+        ks = results.get("stress_every") or {}
+        sub = (f" (scored: every {min(ks.values())}th line constrained, every {max(ks.values())}th free, to fit a "
+               "session; `make bench-full` scores every line)") if ks and min(ks.values()) > 1 else ""
+        L += [f"## Stress run: the {results['stress_lines']} ground-robot commands of the ROSGPT evaluation{sub}", "",
               "Unlabelled, so no accuracy; constrained and free interleaved line by line."
               + (f" Run as its own process (`--stress-only`) on {results['stress_machine']['date']}, same machine, "
                  f"torch threads {results['stress_machine']['torch_threads']}." if "stress_machine" in results else ""), ""]

@@ -24,7 +24,7 @@ from pathlib import Path
 from ..errors import InputError
 from .data import Sample, generate
 
-__all__ = ["Recipe", "train", "encode"]
+__all__ = ["Recipe", "train", "encode", "install", "data_jsonl"]
 
 
 @dataclass(frozen=True)
@@ -58,6 +58,11 @@ def encode(backend, onto, sample: Sample) -> tuple[list[int], int]:
     end = tok.convert_tokens_to_ids("<|im_end|>")
     end = end if isinstance(end, int) and end >= 0 else tok.eos_token_id
     return prefix + suffix + answer + [end], len(prefix) + len(suffix)
+
+
+def data_jsonl(samples: list[Sample]) -> str:
+    """The training set as JSONL; its sha256 is recorded in the log and the registry entry."""
+    return "".join(json.dumps({"text": s.text, "steps": list(s.steps)}, ensure_ascii=False) + "\n" for s in samples)
 
 
 def _batches(lengths: list[int], batch: int, epochs: int, seed: int) -> list[list[int]]:
@@ -122,7 +127,7 @@ def train(recipe: Recipe, out: Path, exclude=(), resume: bool = False, progress:
     t0 = time.perf_counter()
     samples = generate(onto, recipe.samples, recipe.seed, exclude)
     gen_seconds = time.perf_counter() - t0
-    data = "".join(json.dumps({"text": s.text, "steps": list(s.steps)}, ensure_ascii=False) + "\n" for s in samples)
+    data = data_jsonl(samples)
     (out / "data.jsonl").write_text(data, encoding="utf-8")   # what was trained on, for reading
     data_sha = hashlib.sha256(data.encode("utf-8")).hexdigest()
     backend = TransformersBackend(resolve_model(recipe.base), threads=recipe.threads)

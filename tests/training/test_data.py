@@ -86,6 +86,17 @@ def test_targets_write_digits_and_canonical_words(onto, shipped):
                 assert st["place"] in onto.world.place_names
 
 
+def test_shipped_adapter_was_trained_on_exactly_this_data(shipped):
+    """The registry entry records the sha256 of its training set: the repository regenerates it."""
+    import hashlib
+
+    from rosgpt_local.registry import DEFAULT_MODEL, _registry
+    from rosgpt_local.training.train import data_jsonl
+
+    want = _registry()[DEFAULT_MODEL]["recipe"]["data_sha256"]
+    assert hashlib.sha256(data_jsonl(shipped).encode("utf-8")).hexdigest() == want
+
+
 def test_same_seed_same_data_other_seed_other_data(onto):
     a, b, c = generate(onto, 300, 5), generate(onto, 300, 5), generate(onto, 300, 6)
     assert a == b and a != c
