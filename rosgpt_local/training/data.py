@@ -280,7 +280,8 @@ class Generator:
             value = rnd.random() < 0.5
             parts.append(self._say_bool(a, p, value))
             step[p.key] = self._canonical(p, value)
-        rnd.shuffle(parts) if rnd.random() < 0.35 else None
+        if rnd.random() < 0.35:
+            rnd.shuffle(parts)
         return self._maybe_speed(a, step, [verb] + parts, exclude=set(a.one_of), quantities=quantities), step
 
     def _say_quantity(self, a: Action, name: str, step: dict, stated: list[str]) -> str:
