@@ -62,7 +62,8 @@ actions:
         distance:
           typical: [0.2, 12]          # in the base unit (meters)
           say: ["{q}", "{q}", "{q}", "for {q}", "by {q}", "a distance of {q}", ", covering {q}",
-                "a total of {q}"]
+                "a total of {q}",
+                ", going {q}", ", traveling {q}", "for a distance of {q}"]
         duration:
           typical: [1, 60]
           say: ["for {q}", "for {q}", "during {q}", "for a duration of {q}", "{q}", "for a period of {q}",
@@ -134,19 +135,25 @@ actions:
                 ", keeping a rate of {q}", "at a constant {q}"]
       value_verbs:
         is_clockwise:
-          "true": [make a right turn, take a right, hang a right, turn rightwards]
-          "false": [make a left turn, take a left, hang a left, turn leftwards]
+          "true": [make a right turn, take a right, hang a right, turn rightwards, take a right turn]
+          "false": [make a left turn, take a left, hang a left, turn leftwards, take a left turn]
       nouns: ["make a {q} turn", "do a {q} rotation", "perform a {q} turn", "execute a {q} rotation",
-              "make a {q} rotation", "do a {q} spin"]      # the first one_of quantity, said as "90-degree"
+              "make a {q} rotation", "do a {q} spin",
+              "carry out a {q} spin", "conduct a {q} maneuver", "complete a {q} turn", "do a {q} maneuver",
+              "perform a {q} rotation", "execute a {q} turn"]      # the first one_of quantity, said as "90-degree"
       manner: [slowly, quickly, carefully, in place, on the spot]
       idioms:                          # whole phrases that mean fixed values
-        - say: [turn around, do a u-turn, make a u-turn, about-face, face the other way, turn back]
+        - say: [turn around, do a u-turn, make a u-turn, about-face, face the other way, turn back,
+                perform a U-turn, execute a U-turn, do a one-eighty, turn yourself around, spin around]
           set: {angle: "180 degrees"}
+          then:                        # after turning around, "the opposite direction" is forward
+            move: {is_forward: {"true": [in the opposite direction, the other way, back the way you came,
+                                         in the other direction, the opposite way]}}
         - say: [do a full circle, make a complete turn, do a full rotation, turn all the way around,
                 spin in a full circle, do a complete revolution, make one full turn]
           set: {angle: "360 degrees"}
         - say: ["spin in a circle {n} times", "do {n} full circles", "make {n} complete turns",
-                "rotate all the way around {n} times", "turn a full circle {n} times", "do a full rotation {n} times",
+                "rotate all the way around {n} times", "turn a full circle {n} times", "rotate in a full circle {n} times", "do a full rotation {n} times",
                 "go around in circles {n} times", "complete {n} full revolutions"]
           set: {angle: "{n} circles"}         # {n}: a count, said as "three", "3" or "twice"
 
@@ -164,7 +171,9 @@ actions:
             "return to {location}", "go back to {location}", "come to {location}",
             "I need you in {location}", "take me to {location}", "find your way to {location}",
             "drive over to {location}", "roll over to {location}", "head over to {location}",
-            "bring yourself to {location}", "get yourself to {location}", "come back to {location}"]
+            "bring yourself to {location}", "get yourself to {location}", "come back to {location}",
+            "I want you in {location}", "I'd like you in {location}", "be in {location}",
+            "get over to {location}", "I need you to be in {location}"]
       place: ["the {name}", "the {name}", "the {name}", "{name}"]   # how a place word is said
       no_article: [home, base]                                      # "go home", not "go to the home"
       idioms:
@@ -186,7 +195,10 @@ phrasing:
   arrived: [". Once you are there, ", ", and once you are there ", ". When you get there, ",
             ", then when you arrive ", ". When you reach {place}, "]    # after a place step
   ending: [stop, stop there, come to a stop, halt, stay there, stand still, stop moving, wait there,
-           come to a complete stop, hold still, remain there, freeze in place, stay put, then rest]
+           come to a complete stop, hold still, remain there, freeze in place, stay put, rest,
+           bring yourself to a stop, come to a halt, come to a sudden halt, come to a standstill,
+           bring yourself to a halt, come to a full stop, stop right there, stop immediately,
+           bring yourself to a quick stop, come to rest]
   after: ["after you {a}, {b}", "{b} after you {a}", "once you {a}, {b}",
           "before you {b}, {a}", "{a} before you {b}", "after {a_ing}, {b}", "{b} after {a_ing}"]
   outside:                              # parts no action covers: dropped, the rest keeps its order
@@ -234,6 +246,18 @@ phrasing:
     - follow a curved path
     - move in a wavy line for 4 seconds
     - float upward 3 feet
+    - launch a small drone
+    - release the drone on your back
+    - deploy a drone behind you
+    - let a drone fly off your back
+    - open the release hatch
+    - drop the package behind you
+    - beep twice
+    - honk your horn
+    - flash your lights three times
+    - sound the alarm
+    - beep three times
+    - whistle twice
     - go to the {absent}
     - visit the {absent}
   absent_places: [garage, garden, attic, basement, balcony, backyard, laundry room, hallway, pantry, patio]

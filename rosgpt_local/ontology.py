@@ -272,15 +272,34 @@ def _parse_action_phrasing(src: str, where: str, d: Any, ps: tuple[Param, ...]) 
     idioms = []
     for i, idiom in enumerate(d.get("idioms") or []):
         w = f"{where}.idioms[{i}]"
-        if not isinstance(idiom, dict) or set(idiom) != {"say", "set"} or not isinstance(idiom["set"], dict):
-            _fail(src, w, "expected {say: [...], set: {param: value}}")
+        if not isinstance(idiom, dict) or not {"say", "set"} <= set(idiom) <= {"say", "set", "then"} \
+                or not isinstance(idiom["set"], dict):
+            _fail(src, w, "expected {say: [...], set: {param: value}, then: {action: {param: words}}}")
         for name in idiom["set"]:
             if name not in by_name:
                 _fail(src, f"{w}.set.{name}", "not a parameter of this action")
-        idioms.append({"say": _strings(src, f"{w}.say", idiom["say"]), "set": dict(idiom["set"])})
+        parsed = {"say": _strings(src, f"{w}.say", idiom["say"]), "set": dict(idiom["set"])}
+        then = idiom.get("then")
+        if then is not None:   # words the *next* step may use ("turn around and go the other way")
+            if not isinstance(then, dict) or not all(isinstance(v, dict) for v in then.values()):
+                _fail(src, f"{w}.then", "expected {action: {bool param: {\"true\": [...], \"false\": [...]}}}")
+            parsed["then"] = dict(then)   # checked against the other actions in _check_then
+        idioms.append(parsed)
     if idioms:
         out["idioms"] = idioms
     return out
+
+
+def _check_then(src: str, acts: tuple[Action, ...]) -> None:
+    """An idiom's ``then`` names another action and its bool words: parsed once all actions are."""
+    by_name = {a.name: a for a in acts}
+    for a in acts:
+        for i, idiom in enumerate(a.phrasing.get("idioms", [])):
+            for other, words in idiom.get("then", {}).items():
+                w = f"actions.{a.name}.phrasing.idioms[{i}].then.{other}"
+                if other not in by_name:
+                    _fail(src, w, f"no such action; known: {sorted(by_name)}")
+                idiom["then"][other] = _bool_lists(src, w, words, by_name[other].params, {"true", "false"})
 
 
 def _parse_top_phrasing(src: str, d: Any) -> dict:
@@ -341,6 +360,7 @@ def load_ontology(path: str | Path | None = None) -> Ontology:
         _fail(src, "instructions", "expected a list of strings")
     onto = Ontology(name, str(data.get("description", "")), acts, world, max_steps, tuple(examples),
                     tuple(instructions), src, _parse_top_phrasing(src, data.get("phrasing") or {}))
+    _check_then(src, acts)
     # Examples must be valid in the decoding grammar: a stale example would teach the model
     # a format the grammar then forbids.
     from .compiler import compile_ontology

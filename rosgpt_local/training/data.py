@@ -131,6 +131,9 @@ class Generator:
         self.ph = onto.phrasing
         self.world = onto.world
         self.actions = [a for a in onto.actions if a.phrasing]
+        # an idiom's ``then`` words for the step after it ("turn around and go the other way")
+        self._then: dict = {}
+        self._said_then: dict = {}
         if not self.actions:
             raise OntologyError(f"{onto.source}: no action has a phrasing section; the generator needs "
                                 "at least one (README 'Ontology files')")
@@ -217,6 +220,7 @@ class Generator:
             text, said = text.replace("{n} times", "twice"), ""
         for name, v in idiom["set"].items():
             step[a.param(name).key] = str(v).replace("{n}", str(n))
+        self._said_then = idiom.get("then", {})
         return text.replace("{n}", said)
 
     def _noun_clause(self, a: Action, step: dict) -> tuple[str, dict]:
@@ -256,7 +260,12 @@ class Generator:
                 value = rnd.choice(sorted(vv))
                 verb, step[p.key] = rnd.choice(vv[value]), self._canonical(p, value)
         verb = verb or rnd.choice(ph["verbs"])
+        context = self._then.get(a.name, {})
         for p in bools:
+            if step[p.key] is None and p.name in context and rnd.random() < 0.7:
+                value = rnd.choice(sorted(context[p.name]))   # "... and move the other way"
+                parts.append(rnd.choice(context[p.name][value]))
+                step[p.key] = self._canonical(p, value)
             if step[p.key] is None and rnd.random() < 0.75:
                 value = rnd.random() < 0.5
                 parts.append(self._say_bool(a, p, value))
@@ -323,8 +332,18 @@ class Generator:
 
     # ---- sentences ----
     def outside_clause(self) -> str:
-        text = self.rnd.choice(self.ph["outside"])
-        return text.replace("{absent}", self.rnd.choice(self.ph.get("absent_places", ["garage"])))
+        rnd = self.rnd
+        absent = rnd.choice(self.ph.get("absent_places", ["garage"]))
+        placed = [a for a in self.actions if "say" in a.phrasing and self.ph.get("absent_places")]
+        if placed and rnd.random() < 0.25:   # any way of saying "go to" a place the world lacks
+            a = rnd.choice(placed)
+            text = rnd.choice(a.phrasing["say"])
+            for p in a.params:
+                if p.type == "place":
+                    text = text.replace("{" + p.name + "}", "the " + absent)
+            if "{" not in text:
+                return text
+        return rnd.choice(self.ph["outside"]).replace("{absent}", absent)
 
     def sample(self) -> Sample:
         rnd, ph = self.rnd, self.ph
@@ -338,15 +357,22 @@ class Generator:
         actions = self.actions
         weights = [1.0 if "say" not in a.phrasing else 0.75 for a in actions]
         clauses: list[tuple[str, dict | None]] = []
-        for _ in range(n):
-            a = rnd.choices(actions, weights)[0]
+        self._said_then = {}
+        i = 0
+        while i < n:
+            i += 1
+            self._then, self._said_then = self._said_then, {}
+            likely = [x for x in actions if x.name in self._then]
+            a = rnd.choice(likely) if likely and rnd.random() < 0.6 else rnd.choices(actions, weights)[0]
             text, step = self.step_clause(a)
             if clauses and clauses[-1][1] == step and "say" in a.phrasing:
                 continue  # "go to the kitchen, then go to the kitchen": collapsed anyway
             prev = clauses[-1][1] if clauses else None
-            if prev and prev["action"] == a.name and rnd.random() < 0.2:
+            if prev and prev["action"] == a.name and rnd.random() < (0.4 if "say" in a.phrasing else 0.2):
                 text = self._elide(a, text)   # "go to the kitchen and then the bedroom"
             clauses.append((text, step))
+            if i == n and self._said_then and n < self.onto.max_steps and rnd.random() < 0.6:
+                n += 1   # an idiom whose next step has its own words: show them more often
         if ph.get("outside") and rnd.random() < 0.2:
             at = rnd.randrange(len(clauses) + 1)
             text = self.outside_clause()
@@ -354,9 +380,15 @@ class Generator:
                     any(p.type == "place" for p in self.onto.action(clauses[at - 1][1]["action"]).params):
                 text = rnd.choice(["to the ", "the "]) + rnd.choice(ph.get("absent_places", ["garage"]))
             clauses.insert(at, (text, None))   # "go to the office and then to the garden"
-        if clauses and clauses[-1][1] and ph.get("ending") and rnd.random() < 0.1:
-            clauses.append((rnd.choice(ph["ending"]), None))     # "... and stop": no step
-        if len(clauses) == 2 and all(c[1] for c in clauses) and rnd.random() < 0.2 and ph.get("after"):
+        if clauses and clauses[-1][1] and ph.get("ending") and rnd.random() < 0.15:
+            end = rnd.choice(ph["ending"])
+            if rnd.random() < 0.3:   # "... three times before coming to a halt"
+                words = end.split(" ", 1)
+                text, step = clauses[-1]
+                clauses[-1] = (f"{text} before {' '.join([_gerund(words[0])] + words[1:])}", step)
+            else:
+                clauses.append((end, None))     # "... and stop": no step
+        if len(clauses) == 2 and all(c[1] for c in clauses) and rnd.random() < 0.25 and ph.get("after"):
             text = self._ordered(clauses)
         else:
             text = self._join(clauses)

@@ -31,7 +31,7 @@ __all__ = ["Recipe", "train", "encode", "install", "data_jsonl"]
 class Recipe:
     base: str = "smollm2-135m-instruct"   # registry.BASE_MODEL
     ontology: str | None = None        # default: grammars/ground_robot.yaml
-    samples: int = 4000
+    samples: int = 5000
     seed: int = 0
     epochs: int = 1
     batch: int = 8
