@@ -52,7 +52,7 @@ ros-setup: setup system-deps
 	$(ROS_VENV)/bin/python -c 'import rospy, torch, rosgpt_local; print("ROS python ready:", rospy.__file__)'
 
 test: setup system-deps ros-setup
-	ROSGPT_REQUIRE_BROWSER=1 ROSGPT_REQUIRE_ROS=1 $(BIN)/python -m pytest -q
+	ROSGPT_REQUIRE_BROWSER=1 ROSGPT_REQUIRE_ROS=1 ROSGPT_REQUIRE_EVAL=1 $(BIN)/python -m pytest -q
 
 test-fast: setup
 	$(BIN)/python -m pytest -q -m "not slow"

@@ -340,14 +340,18 @@ class _Rows(list):
 
 
 def check(all_rows: list[dict]) -> list[str]:
-    """Problems with the dev set: invalid gold lists, rows that are few-shot examples."""
+    """Problems with the dev set: invalid gold lists; rows of which the text, or one clause as the
+    translator splits it, is a few-shot example (compared by ``leak_key``: case, punctuation and
+    number words folded, so "Move forward three meters" is the example "Move forward 3 meters")."""
     sys.path.insert(0, str(ROOT))
     from rosgpt_local import load_ontology
+    from rosgpt_local.clauses import split_clauses
     from rosgpt_local.compiler import compile_ontology
+    from rosgpt_local.training.heldout import leak_key
 
     onto = load_ontology(None)
     compiled = compile_ontology(onto)
-    examples = {_norm(e.text) for e in onto.examples}
+    examples = {leak_key(e.text): e.text for e in onto.examples}
     problems = []
     for r in all_rows:
         for g in [r["gold"], *r.get("also_accept", [])]:
@@ -355,8 +359,10 @@ def check(all_rows: list[dict]) -> list[str]:
                 compiled.validate_wire(g)
             except Exception as e:  # noqa: BLE001 - report every bad row, not the first
                 problems.append(f"{r['id']}: gold is not valid wire format: {e}")
-        if _norm(r["text"]) in examples:
-            problems.append(f"{r['id']}: {r['text']!r} is a few-shot example; it must not be scored")
+        for part in dict.fromkeys([r["text"], *split_clauses(r["text"])]):
+            if leak_key(part) in examples:
+                problems.append(f"{r['id']}: {part!r} (of {r['text']!r}) is the few-shot example "
+                                f"{examples[leak_key(part)]!r}; it must not be scored")
     return problems
 
 

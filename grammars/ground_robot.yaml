@@ -303,13 +303,13 @@ phrasing:
 # Few-shot examples, written in the decoding format (what the model writes). They are validated
 # against the compiled grammar when the ontology loads, and are never scored (benchmarks/README).
 examples:
-  - text: "Go to the office"
+  - text: "Drive over to the office"
     steps:
       - {action: go_to_goal, place: office}
-  - text: "Move forward 3 meters"
+  - text: "Roll forward 2.5 meters"
     steps:
-      - {action: move, direction: forward, distance: "3 meters", duration: null, speed: null}
-  - text: "turn right"
+      - {action: move, direction: forward, distance: "2.5 meters", duration: null, speed: null}
+  - text: "pivot to the right"
     steps:
       - {action: rotate, direction: right, angle: null, duration: null, speed: null}
   - text: "take a photo"
@@ -328,6 +328,6 @@ examples:
   - text: "rotate left for three seconds"
     steps:
       - {action: rotate, direction: left, angle: null, duration: "three seconds", speed: null}
-  - text: "head to the bedroom"
+  - text: "navigate to the bedroom, please"
     steps:
       - {action: go_to_goal, place: bedroom}

@@ -5,11 +5,26 @@ path and the real grammar over a real 49k vocabulary are exercised without any d
 from __future__ import annotations
 
 import importlib.util
+import os
 from pathlib import Path
 
 import pytest
 
 REPO = Path(__file__).resolve().parent.parent
+
+
+def need_eval_data() -> Path:
+    """ROSGPT's evaluation folder (``../shared/data/rosgpt_eval``), or a skip where it is absent;
+    a failure instead when ROSGPT_REQUIRE_EVAL is set (CI has the data: missing there is a fault)."""
+    from rosgpt_local.training.heldout import EVAL_COMMAND_FILES, eval_dir
+
+    d = eval_dir()
+    if all((d / f).is_file() for f in EVAL_COMMAND_FILES):
+        return d
+    msg = f"ROSGPT evaluation data not found in {d} (set ROSGPT_EVAL_DIR)"
+    if os.environ.get("ROSGPT_REQUIRE_EVAL"):
+        pytest.fail(msg)
+    pytest.skip(msg)
 
 
 @pytest.fixture(scope="session")

@@ -453,9 +453,12 @@ def _gerund(verb: str) -> str:
 
 def generate(onto: Ontology, n: int, seed: int = 0, exclude=()) -> list[Sample]:
     """``n`` distinct samples, each valid in the decode grammar and convertible to the wire
-    format; texts whose normalised form is in ``exclude`` (held-out data) are never produced."""
+    format; a text equal to one in ``exclude`` (held-out data) after ``heldout.leak_key`` (case,
+    punctuation, number words folded) is never produced."""
+    from .heldout import leak_key
+
     gen = Generator(onto, seed)
-    banned = {normalise(t) for t in exclude}
+    banned = {leak_key(t) for t in exclude}
     seen: set[str] = set()
     out: list[Sample] = []
     attempts = 0
@@ -465,7 +468,7 @@ def generate(onto: Ontology, n: int, seed: int = 0, exclude=()) -> list[Sample]:
             raise RuntimeError(f"could only generate {len(out)} distinct samples of {n}; the phrasing is too small")
         s = gen.sample()
         key = normalise(s.text)
-        if not key or key in banned or key in seen or len(s.steps) > onto.max_steps:
+        if not key or key in seen or len(s.steps) > onto.max_steps or leak_key(s.text) in banned:
             continue
         gen.compiled.validate_decoded(list(s.steps))   # the grammar the model will be held to
         to_wire(onto, list(s.steps))                    # and what the robot then receives

@@ -10,14 +10,36 @@ from __future__ import annotations
 
 import json
 import os
+import re
 from pathlib import Path
 
 from ..errors import InputError
+from ..units import NUMBER_WORDS, spoken_to_digits
 
-__all__ = ["eval_dir", "heldout_texts", "REPO_ROOT", "EVAL_COMMAND_FILES"]
+__all__ = ["eval_dir", "heldout_texts", "leak_key", "REPO_ROOT", "EVAL_COMMAND_FILES"]
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 EVAL_COMMAND_FILES = ("ground_robot_commands.txt", "uav_commands.txt", "robotic_arm_commands.txt")
+
+
+def leak_key(text: str) -> str:
+    """The form two texts are compared in when one must not leak into the other: case,
+    punctuation and whitespace folded, number words as digits ("Move forward three meters." and
+    "move forward 3 meters" are one text). The training data, the few-shot examples and the dev
+    set's clauses are all checked with this one rule.
+
+        >>> leak_key("Move  forward three meters, then turn LEFT!")
+        'move forward 3 meters then turn left'
+    """
+    words = re.sub(r"[^\w\s.]|[.](?!\d)", " ", spoken_to_digits(text).lower()).split()
+    return " ".join(_digits(w) for w in words)
+
+
+def _digits(word: str) -> str:
+    v = NUMBER_WORDS.get(word)
+    if v is None or word in ("a", "an"):
+        return word
+    return str(int(v)) if v == int(v) else str(v)
 
 
 def eval_dir() -> Path:

@@ -7,7 +7,7 @@ import sys
 
 import pytest
 
-from tests.conftest import REPO
+from tests.conftest import REPO, need_eval_data
 
 sys.path.insert(0, str(REPO / "benchmarks"))
 import devset  # noqa: E402
@@ -44,14 +44,21 @@ def test_every_gold_is_wire_valid_and_no_example_is_scored(jsonl_rows):
     for r in jsonl_rows:
         r.setdefault("text", f"line {r.get('line')}")  # texts of evaluation rows are not needed here
     assert devset.check(jsonl_rows) == []
-    bad = dict(jsonl_rows[0], text="Go to the office")  # a few-shot example of the ontology
-    assert any("few-shot example" in p for p in devset.check([bad]))
+    from rosgpt_local import load_ontology
+
+    office, meters = (e.text for e in load_ontology().examples[:2])   # the ontology's own examples
+    assert (office, meters) == ("Drive over to the office", "Roll forward 2.5 meters")
+    for text in (office, f"go home and then {office.upper()}!", "Turn left, roll forward two point five meters"):
+        bad = dict(jsonl_rows[0], text=text)   # the example whole, as one clause, with number words
+        assert any("few-shot example" in p for p in devset.check([bad])), text
+    near = dict(jsonl_rows[0], text="Roll forward 2.5 meters quickly")   # a clause that is not an example
+    assert devset.check([near]) == []
     broken = dict(jsonl_rows[0], gold=[{"action": "move", "params": {"distance": "far"}}])
     assert any("not valid wire format" in p for p in devset.check([broken]))
 
 
-@pytest.mark.skipif(not (devset.eval_dir() / devset.EVAL_FILE).exists(), reason="ROSGPT evaluation data not present")
 def test_jsonl_is_generated_from_the_labels_and_hashes_match():
+    need_eval_data()
     assert devset.main(["--check"]) == 0
     rows = devset.load_dev()
     assert rows.missing == 0 and all(r["text"] for r in rows)

@@ -7,7 +7,7 @@ import pytest
 from rosgpt_local import OntologyError, load_ontology
 from rosgpt_local.convert import to_wire
 from rosgpt_local.training.data import Generator, format_number, generate, normalise, number_words
-from rosgpt_local.training.heldout import heldout_texts
+from rosgpt_local.training.heldout import heldout_texts, leak_key
 from rosgpt_local.training.train import Recipe
 from rosgpt_local.units import DIMENSIONS, parse_number
 
@@ -105,15 +105,20 @@ def test_same_seed_same_data_other_seed_other_data(onto):
 
 def test_no_heldout_text_in_training_data(shipped, heldout):
     assert len(heldout) > 3000      # the dev set's own rows and ~3000 evaluation commands
-    banned = {normalise(t) for t in heldout}
-    leaked = [s.text for s in shipped if normalise(s.text) in banned]
+    banned = {leak_key(t) for t in heldout}
+    leaked = [s.text for s in shipped if leak_key(s.text) in banned]
     assert not leaked, leaked[:5]
 
 
 def test_exclude_removes_what_would_be_generated(onto):
-    first = generate(onto, 50, 11)
-    again = generate(onto, 50, 11, exclude=[first[0].text.upper() + "  "])
-    assert normalise(first[0].text) not in {normalise(s.text) for s in again}
+    first = generate(onto, 200, 11)
+    alone = r"(?<![\w-])(?<!ty )(two|three|four|five|ten)(?![\w-])(?! (point|hundred|and))"   # not in "twenty two"
+    worded = next(s for s in first if re.search(alone, s.text))
+    digits = re.sub(alone, lambda m: str(_words_value(m.group(1))).rstrip("0").rstrip("."),
+                    worded.text)
+    again = generate(onto, 200, 11, exclude=[first[0].text.upper() + "  ", digits])
+    keys = {leak_key(s.text) for s in again}
+    assert leak_key(first[0].text) not in keys and leak_key(worded.text) not in keys, digits
 
 
 @pytest.mark.parametrize("value", [1, 2, 7, 13, 45, 90, 120, 270, 0.5, 2.5, 0.25, 1.5])
