@@ -6,7 +6,9 @@
 Labels are written here as code (M/R/G below) so a reviewer reads one line per command; the JSONL
 is generated from them. Three sources:
 
-- ``paper``: every command the ROSGPT paper quotes, with its text.
+- ``paper``: every command the ROSGPT paper quotes, with its text; where a quote is also a line of
+  the evaluation file (or begins with one), the row stores that line by number and hash
+  (:class:`EvalText`), as the ``rosgpt_eval`` rows do, so that no evaluation line is in the repository.
 - ``rosgpt_eval``: whole 5-line groups (a base command and its 4 rephrasings) of
   ``ground_robot_commands.txt`` from the ROSGPT evaluation. That file has no licence, so its text is
   NOT copied here: a row stores the 1-based line number and the SHA-256 of the line, and
@@ -87,13 +89,26 @@ LEFT, RIGHT = R(90), R(90, True)
 DOCK = G("docking station")
 FT, IN, YD = 0.3048, 0.0254, 0.9144
 
+class EvalText:
+    """A text that is line ``line`` of the evaluation file, or that line without its final period
+    followed by ``after`` (the paper quotes some evaluation commands, one with a speed added)."""
+
+    def __init__(self, line: int, after: str | None = None):
+        self.line, self.after = line, after
+
+    def text(self, eval_lines: list[str]) -> str:
+        from rosgpt_local.training.heldout import eval_row_text   # the one rule, shared with training
+
+        return eval_row_text(eval_lines, self.line, self.after)
+
+
 # -- the ROSGPT paper's commands --------------------------------------------------------------
 PAPER = [
     ("Move 1 meter forward for two seconds.", [M(1, t=2)], ["duration"]),
     ("Rotate clockwise by 45 degrees.", [R(45, True)], []),
-    ("Turn right and move forward for 3 meters.", [RIGHT, M(3)], ["multi_step"]),
+    (EvalText(31), [RIGHT, M(3)], ["multi_step"]),
     ("Go to the kitchen and stop.", [G("kitchen")], ["place"]),
-    ("Move forward for 1 meter at a speed of 0.5 meters per second.", [M(1, v=0.5)], ["speed"]),
+    (EvalText(1, " at a speed of 0.5 meters per second."), [M(1, v=0.5)], ["speed"]),
     ("Rotate 60 degree in clockwise direction at 10 degrees per second and make pizza.",
      [R(60, True, 10)], ["out_of_ontology", "speed"]),
     ("Hey robot, I want you to go to the living room.", [G("living room")], ["place"]),
@@ -224,7 +239,7 @@ OWN = [
     ("Turn off the TV", [], ["out_of_ontology", "nothing"]),
     ("Record a video while moving forward 1 meter", [M(1)], ["out_of_ontology"]),
     ("Jump three times", [], ["out_of_ontology", "nothing"]),
-    ("Move in a zigzag pattern for 8 seconds", [], ["out_of_ontology"]),
+    ("Drive in a zigzag for 6 seconds", [], ["out_of_ontology"]),
     # nothing to do
     ("Hello robot!", [], ["nothing"]),
     ("What time is it?", [], ["nothing"]),
@@ -276,7 +291,12 @@ def rows(eval_lines: list[str]) -> list[dict]:
         out.append(row)
 
     for i, (text, gold, tags) in enumerate(PAPER, 1):
-        add({"id": f"paper-{i:02d}", "source": "paper", "text": text, "gold": gold, "tags": tags})
+        row = {"id": f"paper-{i:02d}", "source": "paper", "text": text, "gold": gold, "tags": tags}
+        if isinstance(text, EvalText):
+            row.update(text=text.text(eval_lines), line=text.line)
+            if text.after is not None:
+                row["after"] = text.after
+        add(row)
     for g, (gold, tags) in GROUPS.items():
         per_line = gold if len(gold) == 5 and all(x is None or isinstance(x, list) for x in gold) else [gold] * 5
         for k in range(5):
@@ -304,7 +324,7 @@ def to_jsonl(all_rows: list[dict]) -> str:
     lines = []
     for r in all_rows:
         r = dict(r)
-        if r["source"] == "rosgpt_eval":
+        if "line" in r:   # an evaluation row, or a paper quote that is an evaluation line
             r["text_sha256"] = _sha(r.pop("text"))
         lines.append(json.dumps(r, ensure_ascii=False))
     return "\n".join(lines) + "\n"
@@ -320,11 +340,11 @@ def load_dev(path: Path = DEV_PATH, eval_lines: list[str] | None = None) -> list
         eval_lines = f.read_text(encoding="utf-8").splitlines() if f.exists() else None
     for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
         r = json.loads(line)
-        if r["source"] == "rosgpt_eval":
+        if "line" in r:
             if eval_lines is None:
                 missing += 1
                 continue
-            text = eval_lines[r["line"] - 1].strip()
+            text = EvalText(r["line"], r.get("after")).text(eval_lines)
             if _sha(text) != r["text_sha256"]:
                 raise ValueError(f"{path}:{n}: line {r['line']} of {EVAL_FILE} does not match its hash; "
                                  "is ROSGPT_EVAL_DIR the unchanged ROSGPT evaluation folder?")

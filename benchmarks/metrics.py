@@ -112,7 +112,8 @@ def percentile(values, q: float):
 
 def summarise(records: list[dict]) -> dict:
     """One configuration's row: rates over records with keys parsed, valid, invented, exact,
-    executable, latency_ms, tokens, fields (see run_benchmarks.py)."""
+    exact_any (exact ignoring validity), executable, latency_ms, tokens, fields, clauses and
+    clauses_valid (replies per clause, and how many were valid; see run_benchmarks.py)."""
     n = len(records)
     if n == 0:
         return {"n": 0}
@@ -135,6 +136,11 @@ def summarise(records: list[dict]) -> dict:
         "exact_accuracy": round(sum(r["exact"] for r in scored) / len(scored), 4) if scored else None,
         "exact_lenient_accuracy": (round(sum(r.get("exact_lenient", r["exact"]) for r in scored) / len(scored), 4)
                                    if scored else None),
+        "exact_any_accuracy": (round(sum(r.get("exact_any", r["exact"]) for r in scored) / len(scored), 4)
+                               if scored else None),
+        "clause_valid_rate": (round(sum(r["clauses_valid"] for r in records if "clauses" in r)
+                                    / max(1, sum(r["clauses"] for r in records if "clauses" in r)), 4)
+                              if any("clauses" in r for r in records) else None),
         "field_accuracy": {k: round(c / t, 4) for k, (c, t) in sorted(fields.items()) if t},
         "statuses": {s: sum(r.get("status") == s for r in records) for s in sorted({r.get("status") for r in records})},
     }

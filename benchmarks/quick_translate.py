@@ -22,10 +22,8 @@ HERE = Path(__file__).resolve().parent
 
 
 sys.path.insert(0, str(HERE))
-from devset import PAPER  # noqa: E402  (the labels live in one place: the dev set)
+from devset import eval_dir, load_dev  # noqa: E402  (the labels live in one place: the dev set)
 from metrics import exact_match  # noqa: E402
-
-PAPER_GOLD = [(text, gold) for text, gold, _tags in PAPER]
 
 
 def same(pred, gold) -> bool:
@@ -52,14 +50,17 @@ def main():
     results = {"machine": {"cpus": os.cpu_count(), "torch_threads": torch.get_num_threads(),
                            "python": platform.python_version(), "torch": torch.__version__},
                "load_seconds_in_process": round(load_s, 2), "modes": {}}
-    extra = [line.strip() for line in (HERE.parent.parent / "shared/data/rosgpt_eval/ground_robot_commands.txt")
-             .read_text().splitlines()[:25:5]] if (HERE.parent.parent / "shared").exists() else []
+    f = eval_dir() / "ground_robot_commands.txt"
+    extra = [line.strip() for line in f.read_text().splitlines()[:25:5]] if f.exists() else []
+    paper = [r for r in load_dev() if r["source"] == "paper"]   # without the evaluation data: 13 of 15
     for mode in ("constrained", "free"):
         rows, lat = [], []
-        for text, gold in PAPER_GOLD:
-            r = tr.translate(text, mode=mode)
+        for row in paper:
+            r = tr.translate(row["text"], mode=mode)
             lat.append(r.latency_ms)
-            rows.append({"text": text, "ok": r.valid and same(r.commands, gold), "valid": r.valid,
+            # a paper quote that is an evaluation line is named by its id only (the file has no licence)
+            rows.append({"id": row["id"], **({} if "line" in row else {"text": row["text"]}),
+                         "ok": r.valid and same(r.commands, row["gold"]), "valid": r.valid,
                          "status": r.status, "commands": r.commands, "tokens": r.output_tokens})
         for text in extra:
             lat.append(tr.translate(text, mode=mode).latency_ms)
@@ -82,7 +83,7 @@ def main():
         print(f"{mode:12s} exact {m['exact_accuracy']:.0%}  valid {m['valid_rate']:.0%}  "
               f"p50 {m['latency_ms_p50']} ms  p95 {m['latency_ms_p95']} ms (n={m['n_latency']})  {m['statuses']}")
         for r in m["rows"]:
-            print(f"   {'OK ' if r['ok'] else 'bad'} {r['status']:16s} {r['text'][:60]}")
+            print(f"   {'OK ' if r['ok'] else 'bad'} {r['status']:16s} {r.get('text', r['id'])[:60]}")
     print(f"peak RSS {results['peak_rss_mb']} MB; cold start {results.get('cold_start_seconds')} s; "
           f"in-process load {results['load_seconds_in_process']} s")
 

@@ -27,17 +27,18 @@ def _ms(x) -> str:
 
 
 def _table(rows: list[tuple[str, dict]], with_latency: bool = True) -> list[str]:
-    head = ("| configuration | n | JSON parse % | schema-valid % | invented action % | exact % | "
-            "exact, speeds lenient % | executable % |")
-    sep = "|---|---:|---:|---:|---:|---:|---:|---:|"
+    head = ("| configuration | n | JSON parse % | schema-valid % | clause-valid % | invented action % | exact % | "
+            "exact, speeds lenient % | exact ignoring validity % | executable % |")
+    sep = "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
     if with_latency:
         head += " p50 ms | p95 ms | tokens/cmd | tokens/s |"
         sep += "---:|---:|---:|---:|"
     out = [head, sep]
     for name, s in rows:
         line = (f"| {name} | {s.get('n', 0)} | {_pct(s.get('json_parse_rate'))} | {_pct(s.get('schema_valid_rate'))} | "
-                f"{_pct(s.get('invented_action_rate'))} | {_pct(s.get('exact_accuracy'))} | "
-                f"{_pct(s.get('exact_lenient_accuracy'))} | {_pct(s.get('executable_rate'))} |")
+                f"{_pct(s.get('clause_valid_rate'))} | {_pct(s.get('invented_action_rate'))} | "
+                f"{_pct(s.get('exact_accuracy'))} | {_pct(s.get('exact_lenient_accuracy'))} | "
+                f"{_pct(s.get('exact_any_accuracy'))} | {_pct(s.get('executable_rate'))} |")
         if with_latency:
             line += (f" {_ms(s.get('latency_ms_p50'))} | {_ms(s.get('latency_ms_p95'))} | "
                      f"{s.get('tokens_mean', '–')} | {s.get('tokens_per_s', '–')} |")
@@ -229,9 +230,11 @@ def write_report(results: dict, path: Path | None = None) -> Path:
               f"on exactly those rows (1, {1 + int(k)}, {1 + 2 * int(k)}, ...):", ""]
         L += _table(list(rows.items()))
     L += ["", "Columns: *JSON parse*: a JSON value could be read from the reply; *schema-valid*: the reply "
-          "matched the grammar and converted to ROSGPT's wire schema; *invented action*: a step named an action "
+          "matched the grammar and converted to ROSGPT's wire schema; *clause-valid*: the share of the model's "
+          "replies (one per clause when clauses are split, else one per command) that were valid, where a command "
+          "counts as valid only when every clause is; *invented action*: a step named an action "
           "the ontology lacks; *exact*: same actions in the same order with matching parameters (numbers within "
-          "1 % or 0.01, places case-insensitive after aliases, `unit` not compared); *exact, speeds lenient*: the same, but speeds are not compared when the text states none (a model that picks its own default speed is not marked wrong); *executable*: the plan ran "
+          "1 % or 0.01, places case-insensitive after aliases, `unit` not compared); *exact, speeds lenient*: the same, but speeds are not compared when the text states none (a model that picks its own default speed is not marked wrong); *exact ignoring validity*: exact, but an invalid reply is compared too, as far as its steps can be read (wire-format steps as written, decode-format steps converted one by one), which is how ROSGPT's own GPT outputs would score if validity did not count; every other *exact* column requires a valid reply, for GPT too; *executable*: the plan ran "
           "in the simulator with no rejected step. Latency is wall time per command including clause splitting, "
           "one generation per clause, and conversion.", ""]
     gref = results.get("gpt_reference", {})
@@ -280,13 +283,16 @@ def write_report(results: dict, path: Path | None = None) -> Path:
         if not r.get("exact"):
             got = json.dumps(r.get("commands"), separators=(",", ":"))
             got = got if len(got) < 160 else got[:157] + "..."
-            text = r["text"][:70] if r.get("text") else f"(evaluation line {int(str(r['id']).split('-')[-1])})"
+            line = r.get("line") or int(str(r["id"]).split("-")[-1])
+            text = r["text"][:70] if r.get("text") else f"(evaluation line {line})"
             L.append(f"| {r['id']} | {text} | `{got}` |")
     L += ["", "## Plots", ""] + [f"![{p}](results/{p})" for p in plots]
     L += ["", "## How the dev set is labelled", "", "See the docstring of `benchmarks/devset.py` (rules 1-8) and "
           "the README's wire-format section. Rows from the ROSGPT evaluation file store a line number and a hash, "
           "not the text (the file has no licence); the suite reads the text from `ROSGPT_EVAL_DIR`. No few-shot "
-          "example is a dev row (checked by `python benchmarks/devset.py --check` and the tests).", ""]
+          "example is a dev row, and no clause of a dev row (split as the translator splits) is a few-shot "
+          "example, compared after folding case, punctuation and number words (checked by "
+          "`python benchmarks/devset.py --check` and the tests).", ""]
     for n in names:
         for r in configs[n]["records"]:
             r.pop("_gold", None)

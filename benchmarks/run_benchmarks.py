@@ -31,6 +31,8 @@ sys.path.insert(0, str(HERE))
 from devset import EVAL_FILE, eval_dir, load_dev  # noqa: E402
 from metrics import exact_match, field_scores, parse_gpt_line, summarise  # noqa: E402
 
+from rosgpt_local.parsing import parse_reply  # noqa: E402
+
 GPT_FILES = {"GPT-4 (ROSGPT outputs)": "ground_robot_gpt4_outputs.txt",
              "GPT-3.5 (ROSGPT outputs)": "ground_robot_gpt35_outputs.txt"}
 
@@ -93,7 +95,9 @@ def run_config(tr, mode: str, row: dict, world, executable) -> dict:
 
     # The evaluation file has no licence: its rows are identified by id (line number), never by text.
     rec = {"id": row.get("id")}
-    if row.get("source") in ("paper", "own"):
+    if "line" in row:   # an evaluation row, or a paper quote that is an evaluation line
+        rec["line"] = row["line"]
+    elif row.get("source") in ("paper", "own"):
         rec["text"] = row["text"]
     try:
         t = tr.translate(row["text"], mode=mode)
@@ -102,18 +106,46 @@ def run_config(tr, mode: str, row: dict, world, executable) -> dict:
         rec.update(status=status, error=str(e), parsed=False, valid=False, invented=False,
                    executable=False, latency_ms=None, tokens=None)
         if "gold" in row:
-            rec.update(exact=False, exact_lenient=False, fields=field_scores([], row["gold"]))
+            rec.update(exact=False, exact_lenient=False, exact_any=False, fields=field_scores([], row["gold"]))
         return rec
+    replies = [parse_reply(r, tr.compiled) for r in t.raw]
     rec.update(status=t.status, parsed=t.status != "invalid_json", valid=t.valid,
                invented=t.status == "invented_action", latency_ms=round(t.latency_ms, 1),
-               tokens=t.output_tokens, commands=t.commands, raw=t.raw)
+               tokens=t.output_tokens, commands=t.commands,
+               clauses=len(replies), clauses_valid=sum(p.status == "valid" for p in replies))
+    if "text" in rec:   # an evaluation row's reply may echo its text: kept for our own rows only
+        rec["raw"] = t.raw
     ok, why = executable(t.commands) if t.valid else (False, "not schema-valid")
     rec.update(executable=ok, exec_error=why)
     if "gold" in row:
         rec.update(exact=t.valid and exact_match(t.commands, row, world),
                    exact_lenient=t.valid and exact_match(t.commands, row, world, lenient_skip(row["text"], tr.ontology)),
                    fields=field_scores(t.commands if t.valid else [], row["gold"], world))
+        anyway = t.commands if t.valid else _commands_anyway(replies, tr.ontology)
+        rec["exact_any"] = anyway is not None and exact_match(anyway, row, world)
     return rec
+
+
+def _commands_anyway(replies, onto) -> list | None:
+    """The commands an invalid reply meant, for "exact ignoring validity": wire-format steps as
+    written, decode-format steps converted one by one; None when some step cannot be read at all."""
+    from rosgpt_local.convert import to_wire
+
+    out: list = []
+    for p in replies:
+        if not isinstance(p.steps, list):
+            return None
+        for step in p.steps:
+            if not isinstance(step, dict):
+                return None
+            if isinstance(step.get("params"), dict):
+                out.append(step)
+                continue
+            try:
+                out += to_wire(onto, [step])[0]
+            except Exception:  # noqa: BLE001 - unreadable: this reply has no meaning to compare
+                return None
+    return out
 
 
 def gpt_reference(world, compiled, onto, dev_by_line, executable) -> dict:
@@ -146,8 +178,10 @@ def gpt_reference(world, compiled, onto, dev_by_line, executable) -> dict:
             row = dev_by_line.get(line_no)
             # the outputs file is aligned line by line with the commands file; check the text anyway
             if row is not None and text.strip().lower() == row["text"].strip().lower():
-                d = dict(rec, id=row["id"], exact=cmds is not None and exact_match(cmds, row, world),
-                         exact_lenient=cmds is not None and exact_match(cmds, row, world, lenient_skip(row["text"], onto)),
+                # scored as ours are: an exact answer must also be valid; exact_any ignores validity
+                d = dict(rec, id=row["id"], exact=rec["valid"] and exact_match(cmds, row, world),
+                         exact_any=cmds is not None and exact_match(cmds, row, world),
+                         exact_lenient=rec["valid"] and exact_match(cmds, row, world, lenient_skip(row["text"], onto)),
                          fields=field_scores(cmds or [], row["gold"], world))
                 dev_recs.append(d)
         out[name] = {"all_1000": summarise(all_recs), "dev_rows": summarise(dev_recs),

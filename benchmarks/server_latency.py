@@ -22,7 +22,7 @@ from pathlib import Path
 import requests
 
 HERE = Path(__file__).resolve().parent
-TEXTS = ["Go to the kitchen", "Turn right and move forward for 3 meters.", "Rotate clockwise by 45 degrees.",
+TEXTS = ["Go to the kitchen", "Turn left and roll forward 2 meters.", "Rotate clockwise by 45 degrees.",
          "go to the bathroom", "Move backward 15 meters at 20 km per hour"]
 
 

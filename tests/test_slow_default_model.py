@@ -4,20 +4,24 @@ paper's example commands.
 Asserts what the grammar guarantees (every constrained reply is valid and executable) and what the
 paper's headline example must give; accuracy over many commands is a measurement (benchmarks/)."""
 
+import sys
+
 import pytest
 
-PAPER = [
-    "Move 1 meter forward for two seconds.", "Rotate clockwise by 45 degrees.",
-    "Turn right and move forward for 3 meters.", "Go to the kitchen and stop.",
-    "Move forward for 1 meter at a speed of 0.5 meters per second.",
-    "Rotate 60 degree in clockwise direction at 10 degrees per second and make pizza.",
-    "Hey robot, I want you to go to the living room.", "move 10 meter away and take some picture then rotate",
-    "Move 2.4 meters for 2 seconds", "Move backward 15 meters at 20 km per hour", "go to the bathroom",
-    "Go straight for 3 meters, then turn right and move for 2 meters.",
-    "go to the living room, rotate in place for 5 seconds, drink some water and go back home.",
-    "hello my robot, would you go to the bedroom, check if there is someone and get back to the kitchen. when you reach the kitchen, rotate for 2 seconds.",
-    "move backward for 2 meter then rotate 20 second unlike the earth around the sun.",
-]
+from tests.conftest import REPO, need_eval_data
+
+
+@pytest.fixture(scope="module")
+def paper() -> list[str]:
+    """The 15 commands the paper quotes, from the dev set (two of them are lines of the evaluation
+    file, stored there by reference, so the evaluation data is needed)."""
+    need_eval_data()
+    sys.path.insert(0, str(REPO / "benchmarks"))
+    import devset
+
+    texts = [r["text"] for r in devset.load_dev() if r["source"] == "paper"]
+    assert len(texts) == 15
+    return texts
 
 
 @pytest.fixture(scope="module")
@@ -28,10 +32,10 @@ def real():
 
 
 @pytest.mark.slow
-def test_paper_commands_constrained_always_valid(real):
+def test_paper_commands_constrained_always_valid(real, paper):
     from rosgpt_local.sim.executor import execute_plan
 
-    for text in PAPER:
+    for text in paper:
         r = real.translate(text)
         assert r.valid, (text, r.raw)
         real.compiled.validate_wire(r.commands)
@@ -46,20 +50,20 @@ def test_default_is_the_tuned_model(real):
 
 
 @pytest.mark.slow
-def test_pizza_example_is_exactly_the_rotate(real):
-    r = real.translate(PAPER[5])
+def test_pizza_example_is_exactly_the_rotate(real, paper):
+    r = real.translate(next(t for t in paper if "pizza" in t))   # 60 degrees clockwise at 10 degrees/s
     assert r.commands == [{"action": "rotate", "params": {"is_clockwise": True, "angle": 60,
                                                            "angular_velocity": 10, "unit": "degrees"}}]
 
 
 @pytest.mark.slow
-def test_free_mode_status_agrees_with_the_grammar(real):
+def test_free_mode_status_agrees_with_the_grammar(real, paper):
     """Free replies are classified by parsing them; check that against the grammar directly."""
     from pydantic import ValidationError
 
     from rosgpt_local.parsing import _first_json
 
-    for text in PAPER[:5]:
+    for text in paper[:5]:
         r = real.translate(text, mode="free")
         grammatical = True
         for raw in r.raw:   # one reply per clause

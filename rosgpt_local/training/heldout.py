@@ -16,7 +16,7 @@ from pathlib import Path
 from ..errors import InputError
 from ..units import NUMBER_WORDS, spoken_to_digits
 
-__all__ = ["eval_dir", "heldout_texts", "leak_key", "REPO_ROOT", "EVAL_COMMAND_FILES"]
+__all__ = ["eval_dir", "eval_row_text", "heldout_texts", "leak_key", "REPO_ROOT", "EVAL_COMMAND_FILES"]
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 EVAL_COMMAND_FILES = ("ground_robot_commands.txt", "uav_commands.txt", "robotic_arm_commands.txt")
@@ -51,17 +51,29 @@ def heldout_texts(root: Path = REPO_ROOT, require_eval: bool = True) -> list[str
     """Every dev-set text and every evaluation command. Without the evaluation folder this
     raises InputError (training would not know what to keep out), unless ``require_eval`` is off."""
     texts: list[str] = []
-    for f in sorted((root / "benchmarks" / "data").glob("*.jsonl")):
-        for line in f.read_text(encoding="utf-8").splitlines():
-            if line.strip():
-                t = json.loads(line).get("text")
-                if t:
-                    texts.append(t)
     d = eval_dir()
     found = [d / name for name in EVAL_COMMAND_FILES if (d / name).is_file()]
     if not found and require_eval:
         raise InputError(f"no ROSGPT evaluation commands in {d}: training must know them to keep them out "
                          "of its data; set ROSGPT_EVAL_DIR to the evaluation folder")
+    ground = d / EVAL_COMMAND_FILES[0]
+    ground_lines = ground.read_text(encoding="utf-8").splitlines() if ground.is_file() else None
+    for f in sorted((root / "benchmarks" / "data").glob("*.jsonl")):
+        for line in f.read_text(encoding="utf-8").splitlines():
+            if line.strip():
+                row = json.loads(line)
+                if row.get("text"):
+                    texts.append(row["text"])
+                elif "line" in row and ground_lines is not None:
+                    texts.append(eval_row_text(ground_lines, row["line"], row.get("after")))
     for f in found:
         texts += [ln.strip() for ln in f.read_text(encoding="utf-8").splitlines() if ln.strip()]
     return texts
+
+
+def eval_row_text(eval_lines: list[str], line: int, after: str | None = None) -> str:
+    """The text of a dev row stored by reference: line ``line`` (1-based) of the evaluation file,
+    or that line without its final period followed by ``after`` (a paper quote that begins with an
+    evaluation command). ``benchmarks/devset.py`` stores and reads rows by this one rule."""
+    base = eval_lines[line - 1].strip()
+    return base if after is None else base.rstrip(".") + after

@@ -69,8 +69,8 @@ def test_load_dev_refuses_a_changed_evaluation_line(tmp_path, jsonl_rows):
     with pytest.raises(ValueError, match="does not match its hash"):
         devset.load_dev(eval_lines=lines)
     f = tmp_path / "dev.jsonl"
-    f.write_text("\n".join(json.dumps(r) for r in jsonl_rows if r["source"] != "rosgpt_eval") + "\n")
-    assert len(devset.load_dev(f, eval_lines=lines)) == len(jsonl_rows) - sum(r["source"] == "rosgpt_eval" for r in jsonl_rows)
+    f.write_text("\n".join(json.dumps(r) for r in jsonl_rows if "line" not in r) + "\n")
+    assert len(devset.load_dev(f, eval_lines=lines)) == len(jsonl_rows) - sum("line" in r for r in jsonl_rows)
 
 
 def test_label_helpers_follow_the_rules():
