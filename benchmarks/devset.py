@@ -14,6 +14,11 @@ is generated from them. Three sources:
   NOT copied here: a row stores the 1-based line number and the SHA-256 of the line, and
   :func:`load_dev` reads the text from the evaluation folder (``ROSGPT_EVAL_DIR``, default
   ``../shared/data/rosgpt_eval`` beside the repository) and refuses a line whose hash differs.
+  The 26 groups: groups 1-12, the first twelve in file order (single moves and turns, durations,
+  speeds, two-step sequences), and 14 groups chosen for what those lack: speed words (15), speed
+  with duration (17, 47), backward distance (24), places (46, 51, 58), U-turn then a timed move (64),
+  turn then reverse (87), a command with nothing to do (101), reversed step orders (187, 192),
+  repeated full circles (195), and a part outside the ontology (200, a drone launch).
 - ``own``: our cases for units, numbers in words, multi-step sequences, aliases, parts outside the
   ontology and text with nothing to do.
 

@@ -163,6 +163,26 @@ def _plots(results: dict, kind: str, outdir: Path) -> list[str]:
     return files
 
 
+def _composition(dev_path: Path) -> list[str]:
+    """Size and make-up of the dev set, read from its JSONL (no evaluation text needed)."""
+    rows = [json.loads(x) for x in dev_path.read_text(encoding="utf-8").splitlines() if x.strip()]
+    by_source: dict[str, int] = {}
+    tags: dict[str, int] = {}
+    for r in rows:
+        by_source[r["source"]] = by_source.get(r["source"], 0) + 1
+        for t in r["tags"] or ["(untagged)"]:
+            tags[t] = tags.get(t, 0) + 1
+    groups = sorted({r["group"] for r in rows if "group" in r})
+    by_ref = sum("line" in r and r["source"] != "rosgpt_eval" for r in rows)
+    return [f"{len(rows)} labelled commands: " + ", ".join(f"{n} {s}" for s, n in by_source.items())
+            + f". The evaluation rows are the {len(groups)} whole 5-line groups (a command and its four "
+            f"rephrasings) {', '.join(map(str, groups))} of `ground_robot_commands.txt`; the docstring of "
+            "`benchmarks/devset.py` says how they were chosen (the first twelve, then groups for what those "
+            f"lack). {by_ref} paper quotes are also evaluation lines and are stored by line number and hash, as "
+            "the evaluation rows are.", "",
+            "Tags (a row may have several): " + ", ".join(f"{t} {n}" for t, n in sorted(tags.items(), key=lambda x: -x[1])) + "."]
+
+
 def write_report(results: dict, path: Path | None = None) -> Path:
     """Write REPORT.md (default benchmarks/REPORT.md) and its plots (in results/ beside it)."""
     path = path or HERE / "REPORT.md"
@@ -287,6 +307,16 @@ def write_report(results: dict, path: Path | None = None) -> Path:
             text = r["text"][:70] if r.get("text") else f"(evaluation line {line})"
             L.append(f"| {r['id']} | {text} | `{got}` |")
     L += ["", "## Plots", ""] + [f"![{p}](results/{p})" for p in plots]
+    L += ["", "## The dev set", ""] + _composition(DEV_PATH)
+    lk = results.get("leakage")
+    if lk:
+        L += ["", f"Leakage, compared after folding case, punctuation and number words (`heldout.leak_key`): "
+              f"{lk.get('rows_equal_to_a_training_text', '–')} dev rows equal a text of the tuned model's "
+              f"{lk.get('training_texts', '–')} training texts; {lk['rows_with_a_clause_that_is_an_example']} have a "
+              "clause (as the translator splits) that is a few-shot example; "
+              f"{lk.get('rows_with_a_clause_that_is_a_training_text', '–')} have a clause that is a whole training "
+              "text (short commands such as \"turn left\": the task's vocabulary; only the split-on rows see "
+              "clauses)."]
     L += ["", "## How the dev set is labelled", "", "See the docstring of `benchmarks/devset.py` (rules 1-8) and "
           "the README's wire-format section. Rows from the ROSGPT evaluation file store a line number and a hash, "
           "not the text (the file has no licence); the suite reads the text from `ROSGPT_EVAL_DIR`. No few-shot "

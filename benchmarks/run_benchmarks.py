@@ -189,6 +189,29 @@ def gpt_reference(world, compiled, onto, dev_by_line, executable) -> dict:
     return out
 
 
+def leakage(onto, dev, settings: dict | None) -> dict:
+    """Leakage measured at the level each configuration sees, by heldout.leak_key (case,
+    punctuation, number words folded): whole dev texts against the tuned model's training texts
+    (the default translates whole sentences; must be 0), clauses against the few-shot examples
+    (the base model sees them; must be 0), and, for the split-on rows, how many dev rows have a
+    clause that is also a whole training text ("turn right": the task's vocabulary, not an answer)."""
+    from rosgpt_local.clauses import split_clauses
+    from rosgpt_local.training.data import generate
+    from rosgpt_local.training.heldout import heldout_texts, leak_key
+
+    out: dict = {"dev_rows": len(dev)}
+    examples = {leak_key(e.text) for e in onto.examples}
+    out["rows_with_a_clause_that_is_an_example"] = sum(
+        any(leak_key(c) in examples for c in [r["text"], *split_clauses(r["text"])]) for r in dev)
+    if settings:
+        train = {leak_key(s.text) for s in generate(onto, settings["samples"], settings["seed"], heldout_texts())}
+        out["training_texts"] = len(train)
+        out["rows_equal_to_a_training_text"] = sum(leak_key(r["text"]) in train for r in dev)
+        out["rows_with_a_clause_that_is_a_training_text"] = sum(
+            any(leak_key(c) in train for c in split_clauses(r["text"])) for r in dev)
+    return out
+
+
 def cold_start() -> float:
     t = time.perf_counter()
     subprocess.run([sys.executable, "-m", "rosgpt_local", "translate", "go to the kitchen"], check=True,
@@ -247,6 +270,7 @@ def main(argv=None) -> int:
     results["models"] = {"default": spec.name, "base": base_spec.name, "default_translator": dict(spec.translator),
                          "recipe": entry.get("recipe"), "adapter": entry.get("adapter"),
                          "adapter_bytes": os.path.getsize(spec.adapter["path"]) if spec.adapter else None}
+    results["leakage"] = leakage(onto, dev, (entry.get("recipe") or {}).get("settings"))
     tuned = Translator(onto, backend=tuned_b)
     few = Translator(onto, backend=tf, few_shot=True)
     zero = Translator(onto, backend=tf, few_shot=False)
@@ -256,16 +280,20 @@ def main(argv=None) -> int:
     for tr in (tuned, zero):
         tr._constraint = few.constraint  # same schema, same tokenizer: the same compiled grammar
     d = f"split {'on' if tuned.segment else 'off'}, grounding {'on' if tuned.ground else 'off'}"
+    bd = f"split {'on' if few.segment else 'off'}, grounding {'on' if few.ground else 'off'}"
+    whole = Translator(onto, backend=tf, few_shot=True, segment=False)   # free decoding, whole sentence
+    whole._constraint = few.constraint
     configs = [
         (f"tuned constrained ({d}; default)", tuned, "constrained"),
         (f"tuned free ({d})", tuned, "free"),
-        ("base constrained, few-shot (previous default)", few, "constrained"),
-        ("base free, few-shot", few, "free"),
+        (f"base constrained, few-shot ({bd}; previous default)", few, "constrained"),
+        (f"base free, few-shot ({bd})", few, "free"),
+        (f"base free, few-shot, whole sentence (split off, grounding {'on' if few.ground else 'off'})", whole, "free"),
         ("base constrained, zero-shot", zero, "constrained"),
     ]
     # Rows scored by configurations that are not the point of the run, every k-th only (the report
     # also gives every configuration on exactly those rows), so a full run fits a session.
-    sparse: dict[str, int] = {"tuned free (" + d + ")": 2, "base free, few-shot": 4, "base constrained, zero-shot": 4} \
+    sparse: dict[str, int] = {configs[3][0]: 4, configs[4][0]: 4, configs[5][0]: 4} \
         if args.full else {}
     if args.full:
         # the deterministic help, re-measured on the tuned model: each switch flipped alone

@@ -17,7 +17,10 @@ def cli(*args, timeout=300):
 def test_translate_text_prints_a_command_list(tiny_model_dir):
     r = cli("translate", "go to the kitchen", "--model", str(tiny_model_dir))
     assert r.returncode == 0, r.stderr
-    assert isinstance(json.loads(r.stdout), list)
+    from rosgpt_local import load_ontology
+    from rosgpt_local.compiler import compile_ontology
+
+    compile_ontology(load_ontology()).validate_wire(json.loads(r.stdout))   # ROSGPT's wire schema, or it raises
 
 
 def test_batch_survives_bad_lines(tiny_model_dir, tmp_path):

@@ -33,7 +33,9 @@ def test_dev_set_size_sources_and_whole_groups(jsonl_rows):
     # whole 5-line groups (one line of group 7 is a paper command and is kept as the paper's)
     assert all(len(lines) >= 4 for lines in groups.values())
     assert sum(len(v) == 5 for v in groups.values()) >= 20
-    paper = {r["text"] for r in by["paper"]}
+    assert len(by["paper"]) == 15 and sum("line" in r for r in by["paper"]) == 2   # 2 quotes are evaluation lines
+    assert all("text" not in r for r in jsonl_rows if "line" in r)
+    paper = {r["text"] for r in by["paper"] if "text" in r}
     for quoted in ("Move 1 meter forward for two seconds.", "Go to the kitchen and stop.",
                    "move backward for 2 meter then rotate 20 second unlike the earth around the sun."):
         assert quoted in paper

@@ -12,18 +12,21 @@ from metrics import summarise  # noqa: E402
 from report import write_report  # noqa: E402
 
 
-def _rec(id_, exact, valid=True, status="valid", lat=1000.0, cmds=None):
+def _rec(id_, exact, valid=True, status="valid", lat=1000.0, cmds=None, exact_any=None):
     return {"id": id_, "text": f"text of {id_}", "parsed": status != "invalid_json", "valid": valid,
             "invented": status == "invented_action", "executable": valid, "exact": exact, "latency_ms": lat,
-            "tokens": 30, "status": status, "commands": cmds, "fields": {"move.distance": [int(exact), 1]}}
+            "tokens": 30, "status": status, "commands": cmds, "fields": {"move.distance": [int(exact), 1]},
+            "exact_any": exact if exact_any is None else exact_any, "clauses": 2, "clauses_valid": 2 * valid}
 
 
 def test_report_has_every_configuration_machine_and_plots(tmp_path):
     a = [_rec("own-001", True, cmds=[M(0.5)]), _rec("own-019", False, cmds=[R(90)])]
-    b = [_rec("own-001", False, False, "invented_action", 800.0), _rec("own-019", False, False, "invalid_json", 900.0)]
+    b = [_rec("own-001", False, False, "invented_action", 800.0, exact_any=True),
+         _rec("own-019", False, False, "invalid_json", 900.0)]
     ev = _rec("eval-0036", False, cmds=[M(1)])
     del ev["text"]                       # evaluation rows carry no text (the file has no licence)
-    a.append(ev)
+    quote = dict(ev, id="paper-03", line=31)   # a paper quote that is an evaluation line: by reference
+    a += [ev, quote]
     results = {
         "kind": "test", "dev_rows_total": 228, "dev_rows_scored": 2, "every": 1,
         "machine": {"cpus": 2, "cpu": "test cpu", "machine": "x86_64", "python": "3.11", "torch_threads": 2,
@@ -33,16 +36,23 @@ def test_report_has_every_configuration_machine_and_plots(tmp_path):
         "models": {"default": "tuned", "recipe": {"samples": 4000, "steps": 500, "train_seconds": 2587,
                                                   "settings": {"rank": 16}, "command": "rosgpt-local train"},
                    "adapter_bytes": 9823672},
+        "leakage": {"dev_rows": 228, "rows_with_a_clause_that_is_an_example": 0, "training_texts": 5000,
+                    "rows_equal_to_a_training_text": 0, "rows_with_a_clause_that_is_a_training_text": 13},
         "configs": {"A constrained": {"summary": summarise(a), "records": a},
                     "B free": {"summary": summarise(b), "records": b}},
     }
     out = write_report(results, tmp_path / "REPORT.md")
     text = out.read_text()
-    assert "| A constrained | 3 | 100.0 | 100.0 | 0.0 | 33.3 |" in text
+    # parse, valid, clause-valid, invented, exact, lenient, exact ignoring validity, executable
+    assert "| A constrained | 4 | 100.0 | 100.0 | 100.0 | 0.0 | 25.0 | 25.0 | 25.0 | 100.0 |" in text
+    assert "| B free | 2 | 50.0 | 0.0 | 0.0 | 50.0 | 0.0 | 0.0 | 50.0 | 0.0 |" in text
     assert "| eval-0036 | (evaluation line 36) |" in text and "text of eval" not in text
-    assert "| gold has move | 33.3 (3) |" in text          # exact by action: own-001 right, 2 wrong
+    assert "| paper-03 | (evaluation line 31) |" in text and "text of paper" not in text
+    assert "| gold has move | 25.0 (4) |" in text          # exact by action: own-001 right, 3 wrong
+    assert "0 dev rows equal a text of the tuned model's 5000 training texts" in text
+    assert "13 have a clause that is a whole training text" in text
+    assert "228 labelled commands: 15 paper, 129 rosgpt_eval, 84 own" in text
     assert "4000 generated samples" in text and "43.1 min" in text and "9.8 MB" in text
-    assert "| B free | 2 | 50.0 | 0.0 | 50.0 | 0.0 |" in text
     assert "torch.get_num_threads()` = 2" in text and "test cpu" in text
     assert "not valid (invented_action): 1" in text and "| own-019 |" in text
     assert (tmp_path / "results" / "latency_test.png").stat().st_size > 1000
