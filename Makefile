@@ -17,7 +17,7 @@ ROS_PY := /usr/bin/python3
 ROS_VENV := .venv-ros
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup system-deps ros-setup demo test test-fast bench bench-full train clean
+.PHONY: setup system-deps ros-setup demo test test-fast test-llamacpp bench bench-full train clean
 
 $(BIN)/rosgpt-local: pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -55,7 +55,14 @@ test: setup system-deps ros-setup
 	ROSGPT_REQUIRE_BROWSER=1 ROSGPT_REQUIRE_ROS=1 ROSGPT_REQUIRE_EVAL=1 $(BIN)/python -m pytest -q
 
 test-fast: setup
-	$(BIN)/python -m pytest -q -m "not slow"
+	$(BIN)/python -m pytest -q -m "not slow and not llamacpp"
+
+# The optional llama.cpp peer: builds llama-cpp-python with the flags that work on this CPU
+# (DEVELOPERS.md; ~7 min the first time, then pip's wheel cache), then runs its tests.
+LLAMA_CMAKE = -DGGML_NATIVE=OFF -DGGML_AVX2=ON -DGGML_FMA=ON -DGGML_F16C=ON -DGGML_AVX512=OFF -DGGML_AMX_INT8=OFF
+test-llamacpp: setup
+	$(BIN)/python -c 'import llama_cpp' 2>/dev/null || CMAKE_ARGS="$(LLAMA_CMAKE)" $(BIN)/pip install llama-cpp-python==0.3.36
+	ROSGPT_REQUIRE_LLAMACPP=1 $(BIN)/python -m pytest -q -m llamacpp
 
 # Benchmarks (benchmarks/REPORT.md): quick = every 4th dev row, all configurations (~12 min);
 # full = every dev row, the ablation and the 1000-command stress run (~2 h). The llama.cpp peer

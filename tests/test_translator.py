@@ -71,16 +71,24 @@ def test_unknown_mode(tiny_translator):
         tiny_translator.translate("go home", mode="fast")
 
 
-@pytest.mark.slow
+@pytest.mark.llamacpp
 def test_llamacpp_backend_same_gguf_same_grammar():
-    """The llama.cpp peer (optional extra): its grammar, converted by llama.cpp from our decode
-    schema, must hold the real model to valid output too."""
-    pytest.importorskip("llama_cpp", reason="llama-cpp-python is an optional extra (DEVELOPERS.md build flags)")
+    """The llama.cpp peer (optional extra, `make test-llamacpp` builds it and runs this): its
+    grammar, converted by llama.cpp from our decode schema, must hold the base GGUF (llama.cpp
+    applies no adapter) to valid output too."""
+    import importlib.util
+    import os
+
+    if importlib.util.find_spec("llama_cpp") is None:
+        msg = "llama-cpp-python is not installed (make test-llamacpp builds it; DEVELOPERS.md)"
+        if os.environ.get("ROSGPT_REQUIRE_LLAMACPP"):
+            pytest.fail(msg)
+        pytest.skip(msg)
     from rosgpt_local import Translator
     from rosgpt_local.backends.llamacpp_backend import LlamaCppBackend
-    from rosgpt_local.registry import resolve_model
+    from rosgpt_local.registry import BASE_MODEL, resolve_model
 
-    tr = Translator(backend=LlamaCppBackend(resolve_model(None), threads=2))
+    tr = Translator(backend=LlamaCppBackend(resolve_model(BASE_MODEL), threads=2), few_shot=True)
     for text in ("go to the bathroom", "Move backward 15 meters at 20 km per hour", "tell me a joke"):
         r = tr.translate(text)
         assert r.valid and r.status == "valid", (text, r.raw)
