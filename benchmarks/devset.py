@@ -57,7 +57,8 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 DEV_PATH = HERE / "data" / "ground_robot_dev.jsonl"
-EVAL_FILE = "ground_robot_commands.txt"
+sys.path.insert(0, str(ROOT))
+from rosgpt_local.training.heldout import DEV_EVAL_FILE as EVAL_FILE  # noqa: E402  (one rule: heldout.py)
 
 __all__ = ["M", "R", "G", "rows", "load_dev", "eval_dir", "check", "DEV_PATH"]
 
@@ -367,16 +368,15 @@ class _Rows(list):
 def check(all_rows: list[dict]) -> list[str]:
     """Problems with the dev set: invalid gold lists; rows of which the text, or one clause as the
     translator splits it, is a few-shot example (compared by ``leak_key``: case, punctuation and
-    number words folded, so "Move forward three meters" is the example "Move forward 3 meters")."""
+    number words folded, so "Roll forward two point five meters" is the example "Roll forward 2.5 meters")."""
     sys.path.insert(0, str(ROOT))
     from rosgpt_local import load_ontology
-    from rosgpt_local.clauses import split_clauses
     from rosgpt_local.compiler import compile_ontology
-    from rosgpt_local.training.heldout import leak_key
+    from rosgpt_local.training.heldout import clause_keys
 
     onto = load_ontology(None)
     compiled = compile_ontology(onto)
-    examples = {leak_key(e.text): e.text for e in onto.examples}
+    examples = {k: e.text for e in onto.examples for k in clause_keys(e.text)}
     problems = []
     for r in all_rows:
         for g in [r["gold"], *r.get("also_accept", [])]:
@@ -384,10 +384,9 @@ def check(all_rows: list[dict]) -> list[str]:
                 compiled.validate_wire(g)
             except Exception as e:  # noqa: BLE001 - report every bad row, not the first
                 problems.append(f"{r['id']}: gold is not valid wire format: {e}")
-        for part in dict.fromkeys([r["text"], *split_clauses(r["text"])]):
-            if leak_key(part) in examples:
-                problems.append(f"{r['id']}: {part!r} (of {r['text']!r}) is the few-shot example "
-                                f"{examples[leak_key(part)]!r}; it must not be scored")
+        for k in sorted(clause_keys(r["text"]) & set(examples)):
+            problems.append(f"{r['id']}: {k!r} (of {r['text']!r}) is, or is a clause of, the few-shot example "
+                            f"{examples[k]!r}; it must not be scored")
     return problems
 
 

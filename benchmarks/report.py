@@ -233,7 +233,7 @@ def write_report(results: dict, path: Path | None = None) -> Path:
               f"(mean of the last 20 steps) {rec.get('final_loss_mean20')}; adapter "
               f"{(results['models'].get('adapter_bytes') or 0) / 1e6:.1f} MB (fp16 safetensors). No training text "
               "equals a dev-set text or any ROSGPT evaluation command after folding case, punctuation and "
-              "whitespace (`tests/training/test_data.py`).", ""]
+              "number words (`heldout.leak_key`; `tests/training/test_data.py`).", ""]
     if results.get("llamacpp_skipped"):
         L += [f"llama.cpp peer not run: {results['llamacpp_skipped']}", ""]
     L += ["## Dev set, all configurations side by side", "",
@@ -303,8 +303,11 @@ def write_report(results: dict, path: Path | None = None) -> Path:
         if not r.get("exact"):
             got = json.dumps(r.get("commands"), separators=(",", ":"))
             got = got if len(got) < 160 else got[:157] + "..."
-            line = r.get("line") or int(str(r["id"]).split("-")[-1])
-            text = r["text"][:70] if r.get("text") else f"(evaluation line {line})"
+            if r.get("line") or not r.get("text"):   # an evaluation line is named, never quoted
+                after = f" + {r['after']!r}" if r.get("after") else ""
+                text = f"(evaluation line {r.get('line') or int(str(r['id']).split('-')[-1])}{after})"
+            else:
+                text = r["text"][:70]
             L.append(f"| {r['id']} | {text} | `{got}` |")
     L += ["", "## Plots", ""] + [f"![{p}](results/{p})" for p in plots]
     L += ["", "## The dev set", ""] + _composition(DEV_PATH)

@@ -97,6 +97,8 @@ def run_config(tr, mode: str, row: dict, world, executable) -> dict:
     rec = {"id": row.get("id")}
     if "line" in row:   # an evaluation row, or a paper quote that is an evaluation line
         rec["line"] = row["line"]
+        if row.get("after"):
+            rec["after"] = row["after"]   # the paper's own words after the evaluation line
     elif row.get("source") in ("paper", "own"):
         rec["text"] = row["text"]
     try:
@@ -104,15 +106,14 @@ def run_config(tr, mode: str, row: dict, world, executable) -> dict:
     except Exception as e:  # noqa: BLE001 - any failure is a scored finding; the run goes on
         status = "model_error" if isinstance(e, ModelError) else f"crash: {type(e).__name__}"
         rec.update(status=status, error=str(e), parsed=False, valid=False, invented=False,
-                   executable=False, latency_ms=None, tokens=None)
+                   executable=False, latency_ms=None, tokens=None, clauses=1, clauses_valid=0)
         if "gold" in row:
             rec.update(exact=False, exact_lenient=False, exact_any=False, fields=field_scores([], row["gold"]))
         return rec
-    replies = [parse_reply(r, tr.compiled) for r in t.raw]
     rec.update(status=t.status, parsed=t.status != "invalid_json", valid=t.valid,
                invented=t.status == "invented_action", latency_ms=round(t.latency_ms, 1),
-               tokens=t.output_tokens, commands=t.commands,
-               clauses=len(replies), clauses_valid=sum(p.status == "valid" for p in replies))
+               tokens=t.output_tokens, commands=t.commands,   # per clause, as the translator judged
+               clauses=len(t.clause_statuses), clauses_valid=t.clause_statuses.count("valid"))
     if "text" in rec:   # an evaluation row's reply may echo its text: kept for our own rows only
         rec["raw"] = t.raw
     ok, why = executable(t.commands) if t.valid else (False, "not schema-valid")
@@ -121,7 +122,7 @@ def run_config(tr, mode: str, row: dict, world, executable) -> dict:
         rec.update(exact=t.valid and exact_match(t.commands, row, world),
                    exact_lenient=t.valid and exact_match(t.commands, row, world, lenient_skip(row["text"], tr.ontology)),
                    fields=field_scores(t.commands if t.valid else [], row["gold"], world))
-        anyway = t.commands if t.valid else _commands_anyway(replies, tr.ontology)
+        anyway = t.commands if t.valid else _commands_anyway([parse_reply(r, tr.compiled) for r in t.raw], tr.ontology)
         rec["exact_any"] = anyway is not None and exact_match(anyway, row, world)
     return rec
 
@@ -189,26 +190,32 @@ def gpt_reference(world, compiled, onto, dev_by_line, executable) -> dict:
     return out
 
 
-def leakage(onto, dev, settings: dict | None) -> dict:
-    """Leakage measured at the level each configuration sees, by heldout.leak_key (case,
+def leakage(onto, dev, recipe: dict | None) -> dict:
+    """Leakage measured at the level each configuration sees, by ``heldout.leak_key`` (case,
     punctuation, number words folded): whole dev texts against the tuned model's training texts
-    (the default translates whole sentences; must be 0), clauses against the few-shot examples
-    (the base model sees them; must be 0), and, for the split-on rows, how many dev rows have a
-    clause that is also a whole training text ("turn right": the task's vocabulary, not an answer)."""
-    from rosgpt_local.clauses import split_clauses
+    (the default translates whole sentences; must be 0), clauses against the few-shot examples'
+    clauses (the base model sees them; must be 0), and, for the split-on rows, how many dev rows
+    have a clause that is also a whole training text ("turn right": the task's vocabulary, not an
+    answer). The training set is regenerated from the recipe and checked against its recorded
+    sha256; a mismatch is reported, not hidden."""
+    import hashlib
+
     from rosgpt_local.training.data import generate
-    from rosgpt_local.training.heldout import heldout_texts, leak_key
+    from rosgpt_local.training.heldout import clause_keys, heldout_texts, leak_key
+    from rosgpt_local.training.train import data_jsonl
 
     out: dict = {"dev_rows": len(dev)}
-    examples = {leak_key(e.text) for e in onto.examples}
-    out["rows_with_a_clause_that_is_an_example"] = sum(
-        any(leak_key(c) in examples for c in [r["text"], *split_clauses(r["text"])]) for r in dev)
+    examples = set().union(*(clause_keys(e.text) for e in onto.examples))
+    out["rows_with_a_clause_that_is_an_example"] = sum(bool(clause_keys(r["text"]) & examples) for r in dev)
+    settings = (recipe or {}).get("settings")
     if settings:
-        train = {leak_key(s.text) for s in generate(onto, settings["samples"], settings["seed"], heldout_texts())}
+        samples = generate(onto, settings["samples"], settings["seed"], heldout_texts(require_eval=False))
+        out["training_data_verified"] = (hashlib.sha256(data_jsonl(samples).encode("utf-8")).hexdigest()
+                                         == recipe.get("data_sha256"))
+        train = {leak_key(s.text) for s in samples}
         out["training_texts"] = len(train)
         out["rows_equal_to_a_training_text"] = sum(leak_key(r["text"]) in train for r in dev)
-        out["rows_with_a_clause_that_is_a_training_text"] = sum(
-            any(leak_key(c) in train for c in split_clauses(r["text"])) for r in dev)
+        out["rows_with_a_clause_that_is_a_training_text"] = sum(bool(clause_keys(r["text"]) & train) for r in dev)
     return out
 
 
@@ -270,7 +277,7 @@ def main(argv=None) -> int:
     results["models"] = {"default": spec.name, "base": base_spec.name, "default_translator": dict(spec.translator),
                          "recipe": entry.get("recipe"), "adapter": entry.get("adapter"),
                          "adapter_bytes": os.path.getsize(spec.adapter["path"]) if spec.adapter else None}
-    results["leakage"] = leakage(onto, dev, (entry.get("recipe") or {}).get("settings"))
+    results["leakage"] = leakage(onto, dev, entry.get("recipe"))
     tuned = Translator(onto, backend=tuned_b)
     few = Translator(onto, backend=tf, few_shot=True)
     zero = Translator(onto, backend=tf, few_shot=False)

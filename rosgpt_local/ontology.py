@@ -219,13 +219,13 @@ def _strings(src, where, v, need: str | None = None) -> list[str]:
     return list(v)
 
 
-def _bool_lists(src, where, v, ps, want: set) -> dict:
+def _bool_lists(src, where, v, ps, want: set, owner: str = "this action") -> dict:
     if not isinstance(v, dict):
         _fail(src, where, "expected a mapping from bool parameter names to {\"true\": [...], \"false\": [...]}")
     out = {}
     for name, vals in v.items():
         if name not in {p.name for p in ps if p.type == "bool"}:
-            _fail(src, f"{where}.{name}", "not a bool parameter of this action")
+            _fail(src, f"{where}.{name}", f"not a bool parameter of {owner}")
         if not isinstance(vals, dict) or not {str(k).lower() for k in vals} <= want:
             _fail(src, f"{where}.{name}", "expected keys \"true\" and/or \"false\"")
         out[name] = {str(k).lower() == "true": _strings(src, f"{where}.{name}.{k}", ws) for k, ws in vals.items()}
@@ -293,13 +293,14 @@ def _parse_action_phrasing(src: str, where: str, d: Any, ps: tuple[Param, ...]) 
 def _check_then(src: str, acts: tuple[Action, ...]) -> None:
     """An idiom's ``then`` names another action and its bool words: parsed once all actions are."""
     by_name = {a.name: a for a in acts}
-    for a in acts:
-        for i, idiom in enumerate(a.phrasing.get("idioms", [])):
+    for i, a in enumerate(acts):
+        for j, idiom in enumerate(a.phrasing.get("idioms", [])):
             for other, words in idiom.get("then", {}).items():
-                w = f"actions.{a.name}.phrasing.idioms[{i}].then.{other}"
+                w = f"actions[{i}] ({a.name}).phrasing.idioms[{j}].then.{other}"
                 if other not in by_name:
                     _fail(src, w, f"no such action; known: {sorted(by_name)}")
-                idiom["then"][other] = _bool_lists(src, w, words, by_name[other].params, {"true", "false"})
+                idiom["then"][other] = _bool_lists(src, w, words, by_name[other].params, {"true", "false"},
+                                                   f"action {other!r}")
 
 
 def _parse_top_phrasing(src: str, d: Any) -> dict:

@@ -48,6 +48,7 @@ class Translation:
     raw: list[str] = field(default_factory=list)       # the model's reply, per clause
     decoded: list | None = None                        # the steps in the decoding format
     warnings: list[str] = field(default_factory=list)
+    clause_statuses: list[str] = field(default_factory=list)   # one per reply in ``raw``
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -124,6 +125,7 @@ class Translator:
         constraint = self.constraint if mode == "constrained" else None
         steps: list = []
         raws: list[str] = []
+        statuses: list[str] = []
         tokens = 0
         worst = "valid"
         errors: list[str] = []
@@ -138,6 +140,7 @@ class Translator:
             if parsed.status != "valid" and mode == "constrained":
                 # The grammar makes this impossible unless generation hit max_new_tokens.
                 raise ModelError(f"constrained reply failed to parse ({parsed.error}); finished={gen.finished}")
+            statuses.append(parsed.status)
             if STATUSES.index(parsed.status) > STATUSES.index(worst):
                 worst = parsed.status
             if parsed.status == "valid":
@@ -157,7 +160,7 @@ class Translator:
             warnings += conv_warnings
         latency = (time.perf_counter() - t0) * 1000
         return Translation(text, commands, commands is not None, worst, "; ".join(errors) or None, mode,
-                           latency, tokens, raws, steps if worst == "valid" else None, warnings)
+                           latency, tokens, raws, steps if worst == "valid" else None, warnings, statuses)
 
     def _ground(self, text: str, steps: list[dict], warnings: list[str]) -> list[dict]:
         """Drop quantities the text never stated (they become defaults) and steps whose place the

@@ -56,6 +56,11 @@ def _base():
     (lambda d: d["actions"][0]["params"][0]["words"].update({"true": ["back"]}), r"mean both true and false"),
     (lambda d: d["examples"][0]["steps"][0].update(place="garage"), r"examples\[0\].*does not match the decoding grammar"),
     (lambda d: d.update(world="nowhere.json"), r"world: .*nowhere.json: world file not found"),
+    (lambda d: d["actions"][1]["phrasing"]["idioms"][0]["then"].update(fly={"up": {"true": ["x"]}}),
+     r"actions\[1\] \(rotate\)\.phrasing\.idioms\[0\]\.then\.fly: no such action; known: \['go_to_goal', 'move', 'rotate'\]"),
+    (lambda d: d["actions"][1]["phrasing"]["idioms"][0]["then"]["move"].update(linear_speed={"true": ["x"]}),
+     r"then\.move\.linear_speed: not a bool parameter of action 'move'"),
+    (lambda d: d["actions"][1]["phrasing"]["idioms"][0].update(next={}), r"idioms\[0\]: expected \{say: .*then"),
 ])
 def test_malformed_ontology_names_file_field_and_allowed(tmp_path, mutate, match):
     d = _base()

@@ -49,7 +49,8 @@ class Sample:
 
 
 def normalise(text: str) -> str:
-    """Case, punctuation and whitespace folded: what the leakage check compares."""
+    """Case, punctuation and whitespace folded: when two generated texts are the same one (the
+    leakage check folds number words too: ``heldout.leak_key``)."""
     return " ".join(re.sub(r"[^\w\s]", " ", text.lower()).split())
 
 

@@ -16,30 +16,51 @@ from pathlib import Path
 from ..errors import InputError
 from ..units import NUMBER_WORDS, spoken_to_digits
 
-__all__ = ["eval_dir", "eval_row_text", "heldout_texts", "leak_key", "REPO_ROOT", "EVAL_COMMAND_FILES"]
+__all__ = ["clause_keys", "eval_dir", "eval_row_text", "heldout_texts", "leak_key", "REPO_ROOT", "EVAL_COMMAND_FILES"]
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 EVAL_COMMAND_FILES = ("ground_robot_commands.txt", "uav_commands.txt", "robotic_arm_commands.txt")
+DEV_EVAL_FILE = EVAL_COMMAND_FILES[0]   # the file the dev set's rows point into (benchmarks/devset.py)
 
 
 def leak_key(text: str) -> str:
     """The form two texts are compared in when one must not leak into the other: case,
-    punctuation and whitespace folded, number words as digits ("Move forward three meters." and
-    "move forward 3 meters" are one text). The training data, the few-shot examples and the dev
-    set's clauses are all checked with this one rule.
+    punctuation and whitespace folded, number words as digits ("Move forward three and a half
+    meters." and "move forward 3.5 meters" are one text). The training data, the few-shot examples
+    and the dev set's clauses are all checked with this one rule.
 
-        >>> leak_key("Move  forward three meters, then turn LEFT!")
-        'move forward 3 meters then turn left'
+        >>> leak_key("Move  forward three and a half meters, then turn LEFT!")
+        'move forward 3.5 meters then turn left'
+        >>> leak_key("half a meter") == leak_key("0.5 meter")
+        True
     """
-    words = re.sub(r"[^\w\s.]|[.](?!\d)", " ", spoken_to_digits(text).lower()).split()
-    return " ".join(_digits(w) for w in words)
+    t = re.sub(r"[^\w\s.]|[.](?!\d)", " ", spoken_to_digits(text.lower()))
+    t = _AND_A_HALF.sub(_plus_half, " ".join(t.split()))   # "three and a half", "3 and a half"
+    t = f" {t} "
+    for phrase in _PHRASES:                       # "half a", "a hundred", "a quarter of a", ...
+        t = t.replace(f" {phrase} ", f" {_fmt(NUMBER_WORDS[phrase])} ")
+    return " ".join(_digits(w) for w in t.split())
+
+
+_PHRASES = sorted((w for w in NUMBER_WORDS if " " in w), key=len, reverse=True)
+_AND_A_HALF = re.compile(r"\b(\w+) and a half\b")
+
+
+def _plus_half(m: re.Match) -> str:
+    w = m.group(1)
+    v = NUMBER_WORDS.get(w) if w not in ("a", "an") else None
+    if v is None and re.fullmatch(r"\d+", w):
+        v = float(w)
+    return m.group(0) if v is None else _fmt(v + 0.5)
+
+
+def _fmt(v: float) -> str:
+    return str(int(v)) if v == int(v) else str(v)
 
 
 def _digits(word: str) -> str:
     v = NUMBER_WORDS.get(word)
-    if v is None or word in ("a", "an"):
-        return word
-    return str(int(v)) if v == int(v) else str(v)
+    return word if v is None or word in ("a", "an") else _fmt(v)
 
 
 def eval_dir() -> Path:
@@ -56,7 +77,7 @@ def heldout_texts(root: Path = REPO_ROOT, require_eval: bool = True) -> list[str
     if not found and require_eval:
         raise InputError(f"no ROSGPT evaluation commands in {d}: training must know them to keep them out "
                          "of its data; set ROSGPT_EVAL_DIR to the evaluation folder")
-    ground = d / EVAL_COMMAND_FILES[0]
+    ground = d / DEV_EVAL_FILE
     ground_lines = ground.read_text(encoding="utf-8").splitlines() if ground.is_file() else None
     for f in sorted((root / "benchmarks" / "data").glob("*.jsonl")):
         for line in f.read_text(encoding="utf-8").splitlines():
@@ -69,6 +90,15 @@ def heldout_texts(root: Path = REPO_ROOT, require_eval: bool = True) -> list[str
     for f in found:
         texts += [ln.strip() for ln in f.read_text(encoding="utf-8").splitlines() if ln.strip()]
     return texts
+
+
+def clause_keys(text: str) -> set[str]:
+    """``leak_key`` of the text and of each clause as the translator splits it ("Turn right, then
+    go home" -> the whole, "turn right", "go home"); clauses of one word ("please") are left out."""
+    from ..clauses import split_clauses
+
+    parts = [leak_key(text)] + [leak_key(c) for c in split_clauses(text)]
+    return {p for p in parts if p and (p == parts[0] or " " in p)}
 
 
 def eval_row_text(eval_lines: list[str], line: int, after: str | None = None) -> str:

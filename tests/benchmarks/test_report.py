@@ -25,7 +25,7 @@ def test_report_has_every_configuration_machine_and_plots(tmp_path):
          _rec("own-019", False, False, "invalid_json", 900.0)]
     ev = _rec("eval-0036", False, cmds=[M(1)])
     del ev["text"]                       # evaluation rows carry no text (the file has no licence)
-    quote = dict(ev, id="paper-03", line=31)   # a paper quote that is an evaluation line: by reference
+    quote = dict(ev, id="paper-05", line=1, after=" at 2 m/s.", text="text of paper-05")   # by reference
     a += [ev, quote]
     results = {
         "kind": "test", "dev_rows_total": 228, "dev_rows_scored": 2, "every": 1,
@@ -47,7 +47,7 @@ def test_report_has_every_configuration_machine_and_plots(tmp_path):
     assert "| A constrained | 4 | 100.0 | 100.0 | 100.0 | 0.0 | 25.0 | 25.0 | 25.0 | 100.0 |" in text
     assert "| B free | 2 | 50.0 | 0.0 | 0.0 | 50.0 | 0.0 | 0.0 | 50.0 | 0.0 |" in text
     assert "| eval-0036 | (evaluation line 36) |" in text and "text of eval" not in text
-    assert "| paper-03 | (evaluation line 31) |" in text and "text of paper" not in text
+    assert "| paper-05 | (evaluation line 1 + ' at 2 m/s.') |" in text and "text of paper" not in text
     assert "| gold has move | 25.0 (4) |" in text          # exact by action: own-001 right, 3 wrong
     assert "0 dev rows equal a text of the tuned model's 5000 training texts" in text
     assert "13 have a clause that is a whole training text" in text

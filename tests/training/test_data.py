@@ -112,13 +112,15 @@ def test_no_heldout_text_in_training_data(shipped, heldout):
 
 def test_exclude_removes_what_would_be_generated(onto):
     first = generate(onto, 200, 11)
-    alone = r"(?<![\w-])(?<!ty )(two|three|four|five|ten)(?![\w-])(?! (point|hundred|and))"   # not in "twenty two"
-    worded = next(s for s in first if re.search(alone, s.text))
-    digits = re.sub(alone, lambda m: str(_words_value(m.group(1))).rstrip("0").rstrip("."),
-                    worded.text)
-    again = generate(onto, 200, 11, exclude=[first[0].text.upper() + "  ", digits])
+    # a number word standing alone: not in "twenty two", "point two", "hundred ten", "two point five"
+    alone = r"(?<![\w-])(?<!ty )(?<!point )(?<!hundred )(two|three|four|five|ten)(?![\w-])(?! (point|hundred|and))"
+    worded = [s for s in first if re.search(alone, s.text)]
+    assert len(worded) > 5
+    digits = [re.sub(alone, lambda m: str(_words_value(m.group(1))).rstrip("0").rstrip("."), s.text) for s in worded]
+    again = generate(onto, 200, 11, exclude=[first[0].text.upper() + "  ", *digits])
     keys = {leak_key(s.text) for s in again}
-    assert leak_key(first[0].text) not in keys and leak_key(worded.text) not in keys, digits
+    assert leak_key(first[0].text) not in keys
+    assert not keys & {leak_key(s.text) for s in worded}, digits   # "move three meters" = "move 3 meters"
 
 
 @pytest.mark.parametrize("value", [1, 2, 7, 13, 45, 90, 120, 270, 0.5, 2.5, 0.25, 1.5])
