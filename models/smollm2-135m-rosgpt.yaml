@@ -12,7 +12,7 @@ generation:
   greedy: true
 adapter:
   file: adapters/smollm2-135m-rosgpt.safetensors
-  sha256: 4fa7246f79c9a3b007c42afba4af17acc4d79f6082bb724c99bc10a23179215d
+  sha256: d34763a251bb04205929a77298855a9b64d0ec16a8822aba11cdea0c01867874
   r: 16
   lora_alpha: 32
   merge: once at load
@@ -22,18 +22,18 @@ translator:
   segment: false
   ground: false
 recipe:
-  samples: 4000
-  steps: 500
-  train_tokens: 527487
-  answer_tokens: 194327
-  train_seconds: 3309.7
-  final_loss_mean20: 0.01761
+  samples: 5000
+  steps: 625
+  train_tokens: 658754
+  answer_tokens: 240262
+  train_seconds: 2808.0
+  final_loss_mean20: 0.01325
   torch_threads: 2
-  data_sha256: 9d626d28f828452af4333a151ed6bc5416d7d7b2a658a884c8e4bffe5f9cbb42
+  data_sha256: d4673bc56714a451827872b644884f05b4c24b093497c6d714b4c83292881b43
   settings:
     base: smollm2-135m-instruct
     ontology: null
-    samples: 4000
+    samples: 5000
     seed: 0
     epochs: 1
     batch: 8
@@ -43,5 +43,5 @@ recipe:
     alpha: 32
     threads: 2
     checkpoint_every: 20
-  command: rosgpt-local train --out RUN --samples 4000 --seed 0 --epochs 1 --batch 8 --lr 0.001 --rank
+  command: rosgpt-local train --out RUN --samples 5000 --seed 0 --epochs 1 --batch 8 --lr 0.001 --rank
     16 --alpha 32 --threads 2 --install smollm2-135m-rosgpt
