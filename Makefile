@@ -65,7 +65,7 @@ test-llamacpp: setup
 	ROSGPT_REQUIRE_LLAMACPP=1 $(BIN)/python -m pytest -q -m llamacpp
 
 # Benchmarks (benchmarks/REPORT.md): quick = every 4th dev row, all configurations (~12 min);
-# full = every dev row, the ablation and the 1000-command stress run (~2 h). The llama.cpp peer
+# full = every dev row, the ablation and the 1000-command stress run (~70 min). The llama.cpp peer
 # runs when llama-cpp-python is installed (build flags in DEVELOPERS.md).
 bench: setup
 	$(BIN)/python benchmarks/run_benchmarks.py
