@@ -73,6 +73,9 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--port", type=int, default=5000)
     s.add_argument("--max-pending", type=int, default=8, help="requests queued for the model before 503 (default 8)")
     s.add_argument("--timeout", type=float, default=60.0, help="seconds per request, queueing included (default 60)")
+    s.add_argument("--cors-origin", action="append", default=[], metavar="ORIGIN",
+                   help="let pages from ORIGIN (scheme://host[:port], or *) call the API from a browser; "
+                        "repeatable; off by default")
     model_opts(s)
 
     ros = sub.add_parser("ros", help="run a ROS node (needs rospy or rclpy; README 'ROS')")
@@ -234,6 +237,7 @@ def _cmd_serve(args) -> int:
         import uvicorn
 
         from .server import ServerConfig, create_app
+        from .server.app import check_origin
     except ImportError as e:
         raise InputError(f"serve needs the server extra: pip install -e '.[server]' ({e})") from e
     from .translator import check_mode
@@ -243,6 +247,7 @@ def _cmd_serve(args) -> int:
     if args.max_pending < 1 or args.timeout <= 0:
         raise InputError(f"--max-pending must be >= 1 and --timeout > 0 (got {args.max_pending}, {args.timeout})")
     check_mode(args.mode)
+    origins = tuple(check_origin(o) for o in args.cors_origin)
     try:
         loopback = args.host == "localhost" or ipaddress.ip_address(args.host).is_loopback
     except ValueError:
@@ -252,7 +257,7 @@ def _cmd_serve(args) -> int:
               "authentication", file=sys.stderr)
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s: %(message)s")
     app = create_app(ServerConfig(model=args.model, ontology=args.ontology, mode=args.mode, threads=args.threads,
-                                  max_pending=args.max_pending, timeout_s=args.timeout))
+                                  max_pending=args.max_pending, timeout_s=args.timeout, cors_origins=origins))
     print(f"rosgpt-local: serving on http://{args.host}:{args.port}/ (model loading; GET /healthz for readiness)",
           file=sys.stderr)
     uvicorn.run(app, host=args.host, port=args.port, log_level="info")

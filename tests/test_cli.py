@@ -130,3 +130,8 @@ def test_execute_writes_a_gif(tmp_path):
     r = cli("execute", str(plan), "--gif", str(gif))
     assert r.returncode == 0, r.stderr
     assert gif.read_bytes()[:6] in (b"GIF87a", b"GIF89a")
+
+
+def test_serve_refuses_a_bad_cors_origin_before_loading_anything():
+    r = cli("serve", "--cors-origin", "http://page.example/", "--port", "1", timeout=60)
+    assert r.returncode == 2 and "CORS origin 'http://page.example/'" in r.stderr and "Traceback" not in r.stderr

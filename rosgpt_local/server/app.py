@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import json
 import logging
+import re
 from contextlib import asynccontextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -38,7 +39,7 @@ from ..errors import InputError, ModelError, RosgptLocalError
 from ..translator import MAX_TEXT_CHARS, MODES
 from .worker import Busy, ModelWorker, NotReady, TimedOut
 
-__all__ = ["create_app", "make_loader", "ServerConfig", "MAX_BODY_BYTES", "MAX_PLAN_COMMANDS"]
+__all__ = ["create_app", "make_loader", "check_origin", "ServerConfig", "MAX_BODY_BYTES", "MAX_PLAN_COMMANDS"]
 
 log = logging.getLogger("rosgpt_local.server")
 
@@ -57,6 +58,7 @@ class ServerConfig:
     timeout_s: float = 60.0           # per request, queueing included
     translator_factory: Any = None    # tests inject a Translator built on a tiny model
     on_rosgpt: Any = None             # called with each /rosgpt Translation (the ROS node publishes it)
+    cors_origins: tuple[str, ...] = ()  # origins whose pages may call the API (ROSGPT's page); none by default
 
 
 class HTTPError(Exception):
@@ -149,11 +151,21 @@ def make_loader(cfg: ServerConfig):
     return load
 
 
+def check_origin(origin: str) -> str:
+    """An origin as browsers send it: ``scheme://host[:port]``, no path, or ``*`` (any page)."""
+    if origin == "*" or re.fullmatch(r"https?://[A-Za-z0-9.\-]+(:[0-9]{1,5})?|https?://\[[0-9A-Fa-f:.]+\](:[0-9]{1,5})?",
+                                     origin or ""):
+        return origin
+    raise InputError(f"CORS origin {origin!r} is not scheme://host[:port] (no path, no trailing slash) or '*'; "
+                     "e.g. http://localhost:8080")
+
+
 def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = None) -> FastAPI:
     """The app. ``worker``: share a ModelWorker that the caller starts and stops (the ROS
     translator node does, so its topic and the REST API use one model and one queue)."""
     cfg = config or ServerConfig()
     _check_mode(cfg.mode, "constrained")
+    origins = [check_origin(o) for o in cfg.cors_origins]
     own_worker = worker is None
     if own_worker:
         worker = ModelWorker(make_loader(cfg), max_pending=cfg.max_pending, timeout_s=cfg.timeout_s)
@@ -308,4 +320,9 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
 
     app.mount("/static", StaticFiles(directory=STATIC), name="static")
     app.add_middleware(_BodyLimit, limit=MAX_BODY_BYTES)
+    if origins:   # added last, so outermost: refusals (413, 415, 503) carry the header too
+        from fastapi.middleware.cors import CORSMiddleware
+
+        app.add_middleware(CORSMiddleware, allow_origins=origins, allow_methods=["GET", "POST"],
+                           allow_headers=["Content-Type"], max_age=600)
     return app

@@ -163,3 +163,33 @@ def test_model_that_cannot_load_reports_failed():
         assert r.status_code == 503 and "failed to load" in r.json()["detail"] and r.headers["Retry-After"]
     finally:
         s.stop()
+
+
+def test_cors_off_by_default_and_on_for_named_origins(server, tiny_translator):
+    """ROSGPT's page calls the server from another origin: the browser needs the CORS headers,
+    and only for the origins named with --cors-origin (a preflight, then the POST itself)."""
+    page = "http://page.example:8080"
+    r = requests.post(server.url + "/rosgpt", data={"text_command": "turn left"}, headers={"Origin": page})
+    assert r.status_code == 200 and "access-control-allow-origin" not in r.headers   # off by default
+    s = LiveServer(create_app(ServerConfig(translator_factory=lambda: tiny_translator, cors_origins=(page,)))).start()
+    try:
+        pre = requests.options(s.url + "/rosgpt", headers={"Origin": page, "Access-Control-Request-Method": "POST",
+                                                           "Access-Control-Request-Headers": "content-type"})
+        assert pre.status_code == 200 and pre.headers["access-control-allow-origin"] == page
+        assert "POST" in pre.headers["access-control-allow-methods"]
+        r = requests.post(s.url + "/rosgpt", data={"text_command": "turn left"}, headers={"Origin": page})
+        assert r.status_code == 200 and r.headers["access-control-allow-origin"] == page
+        big = requests.post(s.url + "/rosgpt", data=b"x" * (MAX_BODY_BYTES + 1), headers={"Origin": page})
+        assert big.status_code == 413 and big.headers["access-control-allow-origin"] == page   # refusals too
+        other = requests.post(s.url + "/rosgpt", data={"text_command": "turn left"}, headers={"Origin": "http://evil.example"})
+        assert "access-control-allow-origin" not in other.headers
+    finally:
+        s.stop()
+
+
+@pytest.mark.parametrize("bad", ["page.example", "http://page.example/", "http://page.example/path", "ftp://x", ""])
+def test_a_malformed_cors_origin_is_refused_by_name(bad):
+    from rosgpt_local.errors import InputError
+
+    with pytest.raises(InputError, match="is not scheme://host"):
+        create_app(ServerConfig(cors_origins=(bad,)))
