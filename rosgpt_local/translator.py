@@ -67,6 +67,12 @@ def check_text(text) -> str:
         raise InputError("text is empty; give a robot command such as 'move forward 1 meter'")
     if len(stripped) > MAX_TEXT_CHARS:
         raise InputError(f"text is {len(stripped)} characters; the limit is {MAX_TEXT_CHARS}")
+    # A lone surrogate (JSON "\ud800", or undecodable bytes in argv) is no character: the
+    # tokenizer cannot encode it, so say where it is instead of failing inside the model.
+    at = next((i for i, c in enumerate(stripped) if 0xD800 <= ord(c) <= 0xDFFF), None)
+    if at is not None:
+        raise InputError(f"text has a lone surrogate U+{ord(stripped[at]):04X} at character {at}, which is not "
+                         "valid Unicode; send the text as UTF-8")
     return stripped
 
 

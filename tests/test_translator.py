@@ -60,6 +60,7 @@ def test_prompt_cache_does_not_leak_between_commands(tiny_translator):
 
 @pytest.mark.parametrize("text,match", [
     ("", "text is empty"), ("   \n\t", "text is empty"), ("x" * (MAX_TEXT_CHARS + 1), "the limit is 1000"),
+    ("turn left \ud800", "lone surrogate U\\+D800 at character 10"),
 ])
 def test_bad_text(tiny_translator, text, match):
     with pytest.raises(InputError, match=match):

@@ -36,7 +36,7 @@ from fastapi.staticfiles import StaticFiles
 from pydantic import BaseModel, Field
 
 from ..errors import InputError, ModelError, RosgptLocalError
-from ..translator import MAX_TEXT_CHARS, MODES
+from ..translator import MAX_TEXT_CHARS, MODES, check_text
 from .worker import Busy, ModelWorker, NotReady, TimedOut
 
 __all__ = ["create_app", "make_loader", "check_origin", "ServerConfig", "MAX_BODY_BYTES", "MAX_PLAN_COMMANDS"]
@@ -79,13 +79,12 @@ class ExecuteRequest(BaseModel):
 
 
 def _check_text(text: Any, field: str) -> str:
-    if not isinstance(text, str):
-        raise HTTPError(422, f"field {field!r} must be a string, got {type(text).__name__}")
-    if not text.strip():
-        raise HTTPError(422, f"field {field!r} is empty; give a robot command such as 'move forward 1 meter'")
-    if len(text.strip()) > MAX_TEXT_CHARS:
-        raise HTTPError(413, f"field {field!r} is {len(text.strip())} characters; the limit is {MAX_TEXT_CHARS}")
-    return text.strip()
+    """translator.check_text's rules (one place), as HTTP: 413 for a text over the limit, else 422."""
+    try:
+        return check_text(text)
+    except InputError as e:
+        too_long = isinstance(text, str) and len(text.strip()) > MAX_TEXT_CHARS
+        raise HTTPError(413 if too_long else 422, f"field {field!r}: {e}") from None
 
 
 def _check_mode(mode: Any, default: str) -> str:

@@ -86,6 +86,8 @@ def test_world_page_and_docs(server):
     ("/api/translate", {"json": {}}, 422, "text"),
     ("/api/translate", {"json": {"text": ""}}, 422, "empty"),
     ("/api/translate", {"json": {"text": "go", "mode": "creative"}}, 422, "unknown mode 'creative'"),
+    ("/api/translate", {"json": {"text": "turn left \ud800"}}, 422, "lone surrogate U+D800"),
+    ("/rosgpt", {"json": {"text_command": "\udcff go home"}}, 422, "lone surrogate U+DCFF"),
     ("/api/translate", {"data": "{\"text\": ", "headers": {"Content-Type": "application/json"}}, 400, "malformed JSON"),
     ("/api/translate", {"json": {"text": "y" * (MAX_TEXT_CHARS + 5)}}, 413, "limit"),
     ("/api/translate", {"data": "z" * (MAX_BODY_BYTES + 1), "headers": {"Content-Type": "application/json"}}, 413, "byte limit"),
