@@ -219,6 +219,11 @@ def leakage(onto, dev, recipe: dict | None) -> dict:
     return out
 
 
+def _switches(segment: bool, ground: bool) -> str:
+    """How a configuration's name says its deterministic help: "split on, grounding off"."""
+    return f"split {'on' if segment else 'off'}, grounding {'on' if ground else 'off'}"
+
+
 def cold_start() -> float:
     t = time.perf_counter()
     subprocess.run([sys.executable, "-m", "rosgpt_local", "translate", "go to the kitchen"], check=True,
@@ -286,8 +291,7 @@ def main(argv=None) -> int:
     results["load_seconds"]["grammar_index"] = round(time.perf_counter() - t0, 2)
     for tr in (tuned, zero):
         tr._constraint = few.constraint  # same schema, same tokenizer: the same compiled grammar
-    d = f"split {'on' if tuned.segment else 'off'}, grounding {'on' if tuned.ground else 'off'}"
-    bd = f"split {'on' if few.segment else 'off'}, grounding {'on' if few.ground else 'off'}"
+    d, bd = _switches(tuned.segment, tuned.ground), _switches(few.segment, few.ground)
     whole = Translator(onto, backend=tf, few_shot=True, segment=False)   # free decoding, whole sentence
     whole._constraint = few.constraint
     configs = [
@@ -295,7 +299,7 @@ def main(argv=None) -> int:
         (f"tuned free ({d})", tuned, "free"),
         (f"base constrained, few-shot ({bd}; previous default)", few, "constrained"),
         (f"base free, few-shot ({bd})", few, "free"),
-        (f"base free, few-shot, whole sentence (split off, grounding {'on' if few.ground else 'off'})", whole, "free"),
+        (f"base free, few-shot, whole sentence ({_switches(False, few.ground)})", whole, "free"),
         ("base constrained, zero-shot", zero, "constrained"),
     ]
     # Rows scored by configurations that are not the point of the run, every k-th only (the report
@@ -307,7 +311,7 @@ def main(argv=None) -> int:
         for seg, gr in ((not tuned.segment, tuned.ground), (tuned.segment, not tuned.ground)):
             v = Translator(onto, backend=tuned_b, segment=seg, ground=gr)
             v._constraint = few.constraint
-            name = f"tuned constrained, split {'on' if seg else 'off'}, grounding {'on' if gr else 'off'}"
+            name = f"tuned constrained, {_switches(seg, gr)}"
             configs.append((name, v, "constrained"))
             sparse[name] = 2
     results["peak_rss_mb_transformers"] = rss_mb()

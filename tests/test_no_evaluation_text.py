@@ -9,17 +9,17 @@ In CI (ROSGPT_REQUIRE_EVAL set) a missing evaluation folder is a failure, not a 
 
 from __future__ import annotations
 
-import re
 import subprocess
 from collections import defaultdict
 
+from rosgpt_local.training.data import normalise
 from tests.conftest import REPO, need_eval_data
 
 MIN_WORDS = 5
 
 
 def _words(text: str) -> list[str]:
-    return re.sub(r"[^a-z0-9]+", " ", text.lower()).split()
+    return normalise(text).split()   # the generator's own folding of case and punctuation
 
 
 def _evaluation_lines(folder) -> dict[tuple[str, ...], str]:

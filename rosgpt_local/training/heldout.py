@@ -73,12 +73,12 @@ def heldout_texts(root: Path = REPO_ROOT, require_eval: bool = True) -> list[str
     raises InputError (training would not know what to keep out), unless ``require_eval`` is off."""
     texts: list[str] = []
     d = eval_dir()
-    found = [d / name for name in EVAL_COMMAND_FILES if (d / name).is_file()]
-    if not found and require_eval:
+    lines = {name: (d / name).read_text(encoding="utf-8").splitlines()
+             for name in EVAL_COMMAND_FILES if (d / name).is_file()}
+    if not lines and require_eval:
         raise InputError(f"no ROSGPT evaluation commands in {d}: training must know them to keep them out "
                          "of its data; set ROSGPT_EVAL_DIR to the evaluation folder")
-    ground = d / DEV_EVAL_FILE
-    ground_lines = ground.read_text(encoding="utf-8").splitlines() if ground.is_file() else None
+    ground_lines = lines.get(DEV_EVAL_FILE)
     for f in sorted((root / "benchmarks" / "data").glob("*.jsonl")):
         for line in f.read_text(encoding="utf-8").splitlines():
             if line.strip():
@@ -87,8 +87,8 @@ def heldout_texts(root: Path = REPO_ROOT, require_eval: bool = True) -> list[str
                     texts.append(row["text"])
                 elif "line" in row and ground_lines is not None:
                     texts.append(eval_row_text(ground_lines, row["line"], row.get("after")))
-    for f in found:
-        texts += [ln.strip() for ln in f.read_text(encoding="utf-8").splitlines() if ln.strip()]
+    for file_lines in lines.values():
+        texts += [ln.strip() for ln in file_lines if ln.strip()]
     return texts
 
 
