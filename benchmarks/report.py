@@ -313,13 +313,17 @@ def write_report(results: dict, path: Path | None = None) -> Path:
     L += ["", "## The dev set", ""] + _composition(DEV_PATH)
     lk = results.get("leakage")
     if lk:
+        verified = {True: " The training set was regenerated from the recipe and matched its recorded sha256.",
+                    False: " WARNING: the regenerated training set did not match the sha256 the model entry "
+                           "records, so the training-text counts are not about the data the model saw.",
+                    None: ""}[lk.get("training_data_verified")]
         L += ["", f"Leakage, compared after folding case, punctuation and number words (`heldout.leak_key`): "
               f"{lk.get('rows_equal_to_a_training_text', '–')} dev rows equal a text of the tuned model's "
               f"{lk.get('training_texts', '–')} training texts; {lk['rows_with_a_clause_that_is_an_example']} have a "
               "clause (as the translator splits) that is a few-shot example; "
               f"{lk.get('rows_with_a_clause_that_is_a_training_text', '–')} have a clause that is a whole training "
               "text (short commands such as \"turn left\": the task's vocabulary; only the split-on rows see "
-              "clauses)."]
+              "clauses)." + verified]
     L += ["", "## How the dev set is labelled", "", "See the docstring of `benchmarks/devset.py` (rules 1-8) and "
           "the README's wire-format section. Rows from the ROSGPT evaluation file store a line number and a hash, "
           "not the text (the file has no licence); the suite reads the text from `ROSGPT_EVAL_DIR`. No few-shot "

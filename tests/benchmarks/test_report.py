@@ -37,7 +37,8 @@ def test_report_has_every_configuration_machine_and_plots(tmp_path):
                                                   "settings": {"rank": 16}, "command": "rosgpt-local train"},
                    "adapter_bytes": 9823672},
         "leakage": {"dev_rows": 228, "rows_with_a_clause_that_is_an_example": 0, "training_texts": 5000,
-                    "rows_equal_to_a_training_text": 0, "rows_with_a_clause_that_is_a_training_text": 13},
+                    "rows_equal_to_a_training_text": 0, "rows_with_a_clause_that_is_a_training_text": 13,
+                    "training_data_verified": False},
         "configs": {"A constrained": {"summary": summarise(a), "records": a},
                     "B free": {"summary": summarise(b), "records": b}},
     }
@@ -51,6 +52,7 @@ def test_report_has_every_configuration_machine_and_plots(tmp_path):
     assert "| gold has move | 25.0 (4) |" in text          # exact by action: own-001 right, 3 wrong
     assert "0 dev rows equal a text of the tuned model's 5000 training texts" in text
     assert "13 have a clause that is a whole training text" in text
+    assert "WARNING: the regenerated training set did not match" in text   # a stale recipe is said, not hidden
     assert "228 labelled commands: 15 paper, 129 rosgpt_eval, 84 own" in text
     assert "4000 generated samples" in text and "43.1 min" in text and "9.8 MB" in text
     assert "torch.get_num_threads()` = 2" in text and "test cpu" in text
