@@ -40,6 +40,10 @@ def _parser() -> argparse.ArgumentParser:
         sp.add_argument("--ontology", default=None, help="ontology file (default grammars/ground_robot.yaml)")
         sp.add_argument("--mode", default="constrained", help="constrained (default) or free")
         sp.add_argument("--threads", type=int, default=None, help="torch threads (default: torch's choice)")
+        sp.add_argument("--engine", default=None,
+                        help="decoding engine: fast (default: jump-forward + draft-and-verify, fp32), fast-int8 "
+                             "(int8 linear layers: faster, changes a few answers; benchmarks/REPORT.md), loop (the "
+                             "plain one-token-per-pass reference)")
 
     t = sub.add_parser("translate", help="text -> ROSGPT JSON command list")
     t.add_argument("text", nargs="?", help="the command text")
@@ -122,10 +126,12 @@ def _cmd_train(args) -> int:
 
 
 def _translator(args):
+    from .backends import check_engine
     from .translator import Translator, check_mode
 
     check_mode(args.mode)
-    return Translator(args.ontology, args.model, mode=args.mode, threads=args.threads)
+    check_engine(args.engine)
+    return Translator(args.ontology, args.model, mode=args.mode, threads=args.threads, engine=args.engine)
 
 
 def _cmd_translate(args) -> int:
@@ -240,6 +246,7 @@ def _cmd_serve(args) -> int:
         from .server.app import check_origin
     except ImportError as e:
         raise InputError(f"serve needs the server extra: pip install -e '.[server]' ({e})") from e
+    from .backends import check_engine
     from .translator import check_mode
 
     if not 0 < args.port < 65536:
@@ -257,7 +264,7 @@ def _cmd_serve(args) -> int:
               "authentication", file=sys.stderr)
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s: %(message)s")
     app = create_app(ServerConfig(model=args.model, ontology=args.ontology, mode=args.mode, threads=args.threads,
-                                  max_pending=args.max_pending, timeout_s=args.timeout, cors_origins=origins))
+                                  engine=check_engine(args.engine), max_pending=args.max_pending, timeout_s=args.timeout, cors_origins=origins))
     print(f"rosgpt-local: serving on http://{args.host}:{args.port}/ (model loading; GET /healthz for readiness)",
           file=sys.stderr)
     uvicorn.run(app, host=args.host, port=args.port, log_level="info")

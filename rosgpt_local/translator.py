@@ -90,19 +90,22 @@ class Translator:
     model was trained with); ``segment`` translates clause by clause; ``ground`` drops quantities
     the text never stated. Left as None, each takes the model's registry setting (models/*.yaml,
     ``translator:``), else the base model's defaults (few-shot, full prompt, segment, ground).
-    ``backend`` lets several Translators share one loaded model.
+    ``engine`` picks the decoding engine (backends.ENGINES; default "fast"); ``backend`` lets
+    several Translators share one loaded model.
     """
 
     def __init__(self, ontology: Ontology | str | Path | None = None, model: str | None = None, *,
                  mode: str = "constrained", few_shot: bool | None = None, segment: bool | None = None,
-                 ground: bool | None = None, prompt: str | None = None, threads: int | None = None, backend=None):
+                 ground: bool | None = None, prompt: str | None = None, threads: int | None = None, backend=None,
+                 engine: str | None = None):
         self.ontology = ontology if isinstance(ontology, Ontology) else load_ontology(ontology)
         self.compiled = compile_ontology(self.ontology)
         self.mode = check_mode(mode)
         if backend is None:
-            from .backends.transformers_backend import TransformersBackend
+            from .backends import check_engine, load_backend
 
-            backend = TransformersBackend(resolve_model(model), threads=threads)
+            engine = check_engine(engine)   # before resolving the model: a typo costs no load
+            backend = load_backend(resolve_model(model), engine, threads=threads)
         self.backend = backend
         spec = getattr(backend, "spec", None)
         tuned = dict(getattr(spec, "translator", None) or {})

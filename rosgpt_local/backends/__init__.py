@@ -9,8 +9,40 @@ Every backend offers the same small interface, which is all the Translator uses:
   once and reused;
 - ``generate(prefix_ids, suffix_ids, constraint_or_None) -> Generation``: greedy decoding.
 
-``transformers_backend``: our own greedy loop over a transformers model, constrained by an
-outlines-core Index (``outlines_constraint``). ``llamacpp_backend``: llama.cpp through
-llama-cpp-python on the same GGUF file, constrained by the GBNF grammar llama.cpp converts from
-the same JSON schema; an optional extra, used by the benchmarks as the peer a user would pick.
+``fast_backend`` (engines "fast", "fast-int8"; "fast" is the default): transformers weights with
+jump-forward over forced text, draft-and-verify of the model's own earlier choices, cached
+per-state masks and a head over the allowed rows only (``grammar_walk``). ``transformers_backend``
+(engine "loop"): the plain one-token-per-pass greedy loop, constrained by an outlines-core Index
+(``outlines_constraint``), kept as the reference the fast engine is tested against.
+``llamacpp_backend``: llama.cpp through llama-cpp-python on the same GGUF file, constrained by the
+GBNF grammar llama.cpp converts from the same JSON schema; an optional extra, used by the
+benchmarks as the peer a user would pick.
 """
+
+from __future__ import annotations
+
+__all__ = ["ENGINES", "DEFAULT_ENGINE", "check_engine", "load_backend"]
+
+ENGINES = ("fast", "fast-int8", "loop")
+DEFAULT_ENGINE = "fast"
+
+
+def check_engine(engine: str | None) -> str:
+    from ..errors import InputError
+
+    engine = engine or DEFAULT_ENGINE
+    if engine not in ENGINES:
+        raise InputError(f"unknown engine {engine!r}; allowed: {', '.join(ENGINES)}")
+    return engine
+
+
+def load_backend(spec, engine: str | None = None, threads: int | None = None):
+    """The backend for ``engine`` (see ENGINES) over the resolved model ``spec``."""
+    engine = check_engine(engine)
+    if engine == "loop":
+        from .transformers_backend import TransformersBackend
+
+        return TransformersBackend(spec, threads=threads)
+    from .fast_backend import FastBackend
+
+    return FastBackend(spec, threads=threads, quantize="int8" if engine == "fast-int8" else None)

@@ -25,6 +25,8 @@ PREFIX_CACHES = 4  # prompt prefixes whose KV cache is kept (~18 MB each for Smo
 class TransformersBackend:
     """One loaded model + tokenizer. Thread-compatible, not thread-safe: serialise calls."""
 
+    engine = "loop"
+
     def __init__(self, spec: ModelSpec, threads: int | None = None):
         self.spec = spec
         if threads:

@@ -54,6 +54,7 @@ class ServerConfig:
     ontology: str | None = None
     mode: str = "constrained"
     threads: int | None = None
+    engine: str | None = None         # backends.ENGINES (None: the default, "fast")
     max_pending: int = 8              # requests queued for the model before 503
     timeout_s: float = 60.0           # per request, queueing included
     translator_factory: Any = None    # tests inject a Translator built on a tiny model
@@ -142,7 +143,7 @@ def make_loader(cfg: ServerConfig):
         else:
             from ..translator import Translator
 
-            tr = Translator(cfg.ontology, cfg.model, mode=cfg.mode, threads=cfg.threads)
+            tr = Translator(cfg.ontology, cfg.model, mode=cfg.mode, threads=cfg.threads, engine=cfg.engine)
         tr.constraint  # compile (or load) the grammar now, not on the first request
         tr.translate("move forward 1 meter")  # warm the prompt cache
         return tr

@@ -1,0 +1,209 @@
+"""The fast engine: the same model, grammar and greedy choices as the loop, without its waste.
+
+Measured on the 2-core machine, a constrained command was ~36 output tokens, each a full forward
+pass (~43 ms fp32), most of them forced by the grammar. This engine (see benchmarks/engine_latency.py):
+
+1. **jumps forward** over forced text (``grammar_walk.Walk``): tokens the grammar forces are
+   appended without asking the model, and fed to it in *one* forward pass together with the
+   token the model chose before them (an 8-token forward costs about what a 1-token one does);
+2. keeps **per-state masks** as cached id tensors, and asks no logits at all where the grammar
+   allows one token;
+3. computes the LM head **only at the last position, only over the allowed rows** when the
+   grammar allows few tokens (the head is 49152 x 576, ~8 ms per full row set);
+4. runs the transformer blocks' linear layers in **int8** (dynamic quantisation, ~1.7x faster per
+   pass here), the embedding/LM head in fp32 (the rows that decide a choice keep full precision).
+
+Same interface as ``TransformersBackend`` (split_prompt, compile_constraint, generate), so the
+Translator does not know which engine it holds. ``quantize=None`` and ``jump=False`` switch the
+parts off one by one; with both off, greedy choices equal the loop's up to float rounding.
+"""
+
+from __future__ import annotations
+
+import time
+import warnings
+
+import torch
+
+from ..errors import ModelError
+from .generation import Generation
+from .transformers_backend import CONSTRAINED_MAX_TOKENS, TransformersBackend
+
+__all__ = ["FastBackend", "QUANTIZE"]
+
+QUANTIZE = ("int8", None)
+DRAFT = 8          # draft guesses per forward pass
+SMALL_HEAD = 4096  # allowed sets up to this size get a head over their rows only
+
+
+class FastBackend(TransformersBackend):
+    """``TransformersBackend`` with the fast decoding loop. Not thread-safe: serialise calls."""
+
+    def __init__(self, spec, threads: int | None = None, quantize: str | None = None, jump: bool = True,
+                 draft: bool = True):
+        if quantize not in QUANTIZE:
+            raise ModelError(f"unknown quantisation {quantize!r}; allowed: int8, none")
+        t0 = time.perf_counter()
+        super().__init__(spec, threads=threads)
+        self.quantize = quantize
+        self.jump = jump
+        self.draft = draft
+        # The head's weight (tied to the embedding in SmolLM2) stays fp32 and is used directly.
+        self._head = self.model.get_output_embeddings().weight.detach()
+        self._body = self.model.get_decoder()
+        if quantize == "int8":
+            self._body = _int8(self._body)
+        self.load_seconds = time.perf_counter() - t0
+        self.engine = "fast-int8" if quantize == "int8" else "fast"
+        self.stats = dict.fromkeys(("model_tokens", "forced_tokens", "forwards", "fed_tokens", "drafted",
+                                    "draft_kept"), 0)
+
+    def compile_constraint(self, schema_json: str):
+        """A ``Walk`` over the outlines-core Index: the Index plus its per-state cache."""
+        from .grammar_walk import Walk
+
+        index = super().compile_constraint(schema_json)
+        key = (id(index), self.jump)
+        walks = self.__dict__.setdefault("_walks", {})
+        if key not in walks:
+            walks[key] = Walk(index, self.tokenizer, self.vocab_size, self.eos_ids, jump=self.jump)
+        return walks[key]
+
+    # -- decoding -------------------------------------------------------------------------------
+    def _hidden(self, ids: list[int], cache) -> torch.Tensor:
+        """Feed ``ids`` (one forward pass); the hidden states of every fed position."""
+        self.stats["forwards"] += 1
+        self.stats["fed_tokens"] += len(ids)
+        out = self._body(input_ids=torch.tensor([ids], dtype=torch.long), cache=cache, use_cache=True)
+        return out.last_hidden_state[0]
+
+    def _logits(self, h: torch.Tensor, rows: torch.Tensor | None) -> torch.Tensor:
+        if rows is None:
+            return torch.mv(self._head, h)
+        if len(rows) <= SMALL_HEAD:
+            return torch.mv(self._head.index_select(0, rows), h)
+        return torch.mv(self._head, h).index_select(0, rows)
+
+    @torch.inference_mode()
+    def generate(self, prefix: list[int], suffix: list[int], walk=None, max_new_tokens: int | None = None) -> Generation:
+        """Greedy decoding, constrained by a ``Walk`` (from compile_constraint) or free (None)."""
+        max_new = max_new_tokens or (CONSTRAINED_MAX_TOKENS if walk is not None else self.spec.max_new_tokens)
+        cache = self._cache_for(prefix)
+        try:
+            if walk is None:
+                out, finished = self._free(suffix, cache, max_new)
+            else:
+                out, finished = self._constrained(suffix, cache, walk, max_new)
+        except RuntimeError as e:
+            raise ModelError(f"model {self.spec.name!r} failed while generating: {e}") from e
+        finally:
+            extra = cache.get_seq_length() - len(prefix)
+            if extra > 0:
+                cache.crop(-extra)  # back to the shared prefix for the next command
+        text = self.tokenizer.decode(out, skip_special_tokens=False)
+        return Generation(text, out, len(prefix) + len(suffix), finished)
+
+    def _free(self, suffix: list[int], cache, max_new: int) -> tuple[list[int], bool]:
+        out: list[int] = []
+        pending = list(suffix)
+        while len(out) < max_new:
+            tok = int(torch.argmax(self._logits(self._hidden(pending, cache)[-1], None)))
+            self.stats["model_tokens"] += 1
+            if tok in self.eos_ids:
+                return out, True
+            out.append(tok)
+            pending = [tok]
+        return out, False
+
+    def _chain(self, walk, state: int, room: int) -> list[tuple[int, int, bool]]:
+        """What follows ``state`` if the model chooses as it did last time at each state:
+        (token, state before it, forced) per token, up to ``room`` tokens and DRAFT guesses."""
+        chain: list[tuple[int, int, bool]] = []
+        guesses = 0
+        while len(chain) < room:
+            info = walk.info(state)
+            if info.jump:
+                for t in info.jump[: room - len(chain)]:
+                    chain.append((t, state, True))
+                    state = walk.next_state(state, t)
+                continue
+            if info.only_eos:
+                break
+            if len(info.allowed) == 1:
+                tok, forced = int(info.allowed[0]), True
+            else:
+                guess = walk.last_choice.get(state) if self.draft else None
+                if guess is None or guesses >= DRAFT:
+                    break
+                tok, forced = guess, False
+                guesses += 1
+            if tok in self.eos_ids:
+                break
+            chain.append((tok, state, forced))
+            state = walk.next_state(state, tok)
+        return chain
+
+    def _choose(self, walk, state: int, h: torch.Tensor) -> int:
+        info = walk.info(state)
+        tok = int(info.allowed[int(torch.argmax(self._logits(h, info.allowed)))])
+        walk.last_choice[state] = tok
+        self.stats["model_tokens"] += 1
+        return tok
+
+    def _constrained(self, suffix: list[int], cache, walk, max_new: int) -> tuple[list[int], bool]:
+        """Rounds of: walk the chain (forced tokens, then last time's choices as a draft), feed
+        pending + chain in one forward pass, keep the chain up to the first draft token the model
+        would not have chosen, and take the model's own choice there (or after the chain)."""
+        out: list[int] = []
+        pending = list(suffix)          # tokens the model has not seen yet (never empty here)
+        state = walk.initial
+        while True:
+            chain = self._chain(walk, state, max_new - len(out))
+            hs = self._hidden(pending + [t for t, _, _ in chain], cache)[-(len(chain) + 1):]
+            kept = 0
+            choice = None
+            for i, (t, before, forced) in enumerate(chain):
+                if not forced:
+                    c = self._choose(walk, before, hs[i])
+                    if c != t:
+                        choice = c
+                        break
+                kept += 1
+            self.stats["forced_tokens"] += sum(1 for t, _, f in chain[:kept] if f)
+            self.stats["drafted"] += sum(1 for t, _, f in chain if not f)
+            self.stats["draft_kept"] += sum(1 for t, _, f in chain[:kept] if not f)
+            if kept < len(chain):
+                cache.crop(-(len(chain) - kept))   # forget the rejected draft tokens
+            for t, _, _ in chain[:kept]:
+                out.append(t)
+                state = walk.next_state(state, t)
+            if len(out) >= max_new:
+                return out, False
+            info = walk.info(state)
+            if choice is None:
+                if info.only_eos:
+                    return out, True
+                choice = self._choose(walk, state, hs[len(chain)])
+            if choice in self.eos_ids:
+                return out, True
+            out.append(choice)
+            nxt = walk.next_state(state, choice)
+            if nxt is None:  # cannot happen with a correct mask; guard anyway
+                raise ModelError(f"grammar rejected token {choice} that the mask allowed")
+            state = nxt
+            pending = [choice]
+            if walk.info(state).only_eos or len(out) >= max_new:
+                return out, walk.info(state).only_eos
+
+
+def _int8(module: torch.nn.Module) -> torch.nn.Module:
+    """Dynamic int8 quantisation of every Linear in ``module`` (weights int8, activations
+    quantised per call). torch marks the eager API deprecated in favour of torchao, which is not
+    a dependency here; the kernels (fbgemm/onednn) are the same and ship in the CPU wheel."""
+    from torch.ao.quantization import per_channel_dynamic_qconfig, quantize_dynamic
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        warnings.simplefilter("ignore", UserWarning)
+        # One scale per output row: per-tensor scales changed 2 of 29 dev answers here.
+        return quantize_dynamic(module, {torch.nn.Linear: per_channel_dynamic_qconfig}, inplace=True)

@@ -1,0 +1,141 @@
+"""Per-state facts about a compiled grammar, computed once per state and shared by every command.
+
+The old loop asked the outlines-core Index for a Python list of allowed tokens at every step and
+built a fresh index tensor from it. A grammar state, though, means the same thing every time it is
+reached, and a command visits the same few hundred states as the last one ("[{", "action", "\\",\\"",
+key names, closing brackets). So a ``Walk`` keeps, per state it has seen:
+
+- ``allowed``: the allowed token ids as a sorted LongTensor (argmax over them equals argmax over
+  the masked full vocabulary, ties included: the first of equal logits wins in both);
+- ``eos``: whether the grammar may end here;
+- ``jump`` / ``after``: the *forced* text from here, as tokens to append without asking the model.
+
+Forced text is found character by character: a state forces character c when every allowed token
+starts with c (then every completion does: any completion's first character is itself an allowed
+single-character token) and the grammar may not end there. The forced string is tokenized the way
+the tokenizer writes it (the way the model saw answers in training) and every token but the last is
+jumped: the last one stays with the model, because BPE may merge it with the free text that follows
+(``":"`` before a value, ``":`` + ``null``), and forcing the split would put the model off its data.
+
+    >>> walk = Walk(index, tokenizer)          # doctest: +SKIP
+    >>> s = walk.initial
+    >>> walk.jump(s)                           # tokens of '[' ... nothing forced before the choice
+    ()
+"""
+
+from __future__ import annotations
+
+import threading
+from dataclasses import dataclass
+
+import torch
+
+__all__ = ["Walk", "StateInfo"]
+
+
+@dataclass(frozen=True)
+class StateInfo:
+    allowed: torch.Tensor        # sorted allowed token ids (EOS included where the grammar may end)
+    allowed_set: frozenset
+    final: bool                  # the grammar may end here
+    only_eos: bool               # ... and nothing else is allowed
+    jump: tuple[int, ...]        # tokens to append without the model
+    after: int                   # the state after ``jump``
+
+
+class Walk:
+    """The Index plus its per-state cache. Thread-safe: a lock guards the cache's writes."""
+
+    def __init__(self, index, tokenizer, vocab_size: int, eos_ids: set[int], jump: bool = True):
+        self.index = index
+        self.tokenizer = tokenizer
+        self.vocab_size = vocab_size
+        self.eos_ids = frozenset(eos_ids)
+        self.use_jump = jump
+        self.initial = index.get_initial_state()
+        self._info: dict[int, StateInfo] = {}
+        self._lock = threading.Lock()
+        # Every token's text, decoded once: the first character decides forcing, and a token
+        # that is exactly one character is how the walk steps one character at a time.
+        texts = tokenizer.batch_decode([[i] for i in range(vocab_size)], skip_special_tokens=False,
+                                       clean_up_tokenization_spaces=False)
+        self._texts = texts
+        self._first = [t[:1] for t in texts]
+        self._char_token: dict[str, int] = {}
+        for i, t in enumerate(texts):
+            if len(t) == 1 and t not in self._char_token and tokenizer.decode([i]) == t:
+                self._char_token[t] = i
+        # The model's last greedy choice at each state: the draft that speculation verifies.
+        self.last_choice: dict[int, int] = {}
+
+    def info(self, state: int) -> StateInfo:
+        got = self._info.get(state)
+        if got is None:
+            got = self._build(state)
+            with self._lock:
+                self._info[state] = got
+        return got
+
+    def next_state(self, state: int, token: int) -> int | None:
+        return self.index.get_next_state(state, token)
+
+    # -- building one state's facts ------------------------------------------------------------
+    def _allowed(self, state: int) -> tuple[list[int], bool]:
+        allowed = sorted(a for a in self.index.get_allowed_tokens(state) if a < self.vocab_size)
+        return allowed, self.index.is_final_state(state)
+
+    def _forced_char(self, state: int) -> str | None:
+        allowed, final = self._allowed(state)
+        if final or not allowed:
+            return None
+        firsts = {self._first[a] for a in allowed if a not in self.eos_ids}
+        if len(firsts) != 1 or len(allowed) != sum(1 for a in allowed if a not in self.eos_ids):
+            return None
+        (c,) = firsts
+        return c if c and c != "\ufffd" and c in self._char_token else None
+
+    def _build(self, state: int) -> StateInfo:
+        allowed, final = self._allowed(state)
+        only_eos = final and set(allowed) <= self.eos_ids
+        jump: tuple[int, ...] = ()
+        after = state
+        if self.use_jump:
+            jump, after = self._jump_from(state)
+        return StateInfo(torch.tensor(allowed, dtype=torch.long), frozenset(allowed), final, only_eos, jump, after)
+
+    def _jump_from(self, state: int) -> tuple[tuple[int, ...], int]:
+        text, s = "", state
+        while (c := self._forced_char(s)) is not None:
+            nxt = self.index.get_next_state(s, self._char_token[c])
+            if nxt is None:
+                break
+            text, s = text + c, nxt
+        if not text:
+            return (), state
+        stable = self._stable_tokens(text, s_end=s)
+        s, taken = state, []
+        for t in stable:
+            nxt = self.index.get_next_state(s, t)
+            if nxt is None:  # the tokenizer's split must walk the grammar; stop where it would not
+                break
+            taken.append(t)
+            s = nxt
+        return tuple(taken), s
+
+    def _stable_tokens(self, text: str, s_end: int) -> list[int]:
+        """The tokens of ``text`` that the tokenizer writes whatever follows it: the common prefix
+        of its splits of ``text + c`` for every character ``c`` the grammar allows next (and of
+        ``text`` alone where the grammar may end), cut to tokens that lie inside ``text``."""
+        allowed, final = self._allowed(s_end)
+        nexts = {self._first[a] for a in allowed if a not in self.eos_ids}
+        variants = [text + c for c in sorted(nexts)] + ([text] if final else [])
+        enc = lambda v: self.tokenizer(v, add_special_tokens=False)["input_ids"]  # noqa: E731
+        splits = [enc(v) for v in variants]
+        out, used = [], 0
+        for column in zip(*splits):
+            t = column[0]
+            if any(x != t for x in column) or used + len(self._texts[t]) > len(text):
+                break
+            out.append(t)
+            used += len(self._texts[t])
+        return out

@@ -1,0 +1,171 @@
+"""The fast engine against the loop it replaces, on tiny random models (float64, so that a batched
+forward pass and a one-token one cannot round an argmax differently)."""
+
+import pytest
+import torch
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from rosgpt_local import InputError, Translator
+from rosgpt_local.prompt import build_messages
+from conftest import make_tiny_model
+
+PROBES = ("turn left and move forward 2 meters", "go to the kitchen", "rotate 90 degrees")
+texts = st.text(alphabet=st.characters(codec="utf-8", categories=("L", "N", "P", "Zs")), min_size=1,
+                max_size=60).filter(lambda s: s.strip())
+
+
+def _double(backend):
+    backend.model.double()
+    if hasattr(backend, "_head"):
+        backend._head = backend.model.get_output_embeddings().weight.detach()
+        backend._body = backend.model.get_decoder()
+    backend._prefix_caches.clear()
+    return backend
+
+
+def _talkative(tokenizer, path):
+    """A tiny model whose head gives every token with "]" a logit of 0: random weights otherwise
+    mostly close the list at once ("[]"), which would leave the comparisons nothing to compare."""
+    from transformers import LlamaForCausalLM
+
+    model = LlamaForCausalLM.from_pretrained(path)
+    model.config.tie_word_embeddings = False
+    head = torch.nn.Linear(model.config.hidden_size, model.config.vocab_size, bias=False)
+    head.weight.data = model.get_output_embeddings().weight.detach().clone()
+    head.weight.data[[i for i in range(len(tokenizer)) if "]" in tokenizer.decode([i])]] = 0
+    model.lm_head = head
+    model.save_pretrained(path)
+    return path
+
+
+@pytest.fixture(scope="module")
+def engines(smollm2_tokenizer, tmp_path_factory):
+    """For two seeds whose models write long replies: the loop, the fast engine without jumps,
+    with jumps, and with jumps but no draft."""
+    from rosgpt_local.backends.fast_backend import FastBackend
+    from rosgpt_local.backends.transformers_backend import TransformersBackend
+    from rosgpt_local.registry import resolve_model
+
+    out = []
+    for seed in range(4, 60):
+        d = _talkative(smollm2_tokenizer, make_tiny_model(smollm2_tokenizer, tmp_path_factory.mktemp(f"t{seed}"), seed))
+        spec = resolve_model(str(d))
+        loop = _double(TransformersBackend(spec))
+        if sum(len(_generate(loop, t)[0].token_ids) > 30 for t in PROBES) < 2:
+            continue
+        out.append({"loop": loop,
+                    "nojump": _double(FastBackend(spec, jump=False)),
+                    "jump": _double(FastBackend(spec)),
+                    "jump-nodraft": _double(FastBackend(spec, draft=False))})
+        if len(out) == 2:
+            return out
+    pytest.fail("no tiny model among 56 seeds writes replies longer than '[]'")
+
+
+LENGTHS: list[int] = []
+
+
+def _generate(backend, text, ontology=None):
+    tr = Translator(ontology, backend=backend, segment=False, few_shot=False)
+    prefix, suffix = backend.split_prompt(build_messages(tr.ontology, text, tr.few_shot, tr.prompt))
+    return backend.generate(prefix, suffix, tr.constraint), tr
+
+
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(text=texts, seed=st.integers(0, 1))
+def test_without_jumps_the_fast_engine_chooses_exactly_as_the_loop(engines, text, seed):
+    """Draft-and-verify, cached masks and the head over allowed rows change no greedy choice."""
+    ref, _ = _generate(engines[seed]["loop"], text)
+    got, _ = _generate(engines[seed]["nojump"], text)
+    assert got.token_ids == ref.token_ids and got.finished == ref.finished
+    LENGTHS.append(len(ref.token_ids))
+
+
+def test_the_comparison_saw_long_replies():
+    """The loop-equivalence test above compared real replies, not just "[]"."""
+    assert LENGTHS and sum(n > 30 for n in LENGTHS) >= len(LENGTHS) / 4, LENGTHS
+
+
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(text=texts, seed=st.integers(0, 1))
+def test_drafting_is_lossless(engines, text, seed):
+    """Verifying drafts in one pass keeps exactly the tokens one-choice-per-pass decoding keeps."""
+    a, _ = _generate(engines[seed]["jump"], text)
+    b, _ = _generate(engines[seed]["jump-nodraft"], text)
+    assert a.token_ids == b.token_ids
+
+
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(text=texts, seed=st.integers(0, 1))
+def test_jumps_emit_only_what_the_grammar_allows_and_the_reply_validates(engines, text, seed):
+    gen, tr = _generate(engines[seed]["jump"], text)
+    index = tr.constraint.index
+    state = index.get_initial_state()
+    for t in gen.token_ids:
+        assert t in index.get_allowed_tokens(state), (t, gen.text)
+        state = index.get_next_state(state, t)
+    assert gen.finished and index.is_final_state(state)
+    r = tr.translate(text)
+    assert r.valid, (text, r.raw)
+    tr.compiled.validate_decoded(r.decoded)
+
+
+def test_cached_masks_equal_the_index_and_jumps_are_forced_text(engines):
+    b = engines[0]["jump"]
+    walk = Translator(backend=b).constraint
+    # every state a well-formed reply passes through (random weights rarely write one)
+    reply = ('[{"action":"move","direction":"forward","distance":"2 meters","duration":null,"speed":null},'
+             '{"action":"rotate","direction":"left","angle":"90 degrees","duration":null,"speed":null},'
+             '{"action":"go_to_goal","place":"kitchen"}]')
+    state, states = walk.initial, []
+    for t in b.tokenizer(reply, add_special_tokens=False)["input_ids"]:
+        states.append(state)
+        state = walk.next_state(state, t)
+    assert walk.index.is_final_state(state)
+    jumped = 0
+    for state in states:
+        info = walk.info(state)
+        index_allowed = {a for a in walk.index.get_allowed_tokens(state) if a < b.vocab_size}
+        assert set(info.allowed.tolist()) == index_allowed == set(info.allowed_set)
+        assert info.allowed.tolist() == sorted(index_allowed)
+        # every character a jump writes is the only one the grammar allows at that point
+        s = state
+        for ch in b.tokenizer.decode(list(info.jump)):
+            allowed = walk.index.get_allowed_tokens(s)
+            assert {walk._first[a] for a in allowed} == {ch}, (ch, b.tokenizer.decode(list(info.jump)))
+            s = walk.index.get_next_state(s, walk._char_token[ch])
+        jumped += len(info.jump)
+    assert jumped > 10   # key names and separators were jumped, not asked of the model
+
+
+def test_the_fast_engine_asks_the_model_far_less_often(engines):
+    b = engines[0]["jump"]
+    before = dict(b.stats)
+    gen, _ = _generate(b, "turn left then move forward 2 meters")
+    forwards = b.stats["forwards"] - before["forwards"]
+    assert forwards < len(gen.token_ids) / 2, (forwards, len(gen.token_ids))
+
+
+def test_free_decoding_matches_the_loop(engines):
+    for seed in (0, 1):
+        tr_loop = Translator(backend=engines[seed]["loop"], segment=False, mode="free")
+        tr_fast = Translator(backend=engines[seed]["jump"], segment=False, mode="free")
+        for text in ("turn left", "go to the kitchen and stop"):
+            assert tr_fast.translate(text).raw == tr_loop.translate(text).raw
+
+
+def test_an_unknown_engine_is_refused_before_any_model_loads():
+    with pytest.raises(InputError, match="unknown engine 'turbo'; allowed: fast, fast-int8, loop"):
+        Translator(model="no-such-model-either", engine="turbo")
+
+
+def test_int8_engine_runs_and_stays_inside_the_grammar(tiny_model_dir):
+    from rosgpt_local.backends import load_backend
+    from rosgpt_local.registry import resolve_model
+
+    b = load_backend(resolve_model(str(tiny_model_dir)), "fast-int8")
+    assert b.engine == "fast-int8"
+    assert any(type(m).__module__.startswith("torch.ao.nn.quantized.dynamic") for m in b.model.modules())
+    r = Translator(backend=b).translate("rotate 90 degrees to the left")
+    assert r.valid and r.status == "valid"
