@@ -169,3 +169,47 @@ def test_int8_engine_runs_and_stays_inside_the_grammar(tiny_model_dir):
     assert any(type(m).__module__.startswith("torch.ao.nn.quantized.dynamic") for m in b.model.modules())
     r = Translator(backend=b).translate("rotate 90 degrees to the left")
     assert r.valid and r.status == "valid"
+
+
+def test_token_texts_equal_decoding_each_id(smollm2_tokenizer):
+    from rosgpt_local.backends.grammar_walk import token_texts
+
+    tok = smollm2_tokenizer
+    fast = token_texts(tok, len(tok))
+    slow = tok.batch_decode([[i] for i in range(len(tok))], skip_special_tokens=False,
+                            clean_up_tokenization_spaces=False)
+    assert fast == slow
+
+
+def test_the_merged_adapter_is_cached_and_an_altered_adapter_is_still_refused(tmp_path, monkeypatch):
+    """The cached merged copy is keyed by the adapter file: change the file and it is merged (and
+    its sha256 checked) again."""
+    import shutil
+    from dataclasses import replace
+
+    from rosgpt_local import ModelError
+    from rosgpt_local.backends.transformers_backend import _gguf_cache_dir, _load_merged
+    from rosgpt_local.registry import resolve_model
+
+    spec = resolve_model(None)
+    base = _gguf_cache_dir(spec)   # the real cache's dequantised base, if there (saves ~18 s)
+    monkeypatch.setenv("ROSGPT_LOCAL_CACHE", str(tmp_path / "cache"))
+    if base is not None and (base / "config.json").exists():
+        (tmp_path / "cache" / "models").mkdir(parents=True)
+        (tmp_path / "cache" / "models" / base.name).symlink_to(base)
+    adapter = tmp_path / "a.safetensors"
+    shutil.copy(spec.adapter["path"], adapter)
+    spec = replace(spec, adapter=dict(spec.adapter, path=str(adapter)))
+    _, m1 = _load_merged(spec)
+    merged = [p for p in (tmp_path / "cache" / "models").iterdir() if not p.name.startswith(".")]
+    assert len(merged) == 2            # the dequantised base and the merged copy
+    files_before = sorted(p.name for p in merged)
+    _, m2 = _load_merged(spec)         # from the cache: nothing new written
+    assert sorted(p.name for p in (tmp_path / "cache" / "models").iterdir() if not p.name.startswith(".")) == files_before
+    w = "model.layers.0.self_attn.q_proj.weight"
+    assert torch.equal(m1.state_dict()[w], m2.state_dict()[w])
+    data = bytearray(adapter.read_bytes())
+    data[-1] ^= 1
+    adapter.write_bytes(bytes(data))
+    with pytest.raises(ModelError, match="does not match its sha256"):
+        _load_merged(spec)

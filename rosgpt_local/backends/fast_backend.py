@@ -32,7 +32,8 @@ from .transformers_backend import CONSTRAINED_MAX_TOKENS, TransformersBackend
 __all__ = ["FastBackend", "QUANTIZE"]
 
 QUANTIZE = ("int8", None)
-DRAFT = 8          # draft guesses per forward pass
+DRAFT = 8          # draft guesses per forward pass, at most
+DRAFT_STREAK = 1   # a state's last choice is drafted once the model made it this many times running
 SMALL_HEAD = 4096  # allowed sets up to this size get a head over their rows only
 
 
@@ -48,6 +49,8 @@ class FastBackend(TransformersBackend):
         self.quantize = quantize
         self.jump = jump
         self.draft = draft
+        self.draft_max = DRAFT
+        self.draft_streak = DRAFT_STREAK
         # The head's weight (tied to the embedding in SmolLM2) stays fp32 and is used directly.
         self._head = self.model.get_output_embeddings().weight.detach()
         self._body = self.model.get_decoder()
@@ -55,8 +58,10 @@ class FastBackend(TransformersBackend):
             self._body = _int8(self._body)
         self.load_seconds = time.perf_counter() - t0
         self.engine = "fast-int8" if quantize == "int8" else "fast"
-        self.stats = dict.fromkeys(("model_tokens", "forced_tokens", "forwards", "fed_tokens", "drafted",
-                                    "draft_kept"), 0)
+        # Counters and seconds per phase, summed over calls (benchmarks/engine_latency.py reads them).
+        self.stats: dict[str, float] = dict.fromkeys(
+            ("model_tokens", "forced_tokens", "forwards", "fed_tokens", "drafted", "draft_kept",
+             "prefill_s", "forward_s", "head_s", "generate_s"), 0)
 
     def compile_constraint(self, schema_json: str):
         """A ``Walk`` over the outlines-core Index: the Index plus its per-state cache."""
@@ -70,24 +75,31 @@ class FastBackend(TransformersBackend):
         return walks[key]
 
     # -- decoding -------------------------------------------------------------------------------
-    def _hidden(self, ids: list[int], cache) -> torch.Tensor:
+    def _hidden(self, ids: list[int], cache, first: bool = False) -> torch.Tensor:
         """Feed ``ids`` (one forward pass); the hidden states of every fed position."""
+        t = time.perf_counter()
         self.stats["forwards"] += 1
         self.stats["fed_tokens"] += len(ids)
         out = self._body(input_ids=torch.tensor([ids], dtype=torch.long), cache=cache, use_cache=True)
+        self.stats["prefill_s" if first else "forward_s"] += time.perf_counter() - t
         return out.last_hidden_state[0]
 
     def _logits(self, h: torch.Tensor, rows: torch.Tensor | None) -> torch.Tensor:
+        t = time.perf_counter()
         if rows is None:
-            return torch.mv(self._head, h)
-        if len(rows) <= SMALL_HEAD:
-            return torch.mv(self._head.index_select(0, rows), h)
-        return torch.mv(self._head, h).index_select(0, rows)
+            out = torch.mv(self._head, h)
+        elif len(rows) <= SMALL_HEAD:
+            out = torch.mv(self._head.index_select(0, rows), h)
+        else:
+            out = torch.mv(self._head, h).index_select(0, rows)
+        self.stats["head_s"] += time.perf_counter() - t
+        return out
 
     @torch.inference_mode()
     def generate(self, prefix: list[int], suffix: list[int], walk=None, max_new_tokens: int | None = None) -> Generation:
         """Greedy decoding, constrained by a ``Walk`` (from compile_constraint) or free (None)."""
         max_new = max_new_tokens or (CONSTRAINED_MAX_TOKENS if walk is not None else self.spec.max_new_tokens)
+        t0 = time.perf_counter()
         cache = self._cache_for(prefix)
         try:
             if walk is None:
@@ -100,6 +112,7 @@ class FastBackend(TransformersBackend):
             extra = cache.get_seq_length() - len(prefix)
             if extra > 0:
                 cache.crop(-extra)  # back to the shared prefix for the next command
+            self.stats["generate_s"] += time.perf_counter() - t0
         text = self.tokenizer.decode(out, skip_special_tokens=False)
         return Generation(text, out, len(prefix) + len(suffix), finished)
 
@@ -107,7 +120,7 @@ class FastBackend(TransformersBackend):
         out: list[int] = []
         pending = list(suffix)
         while len(out) < max_new:
-            tok = int(torch.argmax(self._logits(self._hidden(pending, cache)[-1], None)))
+            tok = int(torch.argmax(self._logits(self._hidden(pending, cache, first=not out)[-1], None)))
             self.stats["model_tokens"] += 1
             if tok in self.eos_ids:
                 return out, True
@@ -132,10 +145,10 @@ class FastBackend(TransformersBackend):
             if len(info.allowed) == 1:
                 tok, forced = int(info.allowed[0]), True
             else:
-                guess = walk.last_choice.get(state) if self.draft else None
-                if guess is None or guesses >= DRAFT:
+                seen = walk.last_choice.get(state) if self.draft else None
+                if seen is None or seen[1] < self.draft_streak or guesses >= self.draft_max:
                     break
-                tok, forced = guess, False
+                tok, forced = seen[0], False
                 guesses += 1
             if tok in self.eos_ids:
                 break
@@ -146,7 +159,8 @@ class FastBackend(TransformersBackend):
     def _choose(self, walk, state: int, h: torch.Tensor) -> int:
         info = walk.info(state)
         tok = int(info.allowed[int(torch.argmax(self._logits(h, info.allowed)))])
-        walk.last_choice[state] = tok
+        seen = walk.last_choice.get(state)
+        walk.last_choice[state] = (tok, seen[1] + 1 if seen and seen[0] == tok else 1)
         self.stats["model_tokens"] += 1
         return tok
 
@@ -159,7 +173,7 @@ class FastBackend(TransformersBackend):
         state = walk.initial
         while True:
             chain = self._chain(walk, state, max_new - len(out))
-            hs = self._hidden(pending + [t for t, _, _ in chain], cache)[-(len(chain) + 1):]
+            hs = self._hidden(pending + [t for t, _, _ in chain], cache, first=not out)[-(len(chain) + 1):]
             kept = 0
             choice = None
             for i, (t, before, forced) in enumerate(chain):

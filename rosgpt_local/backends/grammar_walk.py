@@ -30,7 +30,28 @@ from dataclasses import dataclass
 
 import torch
 
-__all__ = ["Walk", "StateInfo"]
+__all__ = ["Walk", "StateInfo", "token_texts"]
+
+
+def token_texts(tokenizer, vocab_size: int) -> list[str]:
+    """Each token id's text, as ``tokenizer.decode([id])`` gives it. A byte-level BPE vocabulary
+    (SmolLM2's, GPT-2's) is mapped through its byte alphabet in ~20 ms; decoding 49k ids one by
+    one takes ~0.5 s of every cold start. Other tokenizers, and ids outside the alphabet, decode."""
+    ids = list(range(vocab_size))
+    decoder = getattr(getattr(tokenizer, "backend_tokenizer", None), "decoder", None)
+    if not repr(decoder).startswith("ByteLevel("):
+        return tokenizer.batch_decode([[i] for i in ids], skip_special_tokens=False, clean_up_tokenization_spaces=False)
+    from transformers.convert_slow_tokenizer import bytes_to_unicode
+
+    byte_of = {c: b for b, c in bytes_to_unicode().items()}
+    special = set(getattr(tokenizer, "all_special_ids", ()))
+    out = []
+    for i, tok in enumerate(tokenizer.convert_ids_to_tokens(ids)):
+        if tok is None or i in special or any(c not in byte_of for c in tok):
+            out.append(tokenizer.decode([i], skip_special_tokens=False, clean_up_tokenization_spaces=False))
+        else:
+            out.append(bytes(byte_of[c] for c in tok).decode("utf-8", errors="replace"))
+    return out
 
 
 @dataclass(frozen=True)
@@ -57,16 +78,16 @@ class Walk:
         self._lock = threading.Lock()
         # Every token's text, decoded once: the first character decides forcing, and a token
         # that is exactly one character is how the walk steps one character at a time.
-        texts = tokenizer.batch_decode([[i] for i in range(vocab_size)], skip_special_tokens=False,
-                                       clean_up_tokenization_spaces=False)
+        texts = token_texts(tokenizer, vocab_size)
         self._texts = texts
         self._first = [t[:1] for t in texts]
         self._char_token: dict[str, int] = {}
         for i, t in enumerate(texts):
             if len(t) == 1 and t not in self._char_token and tokenizer.decode([i]) == t:
                 self._char_token[t] = i
-        # The model's last greedy choice at each state: the draft that speculation verifies.
-        self.last_choice: dict[int, int] = {}
+        # The model's last greedy choice at each state, and how many times running it made it:
+        # the draft that the fast engine verifies.
+        self.last_choice: dict[int, tuple[int, int]] = {}
 
     def info(self, state: int) -> StateInfo:
         got = self._info.get(state)

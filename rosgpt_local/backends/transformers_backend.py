@@ -12,6 +12,7 @@ import time
 
 import torch
 
+from .. import cache as disk_cache
 from ..errors import ModelError, ModelNotFoundError
 from ..registry import ModelSpec
 from .generation import Generation
@@ -32,11 +33,7 @@ class TransformersBackend:
         if threads:
             torch.set_num_threads(threads)
         t0 = time.perf_counter()
-        self.tokenizer, self.model = _load(spec)
-        if spec.adapter:
-            from ..training.lora import merge_adapter
-
-            merge_adapter(self.model, spec.adapter["path"], spec.adapter.get("sha256"))  # once, not per token
+        self.tokenizer, self.model = _load_merged(spec) if spec.adapter else _load(spec)
         self.model.eval()
         self.load_seconds = time.perf_counter() - t0
         tok = self.tokenizer
@@ -160,20 +157,46 @@ def _load(spec: ModelSpec):
     return tok, model
 
 
+def _load_merged(spec: ModelSpec):
+    """Base weights with the adapter merged in, once, not per token. The merged copy is cached
+    beside the dequantised one (merging pages in and rewrites every adapted weight: ~1 s of each
+    cold start); its key holds the adapter's expected sha256 and the file's size and mtime, so an
+    altered file is merged afresh, which checks its sha256 and refuses it."""
+    from ..training.lora import merge_adapter
+
+    base_dir = _gguf_cache_dir(spec)
+    target = None
+    if base_dir is not None:
+        st = os.stat(spec.adapter["path"])
+        target = base_dir.parent / disk_cache.key(base_dir.name, spec.adapter.get("sha256"), os.path.realpath(
+            spec.adapter["path"]), st.st_size, st.st_mtime_ns, "merged")
+        if (target / "config.json").exists():
+            try:
+                from transformers import AutoModelForCausalLM, AutoTokenizer
+
+                return AutoTokenizer.from_pretrained(target), AutoModelForCausalLM.from_pretrained(target, dtype=torch.float32)
+            except (OSError, ValueError):
+                pass  # unreadable cache entry: merge again
+    tok, model = _load(spec)
+    with torch.no_grad():
+        merge_adapter(model, spec.adapter["path"], spec.adapter.get("sha256"))
+    if target is not None:
+        _save_atomically(target, tok, model)
+    return tok, model
+
+
 def _gguf_cache_dir(spec: ModelSpec):
     """Where the dequantised copy of a GGUF model lives (None: not a GGUF model, or cache off)."""
     if not spec.gguf_file:
         return None
-    from .. import cache
-
-    d = cache.cache_dir("models")
+    d = disk_cache.cache_dir("models")
     if d is None:
         return None
     f = os.path.join(spec.path, spec.gguf_file)
     st = os.stat(f)
     import transformers
 
-    return d / cache.key(os.path.realpath(f), st.st_size, st.st_mtime_ns, transformers.__version__, torch.__version__)
+    return d / disk_cache.key(os.path.realpath(f), st.st_size, st.st_mtime_ns, transformers.__version__, torch.__version__)
 
 
 def _save_atomically(target, tok, model) -> None:
