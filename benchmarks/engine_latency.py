@@ -75,14 +75,16 @@ class NaiveOutlines:
 
 def cold(engine: str, model: str | None = None) -> dict:
     """A new process: import, load, grammar, first translation; its peak RSS."""
-    code = ("import resource, sys, time; t0 = time.perf_counter()\n"
+    code = ("import time; t0 = time.perf_counter()\n"
             "from rosgpt_local import Translator; t1 = time.perf_counter()\n"
             f"tr = Translator(model={model!r}, engine={engine!r}); t2 = time.perf_counter()\n"
             "tr.constraint; t3 = time.perf_counter()\n"
             "r = tr.translate('go to the kitchen'); t4 = time.perf_counter()\n"
             "assert r.valid\n"
-            "print(round(t1 - t0, 2), round(t2 - t1, 2), round(t3 - t2, 2), round(t4 - t3, 2), "
-            "round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024))")
+            # VmHWM, not ru_maxrss: Linux carries ru_maxrss over exec from the forked parent (this
+            # process, with every engine loaded)
+            "hwm = int(open('/proc/self/status').read().split('VmHWM:')[1].split()[0]) // 1024\n"
+            "print(round(t1 - t0, 2), round(t2 - t1, 2), round(t3 - t2, 2), round(t4 - t3, 2), hwm)")
     t = time.perf_counter()
     out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True, cwd=ROOT)
     total = time.perf_counter() - t

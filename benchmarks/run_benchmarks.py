@@ -251,7 +251,7 @@ def main(argv=None) -> int:
 
     torch.set_num_threads(args.threads)
     from rosgpt_local import Translator, load_ontology
-    from rosgpt_local.backends.transformers_backend import TransformersBackend
+    from rosgpt_local.backends import DEFAULT_ENGINE, load_backend
     from rosgpt_local.compiler import compile_ontology
     from rosgpt_local.registry import BASE_MODEL, resolve_model
 
@@ -263,7 +263,7 @@ def main(argv=None) -> int:
     world = onto.world
     compiled = compile_ontology(onto)
     executable = Executability(world)
-    results: dict = {"kind": kind, "machine": machine(), "dev_rows_total": len(dev), "dev_rows_scored": len(rows),
+    results: dict = {"kind": kind, "machine": machine(), "engine": DEFAULT_ENGINE, "dev_rows_total": len(dev), "dev_rows_scored": len(rows),
                      "every": every}
 
     # Two models side by side: the tuned default (base + LoRA adapter, short prompt, its registry
@@ -271,10 +271,11 @@ def main(argv=None) -> int:
     spec = resolve_model(None)
     base_spec = resolve_model(BASE_MODEL)
     t0 = time.perf_counter()
-    tuned_b = TransformersBackend(spec, threads=args.threads)
+    # Every configuration runs on the default engine (benchmarks/engine_latency.py compares engines).
+    tuned_b = load_backend(spec, DEFAULT_ENGINE, threads=args.threads)
     results["load_seconds"] = {"transformers_tuned": round(time.perf_counter() - t0, 2)}
     t0 = time.perf_counter()
-    tf = TransformersBackend(base_spec, threads=args.threads)
+    tf = load_backend(base_spec, DEFAULT_ENGINE, threads=args.threads)
     results["load_seconds"]["transformers_base"] = round(time.perf_counter() - t0, 2)
     from rosgpt_local.registry import _registry
 
@@ -289,8 +290,10 @@ def main(argv=None) -> int:
     t0 = time.perf_counter()
     few.constraint
     results["load_seconds"]["grammar_index"] = round(time.perf_counter() - t0, 2)
-    for tr in (tuned, zero):
-        tr._constraint = few.constraint  # same schema, same tokenizer: the same compiled grammar
+    # Same schema, same backend: the same compiled grammar (and, on the fast engine, one draft
+    # table per model: a draft learnt from one model's choices would mostly be rejected by the other).
+    zero._constraint = few.constraint
+    tuned.constraint
     d, bd = _switches(tuned.segment, tuned.ground), _switches(few.segment, few.ground)
     whole = Translator(onto, backend=tf, few_shot=True, segment=False)   # free decoding, whole sentence
     whole._constraint = few.constraint
@@ -310,7 +313,7 @@ def main(argv=None) -> int:
         # the deterministic help, re-measured on the tuned model: each switch flipped alone
         for seg, gr in ((not tuned.segment, tuned.ground), (tuned.segment, not tuned.ground)):
             v = Translator(onto, backend=tuned_b, segment=seg, ground=gr)
-            v._constraint = few.constraint
+            v._constraint = tuned.constraint
             name = f"tuned constrained, {_switches(seg, gr)}"
             configs.append((name, v, "constrained"))
             sparse[name] = 2
