@@ -41,9 +41,9 @@ def _parser() -> argparse.ArgumentParser:
         sp.add_argument("--mode", default="constrained", help="constrained (default) or free")
         sp.add_argument("--threads", type=int, default=None, help="torch threads (default: torch's choice)")
         sp.add_argument("--engine", default=None,
-                        help="decoding engine: fast (default: jump-forward + draft-and-verify, fp32), fast-int8 "
-                             "(int8 linear layers: faster, changes a few answers; benchmarks/REPORT.md), loop (the "
-                             "plain one-token-per-pass reference)")
+                        help="decoding engine: fast (default: an int8 copy writes, the fp32 model checks in one "
+                             "pass; answers as fast-fp32 does), fast-fp32, fast-int8 (int8 alone: fastest, a few "
+                             "answers differ; benchmarks/REPORT.md), loop (the one-token-per-pass reference)")
 
     t = sub.add_parser("translate", help="text -> ROSGPT JSON command list")
     t.add_argument("text", nargs="?", help="the command text")

@@ -57,13 +57,29 @@ def engines(smollm2_tokenizer, tmp_path_factory):
         out.append({"loop": loop,
                     "nojump": _double(FastBackend(spec, jump=False)),
                     "jump": _double(FastBackend(spec)),
-                    "jump-nodraft": _double(FastBackend(spec, draft=False))})
+                    "jump-nodraft": _double(FastBackend(spec, draft=False)),
+                    "verify-close": _noisy_drafter(_double(FastBackend(spec)), 0.02),
+                    "verify-far": _noisy_drafter(_double(FastBackend(spec)), 0.2)})
         if len(out) == 2:
             return out
     pytest.fail("no tiny model among 56 seeds writes replies longer than '[]'")
 
 
 LENGTHS: list[int] = []
+
+
+def _noisy_drafter(backend, noise: float):
+    """The verify engine with a drafter that often disagrees: a float64 copy of the blocks with
+    noise on every weight (the shipped drafter is an int8 copy, whose kernels take float32 only)."""
+    import copy
+
+    draft = copy.deepcopy(backend._body)
+    g = torch.Generator().manual_seed(0)
+    with torch.no_grad():
+        for p in draft.parameters():
+            p.add_(noise * p.std() * torch.randn(p.shape, generator=g, dtype=p.dtype))
+    backend._draft_body = draft
+    return backend
 
 
 def _generate(backend, text, ontology=None):
@@ -80,6 +96,29 @@ def test_without_jumps_the_fast_engine_chooses_exactly_as_the_loop(engines, text
     got, _ = _generate(engines[seed]["nojump"], text)
     assert got.token_ids == ref.token_ids and got.finished == ref.finished
     LENGTHS.append(len(ref.token_ids))
+
+
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(text=texts, seed=st.integers(0, 1))
+def test_a_verified_draft_answers_exactly_as_the_checking_model(engines, text, seed):
+    """Whatever the drafter writes, the reply is the checking model's own greedy reply."""
+    want, _ = _generate(engines[seed]["jump"], text)
+    for drafter in ("verify-close", "verify-far"):
+        got, _ = _generate(engines[seed][drafter], text)
+        assert got.token_ids == want.token_ids and got.finished == want.finished
+
+
+def test_both_paths_of_the_check_were_taken(engines):
+    """The equality above held on both paths: a close drafter (noise 2 %) is confirmed, a far one
+    (20 %) is overruled and the checking model decodes on by itself."""
+    for drafter, want_rejected in (("verify-close", False), ("verify-far", True)):
+        b = engines[0][drafter]
+        before = dict(b.stats)
+        for text in PROBES + ("move back 3 feet", "go to the office then turn right", "hello"):
+            assert _generate(b, text)[0].token_ids == _generate(engines[0]["jump"], text)[0].token_ids
+        verifies = b.stats["verifies"] - before["verifies"]
+        rejected = b.stats["verify_rejected"] - before["verify_rejected"]
+        assert verifies == 6 and rejected == (verifies if want_rejected else 0), (drafter, rejected)
 
 
 def test_the_comparison_saw_long_replies():
@@ -156,17 +195,22 @@ def test_free_decoding_matches_the_loop(engines):
 
 
 def test_an_unknown_engine_is_refused_before_any_model_loads():
-    with pytest.raises(InputError, match="unknown engine 'turbo'; allowed: fast, fast-int8, loop"):
+    with pytest.raises(InputError, match="unknown engine 'turbo'; allowed: fast, fast-fp32, fast-int8, loop"):
         Translator(model="no-such-model-either", engine="turbo")
 
 
-def test_int8_engine_runs_and_stays_inside_the_grammar(tiny_model_dir):
+@pytest.mark.parametrize("engine", ["fast", "fast-int8"])
+def test_int8_engines_run_and_stay_inside_the_grammar(tiny_model_dir, engine):
     from rosgpt_local.backends import load_backend
     from rosgpt_local.registry import resolve_model
 
-    b = load_backend(resolve_model(str(tiny_model_dir)), "fast-int8")
-    assert b.engine == "fast-int8"
-    assert any(type(m).__module__.startswith("torch.ao.nn.quantized.dynamic") for m in b.model.modules())
+    b = load_backend(resolve_model(str(tiny_model_dir)), engine)
+    assert b.engine == engine
+    int8 = b._draft_body if engine == "fast" else b._body
+    assert any(type(m).__module__.startswith("torch.ao.nn.quantized.dynamic") for m in int8.modules())
+    if engine == "fast":   # the checking model keeps its fp32 blocks; the copy shares the rest
+        assert not any(type(m).__module__.startswith("torch.ao") for m in b._body.modules())
+        assert b._draft_body.embed_tokens.weight is b._body.embed_tokens.weight
     r = Translator(backend=b).translate("rotate 90 degrees to the left")
     assert r.valid and r.status == "valid"
 

@@ -9,9 +9,11 @@ Every backend offers the same small interface, which is all the Translator uses:
   once and reused;
 - ``generate(prefix_ids, suffix_ids, constraint_or_None) -> Generation``: greedy decoding.
 
-``fast_backend`` (engines "fast", "fast-int8"; "fast" is the default): transformers weights with
-jump-forward over forced text, draft-and-verify of the model's own earlier choices, cached
-per-state masks and a head over the allowed rows only (``grammar_walk``). ``transformers_backend``
+``fast_backend``: transformers weights with jump-forward over forced text, draft-and-verify of
+the model's own earlier choices, cached per-state masks and a head over the allowed rows only
+(``grammar_walk``). Engine "fast" (the default) lets an int8 copy of the blocks write the reply
+and the fp32 model check it in one pass, so it answers exactly as "fast-fp32" does; "fast-int8"
+answers with the int8 copy alone (faster, a few answers differ: benchmarks/REPORT.md). ``transformers_backend``
 (engine "loop"): the plain one-token-per-pass greedy loop, constrained by an outlines-core Index
 (``outlines_constraint``), kept as the reference the fast engine is tested against.
 ``llamacpp_backend``: llama.cpp through llama-cpp-python on the same GGUF file, constrained by the
@@ -23,7 +25,7 @@ from __future__ import annotations
 
 __all__ = ["ENGINES", "DEFAULT_ENGINE", "check_engine", "load_backend"]
 
-ENGINES = ("fast", "fast-int8", "loop")
+ENGINES = ("fast", "fast-fp32", "fast-int8", "loop")
 DEFAULT_ENGINE = "fast"
 
 
@@ -45,4 +47,6 @@ def load_backend(spec, engine: str | None = None, threads: int | None = None):
         return TransformersBackend(spec, threads=threads)
     from .fast_backend import FastBackend
 
+    if engine == "fast":
+        return FastBackend(spec, threads=threads, verify=True)
     return FastBackend(spec, threads=threads, quantize="int8" if engine == "fast-int8" else None)

@@ -20,6 +20,7 @@ parts off one by one; with both off, greedy choices equal the loop's up to float
 
 from __future__ import annotations
 
+import copy
 import time
 import warnings
 
@@ -27,7 +28,7 @@ import torch
 
 from ..errors import ModelError
 from .generation import Generation
-from .transformers_backend import CONSTRAINED_MAX_TOKENS, TransformersBackend
+from .transformers_backend import CONSTRAINED_MAX_TOKENS, PREFIX_CACHES, TransformersBackend
 
 __all__ = ["FastBackend", "QUANTIZE"]
 
@@ -41,9 +42,11 @@ class FastBackend(TransformersBackend):
     """``TransformersBackend`` with the fast decoding loop. Not thread-safe: serialise calls."""
 
     def __init__(self, spec, threads: int | None = None, quantize: str | None = None, jump: bool = True,
-                 draft: bool = True):
+                 draft: bool = True, verify: bool = False):
         if quantize not in QUANTIZE:
             raise ModelError(f"unknown quantisation {quantize!r}; allowed: int8, none")
+        if verify and quantize:
+            raise ModelError("verify drafts with an int8 copy and checks with the fp32 model: quantize must be None")
         t0 = time.perf_counter()
         super().__init__(spec, threads=threads)
         self.quantize = quantize
@@ -54,14 +57,20 @@ class FastBackend(TransformersBackend):
         # The head's weight (tied to the embedding in SmolLM2) stays fp32 and is used directly.
         self._head = self.model.get_output_embeddings().weight.detach()
         self._body = self.model.get_decoder()
+        self._draft_body = None
+        self._draft_caches: dict[tuple, object] = {}
         if quantize == "int8":
             self._body = _int8(self._body)
+        elif verify:
+            # An int8 copy of the blocks that shares every other tensor with the fp32 model.
+            shared = {id(t): t for t in self._body.parameters()}
+            self._draft_body = _int8(copy.deepcopy(self._body, memo=shared))
         self.load_seconds = time.perf_counter() - t0
-        self.engine = "fast-int8" if quantize == "int8" else "fast"
+        self.engine = "fast-int8" if quantize == "int8" else "fast" if verify else "fast-fp32"
         # Counters and seconds per phase, summed over calls (benchmarks/engine_latency.py reads them).
         self.stats: dict[str, float] = dict.fromkeys(
             ("model_tokens", "forced_tokens", "forwards", "fed_tokens", "drafted", "draft_kept",
-             "prefill_s", "forward_s", "head_s", "generate_s"), 0)
+             "verifies", "verify_rejected", "prefill_s", "forward_s", "head_s", "verify_s", "generate_s"), 0)
 
     def compile_constraint(self, schema_json: str):
         """A ``Walk`` over the outlines-core Index: the Index plus its per-state cache."""
@@ -75,12 +84,12 @@ class FastBackend(TransformersBackend):
         return walks[key]
 
     # -- decoding -------------------------------------------------------------------------------
-    def _hidden(self, ids: list[int], cache, first: bool = False) -> torch.Tensor:
-        """Feed ``ids`` (one forward pass); the hidden states of every fed position."""
+    def _hidden(self, body, ids: list[int], cache, first: bool = False) -> torch.Tensor:
+        """Feed ``ids`` to ``body`` (one forward pass); the hidden states of every fed position."""
         t = time.perf_counter()
         self.stats["forwards"] += 1
         self.stats["fed_tokens"] += len(ids)
-        out = self._body(input_ids=torch.tensor([ids], dtype=torch.long), cache=cache, use_cache=True)
+        out = body(input_ids=torch.tensor([ids], dtype=torch.long), cache=cache, use_cache=True)
         self.stats["prefill_s" if first else "forward_s"] += time.perf_counter() - t
         return out.last_hidden_state[0]
 
@@ -100,27 +109,54 @@ class FastBackend(TransformersBackend):
         """Greedy decoding, constrained by a ``Walk`` (from compile_constraint) or free (None)."""
         max_new = max_new_tokens or (CONSTRAINED_MAX_TOKENS if walk is not None else self.spec.max_new_tokens)
         t0 = time.perf_counter()
-        cache = self._cache_for(prefix)
+        caches = []
         try:
             if walk is None:
+                cache = self._prefix_cache(prefix, self._body, self._prefix_caches)
+                caches.append(cache)
                 out, finished = self._free(suffix, cache, max_new)
+            elif self._draft_body is not None:
+                dcache = self._prefix_cache(prefix, self._draft_body, self._draft_caches)
+                caches.append(dcache)
+                out, finished, trace, eos_state = self._decode(self._draft_body, list(suffix), dcache, walk,
+                                                               walk.initial, max_new)
+                cache = self._prefix_cache(prefix, self._body, self._prefix_caches)
+                caches.append(cache)
+                out, finished = self._verify(suffix, cache, walk, out, finished, trace, eos_state, max_new)
             else:
-                out, finished = self._constrained(suffix, cache, walk, max_new)
+                cache = self._prefix_cache(prefix, self._body, self._prefix_caches)
+                caches.append(cache)
+                out, finished, _, _ = self._decode(self._body, list(suffix), cache, walk, walk.initial, max_new)
         except RuntimeError as e:
             raise ModelError(f"model {self.spec.name!r} failed while generating: {e}") from e
         finally:
-            extra = cache.get_seq_length() - len(prefix)
-            if extra > 0:
-                cache.crop(-extra)  # back to the shared prefix for the next command
+            for c in caches:
+                extra = c.get_seq_length() - len(prefix)
+                if extra > 0:
+                    c.crop(-extra)  # back to the shared prefix for the next command
             self.stats["generate_s"] += time.perf_counter() - t0
         text = self.tokenizer.decode(out, skip_special_tokens=False)
         return Generation(text, out, len(prefix) + len(suffix), finished)
+
+    def _prefix_cache(self, prefix: list[int], body, store: dict):
+        """The KV cache of ``prefix`` under ``body``, computed once; a few prefixes are kept."""
+        key = tuple(prefix)
+        cache = store.pop(key, None)
+        if cache is None:
+            from transformers import DynamicCache
+
+            cache = DynamicCache()
+            body(input_ids=torch.tensor([prefix], dtype=torch.long), cache=cache, use_cache=True)
+        store[key] = cache  # most recently used last
+        while len(store) > PREFIX_CACHES:
+            store.pop(next(iter(store)))
+        return cache
 
     def _free(self, suffix: list[int], cache, max_new: int) -> tuple[list[int], bool]:
         out: list[int] = []
         pending = list(suffix)
         while len(out) < max_new:
-            tok = int(torch.argmax(self._logits(self._hidden(pending, cache, first=not out)[-1], None)))
+            tok = int(torch.argmax(self._logits(self._hidden(self._body, pending, cache, first=not out)[-1], None)))
             self.stats["model_tokens"] += 1
             if tok in self.eos_ids:
                 return out, True
@@ -164,16 +200,21 @@ class FastBackend(TransformersBackend):
         self.stats["model_tokens"] += 1
         return tok
 
-    def _constrained(self, suffix: list[int], cache, walk, max_new: int) -> tuple[list[int], bool]:
+    def _decode(self, body, pending: list[int], cache, walk, state: int, max_new: int):
         """Rounds of: walk the chain (forced tokens, then last time's choices as a draft), feed
         pending + chain in one forward pass, keep the chain up to the first draft token the model
-        would not have chosen, and take the model's own choice there (or after the chain)."""
+        would not have chosen, and take the model's own choice there (or after the chain).
+
+        Returns (tokens, finished, trace, eos_state): ``trace`` holds (state before, forced) per
+        token; ``eos_state`` is the state where the model itself chose to end (None when the
+        grammar ended it, or the budget did)."""
         out: list[int] = []
-        pending = list(suffix)          # tokens the model has not seen yet (never empty here)
-        state = walk.initial
+        trace: list[tuple[int, bool]] = []
+        first = True
         while True:
             chain = self._chain(walk, state, max_new - len(out))
-            hs = self._hidden(pending + [t for t, _, _ in chain], cache, first=not out)[-(len(chain) + 1):]
+            hs = self._hidden(body, pending + [t for t, _, _ in chain], cache, first=first)[-(len(chain) + 1):]
+            first = False
             kept = 0
             choice = None
             for i, (t, before, forced) in enumerate(chain):
@@ -188,26 +229,65 @@ class FastBackend(TransformersBackend):
             self.stats["draft_kept"] += sum(1 for t, _, f in chain[:kept] if not f)
             if kept < len(chain):
                 cache.crop(-(len(chain) - kept))   # forget the rejected draft tokens
-            for t, _, _ in chain[:kept]:
+            for t, before, forced in chain[:kept]:
                 out.append(t)
+                trace.append((before, forced))
                 state = walk.next_state(state, t)
             if len(out) >= max_new:
-                return out, False
-            info = walk.info(state)
+                return out, False, trace, None
             if choice is None:
-                if info.only_eos:
-                    return out, True
+                if walk.info(state).only_eos:
+                    return out, True, trace, None
                 choice = self._choose(walk, state, hs[len(chain)])
             if choice in self.eos_ids:
-                return out, True
+                return out, True, trace, state
             out.append(choice)
+            trace.append((state, False))
             nxt = walk.next_state(state, choice)
             if nxt is None:  # cannot happen with a correct mask; guard anyway
                 raise ModelError(f"grammar rejected token {choice} that the mask allowed")
             state = nxt
             pending = [choice]
-            if walk.info(state).only_eos or len(out) >= max_new:
-                return out, walk.info(state).only_eos
+            if walk.info(state).only_eos:
+                return out, True, trace, None
+            if len(out) >= max_new:
+                return out, False, trace, None
+
+    def _verify(self, suffix, cache, walk, out, finished, trace, eos_state, max_new) -> tuple[list[int], bool]:
+        """The fp32 model checks the int8 model's reply in one forward pass: at every token the
+        int8 model chose (and where it chose to end), the fp32 model's own masked argmax must agree.
+        From the first disagreement on, the fp32 model decodes the rest itself, so the reply is
+        the fp32 model's greedy reply whatever the int8 model wrote."""
+        t = time.perf_counter()
+        hs = self._hidden(self._body, list(suffix) + out, cache, first=True)[len(suffix) - 1:]
+        self.stats["verifies"] += 1
+        at, choice = None, None
+        for j, (tok, (before, forced)) in enumerate(zip(out, trace)):
+            if not forced:
+                c = self._choose(walk, before, hs[j])
+                if c != tok:
+                    at, choice = j, c
+                    break
+        if at is None and finished and eos_state is not None:
+            c = self._choose(walk, eos_state, hs[len(out)])
+            if c not in self.eos_ids:
+                at, choice = len(out), c
+        self.stats["verify_s"] += time.perf_counter() - t
+        if at is None:
+            return out, finished
+        self.stats["verify_rejected"] += 1
+        if len(out) > at:
+            cache.crop(-(len(out) - at))      # keep suffix + the agreed tokens
+        state = trace[at][0] if at < len(trace) else eos_state
+        kept = out[:at]
+        if choice in self.eos_ids:
+            return kept, True
+        kept.append(choice)
+        state = walk.next_state(state, choice)
+        if walk.info(state).only_eos or len(kept) >= max_new:
+            return kept, walk.info(state).only_eos
+        rest, fin, _, _ = self._decode(self._body, [choice], cache, walk, state, max_new - len(kept))
+        return kept + rest, fin
 
 
 def _int8(module: torch.nn.Module) -> torch.nn.Module:
