@@ -213,7 +213,7 @@ def _engines(outdir: Path) -> list[str]:
         return (f"| {name} | {s['n']} | {_ms(s['p50_ms'])} | {_ms(s['p95_ms'])} | {s['tokens_per_cmd']} | {asked} | "
                 f"{fwd} | {share} | {kept} | {_pct(s['exact'])} |")
 
-    names = {"fast": "tuned, **fast** (default)", "fast-int8": "tuned, fast-int8", "loop": "tuned, loop (previous)",
+    names = {"fast": "tuned, **fast** (default)", "fast-fp32": "tuned, fast-fp32", "fast-int8": "tuned, fast-int8", "loop": "tuned, loop (previous)",
              "naive outlines": "tuned, naive outlines 1.3", "base fast": "base few-shot, fast",
              "base llama.cpp": "base few-shot, llama.cpp + GBNF"}
     L += [row(names.get(n, n), s) for n, s in e["engines"].items()]
@@ -224,9 +224,11 @@ def _engines(outdir: Path) -> list[str]:
     if ph:
         L += ["Where the default engine's time goes, ms per command (mean): " +
               ", ".join(f"{k.replace('_', ' ')} {v}" for k, v in ph.items()) +
-              " (*prefill*: the first forward pass, the command's text and the first forced tokens; *forward*: "
-              "the other passes; *head*: logits over the allowed rows; *mask and loop*: the grammar walk and "
-              "Python; *outside generate*: parsing and conversion).", ""]
+              " (*prefill*: each model's first forward pass over the command's text, with the first forced tokens, "
+              "and the fp32 model's checking pass; *forward*: the drafting int8 model's other passes; *verify*: the "
+              "checking pass alone; *head*: logits over the allowed rows; *mask and loop*: the grammar walk and "
+              f"Python; *outside generate*: parsing and conversion). The checking model overruled the draft on "
+              f"{e['engines']['fast'].get('verify_rejected', '–')} commands.", ""]
     ch = e.get("changed_vs_loop", {})
     for n, items in ch.items():
         better = sum(1 for x in items if x["exact"] and not x["loop_exact"])

@@ -79,6 +79,7 @@ def _noisy_drafter(backend, noise: float):
         for p in draft.parameters():
             p.add_(noise * p.std() * torch.randn(p.shape, generator=g, dtype=p.dtype))
     backend._draft_body = draft
+    backend.verify = True
     return backend
 
 
@@ -206,12 +207,18 @@ def test_int8_engines_run_and_stay_inside_the_grammar(tiny_model_dir, engine):
 
     b = load_backend(resolve_model(str(tiny_model_dir)), engine)
     assert b.engine == engine
+    tr = Translator(backend=b)
+    r = tr.translate("go to the kitchen")
+    if engine == "fast":   # the int8 drafter is built at the second command, not for a one-shot run
+        assert b._draft_body is None and b.stats["verifies"] == 0
+        tr.translate("turn right")
+        assert b.stats["verifies"] == 1
     int8 = b._draft_body if engine == "fast" else b._body
     assert any(type(m).__module__.startswith("torch.ao.nn.quantized.dynamic") for m in int8.modules())
     if engine == "fast":   # the checking model keeps its fp32 blocks; the copy shares the rest
         assert not any(type(m).__module__.startswith("torch.ao") for m in b._body.modules())
         assert b._draft_body.embed_tokens.weight is b._body.embed_tokens.weight
-    r = Translator(backend=b).translate("rotate 90 degrees to the left")
+    r = tr.translate("rotate 90 degrees to the left")
     assert r.valid and r.status == "valid"
 
 

@@ -61,10 +61,8 @@ class FastBackend(TransformersBackend):
         self._draft_caches: dict[tuple, object] = {}
         if quantize == "int8":
             self._body = _int8(self._body)
-        elif verify:
-            # An int8 copy of the blocks that shares every other tensor with the fp32 model.
-            shared = {id(t): t for t in self._body.parameters()}
-            self._draft_body = _int8(copy.deepcopy(self._body, memo=shared))
+        self.verify = verify
+        self._constrained_calls = 0
         self.load_seconds = time.perf_counter() - t0
         self.engine = "fast-int8" if quantize == "int8" else "fast" if verify else "fast-fp32"
         # Counters and seconds per phase, summed over calls (benchmarks/engine_latency.py reads them).
@@ -115,7 +113,7 @@ class FastBackend(TransformersBackend):
                 cache = self._prefix_cache(prefix, self._body, self._prefix_caches)
                 caches.append(cache)
                 out, finished = self._free(suffix, cache, max_new)
-            elif self._draft_body is not None:
+            elif self.verify and self._drafter() is not None:
                 dcache = self._prefix_cache(prefix, self._draft_body, self._draft_caches)
                 caches.append(dcache)
                 out, finished, trace, eos_state = self._decode(self._draft_body, list(suffix), dcache, walk,
@@ -137,6 +135,18 @@ class FastBackend(TransformersBackend):
             self.stats["generate_s"] += time.perf_counter() - t0
         text = self.tokenizer.decode(out, skip_special_tokens=False)
         return Generation(text, out, len(prefix) + len(suffix), finished)
+
+    def _drafter(self):
+        """The int8 copy of the blocks that drafts for the fp32 model, built at the second
+        constrained command: quantising takes ~1.5 s here, which a one-shot process (one
+        translation, then exit) would spend for nothing; its first command decodes in fp32 alone,
+        with the same answer."""
+        self._constrained_calls += 1
+        if self._draft_body is None and self._constrained_calls >= 2:
+            # Shares every tensor but the quantised Linear weights with the fp32 model.
+            shared = {id(t): t for t in self._body.parameters()}
+            self._draft_body = _int8(copy.deepcopy(self._body, memo=shared))
+        return self._draft_body
 
     def _prefix_cache(self, prefix: list[int], body, store: dict):
         """The KV cache of ``prefix`` under ``body``, computed once; a few prefixes are kept."""

@@ -145,7 +145,11 @@ def make_loader(cfg: ServerConfig):
 
             tr = Translator(cfg.ontology, cfg.model, mode=cfg.mode, threads=cfg.threads, engine=cfg.engine)
         tr.constraint  # compile (or load) the grammar now, not on the first request
-        tr.translate("move forward 1 meter")  # warm the prompt cache
+        # Two warm-up commands: the first fills the prompt cache, the second lets an engine build
+        # what it builds only once a process translates more than once (the fast engine's int8
+        # drafter), so that no client request pays for either.
+        tr.translate("move forward 1 meter")
+        tr.translate("turn left")
         return tr
 
     return load
