@@ -17,7 +17,7 @@ ROS_PY := /usr/bin/python3
 ROS_VENV := .venv-ros
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: setup system-deps ros-setup demo test test-fast test-llamacpp bench bench-full train clean
+.PHONY: setup system-deps ros-setup demo test test-fast test-llamacpp bench bench-full bench-engines train clean
 
 $(BIN)/rosgpt-local: pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -72,6 +72,10 @@ bench: setup
 
 bench-full: setup
 	$(BIN)/python benchmarks/run_benchmarks.py --full
+
+# The engines side by side (DEVELOPERS.md "Engines"), ~15 min; REPORT.md shows the result.
+bench-engines: setup
+	$(BIN)/python benchmarks/engine_latency.py
 
 # The shipped model's recipe (README "The specialised model"): generated data, LoRA on the CPU,
 # ~45 min on 2 cores, resumable (run it again after an interruption); then installs

@@ -23,6 +23,16 @@ def test_translate_text_prints_a_command_list(tiny_model_dir):
     compile_ontology(load_ontology()).validate_wire(json.loads(r.stdout))   # ROSGPT's wire schema, or it raises
 
 
+@pytest.mark.parametrize("engine", ["loop", "fast-int8"])
+def test_translate_on_another_engine(tiny_model_dir, engine):
+    r = cli("translate", "turn right", "--model", str(tiny_model_dir), "--engine", engine)
+    assert r.returncode == 0, r.stderr
+    from rosgpt_local import load_ontology
+    from rosgpt_local.compiler import compile_ontology
+
+    compile_ontology(load_ontology()).validate_wire(json.loads(r.stdout))
+
+
 def test_batch_survives_bad_lines(tiny_model_dir, tmp_path):
     src = tmp_path / "in.txt"
     src.write_bytes(b"go to the kitchen\n\xff\xfe broken bytes\n   \nturn left\n" + b"y" * 1200 + b"\nrotate 90 degrees\n")
@@ -46,6 +56,8 @@ def test_batch_survives_bad_lines(tiny_model_dir, tmp_path):
     (["translate", "--batch", "/nonexistent/in.txt"], 2, "does not exist"),
     (["translate"], 2, "give either TEXT or --batch"),
     (["translate", "go", "--model", "no-such-model"], 2, "unknown model 'no-such-model'"),
+    (["translate", "go", "--engine", "turbo"], 2, "unknown engine 'turbo'; allowed: fast, fast-fp32, fast-int8, loop"),
+    (["serve", "--engine", "turbo"], 2, "unknown engine 'turbo'"),
     (["bogus"], 2, "invalid choice"),
     (["execute", "/nonexistent/plan.json"], 2, "does not exist"),
 ])

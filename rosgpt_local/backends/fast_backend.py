@@ -1,21 +1,25 @@
 """The fast engine: the same model, grammar and greedy choices as the loop, without its waste.
 
-Measured on the 2-core machine, a constrained command was ~36 output tokens, each a full forward
-pass (~43 ms fp32), most of them forced by the grammar. This engine (see benchmarks/engine_latency.py):
+Measured on the 2-core machine, a constrained command was ~30 output tokens, each a full forward
+pass (~44 ms fp32, 85 % of it matrix products bound by memory bandwidth), about half of them
+forced by the grammar. This engine (numbers: benchmarks/engine_latency.py, REPORT.md):
 
 1. **jumps forward** over forced text (``grammar_walk.Walk``): tokens the grammar forces are
-   appended without asking the model, and fed to it in *one* forward pass together with the
-   token the model chose before them (an 8-token forward costs about what a 1-token one does);
-2. keeps **per-state masks** as cached id tensors, and asks no logits at all where the grammar
-   allows one token;
-3. computes the LM head **only at the last position, only over the allowed rows** when the
-   grammar allows few tokens (the head is 49152 x 576, ~8 ms per full row set);
-4. runs the transformer blocks' linear layers in **int8** (dynamic quantisation, ~1.7x faster per
-   pass here), the embedding/LM head in fp32 (the rows that decide a choice keep full precision).
+   appended without asking the model and fed to it in the next pass, with the token before them
+   (a 16-token pass costs ~1.6x a 1-token one, not 16x);
+2. **drafts and verifies**: the model's last choice at each grammar state is proposed, a chain of
+   such drafts and forced tokens is checked in one pass, and kept up to the first token the model
+   would not have chosen there (the model's own choice replaces it): lossless, fewer passes;
+3. keeps **per-state masks** as cached id tensors, asks no logits where the grammar allows one
+   token, and computes the LM head **only over the allowed rows** (the head is 49152 x 576);
+4. with ``verify=True`` (engine "fast"), an **int8 copy** of the blocks (dynamic quantisation per
+   output channel, ~2x cheaper per pass) writes the whole reply that way, and the fp32 model checks
+   it in one pass, decoding on by itself from the first disagreement: the answer is the fp32
+   model's. ``quantize="int8"`` (engine "fast-int8") answers with the int8 blocks alone.
 
 Same interface as ``TransformersBackend`` (split_prompt, compile_constraint, generate), so the
-Translator does not know which engine it holds. ``quantize=None`` and ``jump=False`` switch the
-parts off one by one; with both off, greedy choices equal the loop's up to float rounding.
+Translator does not know which engine it holds. ``jump``, ``draft`` and ``verify`` switch the parts
+off one by one; tests/test_fast_engine.py holds each against the loop.
 """
 
 from __future__ import annotations

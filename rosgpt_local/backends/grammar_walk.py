@@ -7,20 +7,23 @@ key names, closing brackets). So a ``Walk`` keeps, per state it has seen:
 
 - ``allowed``: the allowed token ids as a sorted LongTensor (argmax over them equals argmax over
   the masked full vocabulary, ties included: the first of equal logits wins in both);
-- ``eos``: whether the grammar may end here;
-- ``jump`` / ``after``: the *forced* text from here, as tokens to append without asking the model.
+- ``final`` / ``only_eos``: whether the grammar may end here, and whether it must;
+- ``jump`` / ``after``: the *forced* text from here, as tokens to append without asking the model,
+  and the state after them;
+- ``last_choice`` (per Walk): the model's last choice at each state, the fast engine's draft.
 
 Forced text is found character by character: a state forces character c when every allowed token
 starts with c (then every completion does: any completion's first character is itself an allowed
-single-character token) and the grammar may not end there. The forced string is tokenized the way
-the tokenizer writes it (the way the model saw answers in training) and every token but the last is
-jumped: the last one stays with the model, because BPE may merge it with the free text that follows
-(``":"`` before a value, ``":`` + ``null``), and forcing the split would put the model off its data.
+single-character token) and the grammar may not end there. The forced string is then written as
+the tokenizer writes it (the way the model saw answers in training), but only the tokens that the
+tokenizer writes whatever follows: BPE may merge the last characters with the free text after them
+(``":"`` before a value, ``":`` + ``null``), and forcing that split would put the model off its data,
+so such a token stays with the model.
 
-    >>> walk = Walk(index, tokenizer)          # doctest: +SKIP
-    >>> s = walk.initial
-    >>> walk.jump(s)                           # tokens of '[' ... nothing forced before the choice
-    ()
+    >>> walk = Walk(index, tokenizer, vocab_size, eos_ids)               # doctest: +SKIP
+    >>> s = walk.next_state(walk.info(walk.initial).after, tok("["))     # after "[" the model chose
+    >>> tokenizer.convert_ids_to_tokens(walk.info(s).jump)               # doctest: +SKIP
+    ['{"', 'action', '":"']                                              # forced, stable: jumped
 """
 
 from __future__ import annotations
