@@ -94,6 +94,15 @@ def cold(engine: str, model: str | None = None) -> dict:
             "first_translation_s": float(first), "peak_rss_mb": int(rss)}
 
 
+def _cold_starts(runs: int) -> dict:
+    """Median of ``runs`` cold starts per engine, interleaved."""
+    got: dict[str, list] = {"fast": [], "loop": []}
+    for _ in range(runs):
+        for e in got:
+            got[e].append(cold(e))
+    return {e: {k: statistics.median(x[k] for x in v) for k in v[0]} for e, v in got.items()}
+
+
 def summary(recs: list[dict]) -> dict:
     lat = [r["latency_ms"] for r in recs]
     out = {"n": len(recs), "p50_ms": round(percentile(lat, 0.5), 1), "p95_ms": round(percentile(lat, 0.95), 1),
@@ -125,7 +134,16 @@ def main(argv=None) -> int:
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--no-llamacpp", action="store_true")
     ap.add_argument("--cold-runs", type=int, default=3)
+    ap.add_argument("--cold-only", action="store_true",
+                    help="only re-measure cold start and peak RSS, into the existing results file")
     args = ap.parse_args(argv)
+    if args.cold_only:
+        res = json.loads(OUT.read_text(encoding="utf-8"))
+        res["cold_start"] = _cold_starts(args.cold_runs)
+        res["cold_start_machine"] = machine()
+        OUT.write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")
+        print(json.dumps(res["cold_start"], indent=1))
+        return 0
     import torch
 
     torch.set_num_threads(args.threads)
@@ -204,11 +222,7 @@ def main(argv=None) -> int:
     res["ratios"] = {k: round(v, 2) for k, v in ratios.items()}
     res["bench_seconds"] = round(time.perf_counter() - t0)
     del trs, backends
-    cold_runs: dict[str, list] = {"fast": [], "loop": []}
-    for _ in range(args.cold_runs):   # interleaved
-        for e in cold_runs:
-            cold_runs[e].append(cold(e))
-    res["cold_start"] = {e: {k: statistics.median(x[k] for x in v) for k in v[0]} for e, v in cold_runs.items()}
+    res["cold_start"] = _cold_starts(args.cold_runs)
     # The evaluation file has no licence: its rows keep no reply text (a reply may echo the command).
     res["records"] = {n: [{k: v for k, v in r.items() if k != "_quote" and (k != "raw" or r["_quote"])}
                           for r in rs] for n, rs in recs.items()}

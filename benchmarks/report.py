@@ -238,8 +238,9 @@ def _engines(outdir: Path) -> list[str]:
                  f"exact): {ids}")
     cs = e.get("cold_start", {})
     if cs:
-        L += ["", "Cold start (new process to the first translation, warm disk caches; median of "
-              "interleaved runs) and peak RSS of that process:", "",
+        when = e.get("cold_start_machine", m)["date"]
+        L += ["", f"Cold start (new process to the first translation, warm disk caches; median of "
+              f"interleaved runs, measured {when}) and peak RSS of that process:", "",
               "| engine | total s | import s | load s | grammar s | first translation s | peak RSS MB |",
               "|---|---:|---:|---:|---:|---:|---:|"]
         for n, c in cs.items():

@@ -24,7 +24,7 @@ from .convert import to_wire
 from .errors import InputError, ModelError
 from .ontology import Ontology, load_ontology
 from .parsing import STATUSES, parse_reply
-from .prompt import PROMPT_STYLES, build_messages
+from .prompt import PROMPT_STYLES, build_messages, render_steps
 from .registry import resolve_model
 
 __all__ = ["Translator", "Translation", "MODES", "MAX_TEXT_CHARS"]
@@ -124,6 +124,9 @@ class Translator:
         a GBNF grammar for llama.cpp), built from the decode schema on first use, then reused."""
         if self._constraint is None:
             self._constraint = self.backend.compile_constraint(self.compiled.decode_schema_json())
+            prime = getattr(self.backend, "prime", None)   # optional: engines that draft (fast_backend)
+            if prime is not None:
+                prime(self._constraint, [render_steps(ex.steps) for ex in self.ontology.examples])
         return self._constraint
 
     def translate(self, text: str, mode: str | None = None) -> Translation:

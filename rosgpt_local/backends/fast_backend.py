@@ -85,6 +85,25 @@ class FastBackend(TransformersBackend):
             walks[key] = Walk(index, self.tokenizer, self.vocab_size, self.eos_ids, jump=self.jump)
         return walks[key]
 
+    def prime(self, walk, replies: list[str]) -> int:
+        """Seed the draft table with well-formed replies (the ontology's examples), so that a
+        process's first command has drafts too: at each state where the model has a choice, the
+        reply's token becomes the draft, which the model then confirms or overrules as usual.
+        Returns how many states were seeded; a reply the grammar refuses seeds nothing more."""
+        seeded = 0
+        for reply in replies:
+            state = walk.initial
+            for tok in self.tokenizer(reply, add_special_tokens=False)["input_ids"]:
+                info = walk.info(state)
+                if not info.jump and len(info.allowed) > 1 and state not in walk.last_choice:
+                    walk.last_choice[state] = (tok, 1)
+                    seeded += 1
+                nxt = walk.next_state(state, tok)
+                if nxt is None:
+                    break
+                state = nxt
+        return seeded
+
     # -- decoding -------------------------------------------------------------------------------
     def _hidden(self, body, ids: list[int], cache, first: bool = False) -> torch.Tensor:
         """Feed ``ids`` to ``body`` (one forward pass); the hidden states of every fed position."""
