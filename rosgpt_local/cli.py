@@ -151,8 +151,8 @@ def _cmd_translate(args) -> int:
     lines = args.batch.read_bytes().split(b"\n")
     if lines and lines[-1] == b"":
         lines.pop()
+    out = _open_output(args.output) if args.output else sys.stdout   # before the model loads
     tr = _translator(args)
-    out = open(args.output, "w", encoding="utf-8") if args.output else sys.stdout
     from tqdm import tqdm
 
     n_bad = 0
@@ -171,13 +171,31 @@ def _cmd_translate(args) -> int:
                 why = f"not valid UTF-8 ({e.reason} at byte {e.start})" if isinstance(e, UnicodeDecodeError) else str(e)
                 rec.update(text=raw.decode("utf-8", "replace"), commands=None, valid=False,
                            error=f"line {lineno}: {why}", latency_ms=0.0)
-            out.write(json.dumps(rec, ensure_ascii=False) + "\n")
-            out.flush()
+            try:
+                out.write(json.dumps(rec, ensure_ascii=False) + "\n")
+                out.flush()
+            except OSError as e:   # a full disk (/dev/full), a closed pipe: say so, stop
+                raise InputError(f"cannot write the output after {lineno - 1} of {len(lines)} lines: "
+                                 f"{e.strerror or e}") from None
     finally:
         if out is not sys.stdout:
-            out.close()
+            try:
+                out.close()
+            except OSError:
+                pass
     print(f"{len(lines)} lines, {len(lines) - n_bad} valid, {n_bad} not", file=sys.stderr)
-    return 0
+    return 1 if n_bad else 0   # README "Exit codes": a line that did not translate is a failure
+
+
+def _open_output(path: Path):
+    """--output, opened for writing before anything slow happens; a directory, a missing folder
+    or a read-only place is a usage error (exit 2) that names the path."""
+    if path.is_dir():
+        raise InputError(f"--output {str(path)!r} is a directory; give a file path")
+    try:
+        return open(path, "w", encoding="utf-8")
+    except OSError as e:
+        raise InputError(f"cannot write --output {str(path)!r}: {e.strerror or e}") from None
 
 
 def _cmd_compile(args) -> int:

@@ -38,7 +38,8 @@ def test_batch_survives_bad_lines(tiny_model_dir, tmp_path):
     src.write_bytes(b"go to the kitchen\n\xff\xfe broken bytes\n   \nturn left\n" + b"y" * 1200 + b"\nrotate 90 degrees\n")
     out = tmp_path / "out.jsonl"
     r = cli("translate", "--batch", str(src), "--output", str(out), "--model", str(tiny_model_dir))
-    assert r.returncode == 0, r.stderr
+    assert r.returncode == 1, r.stderr    # three lines failed: the batch says so (README "Exit codes")
+    assert "6 lines, 3 valid, 3 not" in r.stderr
     recs = [json.loads(line) for line in out.read_text().splitlines()]
     assert [x["line"] for x in recs] == [1, 2, 3, 4, 5, 6]
     assert recs[0]["valid"] and recs[3]["valid"] and recs[5]["valid"]
@@ -101,6 +102,27 @@ def test_execute_batch_jsonl_and_malformed_plan(tmp_path):
     assert r.returncode == 1 and "unknown action 'take_picture'" in r.stdout
 
 
+def test_a_clean_batch_exits_0(tiny_model_dir, tmp_path):
+    src, out = tmp_path / "in.txt", tmp_path / "out.jsonl"
+    src.write_text("go home\nturn left\n")
+    r = cli("translate", "--batch", str(src), "--output", str(out), "--model", str(tiny_model_dir))
+    assert r.returncode == 0 and "2 lines, 2 valid, 0 not" in r.stderr, r.stderr
+
+
+@pytest.mark.parametrize("target,msg", [
+    ("/nonexistent/o.jsonl", "cannot write --output '/nonexistent/o.jsonl': No such file or directory"),
+    ("DIR", "is a directory; give a file path"),
+    ("/dev/full", "cannot write the output after 0 of 1 lines: No space left on device"),
+])
+def test_batch_output_errors_are_usage_errors_not_tracebacks(tiny_model_dir, tmp_path, target, msg):
+    src = tmp_path / "in.txt"
+    src.write_text("go home\n")
+    target = str(tmp_path) if target == "DIR" else target
+    r = cli("translate", "--batch", str(src), "--output", target, "--model", str(tiny_model_dir))
+    assert r.returncode == 2, r.stderr
+    assert msg in r.stderr and "Traceback" not in r.stderr
+
+
 def test_batch_goes_on_after_a_model_failure(tiny_model_dir, tmp_path, monkeypatch):
     """Fault injection: the model fails on one line; that line gets an error record, the rest run."""
     from rosgpt_local import ModelError, Translator
@@ -116,7 +138,7 @@ def test_batch_goes_on_after_a_model_failure(tiny_model_dir, tmp_path, monkeypat
     monkeypatch.setattr(Translator, "translate", flaky)
     src, out = tmp_path / "in.txt", tmp_path / "out.jsonl"
     src.write_text("go home\nexplode\nturn left\n")
-    assert main(["translate", "--batch", str(src), "--output", str(out), "--model", str(tiny_model_dir)]) == 0
+    assert main(["translate", "--batch", str(src), "--output", str(out), "--model", str(tiny_model_dir)]) == 1
     recs = [json.loads(line) for line in out.read_text().splitlines()]
     assert [r["valid"] for r in recs] == [True, False, True]
     assert recs[1]["error"] == "line 2: model 'tiny' failed while generating: injected"
