@@ -218,7 +218,7 @@ def _execute_and_report(commands, args) -> int:
     world = load_world(args.world)
     report = execute_plan(commands, world)
     if args.json:
-        print(json.dumps(report.to_dict(), indent=2))
+        print(json.dumps(report.to_dict(), indent=2, allow_nan=False))   # strict JSON, never NaN
     else:
         print(report.summary())
     if args.png or args.gif:

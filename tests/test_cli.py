@@ -148,6 +148,15 @@ def test_batch_goes_on_after_a_model_failure(tiny_model_dir, tmp_path, monkeypat
     ('{"action": "move"}', "expected a JSON array of commands, got dict"),
     ('{"text": "x", "commands": null, "error": "boom"}\n', "line 1: commands is null (translation failed: boom)"),
     ("", "is empty"),
+    ('[{"action": "move", "params": {"distance": NaN, "is_forward": true, "linear_speed": 0.5}}]',
+     "non-finite number (nan) at [0].params.distance; JSON numbers must be finite"),
+    ('[{"action": "rotate", "params": {"angle": Infinity, "is_clockwise": true, "angular_velocity": 30}}]',
+     "non-finite number (inf) at [0].params.angle"),
+    ('[{"action": "move", "params": {"distance": 1e999, "is_forward": true, "linear_speed": 0.5}}]',
+     "non-finite number (inf) at [0].params.distance"),
+    ('{"text": "x", "commands": [{"action": "move", "params": {"distance": -Infinity}}], "error": null}\n',
+     "non-finite number (-inf) at [0].params.distance"),
+    ("[" * 100000 + "]" * 100000, "nested too deeply to be a plan"),
 ])
 def test_execute_rejects_bad_plan_files(tmp_path, content, msg):
     p = tmp_path / "plan.json"

@@ -21,7 +21,9 @@ import queue
 import threading
 import time
 
+from ..errors import PlanError
 from ..sim.executor import Blocked, execute_on
+from ..sim.plan import check_finite
 from ..sim.planner import GridPlanner
 from ..sim.report import ExecutionReport
 from ..sim.robot import RobotSpec
@@ -40,12 +42,18 @@ def parse_voice_cmd(data: str) -> list:
         v = json.loads(data)
     except json.JSONDecodeError as e:
         raise ValueError(f"/voice_cmd is not JSON: {e}: {data[:120]!r}") from None
+    except RecursionError:
+        raise ValueError("/voice_cmd is JSON nested too deeply to be a plan") from None
     if isinstance(v, dict) and "commands" in v:
         v = v["commands"]
     if isinstance(v, dict):
         v = [v]
     if not isinstance(v, list):
         raise ValueError(f"/voice_cmd must be a command list or a command, got {type(v).__name__}")
+    try:
+        check_finite(v)
+    except PlanError as e:
+        raise ValueError(f"/voice_cmd: {e}") from None
     return v
 
 
@@ -184,7 +192,7 @@ class ExecutorNode:
             self._publish({"ok": False, "error": "plan queue full; plan dropped", "commands": commands, "steps": []})
 
     def _publish(self, report: dict) -> None:
-        self._status(json.dumps(report))
+        self._status(json.dumps(report, allow_nan=False))   # strict JSON for every consumer
 
     def _zero(self) -> None:
         for _ in range(3):  # a dropped message must not leave the robot driving

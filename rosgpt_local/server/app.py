@@ -256,6 +256,8 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
                 body = json.loads(await request.body())
             except (json.JSONDecodeError, UnicodeDecodeError) as e:
                 raise HTTPError(400, f"malformed JSON body: {e}") from None
+            except RecursionError:
+                raise HTTPError(400, "malformed JSON body: nested too deeply") from None
             if not isinstance(body, dict):
                 raise HTTPError(422, f"JSON body must be an object with 'text_command', got {type(body).__name__}")
             text = body.get("text_command")

@@ -25,6 +25,7 @@ import time
 import numpy as np
 
 from ..world import World, load_world
+from .plan import check_finite
 from .planner import GridPlanner, NoPathError, _segment_distance
 from .report import ExecutionReport, StepResult
 from .robot import RobotSpec, SimRobot
@@ -302,6 +303,7 @@ def execute_on(run, commands, world: World) -> tuple[list[StepResult], tuple, tu
     start = run.robot.pose
     if not isinstance(commands, list):
         commands = [commands]
+    check_finite(commands)   # every entry point (CLI, server, ROS) passes here
     steps: list[StepResult] = []
     checked: list[dict | None] = []
     for i, cmd in enumerate(commands, 1):

@@ -24,6 +24,10 @@ def test_parse_voice_cmd_accepts_list_single_and_wrapped():
         parse_voice_cmd("go to the kitchen")
     with pytest.raises(ValueError, match="got str"):
         parse_voice_cmd('"move"')
+    with pytest.raises(ValueError, match=r"non-finite number \(nan\) at \[0\]\.params\.angle"):
+        parse_voice_cmd('{"action": "rotate", "params": {"angle": NaN}}')
+    with pytest.raises(ValueError, match="nested too deeply"):
+        parse_voice_cmd("[" * 100000 + "]" * 100000)
 
 
 def test_quaternion_round_trip_and_compose():

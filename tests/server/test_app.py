@@ -63,6 +63,16 @@ def test_translate_and_execute(server):
     assert r.status_code == 200 and r.json()["translation"]["valid"]
 
 
+@pytest.mark.parametrize("number", ["NaN", "Infinity", "-Infinity", "1e999"])
+def test_a_non_finite_number_in_a_plan_is_422_naming_it_not_500(server, number):
+    body = ('{"commands": [{"action": "move", "params": {"is_forward": true, "distance": %s, '
+            '"linear_speed": 0.5}}]}' % number)
+    r = requests.post(server.url + "/api/execute", data=body, headers={"Content-Type": "application/json"})
+    assert r.status_code == 422, r.text
+    assert "non-finite number" in r.json()["detail"] and "[0].params.distance" in r.json()["detail"]
+    assert requests.post(server.url + "/api/execute", json={"commands": [MOVE]}).status_code == 200  # server fine
+
+
 def test_world_page_and_docs(server):
     w = requests.get(server.url + "/api/world").json()
     assert len(w["walls"]) > 4 and {"kitchen", "docking station"} <= {p["name"] for p in w["places"]}
@@ -81,6 +91,8 @@ def test_world_page_and_docs(server):
     ("/rosgpt", {"data": {"text_command": "x" * (MAX_TEXT_CHARS + 1)}}, 413, "limit"),
     ("/rosgpt", {"data": "{not json", "headers": {"Content-Type": "application/json"}}, 400, "malformed JSON"),
     ("/rosgpt", {"json": ["text_command"]}, 422, "must be an object"),
+    ("/rosgpt", {"data": "[" * 30000 + "]" * 30000, "headers": {"Content-Type": "application/json"}}, 400,
+     "nested too deeply"),
     ("/rosgpt", {"json": {"text_command": 5}}, 422, "must be a string"),
     ("/rosgpt", {"data": "text_command=hi", "headers": {"Content-Type": "text/plain"}}, 415, "unsupported content type"),
     ("/api/translate", {"json": {}}, 422, "text"),
