@@ -134,6 +134,12 @@ class Translator:
         mode = check_mode(mode or self.mode)
         t0 = time.perf_counter()
         clauses = split_clauses(text) if self.segment else [text]
+        n_clauses = len(clauses)
+        # Bounded work: a clause gives a step or two, so no more clauses are translated than twice
+        # the ontology's step bound, and none once that bound is reached (those steps would be cut).
+        bound = 2 * self.ontology.max_steps
+        skipped = max(0, len(clauses) - bound)
+        clauses = clauses[:bound]
         constraint = self.constraint if mode == "constrained" else None
         steps: list = []
         raws: list[str] = []
@@ -141,7 +147,10 @@ class Translator:
         tokens = 0
         worst = "valid"
         errors: list[str] = []
-        for clause in clauses or [text]:
+        for n, clause in enumerate(clauses or [text]):
+            if len(steps) >= self.ontology.max_steps:
+                skipped += len(clauses) - n
+                break
             prefix, suffix = self.backend.split_prompt(build_messages(self.ontology, clause, self.few_shot, self.prompt))
             gen = self.backend.generate(prefix, suffix, constraint)
             raws.append(gen.text)
@@ -160,6 +169,9 @@ class Translator:
             else:
                 errors.append(f"clause {clause!r}: {parsed.status}: {parsed.error}")
         warnings: list[str] = []
+        if skipped:
+            warnings.append(f"{skipped} of {n_clauses} clauses not translated: the ontology allows "
+                            f"{self.ontology.max_steps} steps")
         commands = None
         if worst == "valid":
             if self.ground:

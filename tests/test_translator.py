@@ -104,3 +104,29 @@ def test_grounding_compares_canonical_places(tiny_translator):
     assert tr._ground("go home", [{"action": "go_to_goal", "place": "docking station"}], w)
     assert tr._ground("Turn left and move 5 meters", [{"action": "go_to_goal", "place": "bedroom"}], w) == []
     assert "place 'bedroom' is not named in the text" in w[-1]
+
+
+def test_clause_work_is_bounded_by_the_step_bound(tiny_translator):
+    """40 short clauses do not cost 40 generations: translation stops at the ontology's step
+    bound (twice it in clauses at most), and says what it left out."""
+    from rosgpt_local import Translator
+
+    b = tiny_translator.backend
+    calls = []
+    real = b.generate
+
+    def counting(*a, **k):
+        calls.append(1)
+        return real(*a, **k)
+
+    b.generate = counting
+    try:
+        tr = Translator(backend=b, segment=True)
+        text = " and ".join(["move forward 1 meter"] * 40)
+        r = tr.translate(text)
+    finally:
+        del b.generate
+    bound = tr.ontology.max_steps
+    assert len(calls) <= 2 * bound, len(calls)
+    assert r.valid and len(r.commands) <= bound
+    assert any("clauses not translated" in w for w in r.warnings), r.warnings
