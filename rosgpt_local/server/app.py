@@ -68,6 +68,35 @@ class HTTPError(Exception):
         self.status, self.detail, self.headers = status, detail, headers or {}
 
 
+class ErrorBody(BaseModel):
+    """Every error this server answers: one message, never a list (FastAPI's default schema says
+    a list of validation errors; ours are rewritten into one sentence naming the field)."""
+
+    detail: str = Field(description="what was wrong, naming the field or limit")
+
+
+_ERROR_TEXTS = {400: "malformed or too deeply nested JSON", 413: "body or text over its limit",
+                415: "unsupported content type", 422: "a field is missing or unusable (the message names it)",
+                503: "the model is loading or failed, or the queue is full (see Retry-After)",
+                504: "the request took longer than the server's timeout"}
+
+
+def _errors(*codes: int) -> dict:
+    """OpenAPI ``responses`` for these error statuses, all with the ErrorBody shape."""
+    return {c: {"model": ErrorBody, "description": _ERROR_TEXTS[c]} for c in codes}
+
+
+class RosgptReply(BaseModel):
+    text: str = Field(description="the model's reply, one line per clause")
+    json_: str | None = Field(None, alias="json", description="the command list as a JSON string (ROSGPT's field)")
+    commands: list | None = None
+    valid: bool
+    status: str
+    error: str | None = None
+    latency_ms: float
+    warnings: list[str] = []
+
+
 class TranslateRequest(BaseModel):
     text: str = Field(description=f"the command, at most {MAX_TEXT_CHARS} characters")
     mode: str | None = Field(None, description="constrained (default) or free")
@@ -241,6 +270,8 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         return JSONResponse(body, status_code=200 if worker.state == "ready" else 503)
 
     @app.post("/rosgpt", summary="ROSGPT-compatible: form field text_command",
+              responses={200: {"model": RosgptReply, "description": "the translation"},
+                         **_errors(400, 413, 415, 422, 503, 504)},
               openapi_extra={"requestBody": {"content": {
                   "application/x-www-form-urlencoded": {"schema": {"type": "object", "required": ["text_command"],
                                                                    "properties": {"text_command": {"type": "string"}}}},
@@ -276,7 +307,8 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
                 "commands": t.commands, "valid": t.valid, "status": t.status, "error": t.error,
                 "latency_ms": round(t.latency_ms, 1), "warnings": t.warnings}
 
-    @app.post("/api/translate", summary="text -> command list, validity, latency")
+    @app.post("/api/translate", summary="text -> command list, validity, latency",
+              responses=_errors(400, 413, 422, 503, 504))
     async def api_translate(req: TranslateRequest):
         text = _check_text(req.text, "text")
         mode = _check_mode(req.mode, cfg.mode)
@@ -285,7 +317,8 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
                 "error": t.error, "latency_ms": round(t.latency_ms, 1), "output_tokens": t.output_tokens,
                 "raw": t.raw, "warnings": t.warnings}
 
-    @app.post("/api/execute", summary="run commands (or a text, translated first) on the simulated robot")
+    @app.post("/api/execute", summary="run commands (or a text, translated first) on the simulated robot",
+              responses=_errors(400, 413, 422, 503, 504))
     async def api_execute(req: ExecuteRequest):
         if (req.commands is None) == (req.text is None):
             raise HTTPError(422, "give exactly one of 'commands' (a ROSGPT command list) or 'text'")
@@ -314,7 +347,7 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         except RosgptLocalError as e:
             raise InputError(str(e)) from e
 
-    @app.get("/api/world", summary="walls, obstacles and places of the robot's world")
+    @app.get("/api/world", summary="walls, obstacles and places of the robot's world", responses=_errors(503))
     async def api_world():
         if worker.state != "ready":
             raise HTTPError(503, "the model (and its ontology's world) is still loading", {"Retry-After": "5"})

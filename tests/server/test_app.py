@@ -113,6 +113,24 @@ def test_bad_input(server, path, kwargs, status, needle):
     assert r.status_code == status, r.text
     detail = r.json()["detail"]
     assert needle in detail and "Traceback" not in detail
+    # ... and the OpenAPI document says so: this status is documented, with the shape it has
+    documented = requests.get(server.url + "/openapi.json").json()["paths"][path]["post"]["responses"]
+    assert str(status) in documented, (path, status, sorted(documented))
+    assert isinstance(detail, str) and set(r.json()) == {"detail"}
+
+
+def test_the_openapi_document_describes_the_errors_the_server_sends(server):
+    spec = requests.get(server.url + "/openapi.json").json()
+    schemas = spec["components"]["schemas"]
+    assert schemas["ErrorBody"]["properties"]["detail"]["type"] == "string"
+    assert "HTTPValidationError" not in schemas      # FastAPI's list-of-errors shape is never sent
+    for path in ("/rosgpt", "/api/translate", "/api/execute"):
+        responses = spec["paths"][path]["post"]["responses"]
+        for code in ("413", "422", "503", "504"):
+            ref = responses[code]["content"]["application/json"]["schema"]["$ref"]
+            assert ref.endswith("/ErrorBody"), (path, code, ref)
+    ok = spec["paths"]["/rosgpt"]["post"]["responses"]["200"]["content"]["application/json"]["schema"]["$ref"]
+    assert set(schemas[ok.rsplit("/", 1)[1]]["properties"]) >= {"text", "json", "commands", "valid"}
 
 
 def test_chunked_body_over_limit(server):
