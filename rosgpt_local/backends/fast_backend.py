@@ -32,7 +32,7 @@ import torch
 
 from ..errors import ModelError
 from .generation import Generation
-from .transformers_backend import CONSTRAINED_MAX_TOKENS, PREFIX_CACHES, TransformersBackend
+from .transformers_backend import CONSTRAINED_MAX_TOKENS, TransformersBackend
 
 __all__ = ["FastBackend", "QUANTIZE"]
 
@@ -133,19 +133,19 @@ class FastBackend(TransformersBackend):
         caches = []
         try:
             if walk is None:
-                cache = self._prefix_cache(prefix, self._body, self._prefix_caches)
+                cache = self._cache_for(prefix, self._body)
                 caches.append(cache)
                 out, finished = self._free(suffix, cache, max_new)
             elif self.verify and self._drafter() is not None:
-                dcache = self._prefix_cache(prefix, self._draft_body, self._draft_caches)
+                dcache = self._cache_for(prefix, self._draft_body, self._draft_caches)
                 caches.append(dcache)
                 out, finished, trace, eos_state = self._decode(self._draft_body, list(suffix), dcache, walk,
                                                                walk.initial, max_new)
-                cache = self._prefix_cache(prefix, self._body, self._prefix_caches)
+                cache = self._cache_for(prefix, self._body)
                 caches.append(cache)
                 out, finished = self._verify(suffix, cache, walk, out, finished, trace, eos_state, max_new)
             else:
-                cache = self._prefix_cache(prefix, self._body, self._prefix_caches)
+                cache = self._cache_for(prefix, self._body)
                 caches.append(cache)
                 out, finished, _, _ = self._decode(self._body, list(suffix), cache, walk, walk.initial, max_new)
         except RuntimeError as e:
@@ -170,20 +170,6 @@ class FastBackend(TransformersBackend):
             shared = {id(t): t for t in self._body.parameters()}
             self._draft_body = _int8(copy.deepcopy(self._body, memo=shared))
         return self._draft_body
-
-    def _prefix_cache(self, prefix: list[int], body, store: dict):
-        """The KV cache of ``prefix`` under ``body``, computed once; a few prefixes are kept."""
-        key = tuple(prefix)
-        cache = store.pop(key, None)
-        if cache is None:
-            from transformers import DynamicCache
-
-            cache = DynamicCache()
-            body(input_ids=torch.tensor([prefix], dtype=torch.long), cache=cache, use_cache=True)
-        store[key] = cache  # most recently used last
-        while len(store) > PREFIX_CACHES:
-            store.pop(next(iter(store)))
-        return cache
 
     def _free(self, suffix: list[int], cache, max_new: int) -> tuple[list[int], bool]:
         out: list[int] = []

@@ -109,20 +109,24 @@ class TransformersBackend:
         text = self.tokenizer.decode(out_ids, skip_special_tokens=False)
         return Generation(text, out_ids, len(prefix) + len(suffix), finished)
 
-    def _cache_for(self, prefix: list[int]):
-        """The KV cache of ``prefix``, computed once. A few prefixes are kept (few-shot and zero-shot
-        prompts, say) so that interleaving them, as the benchmarks do, does not recompute them."""
+    def _cache_for(self, prefix: list[int], body=None, store: dict | None = None):
+        """The KV cache of ``prefix`` under ``body`` (default: the model), computed once. A few
+        prefixes are kept in ``store`` (default: this backend's) - few-shot and zero-shot prompts,
+        say - so that interleaving them, as the benchmarks do, does not recompute them. The fast
+        engine keeps one store per body (its fp32 blocks and its int8 drafter)."""
+        body = self.model if body is None else body
+        store = self._prefix_caches if store is None else store
         key = tuple(prefix)
-        cache = self._prefix_caches.pop(key, None)
+        cache = store.pop(key, None)
         if cache is None:
             from transformers import DynamicCache
 
             cache = DynamicCache()
             with torch.inference_mode():
-                self.model(input_ids=torch.tensor([prefix], dtype=torch.long), cache=cache, use_cache=True)
-        self._prefix_caches[key] = cache  # most recently used last
-        while len(self._prefix_caches) > PREFIX_CACHES:
-            self._prefix_caches.pop(next(iter(self._prefix_caches)))
+                body(input_ids=torch.tensor([prefix], dtype=torch.long), cache=cache, use_cache=True)
+        store[key] = cache  # most recently used last
+        while len(store) > PREFIX_CACHES:
+            store.pop(next(iter(store)))
         return cache
 
 
