@@ -130,26 +130,41 @@ class TransformersBackend:
         return cache
 
 
-def _load(spec: ModelSpec):
+def _prepare(spec: ModelSpec) -> None:
     # Quiet the GGUF dequantisation progress bars and hub telemetry; never reach a hub for a
     # local model (nothing can be downloaded at run time here).
     os.environ.setdefault("HF_HUB_DISABLE_TELEMETRY", "1")
     if spec.origin != "hub":
         os.environ.setdefault("HF_HUB_OFFLINE", "1")
-    from transformers import AutoModelForCausalLM, AutoTokenizer
     from transformers.utils import logging as hf_logging
 
     hf_logging.set_verbosity_error()
     hf_logging.disable_progress_bar()
+
+
+def _from_cache(d):
+    """(tokenizer, model) from a cached copy in ``d``, or None when there is none or it is unreadable
+    (the caller then rebuilds it)."""
+    if d is None or not (d / "config.json").exists():
+        return None
+    from transformers import AutoModelForCausalLM, AutoTokenizer
+
+    try:
+        return AutoTokenizer.from_pretrained(d), AutoModelForCausalLM.from_pretrained(d, dtype=torch.float32)
+    except (OSError, ValueError):
+        return None
+
+
+def _load(spec: ModelSpec):
+    _prepare(spec)
+    from transformers import AutoModelForCausalLM, AutoTokenizer
+
     kw = {"gguf_file": spec.gguf_file} if spec.gguf_file else {}
     try:
         cached = _gguf_cache_dir(spec)
-        if cached is not None and (cached / "config.json").exists():
-            try:
-                return (AutoTokenizer.from_pretrained(cached),
-                        AutoModelForCausalLM.from_pretrained(cached, dtype=torch.float32))
-            except (OSError, ValueError):
-                pass  # unreadable cache entry: fall back to the GGUF file
+        got = _from_cache(cached)
+        if got is not None:
+            return got
         tok = AutoTokenizer.from_pretrained(spec.path, **kw)
         model = AutoModelForCausalLM.from_pretrained(spec.path, dtype=torch.float32, **kw)
         if cached is not None:
@@ -168,19 +183,16 @@ def _load_merged(spec: ModelSpec):
     altered file is merged afresh, which checks its sha256 and refuses it."""
     from ..training.lora import merge_adapter
 
+    _prepare(spec)
     base_dir = _gguf_cache_dir(spec)
     target = None
     if base_dir is not None:
         st = os.stat(spec.adapter["path"])
         target = base_dir.parent / disk_cache.key(base_dir.name, spec.adapter.get("sha256"), os.path.realpath(
             spec.adapter["path"]), st.st_size, st.st_mtime_ns, "merged")
-        if (target / "config.json").exists():
-            try:
-                from transformers import AutoModelForCausalLM, AutoTokenizer
-
-                return AutoTokenizer.from_pretrained(target), AutoModelForCausalLM.from_pretrained(target, dtype=torch.float32)
-            except (OSError, ValueError):
-                pass  # unreadable cache entry: merge again
+        got = _from_cache(target)
+        if got is not None:
+            return got
     tok, model = _load(spec)
     with torch.no_grad():
         merge_adapter(model, spec.adapter["path"], spec.adapter.get("sha256"))
