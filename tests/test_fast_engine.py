@@ -167,7 +167,7 @@ def test_cached_masks_equal_the_index_and_jumps_are_forced_text(engines):
     for state in states:
         info = walk.info(state)
         index_allowed = {a for a in walk.index.get_allowed_tokens(state) if a < b.vocab_size}
-        assert set(info.allowed.tolist()) == index_allowed == set(info.allowed_set)
+        assert set(info.allowed.tolist()) == index_allowed
         assert info.allowed.tolist() == sorted(index_allowed)
         # every character a jump writes is the only one the grammar allows at that point
         s = state

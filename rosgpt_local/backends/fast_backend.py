@@ -38,7 +38,6 @@ __all__ = ["FastBackend", "QUANTIZE"]
 
 QUANTIZE = ("int8", None)
 DRAFT = 8          # draft guesses per forward pass, at most
-DRAFT_STREAK = 1   # a state's last choice is drafted once the model made it this many times running
 SMALL_HEAD = 4096  # allowed sets up to this size get a head over their rows only
 
 
@@ -53,16 +52,15 @@ class FastBackend(TransformersBackend):
             raise ModelError("verify drafts with an int8 copy and checks with the fp32 model: quantize must be None")
         t0 = time.perf_counter()
         super().__init__(spec, threads=threads)
-        self.quantize = quantize
         self.jump = jump
         self.draft = draft
         self.draft_max = DRAFT
-        self.draft_streak = DRAFT_STREAK
         # The head's weight (tied to the embedding in SmolLM2) stays fp32 and is used directly.
         self._head = self.model.get_output_embeddings().weight.detach()
         self._body = self.model.get_decoder()
         self._draft_body = None
         self._draft_caches: dict[tuple, object] = {}
+        self._walks: dict[tuple, object] = {}
         if quantize == "int8":
             self._body = _int8(self._body)
         self.verify = verify
@@ -80,10 +78,9 @@ class FastBackend(TransformersBackend):
 
         index = super().compile_constraint(schema_json)
         key = (id(index), self.jump)
-        walks = self.__dict__.setdefault("_walks", {})
-        if key not in walks:
-            walks[key] = Walk(index, self.tokenizer, self.vocab_size, self.eos_ids, jump=self.jump)
-        return walks[key]
+        if key not in self._walks:
+            self._walks[key] = Walk(index, self.tokenizer, self.vocab_size, self.eos_ids, jump=self.jump)
+        return self._walks[key]
 
     def prime(self, walk, replies: list[str]) -> int:
         """Seed the draft table with well-formed replies (the ontology's examples), so that a
@@ -96,7 +93,7 @@ class FastBackend(TransformersBackend):
             for tok in self.tokenizer(reply, add_special_tokens=False)["input_ids"]:
                 info = walk.info(state)
                 if not info.jump and len(info.allowed) > 1 and state not in walk.last_choice:
-                    walk.last_choice[state] = (tok, 1)
+                    walk.last_choice[state] = tok
                     seeded += 1
                 nxt = walk.next_state(state, tok)
                 if nxt is None:
@@ -200,10 +197,10 @@ class FastBackend(TransformersBackend):
             if len(info.allowed) == 1:
                 tok, forced = int(info.allowed[0]), True
             else:
-                seen = walk.last_choice.get(state) if self.draft else None
-                if seen is None or seen[1] < self.draft_streak or guesses >= self.draft_max:
+                guess = walk.last_choice.get(state) if self.draft else None
+                if guess is None or guesses >= self.draft_max:
                     break
-                tok, forced = seen[0], False
+                tok, forced = guess, False
                 guesses += 1
             if tok in self.eos_ids:
                 break
@@ -214,8 +211,7 @@ class FastBackend(TransformersBackend):
     def _choose(self, walk, state: int, h: torch.Tensor) -> int:
         info = walk.info(state)
         tok = int(info.allowed[int(torch.argmax(self._logits(h, info.allowed)))])
-        seen = walk.last_choice.get(state)
-        walk.last_choice[state] = (tok, seen[1] + 1 if seen and seen[0] == tok else 1)
+        walk.last_choice[state] = tok
         self.stats["model_tokens"] += 1
         return tok
 

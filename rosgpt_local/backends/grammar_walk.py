@@ -60,7 +60,6 @@ def token_texts(tokenizer, vocab_size: int) -> list[str]:
 @dataclass(frozen=True)
 class StateInfo:
     allowed: torch.Tensor        # sorted allowed token ids (EOS included where the grammar may end)
-    allowed_set: frozenset
     final: bool                  # the grammar may end here
     only_eos: bool               # ... and nothing else is allowed
     jump: tuple[int, ...]        # tokens to append without the model
@@ -86,11 +85,10 @@ class Walk:
         self._first = [t[:1] for t in texts]
         self._char_token: dict[str, int] = {}
         for i, t in enumerate(texts):
-            if len(t) == 1 and t not in self._char_token and tokenizer.decode([i]) == t:
+            if len(t) == 1 and t not in self._char_token:
                 self._char_token[t] = i
-        # The model's last greedy choice at each state, and how many times running it made it:
-        # the draft that the fast engine verifies.
-        self.last_choice: dict[int, tuple[int, int]] = {}
+        # The model's last greedy choice at each state: the draft that the fast engine verifies.
+        self.last_choice: dict[int, int] = {}
 
     def info(self, state: int) -> StateInfo:
         got = self._info.get(state)
@@ -110,10 +108,10 @@ class Walk:
 
     def _forced_char(self, state: int) -> str | None:
         allowed, final = self._allowed(state)
-        if final or not allowed:
+        if final or not allowed:   # EOS is allowed exactly where the grammar may end
             return None
-        firsts = {self._first[a] for a in allowed if a not in self.eos_ids}
-        if len(firsts) != 1 or len(allowed) != sum(1 for a in allowed if a not in self.eos_ids):
+        firsts = {self._first[a] for a in allowed}
+        if len(firsts) != 1:
             return None
         (c,) = firsts
         return c if c and c != "\ufffd" and c in self._char_token else None
@@ -125,7 +123,7 @@ class Walk:
         after = state
         if self.use_jump:
             jump, after = self._jump_from(state)
-        return StateInfo(torch.tensor(allowed, dtype=torch.long), frozenset(allowed), final, only_eos, jump, after)
+        return StateInfo(torch.tensor(allowed, dtype=torch.long), final, only_eos, jump, after)
 
     def _jump_from(self, state: int) -> tuple[tuple[int, ...], int]:
         text, s = "", state
