@@ -7,7 +7,9 @@ Every backend offers the same small interface, which is all the Translator uses:
   split where the per-command text starts, so the constant few-shot prefix can be cached;
 - ``compile_constraint(schema_json)``: the decode schema in the engine's own constraint form, built
   once and reused;
-- ``generate(prefix_ids, suffix_ids, constraint_or_None) -> Generation``: greedy decoding.
+- ``generate(prefix_ids, suffix_ids, constraint_or_None) -> Generation``: greedy decoding;
+- optional ``prime(constraint, replies)``: an engine that drafts (fast_backend) seeds its drafts
+  from well-formed replies; the Translator passes the ontology's examples once.
 
 ``fast_backend``: transformers weights with jump-forward over forced text, draft-and-verify of
 the model's own earlier choices, cached per-state masks and a head over the allowed rows only
