@@ -69,7 +69,7 @@ def _wire_models(action: Action, onto: Ontology) -> type[BaseModel]:
         else:
             place = create_model(
                 f"Place_{action.name}_{p.name}", __config__=ConfigDict(extra="forbid"),
-                type=(_lit(["str"]), ...), value=(_lit(onto.world.place_names), ...),
+                type=(_lit(["str"]), ...), value=(_lit(onto.world.wire_values), ...),
             )
             fields[p.name] = (place, Field(..., description=desc))
     one_of = action.one_of

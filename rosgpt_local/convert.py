@@ -34,7 +34,8 @@ def to_wire(onto: Ontology, steps: list[dict]) -> tuple[list[dict], list[str]]:
                 word = step.get(p.key)
                 vals[p.name] = p.default if word is None else word in p.words[True]
             elif p.type == "place":
-                vals[p.name] = {"type": "str", "value": onto.world.resolve(step[p.key]).name}
+                world = onto.world
+                vals[p.name] = {"type": "str", "value": world.wire_value(world.resolve(step[p.key]))}
             else:
                 text = step.get(p.key)
                 vals[p.name] = None if text is None else parse_quantity(text, p.dimension)

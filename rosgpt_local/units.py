@@ -3,7 +3,7 @@
 Why this exists: small models copy text well and compute badly. The decoding grammar lets the
 model *copy* a number and a unit word from the sentence; this module, deterministic and tested,
 does the arithmetic. Each *dimension* (length, angle, time, speed, angular_speed) has a base unit
-(the one ROSGPT's wire format uses) and a table of surface forms with their factor to it.
+(the one ROSGPT's wire format uses), the symbol that replies write it with, and a table of surface forms with their factor to it.
 
 Ontologies refer to dimensions by name, so a new robot's ontology needs no code change as long
 as it uses these dimensions.
@@ -20,7 +20,7 @@ __all__ = ["DIMENSIONS", "NUMBER_WORDS", "quantity_regex", "parse_quantity", "pa
 # "meters per second" never stops at "meters".
 DIMENSIONS: dict[str, dict] = {
     "length": {
-        "base": "meter",
+        "base": "meter", "symbol": "m",
         "units": {
             "meters": 1.0, "meter": 1.0, "metres": 1.0, "metre": 1.0, "m": 1.0,
             "centimeters": 0.01, "centimeter": 0.01, "cm": 0.01,
@@ -33,7 +33,7 @@ DIMENSIONS: dict[str, dict] = {
         },
     },
     "angle": {
-        "base": "degree",
+        "base": "degree", "symbol": "deg",
         "units": {
             "degrees": 1.0, "degree": 1.0, "deg": 1.0,
             "radians": 180.0 / math.pi, "radian": 180.0 / math.pi, "rad": 180.0 / math.pi,
@@ -42,7 +42,7 @@ DIMENSIONS: dict[str, dict] = {
         },
     },
     "time": {
-        "base": "second",
+        "base": "second", "symbol": "s",
         "units": {
             "seconds": 1.0, "second": 1.0, "secs": 1.0, "sec": 1.0, "s": 1.0,
             "minutes": 60.0, "minute": 60.0, "mins": 60.0, "min": 60.0,
@@ -50,7 +50,7 @@ DIMENSIONS: dict[str, dict] = {
         },
     },
     "speed": {
-        "base": "meter/second",
+        "base": "meter/second", "symbol": "m/s",
         "units": {
             "meters per second": 1.0, "meter per second": 1.0, "m/s": 1.0, "mps": 1.0,
             "centimeters per second": 0.01, "cm/s": 0.01,
@@ -60,7 +60,7 @@ DIMENSIONS: dict[str, dict] = {
         },
     },
     "angular_speed": {
-        "base": "degree/second",
+        "base": "degree/second", "symbol": "deg/s",
         "units": {
             "degrees per second": 1.0, "degree per second": 1.0, "deg/s": 1.0,
             "radians per second": 180.0 / math.pi, "radian per second": 180.0 / math.pi,

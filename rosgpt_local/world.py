@@ -2,20 +2,27 @@
 
 The translator takes its place list (names and aliases) from here, so the grammar offers exactly
 the places the robot can reach; the simulator takes its geometry from here.
+
+What a command calls a place on the wire is the world's choice too (``place_values``): "name"
+(the default, ``"living room"``) or "id" (``"living_room"``: each place's ``id``, or its name in
+snake case), for consumers that match place ids, such as ROSGPT's TurtleBot3 parser. The grammar
+is the same either way: the model writes the words people say, the converter writes the value.
 """
 
 from __future__ import annotations
 
 import json
 import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from .errors import WorldError
 
-__all__ = ["Place", "World", "load_world", "DEFAULT_WORLD_PATH"]
+__all__ = ["Place", "World", "load_world", "DEFAULT_WORLD_PATH", "PLACE_VALUES"]
 
 DEFAULT_WORLD_PATH = Path(__file__).parent / "worlds" / "default_house.json"
+PLACE_VALUES = ("name", "id")   # what a command's location value holds (see the module docstring)
 
 
 @dataclass(frozen=True)
@@ -25,6 +32,11 @@ class Place:
     y: float
     yaw: float | None = None
     aliases: tuple[str, ...] = ()
+    id: str = ""                     # the wire id when the world says place_values "id"
+
+    def __post_init__(self):
+        if not self.id:
+            object.__setattr__(self, "id", snake_case(self.name))
 
 
 @dataclass(frozen=True)
@@ -40,12 +52,21 @@ class World:
     wall_thickness: float = 0.1
     source: str = "<memory>"
     description: str = ""
+    place_values: str = "name"       # PLACE_VALUES: what go_to_goal's location value holds
     _lookup: dict = field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self):
         for p in self.places:
-            for key in (p.name, *p.aliases):
+            for key in (p.name, p.id, *p.aliases):
                 self._lookup[_norm(key)] = p
+
+    def wire_value(self, place: Place) -> str:
+        """What a command calls this place: its name or its id, as the world says."""
+        return place.id if self.place_values == "id" else place.name
+
+    @property
+    def wire_values(self) -> list[str]:
+        return [self.wire_value(p) for p in self.places]
 
     @property
     def place_names(self) -> list[str]:
@@ -61,7 +82,8 @@ class World:
         return self.place_names + list(self.aliases)
 
     def resolve(self, name: str) -> Place:
-        """Place by name or alias (case- and space-insensitive); WorldError lists the known ones."""
+        """Place by name, id or alias (case-, space- and underscore-insensitive); WorldError lists
+        the known ones."""
         try:
             return self._lookup[_norm(name)]
         except KeyError:
@@ -81,14 +103,19 @@ class World:
             "name": self.name, "description": self.description, "bounds": list(self.bounds),
             "wall_thickness": self.wall_thickness, "walls": [list(w) for w in self.walls],
             "obstacles": [{"name": n, "polygon": [list(pt) for pt in poly]} for n, poly in self.obstacles],
-            "places": [{"name": p.name, "x": p.x, "y": p.y, "yaw": p.yaw, "aliases": list(p.aliases)}
+            "places": [{"name": p.name, "id": p.id, "x": p.x, "y": p.y, "yaw": p.yaw, "aliases": list(p.aliases)}
                        for p in self.places],
-            "start": self.start,
+            "start": self.start, "place_values": self.place_values,
         }
 
 
 def _norm(s: str) -> str:
     return " ".join(str(s).lower().replace("_", " ").split())
+
+
+def snake_case(name: str) -> str:
+    """"Living Room" -> "living_room": the id form place-matching consumers use."""
+    return "_".join(re.findall(r"[a-z0-9]+", name.lower()))
 
 
 def _num(v, where: str) -> float:
@@ -110,9 +137,13 @@ def load_world(path: str | Path | None = None) -> World:
     if not isinstance(data, dict):
         raise WorldError(f"{src}: top level must be an object with keys name, bounds, walls, places, start")
     required = ["name", "bounds", "walls", "places", "start"]
-    unknown = set(data) - set(required) - {"description", "units", "wall_thickness", "obstacles"}
+    optional = ["description", "units", "wall_thickness", "obstacles", "place_values"]
+    unknown = set(data) - set(required) - set(optional)
     if unknown:
-        raise WorldError(f"{src}: unknown key(s) {sorted(unknown)}; allowed: {required} + description, units, wall_thickness, obstacles")
+        raise WorldError(f"{src}: unknown key(s) {sorted(unknown)}; allowed: {required} + {', '.join(optional)}")
+    place_values = data.get("place_values", "name")
+    if place_values not in PLACE_VALUES:
+        raise WorldError(f"{src}: place_values: expected one of {list(PLACE_VALUES)}, got {place_values!r}")
     for key in required:
         if key not in data:
             raise WorldError(f"{src}: missing required key {key!r}")
@@ -151,20 +182,27 @@ def load_world(path: str | Path | None = None) -> World:
         aliases = p.get("aliases", [])
         if not isinstance(aliases, list) or not all(isinstance(a, str) and a.strip() for a in aliases):
             raise WorldError(f"{src}: places[{i}].aliases: expected a list of non-empty strings")
+        pid = p.get("id", snake_case(p["name"]))
+        if not (isinstance(pid, str) and re.fullmatch(r"[A-Za-z0-9_]+", pid)):
+            raise WorldError(f"{src}: places[{i}].id: expected letters, digits and underscores, got {pid!r}")
         for key in (p["name"], *aliases):
             if _norm(key) in seen:
                 raise WorldError(f"{src}: places[{i}]: name or alias {key!r} is used twice")
             seen.add(_norm(key))
+        if _norm(pid) != _norm(p["name"]):   # "living_room" is "living room" already
+            if _norm(pid) in seen:
+                raise WorldError(f"{src}: places[{i}].id {pid!r} is another place's name, id or alias")
+            seen.add(_norm(pid))
         x, y = _num(p.get("x"), f"{src}: places[{i}].x"), _num(p.get("y"), f"{src}: places[{i}].y")
         if not (bounds[0] < x < bounds[2] and bounds[1] < y < bounds[3]):
             raise WorldError(f"{src}: places[{i}] ({p['name']!r}) at ({x}, {y}) is outside bounds {list(bounds)}")
         yaw = p.get("yaw")
-        places.append(Place(p["name"], x, y, None if yaw is None else _num(yaw, f"{src}: places[{i}].yaw"), tuple(aliases)))
+        places.append(Place(p["name"], x, y, None if yaw is None else _num(yaw, f"{src}: places[{i}].yaw"), tuple(aliases), pid))
     world = World(
         name=str(data["name"]), bounds=bounds, walls=tuple(walls), obstacles=tuple(obstacles),
         places=tuple(places), start=str(data["start"]), source=src,
         wall_thickness=_num(data.get("wall_thickness", 0.1), f"{src}: wall_thickness"),
-        description=str(data.get("description", "")),
+        description=str(data.get("description", "")), place_values=place_values,
     )
     try:
         world.start_place

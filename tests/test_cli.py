@@ -145,7 +145,9 @@ def test_batch_goes_on_after_a_model_failure(tiny_model_dir, tmp_path, monkeypat
 
 
 @pytest.mark.parametrize("content,msg", [
-    ('{"action": "move"}', "expected a JSON array of commands, got dict"),
+    ('"move"', "expected a command list, a command, ROSGPT's sequence or its {\"text\", \"json\"} envelope, got str"),
+    ('{"action": "sequence", "params": {"action": "move"}}', "a sequence's 'params' must be a list of commands, got dict"),
+    ('{"text": "1. move", "json": ""}', "the envelope's 'json' is empty: no command in it"),
     ('{"text": "x", "commands": null, "error": "boom"}\n', "line 1: commands is null (translation failed: boom)"),
     ("", "is empty"),
     ('[{"action": "move", "params": {"distance": NaN, "is_forward": true, "linear_speed": 0.5}}]',

@@ -1,6 +1,7 @@
 """The executor node: ROSGPT's parser done with the simulator's closed-loop logic, on real topics.
 
-Subscribes ``/voice_cmd`` (std_msgs/String, the JSON command list) and drives ``cmd_vel`` from
+Subscribes ``/voice_cmd`` (std_msgs/String: ROSGPT's {"text", "json"} envelope, its sequence
+form, one command or a command list) and drives ``cmd_vel`` from
 odometry (``odom``, nav_msgs/Odometry; or turtlesim/Pose with ``_pose_type:=turtle``). The control
 code is the simulator's own (sim/executor.py: validation, move/rotate profiles, go_to_goal along
 our A* path, watchdogs, timeouts): this module only supplies a "run" whose ``tick(v, w)`` publishes
@@ -23,7 +24,7 @@ import time
 
 from ..errors import PlanError
 from ..sim.executor import Blocked, execute_on
-from ..sim.plan import check_finite
+from ..sim.plan import as_plan
 from ..sim.planner import GridPlanner
 from ..sim.report import ExecutionReport
 from ..sim.robot import RobotSpec
@@ -36,25 +37,19 @@ ODOM_STALE_S = 0.5     # no odometry for this long during a step: stop (the base
 
 
 def parse_voice_cmd(data: str) -> list:
-    """The /voice_cmd payload: a command list, one command, or {"commands": [...]} (ROSGPT
-    published single commands). Raises ValueError naming what was wrong."""
+    """The /voice_cmd payload -> the command list: ROSGPT's {"text", "json"} envelope (what its
+    server and our translator node publish), its sequence form, one command or a bare list
+    (sim.plan.as_plan). Raises ValueError naming what was wrong."""
     try:
         v = json.loads(data)
     except json.JSONDecodeError as e:
         raise ValueError(f"/voice_cmd is not JSON: {e}: {data[:120]!r}") from None
     except RecursionError:
         raise ValueError("/voice_cmd is JSON nested too deeply to be a plan") from None
-    if isinstance(v, dict) and "commands" in v:
-        v = v["commands"]
-    if isinstance(v, dict):
-        v = [v]
-    if not isinstance(v, list):
-        raise ValueError(f"/voice_cmd must be a command list or a command, got {type(v).__name__}")
     try:
-        check_finite(v)
+        return as_plan(v, "/voice_cmd")
     except PlanError as e:
-        raise ValueError(f"/voice_cmd: {e}") from None
-    return v
+        raise ValueError(str(e)) from None
 
 
 def _compose(origin, local):

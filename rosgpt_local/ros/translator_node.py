@@ -1,7 +1,8 @@
 """The translator node: text in, ROSGPT JSON on ``/voice_cmd`` out, and the REST API beside it.
 
-Subscribes ``/text_cmd`` (std_msgs/String) and publishes each translated command list on
-``/voice_cmd`` (std_msgs/String, the JSON), as ROSGPT's node did for its REST requests. It also
+Subscribes ``/text_cmd`` (std_msgs/String) and publishes each translation on ``/voice_cmd``
+(std_msgs/String) as ROSGPT's server published its replies: the ``{"text", "json"}`` envelope
+whose ``json`` is the JSON text of one object (wire.py), so ROSGPT's own parser nodes read it. It also
 serves the REST API and web page (server/app.py) on ``_host``/``_port`` (default 127.0.0.1:5000;
 ``_serve:=false`` turns it off); a ``POST /rosgpt`` is published on ``/voice_cmd`` too. Topic and
 REST requests share one model and one bounded queue (server/worker.py).
@@ -14,6 +15,7 @@ import threading
 
 from ..server.app import ServerConfig, create_app, make_loader
 from ..server.worker import ModelWorker
+from ..wire import envelope
 from .adapter import RosAdapter
 
 __all__ = ["TranslatorNode"]
@@ -52,7 +54,7 @@ class TranslatorNode:
         self.ad.log(f"translator: REST API and web page on http://{host}:{port}/")
 
     def publish_translation(self, t) -> None:
-        self._voice(json.dumps(t.commands))
+        self._voice(json.dumps(envelope(self.worker.obj.ontology, t.commands, t.error), allow_nan=False))
         self._status(json.dumps({"text": t.text, "commands": t.commands, "latency_ms": round(t.latency_ms, 1),
                                  "warnings": t.warnings}))
 

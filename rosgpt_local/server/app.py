@@ -4,9 +4,11 @@
 
 Endpoints (OpenAPI docs at /docs):
 
-    POST /rosgpt          form field (or JSON key) ``text_command``; answers ROSGPT's
-                          {"text": model reply, "json": command list as a JSON string} plus
-                          "commands" (the parsed list), "valid", "latency_ms", "warnings"
+    POST /rosgpt          form field (or JSON key) ``text_command``; answers exactly what ROSGPT's
+                          server did, {"text": reply, "json": JSON text of ONE object: the
+                          command, or {"action": "sequence", "params": [...]}; zero steps is the
+                          empty sequence} (wire.py), plus our "commands" (the list), "valid",
+                          "status", "error", "latency_ms", "warnings"
     POST /api/translate   {"text", "mode"?} -> the translation record
     POST /api/execute     {"commands"} or {"text", "mode"?} -> the simulator's report + trajectory
     GET  /api/world       walls, obstacles and places, for drawing
@@ -37,6 +39,7 @@ from pydantic import BaseModel, Field
 
 from ..errors import InputError, ModelError, RosgptLocalError
 from ..translator import MAX_TEXT_CHARS, MODES, check_text
+from ..wire import envelope
 from .worker import Busy, ModelWorker, NotReady, TimedOut
 
 __all__ = ["create_app", "make_loader", "check_origin", "ServerConfig", "MAX_BODY_BYTES", "MAX_PLAN_COMMANDS"]
@@ -87,9 +90,12 @@ def _errors(*codes: int) -> dict:
 
 
 class RosgptReply(BaseModel):
-    text: str = Field(description="the model's reply, one line per clause")
-    json_: str | None = Field(None, alias="json", description="the command list as a JSON string (ROSGPT's field)")
-    commands: list | None = None
+    text: str = Field(description="the returned commands as a person reads them, one numbered line each; "
+                                  "never a step that is not in json")
+    json_: str = Field(alias="json", description="ROSGPT's field: the JSON text of one object, the command "
+                                                 "itself for one step, {\"action\": \"sequence\", \"params\": "
+                                                 "[...]} for several, the empty sequence for none or a failure")
+    commands: list | None = Field(None, description="the command list (null when the translation failed)")
     valid: bool
     status: str
     error: str | None = None
@@ -303,8 +309,7 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         t = await on_model(_translate, text, cfg.mode)
         if cfg.on_rosgpt is not None and t.valid:
             cfg.on_rosgpt(t)
-        return {"text": "\n".join(t.raw), "json": json.dumps(t.commands) if t.commands is not None else None,
-                "commands": t.commands, "valid": t.valid, "status": t.status, "error": t.error,
+        return {**envelope(worker.obj.ontology, t.commands, t.error), "commands": t.commands, "valid": t.valid, "status": t.status, "error": t.error,
                 "latency_ms": round(t.latency_ms, 1), "warnings": t.warnings}
 
     @app.post("/api/translate", summary="text -> command list, validity, latency",

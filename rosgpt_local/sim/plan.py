@@ -1,4 +1,10 @@
-"""Plan files: a JSON array of ROSGPT commands, or the JSONL that ``translate --batch`` writes."""
+"""Plans: what every entry point (plan files, ``/voice_cmd``, the API) accepts as a command list.
+
+A plan is a JSON array of ROSGPT commands, or any form a ROSGPT producer sends (``as_plan``):
+ROSGPT's ``{"text", "json"}`` envelope (``json`` as JSON text or as a value), its
+``{"action": "sequence", "params": [...]}``, one command object, or ``{"commands": [...]}``.
+A plan *file* may also be the JSONL that ``translate --batch`` writes.
+"""
 
 from __future__ import annotations
 
@@ -8,7 +14,9 @@ from pathlib import Path
 
 from ..errors import PlanError
 
-__all__ = ["load_plan", "check_finite"]
+__all__ = ["load_plan", "check_finite", "as_plan"]
+
+SEQUENCE = "sequence"   # ROSGPT's action name for a list of steps (wire.py writes it)
 
 
 def check_finite(commands) -> None:
@@ -25,6 +33,39 @@ def check_finite(commands) -> None:
             stack.extend((v, f"{where}.{k}") for k, v in value.items())
         elif isinstance(value, list):
             stack.extend((v, f"{where}[{i}]") for i, v in enumerate(value))
+
+
+def as_plan(value, where: str = "the plan") -> list:
+    """Any ROSGPT form (see the module docstring) -> the command list; PlanError names what is
+    wrong. The commands themselves are the executor's to check (it rejects unknown actions)."""
+    if isinstance(value, dict) and "json" in value and "action" not in value:   # the envelope
+        inner = value["json"]
+        if isinstance(inner, str):
+            if not inner.strip():
+                raise PlanError(f"{where}: the envelope's 'json' is empty: no command in it")
+            try:
+                inner = json.loads(inner)
+            except json.JSONDecodeError as e:
+                raise PlanError(f"{where}: the envelope's 'json' is not JSON ({e.msg})") from None
+            except RecursionError:
+                raise PlanError(f"{where}: the envelope's 'json' is nested too deeply to be a plan") from None
+        value = inner
+    if isinstance(value, dict) and "commands" in value and "action" not in value:
+        value = value["commands"]
+    if isinstance(value, dict) and value.get("action") == SEQUENCE:
+        steps = value.get("params")
+        if not isinstance(steps, list):
+            raise PlanError(f"{where}: a sequence's 'params' must be a list of commands, got {type(steps).__name__}")
+        if any(isinstance(s, dict) and s.get("action") == SEQUENCE for s in steps):
+            raise PlanError(f"{where}: a sequence inside a sequence; give one flat list of steps")
+        value = steps
+    elif isinstance(value, dict):
+        value = [value]
+    if not isinstance(value, list):
+        raise PlanError(f"{where}: expected a command list, a command, ROSGPT's sequence or its "
+                        f"{{\"text\", \"json\"}} envelope, got {type(value).__name__}")
+    check_finite(value)
+    return value
 
 
 def _loads(text: str, path: Path, what: str = ""):
@@ -49,13 +90,10 @@ def load_plan(path: str | Path) -> list:
         data = _loads(stripped, path)
     except json.JSONDecodeError:
         data = None
-    if isinstance(data, list):
-        check_finite(data)
-        return data
     if isinstance(data, dict) and "commands" in data:
         data = None  # a one-line JSONL batch record: handled below
     elif data is not None:
-        raise PlanError(f"plan file {str(path)!r}: expected a JSON array of commands, got {type(data).__name__}")
+        return as_plan(data, f"plan file {str(path)!r}")
     commands: list = []
     for n, line in enumerate(text.splitlines(), 1):
         if not line.strip():

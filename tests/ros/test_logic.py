@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib.util
+import json
 import math
 import subprocess
 import sys
@@ -20,6 +21,14 @@ def test_parse_voice_cmd_accepts_list_single_and_wrapped():
     assert parse_voice_cmd('[{"action": "go_to_goal", "params": {"location": {"type": "str", "value": "kitchen"}}}]') == [GO]
     assert parse_voice_cmd('{"action": "go_to_goal", "params": {"location": {"type": "str", "value": "kitchen"}}}') == [GO]
     assert parse_voice_cmd('{"commands": []}') == []
+    # ROSGPT's envelope (json as JSON text), with one command, its sequence form, or none
+    env = {"text": "1. go to goal: place kitchen", "json": json.dumps(GO)}
+    assert parse_voice_cmd(json.dumps(env)) == [GO]
+    env["json"] = json.dumps({"action": "sequence", "params": [GO, GO]})
+    assert parse_voice_cmd(json.dumps(env)) == [GO, GO]
+    assert parse_voice_cmd(json.dumps({"text": "", "json": '{"action": "sequence", "params": []}'})) == []
+    with pytest.raises(ValueError, match="/voice_cmd: the envelope's 'json' is empty"):
+        parse_voice_cmd('{"text": "I cannot do that", "json": ""}')
     with pytest.raises(ValueError, match="not JSON"):
         parse_voice_cmd("go to the kitchen")
     with pytest.raises(ValueError, match="got str"):

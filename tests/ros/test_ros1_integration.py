@@ -15,6 +15,7 @@ from pathlib import Path
 
 import pytest
 
+from tests.compat import rosgpt_protocol as rosgpt
 from tests.conftest import REPO
 
 ROS_PY = Path(os.environ.get("ROSGPT_ROS_PYTHON", REPO / ".venv-ros" / "bin" / "python"))
@@ -116,7 +117,10 @@ def test_text_topic_to_voice_cmd_to_cmd_vel_reaches_the_kitchen(graph):
     graph.node("translator", f"_port:={rest}", "_threads:=2")
     out = graph.probe("text", "Go to the kitchen", "--rest-port", str(rest))
     assert out["voice"], "nothing on /voice_cmd" + graph.logs()
-    assert json.loads(out["voice"][0]["data"]) == KITCHEN
+    # ROSGPT's envelope, read as ROSGPT's own parsers read it (tests/compat/rosgpt_protocol.py)
+    voice = out["voice"][0]["data"]
+    assert rosgpt.turtlesim(voice) == [("go_to_goal", "kitchen")] and rosgpt.tb3_goal(voice) == "kitchen"
+    assert json.loads(voice) == {"text": "1. go to goal: place kitchen", "json": json.dumps(KITCHEN[0])}
     assert out["status"], "no executor report" + graph.logs()
     rep = out["status"][-1]["report"]
     assert rep["ok"] and [s["status"] for s in rep["steps"]] == ["done"], rep
@@ -129,7 +133,7 @@ def test_text_topic_to_voice_cmd_to_cmd_vel_reaches_the_kitchen(graph):
     import requests
 
     r = requests.post(f"http://127.0.0.1:{rest}/rosgpt", data={"text_command": "turn right"})
-    assert r.status_code == 200 and json.loads(r.json()["json"])[0]["action"] == "rotate"
+    assert r.status_code == 200 and json.loads(r.json()["json"])["action"] == "rotate"
 
 
 def test_voice_cmd_plan_runs_closed_loop_on_odometry(graph):
@@ -143,6 +147,24 @@ def test_voice_cmd_plan_runs_closed_loop_on_odometry(graph):
     # costs a few cm (seen: 4.6 cm once in six runs); the lock-step simulator tests hold 2 mm.
     assert abs(x - 2.0) < 0.06 and abs(y - 1.0) < 0.03 and abs(yaw - 1.5708) < 0.05, out["pose"]
     assert out["twists"][-1] == [0.0, 0.0]
+
+
+def test_rosgpt_envelopes_run_as_our_translator_and_rosgpt_server_publish_them(graph):
+    """The {"text", "json"} envelope with ROSGPT's sequence form drives the robot; the empty
+    sequence (zero steps) is a done plan and nothing moves."""
+    move = {"action": "move", "params": {"linear_speed": 0.5, "distance": 1.0, "is_forward": True, "unit": "meter"}}
+    left = {"action": "rotate", "params": {"angular_velocity": 30, "angle": 90, "is_clockwise": False, "unit": "degrees"}}
+    seq = {"text": "1. move forward\n2. rotate counterclockwise",
+           "json": json.dumps({"action": "sequence", "params": [move, left]})}
+    out = graph.probe("voice", json.dumps(seq), timeout=120)
+    rep = out["status"][-1]["report"]
+    assert rep["ok"] and [s["status"] for s in rep["steps"]] == ["done", "done"], rep
+    x, y, yaw = out["pose"]
+    assert abs(x - 2.0) < 0.06 and abs(y - 1.0) < 0.03 and abs(yaw - 1.5708) < 0.05, out["pose"]
+    empty = {"text": "Nothing to do", "json": json.dumps({"action": "sequence", "params": []})}
+    out = graph.probe("voice", json.dumps(empty), timeout=60)
+    rep = out["status"][-1]["report"]
+    assert rep["ok"] and rep["steps"] == [] and out["first_nonzero_twist_s"] is None, rep
 
 
 def test_bad_voice_cmd_is_reported_and_nothing_moves(graph):

@@ -11,6 +11,7 @@ import requests
 
 from rosgpt_local.errors import ModelError
 from rosgpt_local.server import MAX_BODY_BYTES, ServerConfig, create_app
+from rosgpt_local.sim.plan import as_plan
 from rosgpt_local.translator import MAX_TEXT_CHARS
 from tests.server.live import LiveServer
 
@@ -37,9 +38,9 @@ def test_rosgpt_client_protocol_form_and_json(server):
     assert r.status_code == 200
     d = json.loads(r.content.decode("utf-8"))
     assert isinstance(d["text"], str) and d["valid"] is True
-    assert json.loads(d["json"]) == d["commands"] and isinstance(d["commands"], list)
+    assert as_plan(json.loads(d["json"])) == d["commands"] and isinstance(d["commands"], list)
     r = requests.post(server.url + "/rosgpt", json={"text_command": "turn left"})
-    assert r.status_code == 200 and json.loads(r.json()["json"]) == r.json()["commands"]
+    assert r.status_code == 200 and as_plan(json.loads(r.json()["json"])) == r.json()["commands"]
     r = requests.post(server.url + "/rosgpt", files={"text_command": (None, "turn left")})  # multipart form
     assert r.status_code == 200
 
