@@ -49,6 +49,7 @@ class Translation:
     decoded: list | None = None                        # the steps in the decoding format
     warnings: list[str] = field(default_factory=list)
     clause_statuses: list[str] = field(default_factory=list)   # one per reply in ``raw``
+    prompt_tokens: int = 0                             # prompt tokens, all clauses together
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -144,7 +145,7 @@ class Translator:
         steps: list = []
         raws: list[str] = []
         statuses: list[str] = []
-        tokens = 0
+        tokens = prompt_tokens = 0
         worst = "valid"
         errors: list[str] = []
         for n, clause in enumerate(clauses or [text]):
@@ -155,6 +156,7 @@ class Translator:
             gen = self.backend.generate(prefix, suffix, constraint)
             raws.append(gen.text)
             tokens += len(gen.token_ids)
+            prompt_tokens += gen.prompt_tokens
             parsed = parse_reply(gen.text, self.compiled)
             if parsed.status == "valid" and parsed.format == "wire":
                 parsed.status, parsed.error = "schema_violation", "reply is ROSGPT wire JSON, not the prompted format"
@@ -184,7 +186,8 @@ class Translator:
             warnings += conv_warnings
         latency = (time.perf_counter() - t0) * 1000
         return Translation(text, commands, commands is not None, worst, "; ".join(errors) or None, mode,
-                           latency, tokens, raws, steps if worst == "valid" else None, warnings, statuses)
+                           latency, tokens, raws, steps if worst == "valid" else None, warnings, statuses,
+                           prompt_tokens)
 
     def _ground(self, text: str, steps: list[dict], warnings: list[str]) -> list[dict]:
         """Drop quantities the text never stated (they become defaults) and steps whose place the

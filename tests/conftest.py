@@ -66,3 +66,15 @@ def tiny_translator(tiny_model_dir):
     from rosgpt_local import Translator
 
     return Translator(model=str(tiny_model_dir))
+
+
+@pytest.fixture(scope="session")
+def real_server():
+    """One live server on the real default (tuned) model for the whole session: the browser, the
+    ROSGPT-compatibility and the OpenAI-protocol tests share it (loading costs seconds)."""
+    from rosgpt_local.server import ServerConfig, create_app
+    from tests.server.live import LiveServer
+
+    s = LiveServer(create_app(ServerConfig(threads=2))).start()
+    yield s
+    s.stop()

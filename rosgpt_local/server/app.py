@@ -40,6 +40,8 @@ from pydantic import BaseModel, Field
 from ..errors import InputError, ModelError, RosgptLocalError
 from ..translator import MAX_TEXT_CHARS, MODES, check_text
 from ..wire import envelope
+from .http import ErrorBody, HTTPError, error_body
+from .openai_api import add_openai_routes
 from .worker import Busy, ModelWorker, NotReady, TimedOut
 
 __all__ = ["create_app", "make_loader", "check_origin", "ServerConfig", "MAX_BODY_BYTES", "MAX_PLAN_COMMANDS"]
@@ -63,19 +65,6 @@ class ServerConfig:
     translator_factory: Any = None    # tests inject a Translator built on a tiny model
     on_rosgpt: Any = None             # called with each /rosgpt Translation (the ROS node publishes it)
     cors_origins: tuple[str, ...] = ()  # origins whose pages may call the API (ROSGPT's page); none by default
-
-
-class HTTPError(Exception):
-    def __init__(self, status: int, detail: str, headers: dict | None = None):
-        super().__init__(detail)
-        self.status, self.detail, self.headers = status, detail, headers or {}
-
-
-class ErrorBody(BaseModel):
-    """Every error this server answers: one message, never a list (FastAPI's default schema says
-    a list of validation errors; ours are rewritten into one sentence naming the field)."""
-
-    detail: str = Field(description="what was wrong, naming the field or limit")
 
 
 _ERROR_TEXTS = {400: "malformed or too deeply nested JSON", 413: "body or text over its limit",
@@ -120,7 +109,7 @@ def _check_text(text: Any, field: str) -> str:
         return check_text(text)
     except InputError as e:
         too_long = isinstance(text, str) and len(text.strip()) > MAX_TEXT_CHARS
-        raise HTTPError(413 if too_long else 422, f"field {field!r}: {e}") from None
+        raise HTTPError(413 if too_long else 422, f"field {field!r}: {e}", param=field) from None
 
 
 def _check_mode(mode: Any, default: str) -> str:
@@ -142,7 +131,8 @@ class _BodyLimit:
             return await self.app(scope, receive, send)
         headers = dict(scope.get("headers") or [])
         length = headers.get(b"content-length")
-        too_big = JSONResponse({"detail": f"request body over the {self.limit}-byte limit"}, status_code=413)
+        too_big = JSONResponse(error_body(scope.get("path", ""), 413, f"request body over the {self.limit}-byte limit"),
+                               status_code=413)
         if length is not None and length.isdigit() and int(length) > self.limit:
             return await too_big(scope, receive, send)
         if length is not None:
@@ -227,24 +217,28 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
     # -- errors: always JSON with a message, never a traceback --------------------------------
     @app.exception_handler(HTTPError)
     async def _http_error(request, exc: HTTPError):
-        return JSONResponse({"detail": exc.detail}, status_code=exc.status, headers=exc.headers)
+        return JSONResponse(error_body(request.url.path, exc.status, exc.detail, exc.param), status_code=exc.status,
+                            headers=exc.headers)
 
     @app.exception_handler(RequestValidationError)
     async def _validation(request, exc: RequestValidationError):
         errs = exc.errors()
+        path = request.url.path
         if any(e.get("type") == "json_invalid" for e in errs):
-            return JSONResponse({"detail": "malformed JSON body: " + "; ".join(str(e.get("ctx", {}).get("error", e.get("msg")))
-                                                                          for e in errs)}, status_code=400)
-        parts = []
+            msg = "malformed JSON body: " + "; ".join(str(e.get("ctx", {}).get("error", e.get("msg"))) for e in errs)
+            return JSONResponse(error_body(path, 400, msg), status_code=400)
+        parts, locs = [], []
         for e in errs:
             loc = ".".join(str(x) for x in e.get("loc", ()) if x != "body") or "body"
             parts.append(f"{loc}: {e.get('msg')}")
-        return JSONResponse({"detail": "; ".join(parts)}, status_code=422)
+            locs.append(loc)
+        return JSONResponse(error_body(path, 422, "; ".join(parts), locs[0] if locs else None), status_code=422)
 
     @app.exception_handler(Exception)
     async def _unexpected(request, exc: Exception):
         log.exception("unexpected error on %s", request.url.path)
-        return JSONResponse({"detail": f"internal error ({type(exc).__name__}); see the server log"}, status_code=500)
+        msg = f"internal error ({type(exc).__name__}); see the server log"
+        return JSONResponse(error_body(request.url.path, 500, msg), status_code=500)
 
     async def on_model(fn, *args):
         try:
@@ -352,11 +346,18 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         except RosgptLocalError as e:
             raise InputError(str(e)) from e
 
+    def ready():
+        """The Translator, or 503 while the model loads (or after it failed to)."""
+        if worker.state != "ready":
+            detail = f"the model failed to load: {worker.error}" if worker.state == "failed" else "the model is still loading"
+            raise HTTPError(503, detail, {"Retry-After": "5"})
+        return worker.obj
+
     @app.get("/api/world", summary="walls, obstacles and places of the robot's world", responses=_errors(503))
     async def api_world():
-        if worker.state != "ready":
-            raise HTTPError(503, "the model (and its ontology's world) is still loading", {"Retry-After": "5"})
-        return worker.obj.ontology.world.to_dict()
+        return ready().ontology.world.to_dict()
+
+    add_openai_routes(app, ready, on_model, _check_text)
 
     @app.get("/", include_in_schema=False)
     async def index():

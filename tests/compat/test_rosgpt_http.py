@@ -19,13 +19,9 @@ pytestmark = pytest.mark.slow
 KITCHEN = {"action": "go_to_goal", "params": {"location": {"type": "str", "value": "kitchen"}}}
 
 
-@pytest.fixture(scope="module")
-def server():
-    from rosgpt_local.server import ServerConfig, create_app
-
-    s = LiveServer(create_app(ServerConfig(threads=2))).start()
-    yield s
-    s.stop()
+@pytest.fixture
+def server(real_server):
+    return real_server
 
 
 def ask(server, text: str) -> tuple[bytes, dict]:

@@ -130,6 +130,9 @@ def test_the_openapi_document_describes_the_errors_the_server_sends(server):
         for code in ("413", "422", "503", "504"):
             ref = responses[code]["content"]["application/json"]["schema"]["$ref"]
             assert ref.endswith("/ErrorBody"), (path, code, ref)
+    responses = spec["paths"]["/v1/chat/completions"]["post"]["responses"]   # OpenAI's shape under /v1
+    for code in ("400", "413", "422", "503", "504"):
+        assert responses[code]["content"]["application/json"]["schema"]["$ref"].endswith("/OpenAIErrorBody")
     ok = spec["paths"]["/rosgpt"]["post"]["responses"]["200"]["content"]["application/json"]["schema"]["$ref"]
     assert set(schemas[ok.rsplit("/", 1)[1]]["properties"]) >= {"text", "json", "commands", "valid"}
 

@@ -13,7 +13,6 @@ from pathlib import Path
 import pytest
 
 from tests.conftest import REPO
-from tests.server.live import LiveServer
 
 CHROMIUM, DRIVER = shutil.which("chromium") or "/usr/bin/chromium", shutil.which("chromedriver") or "/usr/bin/chromedriver"
 ARTIFACTS = Path(os.environ.get("ROSGPT_ARTIFACTS", REPO / "out" / "artifacts"))
@@ -28,15 +27,6 @@ def _need_browser():
     if os.environ.get("ROSGPT_REQUIRE_BROWSER"):
         pytest.fail(msg)  # CI installs them; a missing browser there is a failure, not a skip
     pytest.skip(msg)
-
-
-@pytest.fixture(scope="module")
-def real_server():
-    from rosgpt_local.server import ServerConfig, create_app
-
-    s = LiveServer(create_app(ServerConfig(threads=2))).start()
-    yield s
-    s.stop()
 
 
 @pytest.fixture(scope="module")

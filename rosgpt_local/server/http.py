@@ -1,0 +1,51 @@
+"""HTTP errors as this server answers them: one class to raise, one function that writes the body.
+
+Every route answers ``{"detail": message}``; the OpenAI-compatible routes under ``/v1/`` answer
+OpenAI's shape instead, ``{"error": {"message", "type", "param", "code"}}``, because that is what
+the ``openai`` SDK and its users parse. The status is the same either way.
+"""
+
+from __future__ import annotations
+
+from pydantic import BaseModel, Field
+
+__all__ = ["HTTPError", "ErrorBody", "OpenAIErrorBody", "error_body", "OPENAI_PREFIX"]
+
+OPENAI_PREFIX = "/v1/"
+
+
+class HTTPError(Exception):
+    """Answer ``status`` with ``detail``; ``param`` names the request field (OpenAI's ``param``)."""
+
+    def __init__(self, status: int, detail: str, headers: dict | None = None, param: str | None = None):
+        super().__init__(detail)
+        self.status, self.detail, self.headers, self.param = status, detail, headers or {}, param
+
+
+class ErrorBody(BaseModel):
+    """Every error this server answers outside /v1: one message, never a list (FastAPI's default
+    schema says a list of validation errors; ours are rewritten into one sentence naming the field)."""
+
+    detail: str = Field(description="what was wrong, naming the field or limit")
+
+
+class OpenAIError(BaseModel):
+    message: str
+    type: str = Field(description="invalid_request_error (4xx) or server_error (5xx)")
+    param: str | None = Field(None, description="the request field at fault, when one is")
+    code: str | None = None
+
+
+class OpenAIErrorBody(BaseModel):
+    """Every error under /v1: OpenAI's shape."""
+
+    error: OpenAIError
+
+
+def error_body(path: str, status: int, message: str, param: str | None = None) -> dict:
+    if not path.startswith(OPENAI_PREFIX):
+        return {"detail": message}
+    kind = "invalid_request_error" if status < 500 else "server_error"
+    code = {404: "not_found", 413: "request_too_large", 415: "unsupported_media_type", 503: "overloaded",
+            504: "timeout"}.get(status)
+    return {"error": {"message": message, "type": kind, "param": param, "code": code}}

@@ -1,0 +1,185 @@
+"""The OpenAI chat-completions protocol over the same translator: ``GET /v1/models`` and
+``POST /v1/chat/completions``, so that the ``openai`` SDK, LangChain, ROSA or ROSGPT's own server
+can use rosgpt-local as their model.
+
+    from openai import OpenAI
+    client = OpenAI(base_url="http://127.0.0.1:5000/v1", api_key="unused")
+    r = client.chat.completions.create(model="smollm2-135m-rosgpt",
+                                       messages=[{"role": "user", "content": "Go to the kitchen"}])
+    r.choices[0].message.content   # '[{"action": "go_to_goal", "params": {...}}]'
+
+The last user message is the command text; the assistant's content is the JSON text of the
+command list (the ontology's wire schema). One exception, so that ROSGPT's own server can sit in
+front of us unchanged: its request is its whole prompt (ontology, examples, then ``prompt: TEXT``
+on the last line); we translate TEXT and answer in the form that prompt teaches, ROSGPT's one
+object (wire.py). System messages are ignored: the ontology is the prompt.
+
+Decoding is greedy and constrained, so ``temperature``, ``top_p``, ``seed``, ``max_tokens`` and
+``stop`` change nothing and are accepted; any ``model`` name is accepted and the reply names ours.
+What we cannot honour is refused with 400: ``n`` > 1, tools or functions, logprobs, non-text
+content parts, and a ``response_format`` other than text, json_object, or json_schema with our
+wire schema (``GET /v1/models`` lists it under ``rosgpt_local.wire_schema``). Errors use OpenAI's
+shape, ``{"error": {"message", "type", "param", "code"}}`` (app.py writes them for every /v1 path).
+With ``"stream": true`` the reply is server-sent events as the SDK reads them: a role chunk, the
+content, a finish chunk, a usage chunk when ``stream_options.include_usage``, then ``[DONE]``; the
+content comes whole, once the translation is done (a few hundred ms).
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import time
+import uuid
+from typing import Any
+
+from fastapi import FastAPI
+from fastapi.responses import StreamingResponse
+from pydantic import BaseModel, ConfigDict, Field
+
+from ..compiler import compile_ontology
+from ..wire import rosgpt_json
+from .http import HTTPError, OpenAIErrorBody
+
+_ERRORS = {400: "a request this server cannot honour (the message names the field)", 413: "body or text over its limit",
+           422: "a field is missing or unusable", 503: "the model is loading or failed, or the queue is full",
+           504: "the request took longer than the server's timeout"}
+
+
+def _errors(*codes: int) -> dict:
+    return {c: {"model": OpenAIErrorBody, "description": _ERRORS[c]} for c in codes}
+
+__all__ = ["add_openai_routes", "command_text"]
+
+# ROSGPT's server sends its whole prompt; the command is on the last "prompt:" line, after which
+# no "returns:" example follows.
+_PROMPT_LINE = re.compile(r"^[ \t]*prompt:[ \t]*(.*?)[ \t]*$", re.MULTILINE)
+
+
+class ChatMessage(BaseModel):
+    model_config = ConfigDict(extra="allow")
+    role: str
+    content: str | list | None = None
+
+
+class ChatRequest(BaseModel):
+    """OpenAI's request; fields that change nothing here are accepted and ignored."""
+
+    model_config = ConfigDict(extra="allow")
+    model: str | None = Field(None, description="any name; the reply names the served model")
+    messages: list[ChatMessage] = Field(min_length=1, description="the last user message is the command")
+    stream: bool = False
+    stream_options: dict | None = None
+    response_format: dict | None = None
+    n: int | None = None
+    tools: list | None = None
+    functions: list | None = None
+    logprobs: bool | None = None
+
+
+def _refuse(message: str, param: str | None = None) -> HTTPError:
+    """A request this server cannot honour: 400, naming the request field."""
+    return HTTPError(400, message, param=param)
+
+
+def _text_of(content: Any, i: int) -> str:
+    if isinstance(content, str):
+        return content
+    if isinstance(content, list):
+        parts = []
+        for j, part in enumerate(content):
+            if not (isinstance(part, dict) and part.get("type") == "text" and isinstance(part.get("text"), str)):
+                kind = part.get("type") if isinstance(part, dict) else type(part).__name__
+                raise _refuse(f"messages[{i}].content[{j}]: only text parts are understood, got {kind!r}",
+                              f"messages[{i}].content")
+            parts.append(part["text"])
+        return "\n".join(parts)
+    raise _refuse(f"messages[{i}].content: expected a string or text parts", f"messages[{i}].content")
+
+
+def command_text(messages: list[ChatMessage]) -> tuple[str, bool]:
+    """(the command, whether the request is ROSGPT's prompt) from the last user message."""
+    for i in range(len(messages) - 1, -1, -1):
+        if messages[i].role == "user":
+            text = _text_of(messages[i].content, i)
+            lines = _PROMPT_LINE.findall(text)
+            if lines and "returns:" not in text[text.rfind("prompt:"):]:
+                return lines[-1].strip().strip('"'), True
+            return text, False
+    raise _refuse("no user message: the last user message is the command to translate", "messages")
+
+
+def _check_honourable(req: ChatRequest, wire_schema: dict) -> None:
+    if req.n not in (None, 1):
+        raise _refuse(f"n={req.n}: decoding is greedy, so there is one answer; use n=1", "n")
+    for name in ("tools", "functions"):
+        if getattr(req, name):
+            raise _refuse(f"{name} are not supported: the reply is always the robot's command list", name)
+    if req.logprobs:
+        raise _refuse("logprobs are not supported", "logprobs")
+    rf = req.response_format
+    if rf is None or rf.get("type") in ("text", "json_object"):
+        return
+    if rf.get("type") == "json_schema":
+        schema = (rf.get("json_schema") or {}).get("schema")
+        if isinstance(schema, dict) and _same_schema(schema, wire_schema):
+            return
+        raise _refuse("response_format json_schema: only this ontology's wire schema can be produced "
+                      "(GET /v1/models lists it under rosgpt_local.wire_schema)", "response_format")
+    raise _refuse(f"response_format type {rf.get('type')!r} is not supported; use text, json_object or "
+                  "json_schema with the wire schema", "response_format")
+
+
+def _same_schema(a: dict, b: dict) -> bool:
+    def canon(s: dict) -> str:
+        return json.dumps({k: v for k, v in s.items() if k not in ("title", "description")}, sort_keys=True)
+
+    return canon(a) == canon(b)
+
+
+def add_openai_routes(app: FastAPI, ready, on_model, check_text) -> None:
+    """Mount /v1 on ``app``. ``ready`` (the Translator, or 503), ``on_model`` (the model queue) and
+    ``check_text`` (the text rules) are app.py's own, so these routes queue, time out and refuse
+    exactly as the others do."""
+    started = int(time.time())
+
+    @app.get("/v1/models", summary="OpenAI-compatible: the served model", responses=_errors(503))
+    async def models():
+        tr = ready()
+        schema = compile_ontology(tr.ontology).wire_schema()
+        return {"object": "list", "data": [{"id": tr.backend.spec.name, "object": "model", "created": started,
+                                            "owned_by": "rosgpt_local", "rosgpt_local": {"wire_schema": schema}}]}
+
+    @app.post("/v1/chat/completions", summary="OpenAI-compatible: the last user message -> the command JSON",
+              responses=_errors(400, 413, 422, 503, 504))
+    async def chat_completions(req: ChatRequest):
+        text, rosgpt_prompt = command_text(req.messages)
+        tr = ready()
+        _check_honourable(req, compile_ontology(tr.ontology).wire_schema())
+        t = await on_model(lambda tr, s: tr.translate(s), check_text(text, "messages"))
+        if not t.valid:
+            raise HTTPError(422, f"the model's reply is not a valid command list: {t.error}", param="messages")
+        content = rosgpt_json(t.commands) if rosgpt_prompt else json.dumps(t.commands, allow_nan=False)
+        usage = {"prompt_tokens": t.prompt_tokens, "completion_tokens": t.output_tokens,
+                 "total_tokens": t.prompt_tokens + t.output_tokens}
+        head = {"id": f"chatcmpl-{uuid.uuid4().hex}", "created": int(time.time()), "model": tr.backend.spec.name}
+        extra = {"rosgpt_local": {"warnings": t.warnings, "latency_ms": round(t.latency_ms, 1)}}
+        if not req.stream:
+            return {**head, "object": "chat.completion",
+                    "choices": [{"index": 0, "message": {"role": "assistant", "content": content, "refusal": None},
+                                 "finish_reason": "stop", "logprobs": None}], "usage": usage, **extra}
+        include_usage = bool((req.stream_options or {}).get("include_usage"))
+
+        def events():
+            def chunk(choices, **more) -> str:
+                body = {**head, "object": "chat.completion.chunk", "choices": choices, **more}
+                return f"data: {json.dumps(body, allow_nan=False)}\n\n"
+
+            yield chunk([{"index": 0, "delta": {"role": "assistant", "content": ""}, "finish_reason": None}])
+            yield chunk([{"index": 0, "delta": {"content": content}, "finish_reason": None}])
+            yield chunk([{"index": 0, "delta": {}, "finish_reason": "stop"}], **extra)
+            if include_usage:
+                yield chunk([], usage=usage)
+            yield "data: [DONE]\n\n"
+
+        return StreamingResponse(events(), media_type="text/event-stream", headers={"Cache-Control": "no-cache"})
