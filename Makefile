@@ -61,7 +61,7 @@ test-fast: setup
 # (DEVELOPERS.md; ~7 min the first time, then pip's wheel cache), then runs its tests.
 LLAMA_CMAKE = -DGGML_NATIVE=OFF -DGGML_AVX2=ON -DGGML_FMA=ON -DGGML_F16C=ON -DGGML_AVX512=OFF -DGGML_AMX_INT8=OFF
 test-llamacpp: setup
-	$(BIN)/python -c 'import llama_cpp' 2>/dev/null || CMAKE_ARGS="$(LLAMA_CMAKE)" $(BIN)/pip install llama-cpp-python==0.3.36
+	$(BIN)/python -c 'import llama_cpp.server.app' 2>/dev/null || CMAKE_ARGS="$(LLAMA_CMAKE)" $(BIN)/pip install 'llama-cpp-python[server]==0.3.36'
 	ROSGPT_REQUIRE_LLAMACPP=1 $(BIN)/python -m pytest -q -m llamacpp
 
 # Benchmarks (benchmarks/REPORT.md): quick = every 4th dev row, all configurations (~12 min);

@@ -2,6 +2,7 @@
 
     rosgpt-local translate "TEXT" [--mode constrained|free] [--model M] [--ontology F]
     rosgpt-local translate --batch IN.txt --output OUT.jsonl
+    rosgpt-local translate "TEXT" --backend openai --base-url http://HOST:PORT/v1 [--api-model NAME]
     rosgpt-local compile grammars/ground_robot.yaml
     rosgpt-local execute PLAN.json [--world F] [--png OUT.png] [--json]
     rosgpt-local run "TEXT" [--png OUT.png] [--json]
@@ -16,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -44,6 +46,14 @@ def _parser() -> argparse.ArgumentParser:
                         help="decoding engine: fast (default: an int8 copy writes, the fp32 model checks in one "
                              "pass; answers as fast-fp32 does), fast-fp32, fast-int8 (int8 alone: fastest, a few "
                              "answers differ; benchmarks/REPORT.md), loop (the one-token-per-pass reference)")
+        sp.add_argument("--backend", choices=["local", "openai"], default="local",
+                        help="local (default: the model runs here) or openai: a remote OpenAI-compatible server "
+                             "(vLLM, llama.cpp server, Ollama, another rosgpt-local serve) decodes under our schema, "
+                             "and parsing, grounding and validation stay here")
+        sp.add_argument("--base-url", default=None, help="with --backend openai: the server's /v1 URL")
+        sp.add_argument("--api-model", default=None, help="with --backend openai: the model name (default: the "
+                                                          "server's first in /v1/models)")
+        sp.add_argument("--api-key", default=None, help="with --backend openai (default: $OPENAI_API_KEY, if set)")
 
     t = sub.add_parser("translate", help="text -> ROSGPT JSON command list")
     t.add_argument("text", nargs="?", help="the command text")
@@ -125,12 +135,35 @@ def _cmd_train(args) -> int:
     return 0
 
 
-def _translator(args):
+def _check_model_args(args) -> None:
+    """Refuse a contradictory model choice before anything loads."""
     from .backends import check_engine
-    from .translator import Translator, check_mode
+    from .translator import check_mode
 
     check_mode(args.mode)
     check_engine(args.engine)
+    remote = {"--base-url": args.base_url, "--api-model": args.api_model, "--api-key": args.api_key}
+    local = {"--model": args.model, "--engine": args.engine, "--threads": args.threads}
+    if args.backend == "openai":
+        if not args.base_url:
+            raise InputError("--backend openai needs --base-url, e.g. --base-url http://127.0.0.1:5000/v1")
+        if any(v is not None for v in local.values()):
+            raise InputError(f"{', '.join(k for k, v in local.items() if v is not None)}: for the local backend only; "
+                             "with --backend openai the server chooses (--api-model names its model)")
+    elif any(v is not None for v in remote.values()):
+        raise InputError(f"{', '.join(k for k, v in remote.items() if v is not None)}: only with --backend openai")
+
+
+def _translator(args):
+    from .translator import Translator
+
+    _check_model_args(args)
+    if args.backend == "openai":
+        from .backends.openai_backend import OpenAIBackend
+
+        key = args.api_key or os.environ.get("OPENAI_API_KEY")
+        return Translator(args.ontology, backend=OpenAIBackend(args.base_url, args.api_model, api_key=key),
+                          mode=args.mode)
     return Translator(args.ontology, args.model, mode=args.mode, threads=args.threads, engine=args.engine)
 
 
@@ -264,14 +297,11 @@ def _cmd_serve(args) -> int:
         from .server.app import check_origin
     except ImportError as e:
         raise InputError(f"serve needs the server extra: pip install -e '.[server]' ({e})") from e
-    from .backends import check_engine
-    from .translator import check_mode
-
     if not 0 < args.port < 65536:
         raise InputError(f"--port must be 1-65535, got {args.port}")
     if args.max_pending < 1 or args.timeout <= 0:
         raise InputError(f"--max-pending must be >= 1 and --timeout > 0 (got {args.max_pending}, {args.timeout})")
-    check_mode(args.mode)
+    _check_model_args(args)
     origins = tuple(check_origin(o) for o in args.cors_origin)
     try:
         loopback = args.host == "localhost" or ipaddress.ip_address(args.host).is_loopback
@@ -282,7 +312,9 @@ def _cmd_serve(args) -> int:
               "authentication", file=sys.stderr)
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s: %(message)s")
     app = create_app(ServerConfig(model=args.model, ontology=args.ontology, mode=args.mode, threads=args.threads,
-                                  engine=check_engine(args.engine), max_pending=args.max_pending, timeout_s=args.timeout, cors_origins=origins))
+                                  engine=args.engine, max_pending=args.max_pending, timeout_s=args.timeout,
+                                  cors_origins=origins, backend=args.backend, base_url=args.base_url,
+                                  api_model=args.api_model, api_key=args.api_key or os.environ.get("OPENAI_API_KEY")))
     print(f"rosgpt-local: serving on http://{args.host}:{args.port}/ (model loading; GET /healthz for readiness)",
           file=sys.stderr)
     uvicorn.run(app, host=args.host, port=args.port, log_level="info")

@@ -55,6 +55,15 @@ def registry_names() -> list[str]:
     return list(_registry())
 
 
+def registry_translator(name: str) -> dict | None:
+    """The Translator settings of registry model ``name`` (None if it is not one), without
+    looking for its weights: a remote server may serve them under that name."""
+    d = _registry().get(name)
+    if d is None:
+        return None
+    return {k: v for k, v in (d.get("translator") or {}).items() if k in TRANSLATOR_KEYS}
+
+
 def _from_registry(d: dict) -> ModelSpec:
     src = d["source"]
     pkg = src.get("python_package")

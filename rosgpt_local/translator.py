@@ -155,7 +155,7 @@ class Translator:
             prefix, suffix = self.backend.split_prompt(build_messages(self.ontology, clause, self.few_shot, self.prompt))
             gen = self.backend.generate(prefix, suffix, constraint)
             raws.append(gen.text)
-            tokens += len(gen.token_ids)
+            tokens += gen.reply_tokens
             prompt_tokens += gen.prompt_tokens
             parsed = parse_reply(gen.text, self.compiled)
             if parsed.status == "valid" and parsed.format == "wire":

@@ -31,6 +31,8 @@ class TranslatorNode:
         self.cfg = ServerConfig(model=ad.param("model", "") or None, ontology=ad.param("ontology", "") or None,
                                 mode=ad.param("mode", "constrained"), threads=int(ad.param("threads", 0)) or None,
                                 engine=ad.param("engine", "") or None,
+                                backend=ad.param("backend", "local"), base_url=ad.param("base_url", "") or None,
+                                api_model=ad.param("api_model", "") or None,
                                 max_pending=int(ad.param("max_pending", 8)), timeout_s=float(ad.param("timeout", 60.0)),
                                 on_rosgpt=self.publish_translation)
         self._voice = ad.publisher(ad.param("voice_topic", "/voice_cmd"), "string")

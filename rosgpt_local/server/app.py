@@ -60,6 +60,10 @@ class ServerConfig:
     mode: str = "constrained"
     threads: int | None = None
     engine: str | None = None         # backends.ENGINES (None: the default, "fast")
+    backend: str = "local"            # or "openai": a remote server decodes (backends/openai_backend.py)
+    base_url: str | None = None       # with backend "openai": the server's /v1 URL
+    api_model: str | None = None
+    api_key: str | None = None
     max_pending: int = 8              # requests queued for the model before 503
     timeout_s: float = 60.0           # per request, queueing included
     translator_factory: Any = None    # tests inject a Translator built on a tiny model
@@ -165,6 +169,12 @@ def make_loader(cfg: ServerConfig):
     def load():
         if cfg.translator_factory is not None:
             tr = cfg.translator_factory()
+        elif cfg.backend == "openai":
+            from ..backends.openai_backend import OpenAIBackend
+            from ..translator import Translator
+
+            tr = Translator(cfg.ontology, backend=OpenAIBackend(cfg.base_url or "", cfg.api_model, api_key=cfg.api_key),
+                            mode=cfg.mode)
         else:
             from ..translator import Translator
 
@@ -194,6 +204,10 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
     translator node does, so its topic and the REST API use one model and one queue)."""
     cfg = config or ServerConfig()
     _check_mode(cfg.mode, "constrained")
+    if cfg.backend not in ("local", "openai"):
+        raise InputError(f"unknown backend {cfg.backend!r}; allowed: local, openai")
+    if cfg.backend == "openai" and not cfg.base_url:
+        raise InputError("backend 'openai' needs base_url, the server's /v1 URL")
     origins = [check_origin(o) for o in cfg.cors_origins]
     own_worker = worker is None
     if own_worker:

@@ -18,7 +18,9 @@ Decoding is greedy and constrained, so ``temperature``, ``top_p``, ``seed``, ``m
 ``stop`` change nothing and are accepted; any ``model`` name is accepted and the reply names ours.
 What we cannot honour is refused with 400: ``n`` > 1, tools or functions, logprobs, non-text
 content parts, and a ``response_format`` other than text, json_object, or json_schema with our
-wire schema (``GET /v1/models`` lists it under ``rosgpt_local.wire_schema``). Errors use OpenAI's
+wire schema (``GET /v1/models`` lists it under ``rosgpt_local.wire_schema``; the content is then
+the command list) or our decode schema (the content is then the steps as the model decoded them,
+grounded: what another rosgpt-local's remote backend, backends/openai_backend.py, asks for). Errors use OpenAI's
 shape, ``{"error": {"message", "type", "param", "code"}}`` (app.py writes them for every /v1 path).
 With ``"stream": true`` the reply is server-sent events as the SDK reads them: a role chunk, the
 content, a finish chunk, a usage chunk when ``stream_options.include_usage``, then ``[DONE]``; the
@@ -38,6 +40,8 @@ from fastapi.responses import StreamingResponse
 from pydantic import BaseModel, ConfigDict, Field
 
 from ..compiler import compile_ontology
+from ..prompt import render_steps
+from ..registry import TRANSLATOR_KEYS
 from ..wire import rosgpt_json
 from .http import HTTPError, OpenAIErrorBody
 
@@ -109,7 +113,10 @@ def command_text(messages: list[ChatMessage]) -> tuple[str, bool]:
     raise _refuse("no user message: the last user message is the command to translate", "messages")
 
 
-def _check_honourable(req: ChatRequest, wire_schema: dict) -> None:
+def _check_honourable(req: ChatRequest, compiled) -> str:
+    """Refuse what cannot be honoured; else the reply's form: "wire" (the command list) or
+    "decode" (the steps as the model decoded them, for a client that asks for the decode schema:
+    another rosgpt-local using this server as its remote backend)."""
     if req.n not in (None, 1):
         raise _refuse(f"n={req.n}: decoding is greedy, so there is one answer; use n=1", "n")
     for name in ("tools", "functions"):
@@ -119,13 +126,15 @@ def _check_honourable(req: ChatRequest, wire_schema: dict) -> None:
         raise _refuse("logprobs are not supported", "logprobs")
     rf = req.response_format
     if rf is None or rf.get("type") in ("text", "json_object"):
-        return
+        return "wire"
     if rf.get("type") == "json_schema":
         schema = (rf.get("json_schema") or {}).get("schema")
-        if isinstance(schema, dict) and _same_schema(schema, wire_schema):
-            return
-        raise _refuse("response_format json_schema: only this ontology's wire schema can be produced "
-                      "(GET /v1/models lists it under rosgpt_local.wire_schema)", "response_format")
+        if isinstance(schema, dict) and _same_schema(schema, compiled.wire_schema()):
+            return "wire"
+        if isinstance(schema, dict) and _same_schema(schema, compiled.decode_schema()):
+            return "decode"
+        raise _refuse("response_format json_schema: only this ontology's wire schema (GET /v1/models lists it "
+                      "under rosgpt_local.wire_schema) or its decode schema can be produced", "response_format")
     raise _refuse(f"response_format type {rf.get('type')!r} is not supported; use text, json_object or "
                   "json_schema with the wire schema", "response_format")
 
@@ -147,19 +156,26 @@ def add_openai_routes(app: FastAPI, ready, on_model, check_text) -> None:
     async def models():
         tr = ready()
         schema = compile_ontology(tr.ontology).wire_schema()
+        settings = {k: getattr(tr, k) for k in sorted(TRANSLATOR_KEYS)}   # so a remote client prompts alike
         return {"object": "list", "data": [{"id": tr.backend.spec.name, "object": "model", "created": started,
-                                            "owned_by": "rosgpt_local", "rosgpt_local": {"wire_schema": schema}}]}
+                                            "owned_by": "rosgpt_local",
+                                            "rosgpt_local": {"wire_schema": schema, "translator": settings}}]}
 
     @app.post("/v1/chat/completions", summary="OpenAI-compatible: the last user message -> the command JSON",
               responses=_errors(400, 413, 422, 503, 504))
     async def chat_completions(req: ChatRequest):
         text, rosgpt_prompt = command_text(req.messages)
         tr = ready()
-        _check_honourable(req, compile_ontology(tr.ontology).wire_schema())
+        form = _check_honourable(req, compile_ontology(tr.ontology))
         t = await on_model(lambda tr, s: tr.translate(s), check_text(text, "messages"))
         if not t.valid:
             raise HTTPError(422, f"the model's reply is not a valid command list: {t.error}", param="messages")
-        content = rosgpt_json(t.commands) if rosgpt_prompt else json.dumps(t.commands, allow_nan=False)
+        if form == "decode":
+            content = render_steps(t.decoded or [])
+        elif rosgpt_prompt:
+            content = rosgpt_json(t.commands)
+        else:
+            content = json.dumps(t.commands, allow_nan=False)
         usage = {"prompt_tokens": t.prompt_tokens, "completion_tokens": t.output_tokens,
                  "total_tokens": t.prompt_tokens + t.output_tokens}
         head = {"id": f"chatcmpl-{uuid.uuid4().hex}", "created": int(time.time()), "model": tr.backend.spec.name}
