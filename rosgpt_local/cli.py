@@ -5,7 +5,7 @@
     rosgpt-local translate "TEXT" --backend openai --base-url http://HOST:PORT/v1 [--api-model NAME]
     rosgpt-local compile grammars/ground_robot.yaml
     rosgpt-local execute PLAN.json [--world F] [--png OUT.png] [--json]
-    rosgpt-local run "TEXT" [--png OUT.png] [--json]
+    rosgpt-local run "TEXT" [--png OUT.png] [--mcap OUT.mcap] [--json]
     rosgpt-local serve [--host 127.0.0.1] [--port 5000] [--model M]
     rosgpt-local ros translator|executor|sim-robot [--ros 1|2] [ROS args: _param:=v topic:=/remap]
     rosgpt-local train --out DIR [--resume] [--samples N] [--install NAME]
@@ -71,6 +71,8 @@ def _parser() -> argparse.ArgumentParser:
     e.add_argument("--world", type=Path, default=None)
     e.add_argument("--png", type=Path, default=None)
     e.add_argument("--gif", type=Path, default=None)
+    e.add_argument("--mcap", type=Path, default=None,
+                       help="record the run (pose, twists, plan, step results, the house) as MCAP for Foxglove")
     e.add_argument("--json", action="store_true", help="print the execution report as JSON")
 
     r = sub.add_parser("run", help="translate TEXT and execute it on the simulated robot")
@@ -78,6 +80,8 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--world", type=Path, default=None)
     r.add_argument("--png", type=Path, default=None)
     r.add_argument("--gif", type=Path, default=None)
+    r.add_argument("--mcap", type=Path, default=None,
+                       help="record the run (pose, twists, plan, step results, the house) as MCAP for Foxglove")
     r.add_argument("--json", action="store_true")
     model_opts(r)
 
@@ -244,12 +248,36 @@ def _cmd_compile(args) -> int:
     return 0
 
 
-def _execute_and_report(commands, args) -> int:
+def _open_mcap(args):
+    """--mcap, opened before the model loads or the robot moves (a bad path is exit 2 at once)."""
+    if not getattr(args, "mcap", None):
+        return None
+    import importlib.util
+
+    if importlib.util.find_spec("mcap") is None:
+        raise InputError("--mcap needs the mcap package: pip install 'rosgpt_local[mcap]'")
+    if args.mcap.is_dir():
+        raise InputError(f"--mcap {str(args.mcap)!r} is a directory; give a file path")
+    try:
+        return open(args.mcap, "wb")
+    except OSError as e:
+        raise InputError(f"cannot write --mcap {str(args.mcap)!r}: {e.strerror or e}") from None
+
+
+def _execute_and_report(commands, args, mcap=None, text=None) -> int:
     from .sim.executor import execute_plan
     from .world import load_world
 
     world = load_world(args.world)
     report = execute_plan(commands, world)
+    if mcap is not None:
+        from .sim.mcap_record import write_mcap
+
+        try:
+            write_mcap(mcap, world, report, commands, text)
+        except OSError as e:
+            raise InputError(f"cannot write --mcap {str(args.mcap)!r}: {e.strerror or e}") from None
+        print(f"recording: {args.mcap}", file=sys.stderr)
     if args.json:
         print(json.dumps(report.to_dict(), indent=2, allow_nan=False))   # strict JSON, never NaN
     else:
@@ -269,21 +297,35 @@ def _execute_and_report(commands, args) -> int:
 def _cmd_execute(args) -> int:
     from .sim.plan import load_plan
 
-    return _execute_and_report(load_plan(args.plan), args)
+    plan = load_plan(args.plan)
+    return _execute_and_report(plan, args, _open_mcap(args))
 
 
 def _cmd_run(args) -> int:
     from .translator import check_text
 
     check_text(args.text)
-    r = _translator(args).translate(args.text)
+    mcap = _open_mcap(args)
+    try:
+        r = _translator(args).translate(args.text)
+    except BaseException:
+        _drop(mcap, args)
+        raise
     print(f"text: {r.text}\ncommands ({r.latency_ms:.0f} ms): {json.dumps(r.commands)}", file=sys.stderr)
     for w in r.warnings:
         print(f"warning: {w}", file=sys.stderr)
     if not r.valid:
         print(f"rosgpt-local: translation failed: {r.status}: {r.error}", file=sys.stderr)
+        _drop(mcap, args)
         return 1
-    return _execute_and_report(r.commands, args)
+    return _execute_and_report(r.commands, args, mcap, r.text)
+
+
+def _drop(mcap, args) -> None:
+    """Nothing ran: leave no empty recording behind."""
+    if mcap is not None:
+        mcap.close()
+        os.unlink(args.mcap)
 
 
 def _cmd_serve(args) -> int:

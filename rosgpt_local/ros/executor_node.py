@@ -11,13 +11,16 @@ stop-on-error behaviour: a zero twist is sent after every step, on any error and
 Odometry starts at (0, 0, 0) where the robot was switched on, as on a real base; the node places
 that origin at ``_initial_place`` (default: the world's start place, the docking station) or at
 ``_initial_pose:="x,y,yaw_deg"``, so go_to_goal can use the world file's map coordinates.
-Each plan's report (the simulator's ExecutionReport as JSON) is published on ``rosgpt_status``.
+Each plan's report (the simulator's ExecutionReport as JSON) is published on ``rosgpt_status``;
+with ``_mcap_dir:=DIR`` each plan is also recorded as ``DIR/plan-NNNN.mcap`` (sim/mcap_record.py:
+the same channels as ``run --mcap``, in the node's ROS time from the plan's start).
 """
 
 from __future__ import annotations
 
 import json
 import math
+import os
 import queue
 import threading
 import time
@@ -105,6 +108,8 @@ class RosRun:
         self.ad, self.world, self.spec, self.robot = ad, world, spec, base
         self.send_twist, self.period, self.stop_event = send_twist, 1.0 / rate_hz, stop_event
         self.trajectory: list[tuple] = []
+        self.twists: list[tuple] = []    # (t, v, w) sent, sampled with the pose (the MCAP recording's)
+        self._twist = (0.0, 0.0)
         self.step_index = 0
         self.min_clearance = math.inf
         self.first_motion_at: float | None = None   # monotonic time of the first non-zero twist
@@ -121,6 +126,7 @@ class RosRun:
     def _sample(self) -> None:
         x, y, yaw = self.robot.pose
         self.trajectory.append((self.robot.time, x, y, yaw, self.step_index))
+        self.twists.append((self.robot.time, *self._twist))
 
     def tick(self, v: float, w: float) -> None:
         if self.stop_event.is_set() or not self.ad.ok():
@@ -128,6 +134,7 @@ class RosRun:
         if time.monotonic() - self.robot.odom_at > ODOM_STALE_S:
             raise Blocked(f"no odometry for more than {ODOM_STALE_S} s; stopping")
         self.send_twist((v, w))
+        self._twist = (v, w)
         if self.first_motion_at is None and (v or w):
             self.first_motion_at = time.monotonic()
         self.ad.sleep(self.period)
@@ -151,6 +158,10 @@ class ExecutorNode:
         self.spec = RobotSpec(max_linear=float(ad.param("max_linear", RobotSpec.max_linear)),
                               max_angular_deg=float(ad.param("max_angular_deg", RobotSpec.max_angular_deg)))
         self.rate_hz = float(ad.param("rate", 50.0))
+        self.mcap_dir = ad.param("mcap_dir", "") or None   # one MCAP recording per plan, when set
+        self._plans_run = 0
+        if self.mcap_dir:
+            os.makedirs(self.mcap_dir, exist_ok=True)
         initial_pose = ad.param("initial_pose", "")
         if initial_pose:
             x, y, yaw = (float(v) for v in str(initial_pose).split(","))
@@ -204,14 +215,26 @@ class ExecutorNode:
     def run_plan(self, commands: list, received: float | None = None) -> dict:
         t0, ros_t0 = time.perf_counter(), self.ad.now()
         run = RosRun(self.ad, self.world, self.spec, self.base, self._twist, self.rate_hz, self.stop_event)
+        report = None
         try:
             steps, start, final = execute_on(run, commands, self.world)
-            rep = ExecutionReport(steps, start, final, run.trajectory, self.world.name, self.ad.now() - ros_t0,
-                                  time.perf_counter() - t0, 0, run.min_clearance).to_dict()
+            report = ExecutionReport(steps, start, final, run.trajectory, self.world.name, self.ad.now() - ros_t0,
+                                     time.perf_counter() - t0, 0, run.min_clearance, run.twists)
+            rep = report.to_dict()
         except Exception as e:  # noqa: BLE001 - any failure stops the robot and is reported
             rep = {"ok": False, "error": f"{type(e).__name__}: {e}", "steps": []}
         finally:
             self._zero()
+        if report is not None and self.mcap_dir:
+            self._plans_run += 1
+            path = f"{self.mcap_dir}/plan-{self._plans_run:04d}.mcap"
+            try:
+                from ..sim.mcap_record import write_mcap
+
+                write_mcap(path, self.world, report, commands)
+                rep["mcap"] = path
+            except Exception as e:  # noqa: BLE001 - a recording that fails must not hide the report
+                rep["mcap_error"] = f"{type(e).__name__}: {e}"
         rep["wall_time"] = round(time.perf_counter() - t0, 3)
         if received is not None and run.first_motion_at is not None:
             rep["first_motion_after_s"] = round(run.first_motion_at - received, 4)

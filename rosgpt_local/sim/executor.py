@@ -106,6 +106,8 @@ class _Run:
         self.world, self.spec = world, spec
         self.robot = SimRobot(world, spec, start_pose)
         self.trajectory: list[tuple] = []
+        self.twists: list[tuple] = []     # (t, v, w): the commanded twist, sampled with the pose
+        self._twist = (0.0, 0.0)
         self.step_index = 0
         self._n = 0
         self.min_clearance = math.inf
@@ -122,12 +124,14 @@ class _Run:
     def _sample(self):
         x, y, yaw = self.robot.pose
         self.trajectory.append((self.robot.time, x, y, yaw, self.step_index))
+        self.twists.append((self.robot.time, *self._twist))
         if len(self._walls):
             w = self._walls
             d = _segment_distance(x, y, w[:, 0], w[:, 1], w[:, 2], w[:, 3]) - self.world.wall_thickness / 2
             self.min_clearance = min(self.min_clearance, float(d.min()) - self.spec.radius)
 
     def tick(self, v: float, w: float) -> None:
+        self._twist = (v, w)
         self.robot.step(v, w)
         self._n += 1
         if self._n % _SAMPLE_EVERY == 0:
@@ -292,7 +296,7 @@ def execute_plan(commands, world: World | None = None, spec: RobotSpec | None = 
     run = _Run(world, spec, start_pose)
     steps, start, final = execute_on(run, commands, world)
     return ExecutionReport(steps, start, final, run.trajectory, world.name, run.robot.time,
-                           time.perf_counter() - t_wall, run.robot.contacts, run.min_clearance)
+                           time.perf_counter() - t_wall, run.robot.contacts, run.min_clearance, run.twists)
 
 
 def execute_on(run, commands, world: World) -> tuple[list[StepResult], tuple, tuple]:

@@ -55,6 +55,7 @@ class ExecutionReport:
     wall_time: float = 0.0
     contacts: int = 0
     min_clearance: float = math.inf  # closest approach of the robot's edge to a wall (m)
+    twists: list[tuple] = field(default_factory=list)   # (t, v, w) commanded, sampled with the trajectory
 
     @property
     def ok(self) -> bool:

@@ -106,7 +106,7 @@ def graph(tmp_path):
     g.start("roscore", ["roscore", "-p", str(g.port)])
     g.wait_master()
     g.node("sim-robot")
-    g.node("executor")
+    g.node("executor", f"_mcap_dir:={tmp_path / 'mcap'}")
     yield g
     g.stop()
 
@@ -147,6 +147,17 @@ def test_voice_cmd_plan_runs_closed_loop_on_odometry(graph):
     # costs a few cm (seen: 4.6 cm once in six runs); the lock-step simulator tests hold 2 mm.
     assert abs(x - 2.0) < 0.06 and abs(y - 1.0) < 0.03 and abs(yaw - 1.5708) < 0.05, out["pose"]
     assert out["twists"][-1] == [0.0, 0.0]
+    # the executor recorded the plan (_mcap_dir): the same channels as `run --mcap`, its last pose the report's
+    from mcap.reader import make_reader
+
+    assert rep["mcap"] == str(graph.tmp / "mcap" / "plan-0001.mcap")
+    with open(rep["mcap"], "rb") as f:
+        msgs = [(c.topic, json.loads(m.data)) for _, c, m in make_reader(f).iter_messages(log_time_order=True)]
+    poses = [m["pose"]["position"] for t, m in msgs if t == "/pose"]
+    assert len(poses) == len(rep["trajectory"])
+    assert [m["status"] for t, m in msgs if t == "/step_status"] == ["done", "done"]
+    assert abs(poses[-1]["x"] - rep["final_pose"]["x"]) < 1e-3 and abs(poses[-1]["y"] - rep["final_pose"]["y"]) < 1e-3
+    assert any(m["linear"]["x"] > 0.4 for t, m in msgs if t == "/cmd_vel")
 
 
 def test_rosgpt_envelopes_run_as_our_translator_and_rosgpt_server_publish_them(graph):
