@@ -129,6 +129,20 @@ def test_text_topic_to_voice_cmd_to_cmd_vel_reaches_the_kitchen(graph):
     assert out["first_nonzero_twist_s"] is not None and out["twists"][-1] == [0.0, 0.0]
     print(f"\nROS end-to-end: text on /text_cmd -> /voice_cmd {out['voice'][0]['t']:.3f} s, "
           f"-> first non-zero twist on cmd_vel {out['first_nonzero_twist_s']:.3f} s")
+    # a sequence and zero steps, through the real /voice_cmd, read as ROSGPT's parsers read them
+    out = graph.probe("text", "Turn left and move 0.5 meters", "--rest-port", str(rest))
+    voice = out["voice"][0]["data"]
+    cmd = json.loads(json.loads(voice)["json"])
+    assert cmd["action"] == "sequence" and [c["action"] for c in rosgpt.steps(cmd)] == ["rotate", "move"], voice
+    assert rosgpt.turtlesim(voice) == [] and rosgpt.tb3_goal(voice) is None
+    rep = out["status"][-1]["report"]
+    assert [st["status"] for st in rep["steps"]] == ["done", "done"], rep   # our executor runs the envelope
+    out = graph.probe("text", "make me a pizza", "--rest-port", str(rest))
+    voice = out["voice"][0]["data"]
+    assert json.loads(json.loads(voice)["json"]) == {"action": "sequence", "params": []}
+    assert rosgpt.turtlesim(voice) == [] and rosgpt.tb3_goal(voice) is None
+    rep = out["status"][-1]["report"]
+    assert rep["ok"] and rep["steps"] == [] and out["first_nonzero_twist_s"] is None, rep
     # the REST API of the same node publishes too (ROSGPT's behaviour)
     import requests
 
