@@ -6,7 +6,8 @@
     ├── ModelError                    the model could not be loaded or run
     │   └── ModelNotFoundError        unknown model name / missing weights (says how to install)
     ├── InputError                    bad user text: empty, too long, unknown mode
-    └── PlanError                     a malformed command list or plan file
+    ├── PlanError                     a malformed command list or plan file
+    └── Cancelled                     work stopped because its request timed out or its client left
 
 Catch ``RosgptLocalError`` to handle anything the package reports as a user-facing
 problem; anything else escaping is a bug.
@@ -22,6 +23,7 @@ __all__ = [
     "ModelNotFoundError",
     "InputError",
     "PlanError",
+    "Cancelled",
 ]
 
 
@@ -51,3 +53,8 @@ class InputError(RosgptLocalError):
 
 class PlanError(RosgptLocalError):
     """A command list or plan file is malformed."""
+
+
+class Cancelled(RosgptLocalError):
+    """The work was stopped at a safe point (between clauses, at a simulation step) because the
+    request it served timed out or its client went away (cancel.py)."""

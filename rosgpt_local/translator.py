@@ -18,6 +18,7 @@ import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+from . import cancel
 from .clauses import is_grounded, split_clauses, text_quantities
 from .compiler import compile_ontology
 from .convert import to_wire
@@ -149,6 +150,7 @@ class Translator:
         worst = "valid"
         errors: list[str] = []
         for n, clause in enumerate(clauses or [text]):
+            cancel.check()   # a server job nobody waits for stops here (cancel.py)
             if len(steps) >= self.ontology.max_steps:
                 skipped += len(clauses) - n
                 break

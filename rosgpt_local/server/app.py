@@ -37,12 +37,12 @@ from fastapi.responses import FileResponse, JSONResponse
 from fastapi.staticfiles import StaticFiles
 from pydantic import BaseModel, Field
 
-from ..errors import InputError, ModelError, RosgptLocalError
+from ..errors import Cancelled, InputError, ModelError, RosgptLocalError
 from ..translator import MAX_TEXT_CHARS, MODES, check_text
 from ..wire import envelope
 from .http import ErrorBody, HTTPError, error_body
 from .openai_api import add_openai_routes
-from .worker import Busy, ModelWorker, NotReady, TimedOut
+from .worker import Busy, ClientGone, ModelWorker, NotReady, TimedOut
 
 __all__ = ["create_app", "make_loader", "check_origin", "ServerConfig", "MAX_BODY_BYTES", "MAX_PLAN_COMMANDS"]
 
@@ -254,16 +254,21 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         msg = f"internal error ({type(exc).__name__}); see the server log"
         return JSONResponse(error_body(request.url.path, 500, msg), status_code=500)
 
-    async def on_model(fn, *args):
+    async def on_model(request: Request, fn, *args):
+        """Run ``fn(translator, *args)`` in the model thread for ``request``: the job stops if the
+        request times out or the client disconnects (worker.py, cancel.py)."""
         try:
-            return await worker.run(fn, *args)
+            return await worker.run(fn, *args, disconnected=request.is_disconnected)
         except NotReady as e:
             detail = f"the model failed to load: {e}" if worker.state == "failed" else "the model is still loading"
             raise HTTPError(503, detail, {"Retry-After": "5"}) from None
         except Busy as e:
-            raise HTTPError(503, f"busy: {e}; retry shortly", {"Retry-After": "2"}) from None
+            raise HTTPError(503, f"busy: {e}; retry later", {"Retry-After": str(worker.retry_after())}) from None
         except TimedOut as e:
-            raise HTTPError(504, f"timed out: {e}") from None
+            raise HTTPError(504, f"timed out: {e}; the work was stopped") from None
+        except ClientGone:
+            log.info("client left %s before its result; the work was stopped", request.url.path)
+            raise HTTPError(499, "client closed the request") from None
         except InputError as e:
             raise HTTPError(422, str(e)) from None
         except ModelError as e:
@@ -314,7 +319,7 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         if text is None:
             raise HTTPError(422, "missing field 'text_command'")
         text = _check_text(text, "text_command")
-        t = await on_model(_translate, text, cfg.mode)
+        t = await on_model(request, _translate, text, cfg.mode)
         if cfg.on_rosgpt is not None and t.valid:
             cfg.on_rosgpt(t)
         return {**envelope(worker.obj.ontology, t.commands, t.error), "commands": t.commands, "valid": t.valid, "status": t.status, "error": t.error,
@@ -322,24 +327,24 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
 
     @app.post("/api/translate", summary="text -> command list, validity, latency",
               responses=_errors(400, 413, 422, 503, 504))
-    async def api_translate(req: TranslateRequest):
+    async def api_translate(req: TranslateRequest, request: Request):
         text = _check_text(req.text, "text")
         mode = _check_mode(req.mode, cfg.mode)
-        t = await on_model(_translate, text, mode)
+        t = await on_model(request, _translate, text, mode)
         return {"text": t.text, "mode": t.mode, "commands": t.commands, "valid": t.valid, "status": t.status,
                 "error": t.error, "latency_ms": round(t.latency_ms, 1), "output_tokens": t.output_tokens,
                 "raw": t.raw, "warnings": t.warnings}
 
     @app.post("/api/execute", summary="run commands (or a text, translated first) on the simulated robot",
               responses=_errors(400, 413, 422, 503, 504))
-    async def api_execute(req: ExecuteRequest):
+    async def api_execute(req: ExecuteRequest, request: Request):
         if (req.commands is None) == (req.text is None):
             raise HTTPError(422, "give exactly one of 'commands' (a ROSGPT command list) or 'text'")
         translation = None
         commands = req.commands
         if req.text is not None:
             text = _check_text(req.text, "text")
-            t = await on_model(_translate, text, _check_mode(req.mode, cfg.mode))
+            t = await on_model(request, _translate, text, _check_mode(req.mode, cfg.mode))
             translation = {"text": t.text, "commands": t.commands, "valid": t.valid, "status": t.status,
                            "latency_ms": round(t.latency_ms, 1), "warnings": t.warnings}
             if not t.valid:
@@ -349,7 +354,7 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
             raise HTTPError(413, f"{len(commands)} commands; the limit is {MAX_PLAN_COMMANDS}")
         # The simulation is CPU work too: it runs in the model thread, so it queues fairly with
         # translations and is bounded by the same limits.
-        report = await on_model(_simulate, commands)
+        report = await on_model(request, _simulate, commands)
         return {"translation": translation, "report": report}
 
     def _simulate(tr, commands):
@@ -357,6 +362,8 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
 
         try:
             return execute_plan(commands, tr.ontology.world).to_dict()
+        except Cancelled:
+            raise
         except RosgptLocalError as e:
             raise InputError(str(e)) from e
 

@@ -35,7 +35,7 @@ import time
 import uuid
 from typing import Any
 
-from fastapi import FastAPI
+from fastapi import FastAPI, Request
 from fastapi.responses import StreamingResponse
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -163,11 +163,11 @@ def add_openai_routes(app: FastAPI, ready, on_model, check_text) -> None:
 
     @app.post("/v1/chat/completions", summary="OpenAI-compatible: the last user message -> the command JSON",
               responses=_errors(400, 413, 422, 503, 504))
-    async def chat_completions(req: ChatRequest):
+    async def chat_completions(req: ChatRequest, request: Request):
         text, rosgpt_prompt = command_text(req.messages)
         tr = ready()
         form = _check_honourable(req, compile_ontology(tr.ontology))
-        t = await on_model(lambda tr, s: tr.translate(s), check_text(text, "messages"))
+        t = await on_model(request, lambda tr, s: tr.translate(s), check_text(text, "messages"))
         if not t.valid:
             raise HTTPError(422, f"the model's reply is not a valid command list: {t.error}", param="messages")
         if form == "decode":

@@ -5,17 +5,27 @@ so running two at once only makes both slower; requests are served in arrival or
 queue is bounded so that a burst is refused at once (503 + Retry-After) rather than left waiting
 for minutes, and each request has a timeout. The model loads in that same thread at startup, so
 the server answers /healthz (state ``loading``) while it loads.
+
+Admission matches capacity: the worker measures how long a job takes (a moving average), and a
+request whose expected wait (the jobs before it and its own) is over the timeout is refused at
+once with Busy, not accepted to time out later. A job whose request timed out, or whose client
+went away, is told to stop (cancel.py): it ends at its next clause or simulation step, so the
+model thread is free for the next request instead of finishing work nobody waits for.
 """
 
 from __future__ import annotations
 
 import asyncio
+import math
 import threading
 import time
 from concurrent.futures import Future, ThreadPoolExecutor
-from typing import Callable
+from typing import Awaitable, Callable
 
-__all__ = ["ModelWorker", "NotReady", "Busy", "TimedOut", "STATES"]
+from .. import cancel
+from ..errors import Cancelled
+
+__all__ = ["ModelWorker", "NotReady", "Busy", "TimedOut", "ClientGone", "STATES"]
 
 STATES = ("loading", "ready", "failed")
 
@@ -30,6 +40,10 @@ class Busy(Exception):
 
 class TimedOut(Exception):
     """The request waited or ran longer than the timeout."""
+
+
+class ClientGone(Exception):
+    """The client disconnected before its result was ready."""
 
 
 class ModelWorker:
@@ -48,6 +62,9 @@ class ModelWorker:
         self._lock = threading.Lock()
         self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="rosgpt-model")
         self._started = time.perf_counter()
+        self.service_s: float | None = None   # moving average of a job's run time (admission control)
+        self.cancelled = 0                    # jobs told to stop because nobody waited any more
+        self.stopped = 0                      # of those, jobs that were running and stopped at a safe point
 
     def start(self) -> Future:
         """Begin loading in the worker thread; returns the load's future."""
@@ -72,38 +89,89 @@ class ModelWorker:
         with self._lock:
             self._pending -= 1
 
-    def submit(self, fn: Callable, *args) -> Future:
+    def expected_wait(self, pending: int | None = None) -> float:
+        """Seconds a new request would take, queue included, by the measured service time."""
+        n = self._pending if pending is None else pending
+        return 0.0 if self.service_s is None else (n + 1) * self.service_s
+
+    def submit(self, fn: Callable, *args, cancel_event: threading.Event | None = None) -> Future:
         """Queue ``fn(obj, *args)`` for the model thread. Raises NotReady or Busy at once."""
         if self.state != "ready":
             raise NotReady(self.error or "the model is still loading")
         with self._lock:
             if self._pending >= self.max_pending:
                 raise Busy(f"{self._pending} requests are queued (the limit is {self.max_pending})")
+            wait = self.expected_wait()
+            if wait > self.timeout_s and self._pending:
+                raise Busy(f"{self._pending} requests are queued; at {self.service_s:.2f} s each this one would "
+                           f"wait ~{wait:.0f} s, over the {self.timeout_s:g} s timeout")
             self._pending += 1
-        fut = self._pool.submit(fn, self.obj, *args)
+        event = cancel_event or threading.Event()
+
+        def job(obj):
+            if event.is_set():   # nobody waits for it any more: do not start it
+                raise TimedOut("cancelled before it started")
+            t0 = time.perf_counter()
+            try:
+                with cancel.scope(event):
+                    return fn(obj, *args)
+            except Cancelled:
+                self.stopped += 1
+                raise
+            finally:
+                dt = time.perf_counter() - t0
+                self.service_s = dt if self.service_s is None else 0.8 * self.service_s + 0.2 * dt
+
+        fut = self._pool.submit(job, self.obj)
         # Released when the work really ends (or is cancelled while still queued), not when the
         # client stops waiting: the bound counts what the model thread still has to do.
         fut.add_done_callback(self._release)
         return fut
 
+    def retry_after(self) -> int:
+        """Seconds a refused client should wait: the queue's expected drain time, at least 1."""
+        return max(1, math.ceil(self.expected_wait(self._pending - 1)))
+
+    def _abandon(self, fut: Future, event: threading.Event) -> None:
+        if not fut.done():
+            self.cancelled += 1
+        event.set()
+        fut.cancel()
+
     def run_sync(self, fn: Callable, *args):
         """``run`` for threads that are not an event loop (ROS callbacks); same queue and bound."""
         from concurrent.futures import TimeoutError as FutureTimeout
 
-        fut = self.submit(fn, *args)
+        event = threading.Event()
+        fut = self.submit(fn, *args, cancel_event=event)
         try:
             return fut.result(timeout=self.timeout_s)
         except FutureTimeout:
-            fut.cancel()
+            self._abandon(fut, event)
             raise TimedOut(f"no result within {self.timeout_s:g} s") from None
 
-    async def run(self, fn: Callable, *args):
-        """Run ``fn(obj, *args)`` in the model thread. Raises NotReady, Busy or TimedOut."""
-        fut = self.submit(fn, *args)
+    async def run(self, fn: Callable, *args, disconnected: Callable[[], Awaitable[bool]] | None = None):
+        """Run ``fn(obj, *args)`` in the model thread. Raises NotReady, Busy, TimedOut, or
+        ClientGone when ``disconnected()`` (polled every 0.25 s) says the client left; in the last
+        two cases the job is told to stop."""
+        event = threading.Event()
+        fut = self.submit(fn, *args, cancel_event=event)
+        waiter = asyncio.wrap_future(fut)
+        loop = asyncio.get_running_loop()
+        deadline = loop.time() + self.timeout_s
         try:
-            return await asyncio.wait_for(asyncio.wrap_future(fut), self.timeout_s)
-        except asyncio.TimeoutError:
-            raise TimedOut(f"no result within {self.timeout_s:g} s") from None
+            while True:
+                left = deadline - loop.time()
+                if left <= 0:
+                    raise TimedOut(f"no result within {self.timeout_s:g} s")
+                done, _ = await asyncio.wait({waiter}, timeout=min(left, 0.25) if disconnected else left)
+                if done:
+                    return waiter.result()
+                if disconnected is not None and await disconnected():
+                    raise ClientGone("the client disconnected")
+        except BaseException:   # TimedOut, ClientGone, or the handler itself cancelled
+            self._abandon(fut, event)
+            raise
 
     def shutdown(self) -> None:
         self._pool.shutdown(wait=False, cancel_futures=True)

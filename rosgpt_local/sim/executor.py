@@ -12,7 +12,11 @@ naming the command and field, the rest ``skipped``. Then each step runs under a 
     go_to_goal  A* path on the inflated map (planner.py), followed turn-then-drive
 
 A wall contact, or no progress for a second while commanded to move, stops the robot: the step
-is ``blocked`` and the remaining steps are ``skipped`` (safety first). Speeds above the robot's
+is ``blocked`` and the remaining steps are ``skipped`` (safety first). The work is bounded
+whoever sends the plan: a distance, angle or duration above the ontology's maximum (1000 m,
+3600 deg, 600 s) is ``rejected`` like any bad field, and a plan gets ``PLAN_BUDGET_S`` seconds of
+simulated time in all (30 min): the step running when it is spent ends as ``timeout``. A server
+job that nobody waits for any more stops at the next simulation step (cancel.py). Speeds above the robot's
 limits are clamped, with a warning in the report. Everything runs on simulated time with a fixed
 step, so the same plan always gives the same trajectory.
 """
@@ -21,8 +25,11 @@ from __future__ import annotations
 
 import math
 import time
+from functools import lru_cache
 
 import numpy as np
+
+from .. import cancel
 
 from ..world import World, load_world
 from .plan import check_finite
@@ -30,12 +37,25 @@ from .planner import GridPlanner, NoPathError, _segment_distance
 from .report import ExecutionReport, StepResult
 from .robot import RobotSpec, SimRobot
 
-__all__ = ["execute_plan", "execute_on", "validate_command", "Blocked", "StepTimeout", "DEFAULTS", "GOAL_SPEED"]
+__all__ = ["execute_plan", "execute_on", "validate_command", "Blocked", "StepTimeout", "DEFAULTS", "GOAL_SPEED",
+           "PLAN_BUDGET_S", "amount_limits"]
 
 # Used when a command leaves a speed null (ROSGPT's GPT outputs often do); a warning says so.
 DEFAULTS = {"linear_speed": 0.5, "angular_velocity": 30.0}
 GOAL_SPEED = 0.5          # m/s cruise speed of go_to_goal
 _SAMPLE_EVERY = 5         # physics steps per trajectory sample (20 Hz)
+PLAN_BUDGET_S = 1800.0    # simulated seconds one plan may take, all its steps together
+
+
+@lru_cache(maxsize=1)
+def amount_limits() -> dict[tuple[str, str], float]:
+    """(action, param) -> the ontology's maximum, for the params that say how much a step does
+    (a length, an angle, a time): the translator clamps to these, the executor refuses above them.
+    Speeds are not here: the robot's own limits clamp them (with a warning)."""
+    from ..ontology import load_ontology
+
+    return {(a.name, p.name): float(p.maximum) for a in load_ontology().actions for p in a.params
+            if p.type == "quantity" and p.maximum is not None and p.dimension in ("length", "angle", "time")}
 
 _SCHEMA = {
     "move": {"required": {"is_forward"}, "optional": {"linear_speed", "distance", "duration", "unit"},
@@ -85,6 +105,9 @@ def validate_command(i: int, cmd, world: World) -> dict:
         if k in ("linear_speed", "angular_velocity", "distance", "angle", "duration") and v is not None:
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
                 raise _Rejected(f"{where}: {k} must be a non-negative number, got {v!r}")
+            limit = amount_limits().get((action, k))
+            if limit is not None and v > limit:
+                raise _Rejected(f"{where}: {k} {v:g} is above the ontology's maximum {limit:g}")
     if sch["one_of"] and all(params.get(k) is None for k in sch["one_of"]):
         raise _Rejected(f"{where}: give {sch['one_of'][0]} or {sch['one_of'][1]}")
     if action == "go_to_goal":
@@ -161,16 +184,22 @@ class _Watch:
     """Contact and progress watchdog for one step."""
 
     def __init__(self, run: _Run, timeout: float):
-        self.run, self.deadline, self.timeout = run, run.robot.time + timeout, timeout
+        self.run, self.timeout = run, timeout
+        self.budget_end = getattr(run, "budget_end", math.inf)   # the plan's budget (execute_on sets it)
+        self.deadline = min(run.robot.time + timeout, self.budget_end)
         self.window_start = run.robot.time
         self.window_pose = run.robot.pose
 
     def check(self, commanded: bool) -> None:
+        cancel.check()
         r = self.run.robot
         if r.touching:
             x, y, _ = r.pose
             raise _Blocked(f"contact with a wall at ({x:.2f}, {y:.2f})")
         if r.time > self.deadline:
+            if self.deadline == self.budget_end:
+                raise _Timeout(f"the plan's budget of {getattr(self.run, 'budget_s', PLAN_BUDGET_S):g} s "
+                               "is spent")
             raise _Timeout(f"step did not finish within its {self.timeout:.0f} s timeout")
         if not commanded:
             self.window_start, self.window_pose = r.time, r.pose
@@ -288,23 +317,25 @@ _HANDLERS = {"move": _do_move, "rotate": _do_rotate, "go_to_goal": _do_goal}
 
 
 def execute_plan(commands, world: World | None = None, spec: RobotSpec | None = None,
-                 start_pose: tuple[float, float, float] | None = None) -> ExecutionReport:
+                 start_pose: tuple[float, float, float] | None = None,
+                 budget_s: float = PLAN_BUDGET_S) -> ExecutionReport:
     """Run ``commands`` (a list of ROSGPT commands) and report what happened to each."""
     world = world or load_world()
     spec = spec or RobotSpec()
     t_wall = time.perf_counter()
     run = _Run(world, spec, start_pose)
-    steps, start, final = execute_on(run, commands, world)
+    steps, start, final = execute_on(run, commands, world, budget_s)
     return ExecutionReport(steps, start, final, run.trajectory, world.name, run.robot.time,
                            time.perf_counter() - t_wall, run.robot.contacts, run.min_clearance, run.twists)
 
 
-def execute_on(run, commands, world: World) -> tuple[list[StepResult], tuple, tuple]:
+def execute_on(run, commands, world: World, budget_s: float = PLAN_BUDGET_S) -> tuple[list[StepResult], tuple, tuple]:
     """Validate, then run each command on ``run`` (the simulated robot here; the ROS executor passes
     its own run over cmd_vel/odometry with the same attributes: ``spec``, ``robot.pose``,
     ``robot.time``, ``robot.touching``, ``tick(v, w)``, ``settle()``, ``planner``, ``trajectory``,
     ``step_index``, ``_sample()``). Returns (steps, start pose, final pose)."""
     start = run.robot.pose
+    run.budget_s, run.budget_end = budget_s, run.robot.time + budget_s
     if not isinstance(commands, list):
         commands = [commands]
     check_finite(commands)   # every entry point (CLI, server, ROS) passes here
