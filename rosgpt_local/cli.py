@@ -11,6 +11,7 @@
     rosgpt-local train --out DIR [--resume] [--samples N] [--install NAME]
 
 Exit codes: 0 ok, 1 failure (model, plan, or a step that did not complete), 2 usage / bad input.
+An unexpected error (a bug) is one line and exit 1; ``rosgpt-local --debug ...`` shows its traceback.
 """
 
 from __future__ import annotations
@@ -35,6 +36,7 @@ class _Parser(argparse.ArgumentParser):
 
 def _parser() -> argparse.ArgumentParser:
     p = _Parser(prog="rosgpt-local", description="Offline, ontology-constrained natural language -> ROSGPT robot commands.")
+    p.add_argument("--debug", action="store_true", help="show the traceback of an unexpected error")
     sub = p.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
 
     def model_opts(sp):
@@ -398,3 +400,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2 if isinstance(e, usage) else 1
     except KeyboardInterrupt:
         return 130
+    except Exception as e:  # noqa: BLE001 - a bug: one line for the user, the traceback on request
+        if args.debug or os.environ.get("ROSGPT_DEBUG"):
+            raise
+        print(f"rosgpt-local: internal error: {type(e).__name__}: {e} (a bug; run again with --debug for the "
+              "traceback, and please report it)", file=sys.stderr)
+        return 1

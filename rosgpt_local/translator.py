@@ -67,8 +67,8 @@ def check_text(text) -> str:
     stripped = text.strip()
     if not stripped:
         raise InputError("text is empty; give a robot command such as 'move forward 1 meter'")
-    if len(stripped) > MAX_TEXT_CHARS:
-        raise InputError(f"text is {len(stripped)} characters; the limit is {MAX_TEXT_CHARS}")
+    if len(text) > MAX_TEXT_CHARS:   # as given, spaces included: what a client's schema can check
+        raise InputError(f"text is {len(text)} characters; the limit is {MAX_TEXT_CHARS}")
     # A lone surrogate (JSON "\ud800", or undecodable bytes in argv) is no character: the
     # tokenizer cannot encode it, so say where it is instead of failing inside the model.
     at = next((i for i, c in enumerate(stripped) if 0xD800 <= ord(c) <= 0xDFFF), None)

@@ -180,3 +180,25 @@ def test_execute_writes_a_gif(tmp_path):
 def test_serve_refuses_a_bad_cors_origin_before_loading_anything():
     r = cli("serve", "--cors-origin", "http://page.example/", "--port", "1", timeout=60)
     assert r.returncode == 2 and "CORS origin 'http://page.example/'" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_an_unexpected_error_is_one_line_unless_debug(tmp_path, monkeypatch, capsys):
+    """A bug anywhere (here injected into the executor) reaches the user as one line and exit 1;
+    --debug shows the traceback."""
+    import rosgpt_local.sim.executor as ex
+    from rosgpt_local.cli import main
+
+    plan = tmp_path / "plan.json"
+    plan.write_text(json.dumps([{"action": "rotate", "params": {"is_clockwise": True, "angle": 10,
+                                                                 "angular_velocity": 30, "unit": "degrees"}}]))
+
+    def broken(*a, **k):
+        raise RuntimeError("injected bug")
+
+    monkeypatch.setattr(ex, "execute_plan", broken)
+    assert main(["execute", str(plan)]) == 1
+    err = capsys.readouterr().err
+    assert err.strip().splitlines() == ["rosgpt-local: internal error: RuntimeError: injected bug (a bug; run again "
+                                        "with --debug for the traceback, and please report it)"]
+    with pytest.raises(RuntimeError, match="injected bug"):
+        main(["--debug", "execute", str(plan)])

@@ -35,7 +35,8 @@ from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import FileResponse, JSONResponse
 from fastapi.staticfiles import StaticFiles
-from pydantic import BaseModel, Field
+from starlette.exceptions import HTTPException as StarletteHTTPException
+from pydantic import BaseModel, ConfigDict, Field
 
 from ..errors import Cancelled, InputError, ModelError, RosgptLocalError
 from ..translator import MAX_TEXT_CHARS, MODES, check_text
@@ -96,13 +97,35 @@ class RosgptReply(BaseModel):
     warnings: list[str] = []
 
 
+# What translator.check_text accepts, said in the schema (documented, not enforced by pydantic:
+# check_text enforces it, so that a text over the limit is 413 and the message is ours).
+_TEXT_SCHEMA = {"type": "string", "minLength": 1, "maxLength": MAX_TEXT_CHARS, "pattern": r"\S"}
+_MODE_SCHEMA = {"anyOf": [{"type": "string", "enum": list(MODES)}, {"type": "null"}],
+                "description": "constrained (default) or free; null means the server's default"}
+
+
+def _schema(**props):
+    """Replace pydantic's property schemas with these: the constraints the server applies."""
+    def fix(s: dict) -> None:
+        for name, sch in props.items():
+            desc = s["properties"][name].get("description") or sch.get("description", "")
+            s["properties"][name] = {**sch, "description": desc}
+    return fix
+
+
 class TranslateRequest(BaseModel):
-    text: str = Field(description=f"the command, at most {MAX_TEXT_CHARS} characters")
-    mode: str | None = Field(None, description="constrained (default) or free")
+    model_config = ConfigDict(json_schema_extra=_schema(text=_TEXT_SCHEMA, mode=_MODE_SCHEMA))
+    text: str = Field(description=f"the command: at least one non-space character, at most {MAX_TEXT_CHARS}")
+    mode: str | None = None
 
 
 class ExecuteRequest(BaseModel):
-    commands: list | None = Field(None, description="ROSGPT command list to run")
+    """Exactly one of ``commands`` and ``text``."""
+
+    model_config = ConfigDict(json_schema_extra=lambda s: (
+        _schema(commands={"type": "array", "maxItems": MAX_PLAN_COMMANDS}, text=_TEXT_SCHEMA, mode=_MODE_SCHEMA)(s),
+        s.update(oneOf=[{"required": ["commands"]}, {"required": ["text"]}])))
+    commands: list | None = Field(None, description=f"ROSGPT command list to run, at most {MAX_PLAN_COMMANDS}")
     text: str | None = Field(None, description="or a text to translate first")
     mode: str | None = None
 
@@ -112,7 +135,7 @@ def _check_text(text: Any, field: str) -> str:
     try:
         return check_text(text)
     except InputError as e:
-        too_long = isinstance(text, str) and len(text.strip()) > MAX_TEXT_CHARS
+        too_long = isinstance(text, str) and len(text) > MAX_TEXT_CHARS
         raise HTTPError(413 if too_long else 422, f"field {field!r}: {e}", param=field) from None
 
 
@@ -234,6 +257,14 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         return JSONResponse(error_body(request.url.path, exc.status, exc.detail, exc.param), status_code=exc.status,
                             headers=exc.headers)
 
+    @app.exception_handler(StarletteHTTPException)
+    async def _framework_error(request, exc: StarletteHTTPException):   # 404, 405, an unparsable body
+        detail = exc.detail if isinstance(exc.detail, str) else str(exc.detail)
+        if exc.status_code == 400 and "parsing the body" in detail:
+            detail = "malformed body: not valid JSON (or form data), or nested too deeply"
+        return JSONResponse(error_body(request.url.path, exc.status_code, detail), status_code=exc.status_code,
+                            headers=getattr(exc, "headers", None))
+
     @app.exception_handler(RequestValidationError)
     async def _validation(request, exc: RequestValidationError):
         errs = exc.errors()
@@ -291,11 +322,11 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
     @app.post("/rosgpt", summary="ROSGPT-compatible: form field text_command",
               responses={200: {"model": RosgptReply, "description": "the translation"},
                          **_errors(400, 413, 415, 422, 503, 504)},
-              openapi_extra={"requestBody": {"content": {
+              openapi_extra={"requestBody": {"required": True, "content": {
                   "application/x-www-form-urlencoded": {"schema": {"type": "object", "required": ["text_command"],
-                                                                   "properties": {"text_command": {"type": "string"}}}},
+                                                                   "properties": {"text_command": _TEXT_SCHEMA}}},
                   "application/json": {"schema": {"type": "object", "required": ["text_command"],
-                                                  "properties": {"text_command": {"type": "string"}}}}}}})
+                                                  "properties": {"text_command": _TEXT_SCHEMA}}}}}})
     async def rosgpt(request: Request):
         ctype = request.headers.get("content-type", "").split(";")[0].strip().lower()
         if ctype in ("application/x-www-form-urlencoded", "multipart/form-data"):
@@ -338,13 +369,18 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
     @app.post("/api/execute", summary="run commands (or a text, translated first) on the simulated robot",
               responses=_errors(400, 413, 422, 503, 504))
     async def api_execute(req: ExecuteRequest, request: Request):
+        for name in ("commands", "text"):
+            if name in req.model_fields_set and getattr(req, name) is None:
+                raise HTTPError(422, f"field {name!r} is null; give a {'list' if name == 'commands' else 'string'} "
+                                     "or leave it out", param=name)
         if (req.commands is None) == (req.text is None):
             raise HTTPError(422, "give exactly one of 'commands' (a ROSGPT command list) or 'text'")
+        mode = _check_mode(req.mode, cfg.mode)   # checked even when unused: the schema says which modes exist
         translation = None
         commands = req.commands
         if req.text is not None:
             text = _check_text(req.text, "text")
-            t = await on_model(request, _translate, text, _check_mode(req.mode, cfg.mode))
+            t = await on_model(request, _translate, text, mode)
             translation = {"text": t.text, "commands": t.commands, "valid": t.valid, "status": t.status,
                            "latency_ms": round(t.latency_ms, 1), "warnings": t.warnings}
             if not t.valid:

@@ -66,10 +66,23 @@ class ChatMessage(BaseModel):
     content: str | list | None = None
 
 
+def _request_schema(s: dict) -> None:
+    """Say in the document what is refused (400): n other than 1, tools, functions, logprobs, and a
+    request without a user message. What JSON Schema cannot say (that the *last* user message is the
+    command, and which json_schema can be honoured) is in the descriptions."""
+    p = s["properties"]
+    p["n"] = {"anyOf": [{"const": 1}, {"type": "null"}], "description": "1 (greedy decoding: one answer)"}
+    for name in ("tools", "functions"):
+        p[name] = {"anyOf": [{"type": "array", "maxItems": 0}, {"type": "null"}], "description": "not supported"}
+    p["logprobs"] = {"anyOf": [{"const": False}, {"type": "null"}], "description": "not supported"}
+    p["messages"]["contains"] = {"type": "object", "required": ["role", "content"],
+                                 "properties": {"role": {"const": "user"}}}
+
+
 class ChatRequest(BaseModel):
     """OpenAI's request; fields that change nothing here are accepted and ignored."""
 
-    model_config = ConfigDict(extra="allow")
+    model_config = ConfigDict(extra="allow", json_schema_extra=_request_schema)
     model: str | None = Field(None, description="any name; the reply names the served model")
     messages: list[ChatMessage] = Field(min_length=1, description="the last user message is the command")
     stream: bool = False
