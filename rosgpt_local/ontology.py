@@ -21,12 +21,14 @@ from typing import Any
 import yaml
 
 from .errors import OntologyError
+from .package_data import data_path
 from .units import DIMENSIONS
 from .world import World, load_world
 
-__all__ = ["Param", "Action", "Example", "Ontology", "load_ontology", "DEFAULT_ONTOLOGY_PATH", "GRAMMARS_DIR"]
+__all__ = ["Param", "Action", "Example", "Ontology", "load_ontology", "DEFAULT_ONTOLOGY_PATH", "GRAMMARS_DIR",
+           "ontology_path"]
 
-GRAMMARS_DIR = Path(__file__).resolve().parent.parent / "grammars"
+GRAMMARS_DIR = data_path("grammars")     # packaged ontologies (package_data.py)
 DEFAULT_ONTOLOGY_PATH = GRAMMARS_DIR / "ground_robot.yaml"
 
 PARAM_TYPES = ("quantity", "bool", "const", "place")
@@ -312,9 +314,25 @@ def _parse_top_phrasing(src: str, d: Any) -> dict:
     return {k: _strings(src, f"phrasing.{k}", v) for k, v in d.items()}
 
 
+def ontology_path(ref: str | Path | None = None) -> Path:
+    """The file of ontology ``ref``: a path, or the name of one the package ships
+    (``ground_robot`` -> grammars/ground_robot.yaml inside the package); None is the default."""
+    if ref is None:
+        return DEFAULT_ONTOLOGY_PATH
+    p = Path(ref)
+    if isinstance(ref, str) and p.name == ref and not p.suffix and not p.exists():
+        packaged = GRAMMARS_DIR / f"{ref}.yaml"
+        if packaged.is_file():
+            return packaged
+        shipped = sorted(f.stem for f in GRAMMARS_DIR.glob("*.yaml"))
+        raise OntologyError(f"{ref}: no such ontology file, and not one the package ships ({', '.join(shipped)})")
+    return p
+
+
 def load_ontology(path: str | Path | None = None) -> Ontology:
-    """Load and validate an ontology file (YAML or JSON). Raises OntologyError naming file and field."""
-    path = Path(path) if path is not None else DEFAULT_ONTOLOGY_PATH
+    """Load and validate an ontology file (YAML or JSON), given by path or packaged name
+    (:func:`ontology_path`). Raises OntologyError naming file and field."""
+    path = ontology_path(path)
     src = str(path)
     try:
         text = path.read_text(encoding="utf-8")

@@ -19,10 +19,11 @@ from pathlib import Path
 import yaml
 
 from .errors import ModelNotFoundError
+from .package_data import data_path
 
 __all__ = ["ModelSpec", "resolve_model", "registry_names", "MODELS_DIR", "DEFAULT_MODEL", "BASE_MODEL"]
 
-MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
+MODELS_DIR = data_path("models")     # the packaged registry (package_data.py)
 DEFAULT_MODEL = "smollm2-135m-rosgpt"
 BASE_MODEL = "smollm2-135m-instruct"
 TRANSLATOR_KEYS = {"prompt", "few_shot", "segment", "ground"}
@@ -52,6 +53,7 @@ def _registry() -> dict[str, dict]:
 
 
 def registry_names() -> list[str]:
+    """The names of the models in the packaged registry (models/*.yaml)."""
     return list(_registry())
 
 

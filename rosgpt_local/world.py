@@ -18,10 +18,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .errors import WorldError
+from .package_data import data_path
 
 __all__ = ["Place", "World", "load_world", "DEFAULT_WORLD_PATH", "PLACE_VALUES"]
 
-DEFAULT_WORLD_PATH = Path(__file__).parent / "worlds" / "default_house.json"
+DEFAULT_WORLD_PATH = data_path("worlds") / "default_house.json"
 PLACE_VALUES = ("name", "id")   # what a command's location value holds (see the module docstring)
 
 
