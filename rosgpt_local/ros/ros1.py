@@ -4,54 +4,19 @@ with ``_name:=value`` on the command line; topics are relative names, so ``cmd_v
 from __future__ import annotations
 
 import rospy
-from geometry_msgs.msg import Pose2D, Twist
-from nav_msgs.msg import Odometry
-from std_msgs.msg import String
 
-from .adapter import CONTROL_KINDS, Odom, fill_odometry, odom_from_msg
+from .adapter import CONTROL_KINDS
+from .messages import from_msg, msg_class, to_msg
 
 __all__ = ["Ros1Adapter"]
 
 
-def _turtle_cls():
-    from turtlesim.msg import Pose  # only where turtlesim is installed
-
-    return Pose
+def _stamp(seconds: float | None):
+    return rospy.Time.from_sec(seconds) if seconds else rospy.Time.now()
 
 
-def _to_msg(kind: str, value):
-    if kind == "string":
-        return String(data=value)
-    if kind == "twist":
-        m = Twist()
-        m.linear.x, m.angular.z = float(value[0]), float(value[1])
-        return m
-    if kind == "pose2d":
-        return Pose2D(x=value[0], y=value[1], theta=value[2])
-    if kind == "odom":
-        m = Odometry()
-        m.header.stamp = rospy.Time.from_sec(value.stamp) if value.stamp else rospy.Time.now()
-        fill_odometry(m, value)
-        return m
-    raise ValueError(f"cannot publish kind {kind!r}")
-
-
-def _from_msg(kind: str, m):
-    if kind == "string":
-        return m.data
-    if kind == "twist":
-        return (m.linear.x, m.angular.z)
-    if kind == "pose2d":
-        return (m.x, m.y, m.theta)
-    if kind == "odom":
-        return odom_from_msg(m, m.header.stamp.to_sec())
-    if kind == "turtle":
-        return Odom(m.x, m.y, m.theta, m.linear_velocity, m.angular_velocity, rospy.get_time())
-    raise ValueError(f"cannot subscribe to kind {kind!r}")
-
-
-_CLASSES = {"string": lambda: String, "twist": lambda: Twist, "odom": lambda: Odometry,
-            "pose2d": lambda: Pose2D, "turtle": _turtle_cls}
+def _seconds(stamp) -> float:
+    return stamp.to_sec()
 
 
 class Ros1Adapter:
@@ -64,14 +29,14 @@ class Ros1Adapter:
         return rospy.get_param("~" + name, default)
 
     def publisher(self, topic: str, kind: str, latch: bool = False):
-        pub = rospy.Publisher(topic, _CLASSES[kind](), queue_size=10, latch=latch, tcp_nodelay=True)
-        return lambda value: pub.publish(_to_msg(kind, value))
+        pub = rospy.Publisher(topic, msg_class(kind), queue_size=10, latch=latch, tcp_nodelay=True)
+        return lambda value: pub.publish(to_msg(kind, value, _stamp))
 
     def subscribe(self, topic: str, kind: str, callback) -> None:
         # Control streams (odometry, twists, poses): only the newest message matters and it must not
         # wait for Nagle's algorithm; a queue of stale odometry made the executor overshoot by 5 cm.
         control = kind in CONTROL_KINDS
-        rospy.Subscriber(topic, _CLASSES[kind](), lambda m: callback(_from_msg(kind, m)),
+        rospy.Subscriber(topic, msg_class(kind), lambda m: callback(from_msg(kind, m, _seconds, rospy.get_time)),
                          queue_size=1 if control else 10, tcp_nodelay=True)
 
     def now(self) -> float:

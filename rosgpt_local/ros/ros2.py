@@ -8,12 +8,11 @@ import threading
 import time
 
 import rclpy
-from geometry_msgs.msg import Pose2D, Twist
-from nav_msgs.msg import Odometry
 from rclpy.qos import DurabilityPolicy, QoSProfile
-from std_msgs.msg import String
+from rclpy.time import Time
 
-from .adapter import CONTROL_KINDS, Odom, fill_odometry, odom_from_msg
+from .adapter import CONTROL_KINDS
+from .messages import from_msg, msg_class, to_msg
 
 __all__ = ["Ros2Adapter"]
 
@@ -33,47 +32,24 @@ class Ros2Adapter:
             self.node.declare_parameter(name, default)
         return self.node.get_parameter(name).value
 
-    def _cls(self, kind):
-        if kind == "turtle":
-            from turtlesim.msg import Pose
+    def _stamp(self, seconds: float | None):
+        if seconds:
+            return Time(seconds=seconds).to_msg()
+        return self.node.get_clock().now().to_msg()
 
-            return Pose
-        return {"string": String, "twist": Twist, "odom": Odometry, "pose2d": Pose2D}[kind]
+    @staticmethod
+    def _seconds(stamp) -> float:
+        return stamp.sec + stamp.nanosec * 1e-9
 
     def publisher(self, topic: str, kind: str, latch: bool = False):
         qos = QoSProfile(depth=10, durability=DurabilityPolicy.TRANSIENT_LOCAL) if latch else 10
-        pub = self.node.create_publisher(self._cls(kind), topic, qos)
-
-        def publish(value):
-            if kind == "string":
-                m = String(data=value)
-            elif kind == "twist":
-                m = Twist()
-                m.linear.x, m.angular.z = float(value[0]), float(value[1])
-            elif kind == "pose2d":
-                m = Pose2D(x=float(value[0]), y=float(value[1]), theta=float(value[2]))
-            else:
-                m = Odometry()
-                m.header.stamp = self.node.get_clock().now().to_msg()
-                fill_odometry(m, value)
-            pub.publish(m)
-
-        return publish
+        pub = self.node.create_publisher(msg_class(kind), topic, qos)
+        return lambda value: pub.publish(to_msg(kind, value, self._stamp))
 
     def subscribe(self, topic: str, kind: str, callback) -> None:
-        def conv(m):
-            if kind == "string":
-                return m.data
-            if kind == "twist":
-                return (m.linear.x, m.angular.z)
-            if kind == "pose2d":
-                return (m.x, m.y, m.theta)
-            if kind == "turtle":
-                return Odom(m.x, m.y, m.theta, m.linear_velocity, m.angular_velocity, self.now())
-            return odom_from_msg(m, m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)
-
         depth = 1 if kind in CONTROL_KINDS else 10  # control streams: only the newest message matters
-        self.node.create_subscription(self._cls(kind), topic, lambda m: callback(conv(m)), depth)
+        self.node.create_subscription(msg_class(kind), topic,
+                                      lambda m: callback(from_msg(kind, m, self._seconds, self.now)), depth)
 
     def now(self) -> float:
         return self.node.get_clock().now().nanoseconds * 1e-9

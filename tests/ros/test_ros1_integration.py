@@ -219,3 +219,42 @@ def test_ros2_adapter_is_covered_where_rclpy_exists():
     from rosgpt_local.ros.adapter import make_adapter
 
     assert make_adapter("rosgpt_test", 2, [sys.argv[0]]).version == 2
+
+
+MESSAGES_PROBE = r"""
+import json, rospy
+from rosgpt_local.ros.adapter import Odom
+from rosgpt_local.ros.messages import PUBLISH_KINDS, from_msg, msg_class, to_msg
+stamp = lambda s: rospy.Time.from_sec(s or 7.25)
+secs = lambda st: st.to_sec()
+out = {}
+values = {"string": "hi", "twist": (0.5, -0.25), "pose2d": (1.0, 2.0, 0.5),
+          "odom": Odom(1.0, 2.0, 0.5, 0.3, -0.1, 3.5)}
+for kind in PUBLISH_KINDS:
+    m = to_msg(kind, values[kind], stamp)
+    assert isinstance(m, msg_class(kind)), kind
+    back = from_msg(kind, m, secs, lambda: 0.0)
+    if isinstance(back, Odom):
+        back = (back.x, back.y, back.yaw, back.v, back.w, back.stamp)
+    out[kind] = list(back) if isinstance(back, tuple) else back
+for bad in ("pose", "odometry"):
+    for fn in (lambda: to_msg(bad, None, stamp), lambda: from_msg(bad, None, secs, None), lambda: msg_class(bad)):
+        try:
+            fn()
+            out[bad] = "accepted"
+        except ValueError as e:
+            out[bad] = str(e)
+print(json.dumps(out))
+"""
+
+
+def test_message_conversion_round_trips_and_refuses_unknown_kinds():
+    """messages.py, the one conversion both adapters use, on real ROS 1 message classes."""
+    _need_ros()
+    r = subprocess.run([str(ROS_PY), "-c", MESSAGES_PROBE], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout.strip().splitlines()[-1])
+    assert out["string"] == "hi" and out["twist"] == [0.5, -0.25] and out["pose2d"] == [1.0, 2.0, 0.5]
+    odom = out["odom"]
+    assert odom[:5] == pytest.approx([1.0, 2.0, 0.5, 0.3, -0.1]) and odom[5] == pytest.approx(3.5)
+    assert "unknown message kind 'pose'" in out["pose"] and "unknown message kind 'odometry'" in out["odometry"]
