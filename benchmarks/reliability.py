@@ -215,9 +215,9 @@ def main(argv=None) -> int:
 
 def recording_run(world, spec):
     """The simulator's own run, recording every twist it is told to send (not just the samples)."""
-    from rosgpt_local.sim.executor import _Run
+    from rosgpt_local.sim.executor import SimRun
 
-    class Recording(_Run):
+    class Recording(SimRun):
         def __init__(self):
             super().__init__(world, spec, None)
             self.sent: list[tuple[float, float]] = []

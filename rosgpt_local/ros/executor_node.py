@@ -25,10 +25,9 @@ import queue
 import threading
 import time
 
-from ..errors import PlanError
-from ..sim.executor import Blocked, execute_on
+from ..errors import Blocked, PlanError
+from ..sim.executor import RunBase, execute_on
 from ..sim.plan import as_plan
-from ..sim.planner import GridPlanner
 from ..sim.report import ExecutionReport
 from ..sim.robot import RobotSpec
 from ..world import World, load_world
@@ -100,33 +99,15 @@ class RosBase:
         return o is None or (abs(o.v) < 1e-3 and abs(o.w) < 1e-3)
 
 
-class RosRun:
+class RosRun(RunBase):
     """What sim.executor.execute_on drives: tick(v, w) = publish a twist, wait one period."""
 
     def __init__(self, ad: RosAdapter, world: World, spec: RobotSpec, base: RosBase, send_twist, rate_hz: float,
                  stop_event: threading.Event):
-        self.ad, self.world, self.spec, self.robot = ad, world, spec, base
-        self.send_twist, self.period, self.stop_event = send_twist, 1.0 / rate_hz, stop_event
-        self.trajectory: list[tuple] = []
-        self.twists: list[tuple] = []    # (t, v, w) sent, sampled with the pose (the MCAP recording's)
-        self._twist = (0.0, 0.0)
-        self.step_index = 0
-        self.min_clearance = math.inf
+        self.ad, self.send_twist, self.period, self.stop_event = ad, send_twist, 1.0 / rate_hz, stop_event
         self.first_motion_at: float | None = None   # monotonic time of the first non-zero twist
-        self._planner: GridPlanner | None = None
         self._n = 0
-        self._sample()
-
-    @property
-    def planner(self) -> GridPlanner:
-        if self._planner is None:
-            self._planner = GridPlanner(self.world, self.spec.radius)
-        return self._planner
-
-    def _sample(self) -> None:
-        x, y, yaw = self.robot.pose
-        self.trajectory.append((self.robot.time, x, y, yaw, self.step_index))
-        self.twists.append((self.robot.time, *self._twist))
+        super().__init__(world, spec, base)
 
     def tick(self, v: float, w: float) -> None:
         if self.stop_event.is_set() or not self.ad.ok():
@@ -134,13 +115,13 @@ class RosRun:
         if time.monotonic() - self.robot.odom_at > ODOM_STALE_S:
             raise Blocked(f"no odometry for more than {ODOM_STALE_S} s; stopping")
         self.send_twist((v, w))
-        self._twist = (v, w)
+        self.twist = (v, w)
         if self.first_motion_at is None and (v or w):
             self.first_motion_at = time.monotonic()
         self.ad.sleep(self.period)
         self._n += 1
         if self._n % 2 == 0:
-            self._sample()
+            self.sample()
 
     def settle(self) -> None:
         t_end = time.monotonic() + 2.0
@@ -152,6 +133,8 @@ class RosRun:
 
 
 class ExecutorNode:
+    """Runs the plans on /voice_cmd on a robot behind cmd_vel and odometry; reports on a status topic."""
+
     def __init__(self, ad: RosAdapter, world: World | None = None):
         self.ad = ad
         self.world = world or load_world(ad.param("world", None) or None)

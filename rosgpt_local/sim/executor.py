@@ -25,118 +25,174 @@ from __future__ import annotations
 
 import math
 import time
-from functools import lru_cache
+from typing import Any, Protocol
 
 import numpy as np
+from pydantic import ValidationError
 
 from .. import cancel
-
+from ..compiler import compile_ontology
+from ..errors import Blocked, CommandRejected, NoPathError, StepTimeout, WorldError
+from ..ontology import Ontology, Param, load_ontology
 from ..world import World, load_world
 from .plan import check_finite
-from .planner import GridPlanner, NoPathError, _segment_distance
+from .planner import GridPlanner, _segment_distance
 from .report import ExecutionReport, StepResult
 from .robot import RobotSpec, SimRobot
 
-__all__ = ["execute_plan", "execute_on", "validate_command", "Blocked", "StepTimeout", "DEFAULTS", "GOAL_SPEED",
+__all__ = ["execute_plan", "execute_on", "validate_command", "Run", "RunBase", "SimRun", "Blocked", "StepTimeout", "GOAL_SPEED",
            "PLAN_BUDGET_S", "amount_limits"]
 
-# Used when a command leaves a speed null (ROSGPT's GPT outputs often do); a warning says so.
-DEFAULTS = {"linear_speed": 0.5, "angular_velocity": 30.0}
 GOAL_SPEED = 0.5          # m/s cruise speed of go_to_goal
 _SAMPLE_EVERY = 5         # physics steps per trajectory sample (20 Hz)
 PLAN_BUDGET_S = 1800.0    # simulated seconds one plan may take, all its steps together
-
-
-@lru_cache(maxsize=1)
-def amount_limits() -> dict[tuple[str, str], float]:
-    """(action, param) -> the ontology's maximum, for the params that say how much a step does
-    (a length, an angle, a time): the translator clamps to these, the executor refuses above them.
-    Speeds are not here: the robot's own limits clamp them (with a warning)."""
-    from ..ontology import load_ontology
-
-    return {(a.name, p.name): float(p.maximum) for a in load_ontology().actions for p in a.params
-            if p.type == "quantity" and p.maximum is not None and p.dimension in ("length", "angle", "time")}
-
-_SCHEMA = {
-    "move": {"required": {"is_forward"}, "optional": {"linear_speed", "distance", "duration", "unit"},
-             "unit": "meter", "one_of": ("distance", "duration")},
-    "rotate": {"required": {"is_clockwise"}, "optional": {"angular_velocity", "angle", "duration", "unit"},
-               "unit": "degrees", "one_of": ("angle", "duration")},
-    "go_to_goal": {"required": {"location"}, "optional": set(), "unit": None, "one_of": ()},
-}
-
-
-class _Rejected(Exception):
-    pass
+_AMOUNTS = ("length", "angle", "time")   # dimensions that say how much a step does
 
 
 def _wrap(a: float) -> float:
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
-def validate_command(i: int, cmd, world: World) -> dict:
-    """Check one command; return normalised params or raise _Rejected naming command and field."""
+def _ontology(onto: Ontology | None) -> Ontology:
+    return onto if onto is not None else load_ontology()
+
+
+def amount_limits(onto: Ontology | None = None) -> dict[tuple[str, str], float]:
+    """(action, param) -> the ontology's maximum, for the params that say how much a step does
+    (a length, an angle, a time): the translator clamps to these, the executor refuses above them.
+    Speeds are not here: the robot's own limits clamp them (with a warning)."""
+    return {(a.name, p.name): float(p.maximum) for a in _ontology(onto).actions for p in a.params
+            if p.type == "quantity" and p.maximum is not None and p.dimension in _AMOUNTS}
+
+
+def _check_place(where: str, loc, world: World, strict: bool):
+    name = loc.get("value") if isinstance(loc, dict) else loc
+    form = isinstance(loc, dict) and not (set(loc) - {"type", "value"}) and loc.get("type", "str") == "str"
+    if isinstance(loc, dict) and not form or strict and not isinstance(loc, dict):
+        raise CommandRejected(f"{where}: location must be {{'type': 'str', 'value': PLACE}}, got {loc!r}")
+    if not isinstance(name, str):
+        raise CommandRejected(f"{where}: location value must be a place name, got {name!r}")
+    try:
+        return world.resolve(name)
+    except WorldError as e:
+        raise CommandRejected(f"{where}: {e}") from None
+
+
+def _check_number(where: str, p: Param, v, strict: bool) -> None:
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+        raise CommandRejected(f"{where}: {p.name} must be a non-negative number, got {v!r}")
+    if p.maximum is not None and v > p.maximum and (strict or p.dimension in _AMOUNTS):
+        raise CommandRejected(f"{where}: {p.name} {v:g} is above the ontology's maximum {p.maximum:g}")
+    if strict and p.minimum is not None and v < p.minimum:
+        raise CommandRejected(f"{where}: {p.name} {v:g} is below the ontology's minimum {p.minimum:g}")
+
+
+def validate_command(i: int, cmd, world: World, ontology: Ontology | None = None,
+                     strict: bool = False) -> dict:
+    """Check one command against its action in the ontology; return normalised params (with
+    ``place`` resolved in ``world`` and ``_defaulted``, the speeds filled in) or raise
+    CommandRejected naming the command and field.
+
+    The rules are the ontology's (names, types, ranges, one_of, consts), never a table here.
+    Lenient (the default) accepts what ROSGPT's GPT outputs write and a robot can still run
+    safely: a speed null or left out (the ontology's default, with a warning), ``unit`` left
+    out, a place as a bare name or alias, a speed above the ontology's range (the robot's limit
+    clamps it). ``strict``: the command must also be valid in the compiled wire schema.
+    """
+    onto = _ontology(ontology)
     where = f"command {i}"
     if not isinstance(cmd, dict):
-        raise _Rejected(f"{where}: expected an object with 'action' and 'params', got {type(cmd).__name__}")
+        raise CommandRejected(f"{where}: expected an object with 'action' and 'params', got {type(cmd).__name__}")
     extra = set(cmd) - {"action", "params"}
     if extra:
-        raise _Rejected(f"{where}: unknown key(s) {sorted(extra)}; allowed: action, params")
+        raise CommandRejected(f"{where}: unknown key(s) {sorted(extra)}; allowed: action, params")
     action = cmd.get("action")
-    if action not in _SCHEMA:
-        raise _Rejected(f"{where}: unknown action {action!r}; allowed: {', '.join(_SCHEMA)}")
+    if action not in onto.action_names:
+        raise CommandRejected(f"{where}: unknown action {action!r}; allowed: {', '.join(onto.action_names)}")
+    act = onto.action(action)
     where = f"command {i} ({action})"
     params = cmd.get("params")
     if not isinstance(params, dict):
-        raise _Rejected(f"{where}: 'params' must be an object, got {params!r}")
-    sch = _SCHEMA[action]
-    unknown = set(params) - sch["required"] - sch["optional"]
+        raise CommandRejected(f"{where}: 'params' must be an object, got {params!r}")
+    names = [p.name for p in act.params]
+    unknown = set(params) - set(names)
     if unknown:
-        raise _Rejected(f"{where}: unknown param(s) {sorted(unknown)}; allowed: {sorted(sch['required'] | sch['optional'])}")
-    for r in sorted(sch["required"]):
-        if r not in params:
-            raise _Rejected(f"{where}: missing param {r!r}")
-    if sch["unit"] and params.get("unit", sch["unit"]) != sch["unit"]:
-        raise _Rejected(f"{where}: unit {params['unit']!r} is not allowed; allowed: {sch['unit']!r}")
+        raise CommandRejected(f"{where}: unknown param(s) {sorted(unknown)}; allowed: {sorted(names)}")
+    for p in act.params:
+        required = p.type in ("bool", "place") or strict and not p.optional and p.name not in act.one_of
+        if required and p.name not in params:
+            raise CommandRejected(f"{where}: missing param {p.name!r}")
     out = dict(params)
-    for k, v in params.items():
-        if k in ("is_forward", "is_clockwise") and not isinstance(v, bool):
-            raise _Rejected(f"{where}: {k} must be true or false, got {v!r}")
-        if k in ("linear_speed", "angular_velocity", "distance", "angle", "duration") and v is not None:
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
-                raise _Rejected(f"{where}: {k} must be a non-negative number, got {v!r}")
-            limit = amount_limits().get((action, k))
-            if limit is not None and v > limit:
-                raise _Rejected(f"{where}: {k} {v:g} is above the ontology's maximum {limit:g}")
-    if sch["one_of"] and all(params.get(k) is None for k in sch["one_of"]):
-        raise _Rejected(f"{where}: give {sch['one_of'][0]} or {sch['one_of'][1]}")
-    if action == "go_to_goal":
-        loc = params["location"]
-        name = loc.get("value") if isinstance(loc, dict) else loc
-        if isinstance(loc, dict) and (set(loc) - {"type", "value"} or loc.get("type", "str") != "str"):
-            raise _Rejected(f"{where}: location must be {{'type': 'str', 'value': PLACE}}, got {loc!r}")
-        if not isinstance(name, str):
-            raise _Rejected(f"{where}: location value must be a place name, got {name!r}")
-        try:
-            out["place"] = world.resolve(name)
-        except Exception as e:
-            raise _Rejected(f"{where}: {e}") from None
+    defaulted = []
+    for p in act.params:
+        v = params.get(p.name)
+        if p.type == "const":
+            if p.name in params and v != p.value:
+                raise CommandRejected(f"{where}: {p.name} {v!r} is not allowed; allowed: {p.value!r}")
+        elif p.type == "bool":
+            if not isinstance(v, bool):
+                raise CommandRejected(f"{where}: {p.name} must be true or false, got {v!r}")
+        elif p.type == "place":
+            out["place"] = _check_place(where, v, world, strict)
+        elif v is not None:
+            _check_number(where, p, v, strict)
+        elif p.name not in act.one_of and p.default is not None and p.dimension not in _AMOUNTS:
+            out[p.name] = float(p.default)       # a speed left null or out: the ontology's default
+            defaulted.append(p.name)
+    if act.one_of and all(params.get(k) is None for k in act.one_of):
+        raise CommandRejected(f"{where}: give {' or '.join(act.one_of)}")
+    if strict:
+        try:   # the compiled wire model itself, so strict means exactly the published schema
+            compile_ontology(onto).wire_models[action].model_validate(cmd)
+        except ValidationError as e:
+            err = e.errors()[0]
+            loc = ".".join(str(x) for x in err["loc"])
+            raise CommandRejected(f"{where}: {loc}: {err['msg']}") from None
+    out["_defaulted"] = tuple(defaulted)
     return out
 
 
-class _Run:
-    def __init__(self, world: World, spec: RobotSpec, start_pose):
-        self.world, self.spec = world, spec
-        self.robot = SimRobot(world, spec, start_pose)
-        self.trajectory: list[tuple] = []
-        self.twists: list[tuple] = []     # (t, v, w): the commanded twist, sampled with the pose
-        self._twist = (0.0, 0.0)
+class Run(Protocol):
+    """What :func:`execute_on` drives: the simulated robot here (:class:`SimRun`), the ROS
+    executor's cmd_vel/odometry loop there (ros/executor_node.py). :class:`RunBase` gives the
+    bookkeeping; a run adds ``robot`` (``pose``, ``time``, ``touching``, ``stopped``, ``v``,
+    ``w``), ``tick`` and ``settle``."""
+
+    world: World
+    spec: RobotSpec
+    robot: Any
+    trajectory: list[tuple]
+    step_index: int
+    budget_s: float
+    budget_end: float
+
+    @property
+    def planner(self) -> GridPlanner: ...
+
+    def tick(self, v: float, w: float) -> None:
+        """Command the twist (v m/s, w rad/s) for one control period."""
+
+    def settle(self) -> None:
+        """Command zero until the robot stands still (bounded)."""
+
+    def sample(self) -> None:
+        """Record the pose and the commanded twist now."""
+
+
+class RunBase:
+    """The bookkeeping every run shares: trajectory and twist samples, clearance, the planner."""
+
+    def __init__(self, world: World, spec: RobotSpec, robot):
+        self.world, self.spec, self.robot = world, spec, robot
+        self.trajectory: list[tuple] = []   # (t, x, y, yaw, step index)
+        self.twists: list[tuple] = []       # (t, v, w): the commanded twist, sampled with the pose
+        self.twist = (0.0, 0.0)
         self.step_index = 0
-        self._n = 0
+        self.budget_s, self.budget_end = math.inf, math.inf   # execute_on sets the plan's budget
         self.min_clearance = math.inf
         self._walls = np.array(world.walls, dtype=float)
         self._planner: GridPlanner | None = None
-        self._sample()
+        self.sample()
 
     @property
     def planner(self) -> GridPlanner:
@@ -144,21 +200,29 @@ class _Run:
             self._planner = GridPlanner(self.world, self.spec.radius)
         return self._planner
 
-    def _sample(self):
+    def sample(self) -> None:
         x, y, yaw = self.robot.pose
         self.trajectory.append((self.robot.time, x, y, yaw, self.step_index))
-        self.twists.append((self.robot.time, *self._twist))
+        self.twists.append((self.robot.time, *self.twist))
         if len(self._walls):
             w = self._walls
             d = _segment_distance(x, y, w[:, 0], w[:, 1], w[:, 2], w[:, 3]) - self.world.wall_thickness / 2
             self.min_clearance = min(self.min_clearance, float(d.min()) - self.spec.radius)
 
+
+class SimRun(RunBase):
+    """The pymunk robot (robot.py), stepped in simulated time; sampled at 20 Hz."""
+
+    def __init__(self, world: World, spec: RobotSpec, start_pose):
+        self._n = 0
+        super().__init__(world, spec, SimRobot(world, spec, start_pose))
+
     def tick(self, v: float, w: float) -> None:
-        self._twist = (v, w)
+        self.twist = (v, w)
         self.robot.step(v, w)
         self._n += 1
         if self._n % _SAMPLE_EVERY == 0:
-            self._sample()
+            self.sample()
 
     def settle(self) -> None:
         for _ in range(int(2.0 / self.spec.dt)):
@@ -168,24 +232,12 @@ class _Run:
         self.robot.v = self.robot.w = 0.0
 
 
-class _Blocked(Exception):
-    pass
-
-
-class _Timeout(Exception):
-    pass
-
-
-# Public names for other "runs" (the ROS executor raises Blocked when odometry goes stale).
-Blocked, StepTimeout = _Blocked, _Timeout
-
-
 class _Watch:
     """Contact and progress watchdog for one step."""
 
-    def __init__(self, run: _Run, timeout: float):
+    def __init__(self, run: Run, timeout: float):
         self.run, self.timeout = run, timeout
-        self.budget_end = getattr(run, "budget_end", math.inf)   # the plan's budget (execute_on sets it)
+        self.budget_end = run.budget_end   # the plan's budget (execute_on sets it)
         self.deadline = min(run.robot.time + timeout, self.budget_end)
         self.window_start = run.robot.time
         self.window_pose = run.robot.pose
@@ -195,19 +247,19 @@ class _Watch:
         r = self.run.robot
         if r.touching:
             x, y, _ = r.pose
-            raise _Blocked(f"contact with a wall at ({x:.2f}, {y:.2f})")
+            raise Blocked(f"contact with a wall at ({x:.2f}, {y:.2f})")
         if r.time > self.deadline:
             if self.deadline == self.budget_end:
-                raise _Timeout(f"the plan's budget of {getattr(self.run, 'budget_s', PLAN_BUDGET_S):g} s "
+                raise StepTimeout(f"the plan's budget of {self.run.budget_s:g} s "
                                "is spent")
-            raise _Timeout(f"step did not finish within its {self.timeout:.0f} s timeout")
+            raise StepTimeout(f"step did not finish within its {self.timeout:.0f} s timeout")
         if not commanded:
             self.window_start, self.window_pose = r.time, r.pose
         elif r.time - self.window_start >= 1.0:
             x0, y0, a0 = self.window_pose
             x, y, a = r.pose
             if math.hypot(x - x0, y - y0) < 0.005 and abs(_wrap(a - a0)) < math.radians(0.5):
-                raise _Blocked(f"no progress for 1 s at ({x:.2f}, {y:.2f})")
+                raise Blocked(f"no progress for 1 s at ({x:.2f}, {y:.2f})")
             self.window_start, self.window_pose = r.time, r.pose
 
 
@@ -218,15 +270,14 @@ def _clamp(value, limit, name, unit, warnings, label):
     return value
 
 
-def _do_move(run: _Run, p: dict, warnings: list[str], label: str) -> None:
+def _do_move(run: Run, p: dict, warnings: list[str], label: str) -> None:
     s = run.spec
     v = p.get("linear_speed")
-    if v is None:
-        v = DEFAULTS["linear_speed"]
-        warnings.append(f"{label}: linear_speed not given; using {v} m/s")
+    if "linear_speed" in p["_defaulted"]:
+        warnings.append(f"{label}: linear_speed not given; using {v:g} m/s")
     v = _clamp(v, s.max_linear, "linear_speed", "m/s", warnings, label)
     if v <= 0:
-        raise _Blocked("linear_speed is 0: the robot cannot move")
+        raise Blocked("linear_speed is 0: the robot cannot move")
     sign = 1.0 if p["is_forward"] else -1.0
     x0, y0, yaw0 = run.robot.pose
     d, t = p.get("distance"), p.get("duration")
@@ -249,15 +300,14 @@ def _do_move(run: _Run, p: dict, warnings: list[str], label: str) -> None:
             watch.check(True)
 
 
-def _do_rotate(run: _Run, p: dict, warnings: list[str], label: str) -> None:
+def _do_rotate(run: Run, p: dict, warnings: list[str], label: str) -> None:
     s = run.spec
     w = p.get("angular_velocity")
-    if w is None:
-        w = DEFAULTS["angular_velocity"]
-        warnings.append(f"{label}: angular_velocity not given; using {w} deg/s")
+    if "angular_velocity" in p["_defaulted"]:
+        warnings.append(f"{label}: angular_velocity not given; using {w:g} deg/s")
     w = math.radians(_clamp(w, s.max_angular_deg, "angular_velocity", "deg/s", warnings, label))
     if w <= 0:
-        raise _Blocked("angular_velocity is 0: the robot cannot turn")
+        raise Blocked("angular_velocity is 0: the robot cannot turn")
     sign = -1.0 if p["is_clockwise"] else 1.0  # REP 103: clockwise is negative yaw
     angle, t = p.get("angle"), p.get("duration")
     prev = run.robot.pose[2]
@@ -283,14 +333,14 @@ def _do_rotate(run: _Run, p: dict, warnings: list[str], label: str) -> None:
             watch.check(True)
 
 
-def _do_goal(run: _Run, p: dict, warnings: list[str], label: str) -> None:
+def _do_goal(run: Run, p: dict, warnings: list[str], label: str) -> None:
     s = run.spec
     place = p["place"]
     x, y, _ = run.robot.pose
     try:
         path = run.planner.plan((x, y), (place.x, place.y))
     except NoPathError as e:
-        raise _Blocked(f"no path to {place.name}: {e}") from None
+        raise Blocked(f"no path to {place.name}: {e}") from None
     length = sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(path, path[1:]))
     watch = _Watch(run, length / GOAL_SPEED * 2.0 + len(path) * math.pi / s.max_angular + 10.0)
     k_turn = 2.5
@@ -318,22 +368,24 @@ _HANDLERS = {"move": _do_move, "rotate": _do_rotate, "go_to_goal": _do_goal}
 
 def execute_plan(commands, world: World | None = None, spec: RobotSpec | None = None,
                  start_pose: tuple[float, float, float] | None = None,
-                 budget_s: float = PLAN_BUDGET_S) -> ExecutionReport:
-    """Run ``commands`` (a list of ROSGPT commands) and report what happened to each."""
+                 budget_s: float = PLAN_BUDGET_S, ontology: Ontology | None = None,
+                 strict: bool = False) -> ExecutionReport:
+    """Run ``commands`` (a list of ROSGPT commands) and report what happened to each; the
+    commands are checked against ``ontology`` (default ground_robot), leniently unless
+    ``strict`` (:func:`validate_command`)."""
     world = world or load_world()
     spec = spec or RobotSpec()
     t_wall = time.perf_counter()
-    run = _Run(world, spec, start_pose)
-    steps, start, final = execute_on(run, commands, world, budget_s)
+    run = SimRun(world, spec, start_pose)
+    steps, start, final = execute_on(run, commands, world, budget_s, ontology, strict)
     return ExecutionReport(steps, start, final, run.trajectory, world.name, run.robot.time,
                            time.perf_counter() - t_wall, run.robot.contacts, run.min_clearance, run.twists)
 
 
-def execute_on(run, commands, world: World, budget_s: float = PLAN_BUDGET_S) -> tuple[list[StepResult], tuple, tuple]:
-    """Validate, then run each command on ``run`` (the simulated robot here; the ROS executor passes
-    its own run over cmd_vel/odometry with the same attributes: ``spec``, ``robot.pose``,
-    ``robot.time``, ``robot.touching``, ``tick(v, w)``, ``settle()``, ``planner``, ``trajectory``,
-    ``step_index``, ``_sample()``). Returns (steps, start pose, final pose)."""
+def execute_on(run: Run, commands, world: World, budget_s: float = PLAN_BUDGET_S,
+               ontology: Ontology | None = None, strict: bool = False) -> tuple[list[StepResult], tuple, tuple]:
+    """Validate, then run each command on ``run`` (a :class:`Run`: the simulated robot, or the
+    ROS executor's). Returns (steps, start pose, final pose)."""
     start = run.robot.pose
     run.budget_s, run.budget_end = budget_s, run.robot.time + budget_s
     if not isinstance(commands, list):
@@ -344,9 +396,13 @@ def execute_on(run, commands, world: World, budget_s: float = PLAN_BUDGET_S) -> 
     for i, cmd in enumerate(commands, 1):
         action = cmd.get("action") if isinstance(cmd, dict) and isinstance(cmd.get("action"), str) else "?"
         try:
-            checked.append(validate_command(i, cmd, world))
+            params = validate_command(i, cmd, world, ontology, strict)
+            if action not in _HANDLERS:   # valid in its ontology, but this robot has no such motion
+                raise CommandRejected(f"command {i} ({action}): the simulated ground robot cannot run "
+                                      f"{action!r}; it runs {', '.join(_HANDLERS)}")
+            checked.append(params)
             steps.append(StepResult(i, action, "pending", command=cmd))
-        except _Rejected as e:
+        except CommandRejected as e:
             checked.append(None)
             steps.append(StepResult(i, action, "rejected", str(e), command=cmd if isinstance(cmd, dict) else None))
     if any(s.status == "rejected" for s in steps):
@@ -368,13 +424,13 @@ def execute_on(run, commands, world: World, budget_s: float = PLAN_BUDGET_S) -> 
                 _HANDLERS[s.action](run, params, s.warnings, label)
                 run.settle()
                 s.status = "done"
-            except _Blocked as e:
+            except Blocked as e:
                 run.settle()
                 s.status, s.message = "blocked", str(e)
-            except _Timeout as e:
+            except StepTimeout as e:
                 run.settle()
                 s.status, s.message = "timeout", str(e)
-            run._sample()
+            run.sample()
             s.end_pose = run.robot.pose
             s.sim_time = run.robot.time - t0
             seg = run.trajectory[traj0 - 1 if traj0 else 0:]

@@ -37,7 +37,7 @@ command = st.one_of(
 )
 
 
-class Recording(executor._Run):
+class Recording(executor.SimRun):
     """The simulator's own run, recording every twist it is told to send (not just the samples)."""
 
     def __init__(self, *a):

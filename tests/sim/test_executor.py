@@ -126,3 +126,106 @@ def test_timeout_is_reported():
     r = execute_plan([move(1.0), move(1.0)], WORLD, spec=slow, start_pose=FREE)
     assert [s.status for s in r.steps] == ["timeout", "skipped"]
     assert "within its 8 s timeout" in r.steps[0].message  # the step's own timeout, not the progress window
+
+
+# -- the executor's rules are the ontology's (no table of its own) ----------------------------
+
+def _lamp_bot(tmp_path):
+    import yaml
+
+    from rosgpt_local import load_ontology
+
+    d = {"name": "lamp_bot", "description": "a lamp robot",
+         "actions": [{"name": "dim", "description": "dim the light",
+                      "params": [{"name": "seconds", "type": "quantity", "dimension": "time", "default": 1.0,
+                                  "maximum": 60},
+                                 {"name": "on", "type": "bool", "default": True,
+                                  "words": {"true": ["on"], "false": ["off"]}}]}]}
+    (tmp_path / "lamp_bot.yaml").write_text(yaml.safe_dump(d))
+    return load_ontology(tmp_path / "lamp_bot.yaml")
+
+
+def test_a_new_robots_ontology_reaches_the_executor_with_no_code_change(tmp_path):
+    from rosgpt_local.errors import CommandRejected
+    from rosgpt_local.sim.executor import validate_command
+
+    lamp = _lamp_bot(tmp_path)
+    ok = validate_command(1, {"action": "dim", "params": {"seconds": 30, "on": False}}, WORLD, lamp)
+    assert ok["seconds"] == 30 and ok["on"] is False
+    for cmd, msg in [({"action": "dim", "params": {"seconds": 90, "on": True}}, "above the ontology's maximum 60"),
+                     ({"action": "dim", "params": {"seconds": 9}}, "missing param 'on'"),
+                     ({"action": "move", "params": {"is_forward": True, "distance": 1}}, "allowed: dim")]:
+        with pytest.raises(CommandRejected, match=msg):
+            validate_command(1, cmd, WORLD, lamp)
+    # valid in its ontology, but the ground robot's simulator has no such motion: said, nothing moves
+    r = execute_plan([{"action": "dim", "params": {"seconds": 3, "on": True}}], WORLD, ontology=lamp)
+    assert r.steps[0].status == "rejected" and "cannot run 'dim'" in r.steps[0].message
+
+
+def _wire_variants(onto):
+    """Valid commands of every action (the ontology's examples, in ROSGPT's wire form), and for
+    each a set of broken ones: a param missing, an unknown one, a value out of range, a wrong const."""
+    from rosgpt_local.convert import to_wire
+
+    good = []
+    for ex in onto.examples:
+        cmds, _ = to_wire(onto, list(ex.steps))
+        good += cmds
+    assert {c["action"] for c in good} == set(onto.action_names)
+    bad = []
+    for c in good:
+        act = onto.action(c["action"])
+        for p in act.params:
+            if p.name in c["params"]:
+                q = {**c["params"]}
+                del q[p.name]
+                bad.append({"action": c["action"], "params": q})
+            if p.type == "quantity" and p.maximum is not None:
+                bad.append({"action": c["action"], "params": {**c["params"], p.name: p.maximum * 2 + 1}})
+            if p.type == "const":
+                bad.append({"action": c["action"], "params": {**c["params"], p.name: "furlong"}})
+        bad.append({"action": c["action"], "params": {**c["params"], "colour": "red"}})
+    return good, bad
+
+
+def test_strict_executor_and_wire_schema_agree_on_every_action():
+    """Every command of the shipped ontology that the wire schema accepts, the strict executor
+    accepts, and every one the wire schema refuses, it refuses (the lenient one may accept a
+    missing speed or unit: tested below)."""
+    import pydantic
+
+    from rosgpt_local import compile_ontology, load_ontology
+    from rosgpt_local.errors import CommandRejected
+    from rosgpt_local.sim.executor import validate_command
+
+    onto = load_ontology()
+    wire = compile_ontology(onto).wire_models
+    good, bad = _wire_variants(onto)
+    for c in good + bad:
+        try:
+            wire[c["action"]].model_validate(c)
+            schema_ok = True
+        except pydantic.ValidationError:
+            schema_ok = False
+        try:
+            validate_command(1, c, WORLD, onto, strict=True)
+            executor_ok = True
+        except CommandRejected:
+            executor_ok = False
+        assert schema_ok == executor_ok, c
+    assert len(bad) > 20
+
+
+def test_lenient_accepts_what_gpt_writes_and_strict_does_not():
+    from rosgpt_local.errors import CommandRejected
+    from rosgpt_local.sim.executor import validate_command
+
+    gpt = {"action": "move", "params": {"linear_speed": None, "distance": 1, "is_forward": True}}
+    p = validate_command(1, gpt, WORLD)
+    assert p["linear_speed"] == 0.5 and p["_defaulted"] == ("linear_speed",)
+    with pytest.raises(CommandRejected):
+        validate_command(1, gpt, WORLD, strict=True)
+    bare = {"action": "go_to_goal", "params": {"location": "kitchen"}}
+    assert validate_command(1, bare, WORLD)["place"].name == "kitchen"
+    with pytest.raises(CommandRejected, match="location must be"):
+        validate_command(1, bare, WORLD, strict=True)
