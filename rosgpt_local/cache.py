@@ -17,6 +17,7 @@ __all__ = ["cache_dir", "key"]
 
 
 def cache_dir(kind: str) -> Path | None:
+    """The cache folder for ``kind`` (created), or None: caching off (ROSGPT_LOCAL_CACHE) or unwritable."""
     root = os.environ.get("ROSGPT_LOCAL_CACHE", "")
     if root.lower() in ("off", "0", "no", "false"):
         return None
@@ -30,6 +31,7 @@ def cache_dir(kind: str) -> Path | None:
 
 
 def key(*parts: object) -> str:
+    """A stable hex key for ``parts`` (sha256 of their text): a cache entry's name."""
     h = hashlib.sha256()
     for p in parts:
         h.update(str(p).encode("utf-8", "surrogatepass"))

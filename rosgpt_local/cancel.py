@@ -36,6 +36,7 @@ def scope(event: threading.Event):
 
 
 def check() -> None:
+    """Raise Cancelled if the current thread's job was cancelled; call at safe points."""
     event = getattr(_local, "event", None)
     if event is not None and event.is_set():
         raise Cancelled("stopped: the request timed out or its client went away")

@@ -22,7 +22,9 @@ import os
 import sys
 from pathlib import Path
 
-from .errors import InputError, ModelError, ModelNotFoundError, OntologyError, PlanError, RosgptLocalError, WorldError
+from . import __version__
+from .errors import (InputError, MissingExtraError, ModelError, ModelNotFoundError, OntologyError, PlanError,
+                     RosgptLocalError, WorldError)
 
 __all__ = ["main"]
 
@@ -37,6 +39,7 @@ class _Parser(argparse.ArgumentParser):
 def _parser() -> argparse.ArgumentParser:
     p = _Parser(prog="rosgpt-local", description="Offline, ontology-constrained natural language -> ROSGPT robot commands.")
     p.add_argument("--debug", action="store_true", help="show the traceback of an unexpected error")
+    p.add_argument("--version", action="version", version=f"rosgpt-local {__version__}")
     sub = p.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
 
     def model_opts(sp):
@@ -65,7 +68,7 @@ def _parser() -> argparse.ArgumentParser:
     model_opts(t)
 
     c = sub.add_parser("compile", help="ontology -> checked-in JSON schemas")
-    c.add_argument("file", type=Path)
+    c.add_argument("file", help="ontology file, or the name of a packaged one (ground_robot)")
     c.add_argument("--check", action="store_true", help="only report whether the checked-in schemas are stale (exit 1)")
 
     e = sub.add_parser("execute", help="run a command list on the simulated robot")
@@ -76,6 +79,9 @@ def _parser() -> argparse.ArgumentParser:
     e.add_argument("--mcap", type=Path, default=None,
                        help="record the run (pose, twists, plan, step results, the house) as MCAP for Foxglove")
     e.add_argument("--json", action="store_true", help="print the execution report as JSON")
+    e.add_argument("--ontology", default=None, help="ontology the commands are checked against (default ground_robot)")
+    e.add_argument("--strict", action="store_true",
+                   help="refuse what the wire schema refuses (default: accept null speeds, bare place names)")
 
     r = sub.add_parser("run", help="translate TEXT and execute it on the simulated robot")
     r.add_argument("text")
@@ -239,13 +245,17 @@ def _open_output(path: Path):
 
 def _cmd_compile(args) -> int:
     from .compiler import compile_file, stale_schemas
+    from .ontology import ontology_path
 
+    file = ontology_path(args.file)
     if args.check:
-        stale = stale_schemas(args.file)
+        stale = stale_schemas(file)
         for s in stale:
             print(f"stale: {s}")
+        if not stale:
+            print(f"up to date: {file}")
         return 1 if stale else 0
-    for path in compile_file(args.file):
+    for path in compile_file(file):
         print(f"wrote {path}")
     return 0
 
@@ -254,10 +264,9 @@ def _open_mcap(args):
     """--mcap, opened before the model loads or the robot moves (a bad path is exit 2 at once)."""
     if not getattr(args, "mcap", None):
         return None
-    import importlib.util
+    from .extras import require
 
-    if importlib.util.find_spec("mcap") is None:
-        raise InputError("--mcap needs the mcap package: pip install 'rosgpt_local[mcap]'")
+    require("mcap", "--mcap")
     if args.mcap.is_dir():
         raise InputError(f"--mcap {str(args.mcap)!r} is a directory; give a file path")
     try:
@@ -270,8 +279,11 @@ def _execute_and_report(commands, args, mcap=None, text=None) -> int:
     from .sim.executor import execute_plan
     from .world import load_world
 
+    from .ontology import load_ontology
+
     world = load_world(args.world)
-    report = execute_plan(commands, world)
+    onto = load_ontology(args.ontology)
+    report = execute_plan(commands, world, ontology=onto, strict=getattr(args, "strict", False))
     if mcap is not None:
         from .sim.mcap_record import write_mcap
 
@@ -334,13 +346,14 @@ def _cmd_serve(args) -> int:
     import ipaddress
     import logging
 
-    try:
-        import uvicorn
+    from .extras import EXTRAS, require
 
-        from .server import ServerConfig, create_app
-        from .server.app import check_origin
-    except ImportError as e:
-        raise InputError(f"serve needs the server extra: pip install -e '.[server]' ({e})") from e
+    for module in EXTRAS["server"]:
+        require(module, "serve")
+    import uvicorn
+
+    from .server import ServerConfig, create_app
+    from .server.app import check_origin
     if not 0 < args.port < 65536:
         raise InputError(f"--port must be 1-65535, got {args.port}")
     if args.max_pending < 1 or args.timeout <= 0:
@@ -388,6 +401,7 @@ def _cmd_ros(args) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """The ``rosgpt-local`` command line; returns the exit code (README "Exit codes")."""
     args = _parser().parse_args(argv)
     try:
         return {"translate": _cmd_translate, "compile": _cmd_compile, "execute": _cmd_execute, "run": _cmd_run,
@@ -396,7 +410,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"rosgpt-local: error: {e}", file=sys.stderr)
         # Bad input of any kind (text, files, model name) is a usage error; a model that fails
         # while running is not.
-        usage = (InputError, PlanError, OntologyError, WorldError, ModelNotFoundError)
+        usage = (InputError, PlanError, OntologyError, WorldError, ModelNotFoundError, MissingExtraError)
         return 2 if isinstance(e, usage) else 1
     except KeyboardInterrupt:
         return 130

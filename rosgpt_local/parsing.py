@@ -42,6 +42,7 @@ def _first_json(text: str):
 
 
 def parse_reply(raw: str, compiled) -> ParsedReply:
+    """Read a model reply against the compiled ontology: its status, steps and error."""
     try:
         value = _first_json(raw)
     except ValueError as e:

@@ -28,6 +28,7 @@ def _param_line(p, onto: Ontology) -> str:
 
 
 def system_prompt(onto: Ontology) -> str:
+    """The system prompt for ontology ``onto``: its actions, parameters and places."""
     lines = [
         f"You translate a command for {onto.description or 'a robot'} into a JSON list of steps.",
         "The robot can only do these actions:",

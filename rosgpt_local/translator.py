@@ -22,16 +22,21 @@ from . import cancel
 from .clauses import is_grounded, split_clauses, text_quantities
 from .compiler import compile_ontology
 from .convert import to_wire
-from .errors import InputError, ModelError
+from .errors import InputError, ModelError, TextTooLong
 from .ontology import Ontology, load_ontology
 from .parsing import STATUSES, parse_reply
 from .prompt import PROMPT_STYLES, build_messages, render_steps
 from .registry import resolve_model
 
-__all__ = ["Translator", "Translation", "MODES", "MAX_TEXT_CHARS"]
+__all__ = ["Translator", "Translation", "MODES", "MAX_TEXT_CHARS", "REPLY_FIELDS", "BATCH_FIELDS", "check_text"]
 
 MODES = ("constrained", "free")
 MAX_TEXT_CHARS = 1000  # longer texts are refused: a spoken command is a sentence or three
+# What each surface sends of a Translation (Translation.reply): /api/translate everything a
+# client can use, the others a subset.
+REPLY_FIELDS = ("text", "mode", "commands", "valid", "status", "error", "latency_ms", "output_tokens", "raw",
+                "warnings")
+BATCH_FIELDS = ("text", "commands", "valid", "error", "latency_ms")
 
 
 @dataclass
@@ -55,20 +60,28 @@ class Translation:
     def to_dict(self) -> dict:
         return asdict(self)
 
+    def reply(self, fields: tuple[str, ...] = REPLY_FIELDS) -> dict:
+        """The JSON a client receives, for every surface (HTTP routes, ROS status, --batch):
+        ``fields`` of this record, in that order, the latency rounded to 0.1 ms."""
+        out = {k: getattr(self, k) for k in fields}
+        if "latency_ms" in out:
+            out["latency_ms"] = round(self.latency_ms, 1)
+        return out
+
     def batch_record(self) -> dict:
         """The --batch JSONL record."""
-        return {"text": self.text, "commands": self.commands, "valid": self.valid, "error": self.error,
-                "latency_ms": round(self.latency_ms, 1)}
+        return self.reply(BATCH_FIELDS)
 
 
 def check_text(text) -> str:
+    """The text as the translator takes it (stripped); InputError (TextTooLong) if unusable."""
     if not isinstance(text, str):
         raise InputError(f"text must be a string, got {type(text).__name__}")
     stripped = text.strip()
     if not stripped:
         raise InputError("text is empty; give a robot command such as 'move forward 1 meter'")
     if len(text) > MAX_TEXT_CHARS:   # as given, spaces included: what a client's schema can check
-        raise InputError(f"text is {len(text)} characters; the limit is {MAX_TEXT_CHARS}")
+        raise TextTooLong(f"text is {len(text)} characters; the limit is {MAX_TEXT_CHARS}")
     # A lone surrogate (JSON "\ud800", or undecodable bytes in argv) is no character: the
     # tokenizer cannot encode it, so say where it is instead of failing inside the model.
     at = next((i for i, c in enumerate(stripped) if 0xD800 <= ord(c) <= 0xDFFF), None)

@@ -32,6 +32,7 @@ DEFAULT_ENGINE = "fast"
 
 
 def check_engine(engine: str | None) -> str:
+    """The engine name to use (``engine`` or the default); an unknown one is an InputError."""
     from ..errors import InputError
 
     engine = engine or DEFAULT_ENGINE

@@ -16,6 +16,7 @@ import os
 import time
 
 from ..errors import ModelError, ModelNotFoundError
+from ..extras import require
 from ..registry import ModelSpec
 from .generation import Generation
 
@@ -26,12 +27,8 @@ class LlamaCppBackend:
     """One llama.cpp context. Not thread-safe: serialise calls."""
 
     def __init__(self, spec: ModelSpec, threads: int | None = None, n_ctx: int = 4096):
-        try:
-            from llama_cpp import Llama
-        except ImportError as e:
-            raise ModelNotFoundError(
-                "the llama.cpp backend needs llama-cpp-python (pip install llama-cpp-python; "
-                f"build flags in DEVELOPERS.md): {e}") from e
+        # the llamacpp extra; its build flags for this CPU are in DEVELOPERS.md
+        Llama = require("llama_cpp", "the llama.cpp backend").Llama
         if not spec.gguf_file:
             raise ModelNotFoundError(f"the llama.cpp backend needs a GGUF file; model {spec.name!r} is "
                                      f"a {spec.origin} model at {spec.path}")

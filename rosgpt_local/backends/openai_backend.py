@@ -51,6 +51,8 @@ class RemoteSpec:
 
 
 class OpenAIBackend:
+    """A backend that asks an OpenAI-compatible server, sending our prompt and the decode schema."""
+
     def __init__(self, base_url: str, api_model: str | None = None, *, api_key: str | None = None,
                  timeout_s: float = 30.0, retries: int = 3, backoff_s: float = 0.5, max_new_tokens: int = 192):
         if not base_url.startswith(("http://", "https://")):

@@ -21,6 +21,7 @@ _LOCK = threading.Lock()
 
 
 def grammar_regex(schema_json: str, whitespace_pattern: str = "") -> str:
+    """The regular expression outlines-core compiles from a JSON Schema (the decode grammar)."""
     from outlines_core.json_schema import build_regex_from_schema
 
     return build_regex_from_schema(schema_json, whitespace_pattern)

@@ -53,10 +53,12 @@ class RosAdapter(Protocol):
 
 
 def yaw_from_quaternion(x: float, y: float, z: float, w: float) -> float:
+    """The yaw (radians) of a quaternion, as REP 103 measures it."""
     return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
 
 
 def quaternion_from_yaw(yaw: float) -> tuple[float, float, float, float]:
+    """The quaternion (x, y, z, w) of a rotation by ``yaw`` about z."""
     return (0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))
 
 
@@ -71,6 +73,7 @@ def fill_odometry(m, value: Odom) -> None:
 
 
 def odom_from_msg(m, stamp: float) -> Odom:
+    """An Odom from a nav_msgs/Odometry message stamped ``stamp`` seconds."""
     p, o = m.pose.pose.position, m.pose.pose.orientation
     return Odom(p.x, p.y, yaw_from_quaternion(o.x, o.y, o.z, o.w), m.twist.twist.linear.x, m.twist.twist.angular.z, stamp)
 

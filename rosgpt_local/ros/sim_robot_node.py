@@ -21,6 +21,8 @@ __all__ = ["SimRobotNode"]
 
 
 class SimRobotNode:
+    """Our pymunk robot as a ROS base: cmd_vel in, odometry out."""
+
     def __init__(self, ad: RosAdapter):
         self.ad = ad
         self.world = load_world(ad.param("world", None) or None)

@@ -26,6 +26,8 @@ def _bool(v) -> bool:
 
 
 class TranslatorNode:
+    """Translates texts on a topic (and the REST API) and publishes ROSGPT's envelope on /voice_cmd."""
+
     def __init__(self, ad: RosAdapter):
         self.ad = ad
         self.cfg = ServerConfig(model=ad.param("model", "") or None, ontology=ad.param("ontology", "") or None,
@@ -57,8 +59,7 @@ class TranslatorNode:
 
     def publish_translation(self, t) -> None:
         self._voice(json.dumps(envelope(self.worker.obj.ontology, t.commands, t.error), allow_nan=False))
-        self._status(json.dumps({"text": t.text, "commands": t.commands, "latency_ms": round(t.latency_ms, 1),
-                                 "warnings": t.warnings}))
+        self._status(json.dumps(t.reply(("text", "commands", "latency_ms", "warnings")), allow_nan=False))
 
     def on_text(self, text: str) -> None:
         try:

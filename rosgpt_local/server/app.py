@@ -35,15 +35,16 @@ from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import FileResponse, JSONResponse
 from fastapi.staticfiles import StaticFiles
-from starlette.exceptions import HTTPException as StarletteHTTPException
 from pydantic import BaseModel, ConfigDict, Field
+from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from ..errors import Cancelled, InputError, ModelError, RosgptLocalError
+from .. import __version__
+from ..errors import Busy, Cancelled, ClientGone, InputError, ModelError, NotReady, RosgptLocalError, TimedOut
 from ..translator import MAX_TEXT_CHARS, MODES, check_text
 from ..wire import envelope
-from .http import ErrorBody, HTTPError, error_body
+from .http import ErrorBody, HTTPError, error_body, status_of
 from .openai_api import add_openai_routes
-from .worker import Busy, ClientGone, ModelWorker, NotReady, TimedOut
+from .worker import ModelWorker
 
 __all__ = ["create_app", "make_loader", "check_origin", "ServerConfig", "MAX_BODY_BYTES", "MAX_PLAN_COMMANDS"]
 
@@ -131,12 +132,11 @@ class ExecuteRequest(BaseModel):
 
 
 def _check_text(text: Any, field: str) -> str:
-    """translator.check_text's rules (one place), as HTTP: 413 for a text over the limit, else 422."""
+    """translator.check_text's rules, as HTTP (TextTooLong is 413, the rest 422: STATUS_OF)."""
     try:
         return check_text(text)
     except InputError as e:
-        too_long = isinstance(text, str) and len(text) > MAX_TEXT_CHARS
-        raise HTTPError(413 if too_long else 422, f"field {field!r}: {e}", param=field) from None
+        raise HTTPError(status_of(e), f"field {field!r}: {e}", param=field) from None
 
 
 def _check_mode(mode: Any, default: str) -> str:
@@ -245,7 +245,7 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         if own_worker:
             worker.shutdown()
 
-    app = FastAPI(title="rosgpt_local", version="0.1.0", lifespan=lifespan,
+    app = FastAPI(title="rosgpt_local", version=__version__, lifespan=lifespan,
                   description="Offline, ontology-constrained natural language -> ROSGPT robot commands. "
                               "ROSGPT-compatible POST /rosgpt plus a JSON API and a web page.")
     app.state.worker = worker
@@ -290,20 +290,28 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         request times out or the client disconnects (worker.py, cancel.py)."""
         try:
             return await worker.run(fn, *args, disconnected=request.is_disconnected)
-        except NotReady as e:
+        except HTTPError:
+            raise
+        except RosgptLocalError as e:
+            raise _as_http(request, e) from None
+
+    def _as_http(request: Request, e: RosgptLocalError) -> HTTPError:
+        """The HTTPError for an exception of the work: its status from STATUS_OF, a message and
+        Retry-After that say what to do."""
+        detail, headers = str(e), {}
+        if isinstance(e, NotReady):
             detail = f"the model failed to load: {e}" if worker.state == "failed" else "the model is still loading"
-            raise HTTPError(503, detail, {"Retry-After": "5"}) from None
-        except Busy as e:
-            raise HTTPError(503, f"busy: {e}; retry later", {"Retry-After": str(worker.retry_after())}) from None
-        except TimedOut as e:
-            raise HTTPError(504, f"timed out: {e}; the work was stopped") from None
-        except ClientGone:
+            headers = {"Retry-After": "5"}
+        elif isinstance(e, Busy):
+            detail, headers = f"busy: {e}; retry later", {"Retry-After": str(worker.retry_after())}
+        elif isinstance(e, TimedOut):
+            detail = f"timed out: {e}; the work was stopped"
+        elif isinstance(e, ClientGone):
             log.info("client left %s before its result; the work was stopped", request.url.path)
-            raise HTTPError(499, "client closed the request") from None
-        except InputError as e:
-            raise HTTPError(422, str(e)) from None
-        except ModelError as e:
-            raise HTTPError(503, f"the model failed on this request: {e}", {"Retry-After": "1"}) from None
+            detail = "client closed the request"
+        elif isinstance(e, ModelError):
+            detail, headers = f"the model failed on this request: {e}", {"Retry-After": "1"}
+        return HTTPError(status_of(e), detail, headers)
 
     def _translate(tr, text, mode):
         return tr.translate(text, mode=mode)
@@ -353,8 +361,8 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         t = await on_model(request, _translate, text, cfg.mode)
         if cfg.on_rosgpt is not None and t.valid:
             cfg.on_rosgpt(t)
-        return {**envelope(worker.obj.ontology, t.commands, t.error), "commands": t.commands, "valid": t.valid, "status": t.status, "error": t.error,
-                "latency_ms": round(t.latency_ms, 1), "warnings": t.warnings}
+        return {**envelope(worker.obj.ontology, t.commands, t.error),
+                **t.reply(("commands", "valid", "status", "error", "latency_ms", "warnings"))}
 
     @app.post("/api/translate", summary="text -> command list, validity, latency",
               responses=_errors(400, 413, 422, 503, 504))
@@ -362,9 +370,7 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         text = _check_text(req.text, "text")
         mode = _check_mode(req.mode, cfg.mode)
         t = await on_model(request, _translate, text, mode)
-        return {"text": t.text, "mode": t.mode, "commands": t.commands, "valid": t.valid, "status": t.status,
-                "error": t.error, "latency_ms": round(t.latency_ms, 1), "output_tokens": t.output_tokens,
-                "raw": t.raw, "warnings": t.warnings}
+        return t.reply()
 
     @app.post("/api/execute", summary="run commands (or a text, translated first) on the simulated robot",
               responses=_errors(400, 413, 422, 503, 504))
@@ -381,8 +387,7 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         if req.text is not None:
             text = _check_text(req.text, "text")
             t = await on_model(request, _translate, text, mode)
-            translation = {"text": t.text, "commands": t.commands, "valid": t.valid, "status": t.status,
-                           "latency_ms": round(t.latency_ms, 1), "warnings": t.warnings}
+            translation = t.reply(("text", "commands", "valid", "status", "latency_ms", "warnings"))
             if not t.valid:
                 return {"translation": translation, "report": None}
             commands = t.commands

@@ -9,12 +9,33 @@ from __future__ import annotations
 
 from pydantic import BaseModel, Field
 
-__all__ = ["HTTPError", "ErrorBody", "OpenAIErrorBody", "error_body", "OPENAI_PREFIX"]
+from ..errors import (Busy, Cancelled, ClientGone, InputError, ModelError, NotReady, PlanError,
+                      RosgptLocalError, TextTooLong, TimedOut)
+
+__all__ = ["HTTPError", "ErrorBody", "OpenAIErrorBody", "error_body", "OPENAI_PREFIX", "STATUS_OF", "status_of"]
 
 OPENAI_PREFIX = "/v1/"
 
+# The package's own exceptions as HTTP statuses: one table for every route, most specific first.
+STATUS_OF: tuple[tuple[type[RosgptLocalError], int], ...] = (
+    (TextTooLong, 413),
+    (InputError, 422),
+    (PlanError, 422),
+    (NotReady, 503),
+    (Busy, 503),
+    (TimedOut, 504),
+    (Cancelled, 504),      # stopped because its request timed out (or its client left: 499 first)
+    (ClientGone, 499),     # nginx's "client closed request": logged, nobody reads the body
+    (ModelError, 503),
+)
 
-class HTTPError(Exception):
+
+def status_of(e: RosgptLocalError) -> int:
+    """The HTTP status of one of the package's exceptions (500 for one the table lacks: a bug)."""
+    return next((status for cls, status in STATUS_OF if isinstance(e, cls)), 500)
+
+
+class HTTPError(RosgptLocalError):
     """Answer ``status`` with ``detail``; ``param`` names the request field (OpenAI's ``param``)."""
 
     def __init__(self, status: int, detail: str, headers: dict | None = None, param: str | None = None):
@@ -43,6 +64,7 @@ class OpenAIErrorBody(BaseModel):
 
 
 def error_body(path: str, status: int, message: str, param: str | None = None) -> dict:
+    """The JSON error body for ``path``: ``{detail}``, or OpenAI's shape under /v1/."""
     if not path.startswith(OPENAI_PREFIX):
         return {"detail": message}
     kind = "invalid_request_error" if status < 500 else "server_error"

@@ -192,7 +192,7 @@ def add_openai_routes(app: FastAPI, ready, on_model, check_text) -> None:
         usage = {"prompt_tokens": t.prompt_tokens, "completion_tokens": t.output_tokens,
                  "total_tokens": t.prompt_tokens + t.output_tokens}
         head = {"id": f"chatcmpl-{uuid.uuid4().hex}", "created": int(time.time()), "model": tr.backend.spec.name}
-        extra = {"rosgpt_local": {"warnings": t.warnings, "latency_ms": round(t.latency_ms, 1)}}
+        extra = {"rosgpt_local": t.reply(("warnings", "latency_ms"))}
         if not req.stream:
             return {**head, "object": "chat.completion",
                     "choices": [{"index": 0, "message": {"role": "assistant", "content": content, "refusal": None},

@@ -23,30 +23,16 @@ from concurrent.futures import Future, ThreadPoolExecutor
 from typing import Awaitable, Callable
 
 from .. import cancel
-from ..errors import Cancelled
+from ..errors import Busy, Cancelled, ClientGone, NotReady, TimedOut
 
 __all__ = ["ModelWorker", "NotReady", "Busy", "TimedOut", "ClientGone", "STATES"]
 
 STATES = ("loading", "ready", "failed")
 
 
-class NotReady(Exception):
-    """The model is still loading, or failed to load."""
-
-
-class Busy(Exception):
-    """The queue is full."""
-
-
-class TimedOut(Exception):
-    """The request waited or ran longer than the timeout."""
-
-
-class ClientGone(Exception):
-    """The client disconnected before its result was ready."""
-
-
 class ModelWorker:
+    """One model, one thread: loads in the background, queues requests, bounds and cancels them."""
+
     def __init__(self, load: Callable[[], object], *, max_pending: int = 8, timeout_s: float = 60.0):
         if max_pending < 1:
             raise ValueError(f"max_pending must be >= 1, got {max_pending}")

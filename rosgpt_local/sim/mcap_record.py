@@ -25,7 +25,7 @@ from __future__ import annotations
 import json
 from typing import IO
 
-from ..errors import InputError
+from ..extras import require
 from ..ros.adapter import quaternion_from_yaw
 from ..world import World
 from .report import ExecutionReport
@@ -103,10 +103,7 @@ def _scene(world: World) -> dict:
 def write_mcap(out: str | IO[bytes], world: World, report: ExecutionReport, commands: list | None = None,
                text: str | None = None) -> None:
     """Write the run to ``out`` (a path or a binary file, which is closed). Needs the ``mcap`` extra."""
-    try:
-        from mcap.writer import Writer
-    except ImportError:
-        raise InputError("--mcap needs the mcap package: pip install 'rosgpt_local[mcap]'") from None
+    Writer = require("mcap.writer", "--mcap").Writer
     f = open(out, "wb") if isinstance(out, str) else out
     try:
         w = Writer(f)

@@ -76,6 +76,7 @@ def _loads(text: str, path: Path, what: str = ""):
 
 
 def load_plan(path: str | Path) -> list:
+    """Read a plan file (a command list, one command or ROSGPT's envelope); PlanError if it is not one."""
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")

@@ -14,13 +14,10 @@ import math
 import numpy as np
 from matplotlib.path import Path as MplPath
 
+from ..errors import NoPathError
 from ..world import World
 
 __all__ = ["GridPlanner", "NoPathError"]
-
-
-class NoPathError(Exception):
-    pass
 
 
 def _segment_distance(px, py, x1, y1, x2, y2):
@@ -31,6 +28,8 @@ def _segment_distance(px, py, x1, y1, x2, y2):
 
 
 class GridPlanner:
+    """A* on an occupancy grid of the world, walls inflated by the robot's radius."""
+
     def __init__(self, world: World, radius: float, resolution: float = 0.05, margin: float = 0.08):
         self.world, self.res = world, resolution
         x0, y0, x1, y1 = world.bounds

@@ -36,6 +36,7 @@ def _draw_world(ax, world: World):
 
 
 def draw(ax, world: World, report: ExecutionReport, upto: int | None = None, radius: float = 0.2):
+    """Draw the world and the trajectory (up to sample ``upto``) on matplotlib axes ``ax``."""
     _draw_world(ax, world)
     traj = report.trajectory[: upto if upto is not None else len(report.trajectory)]
     cmap = plt.get_cmap("tab10")
@@ -60,6 +61,7 @@ def draw(ax, world: World, report: ExecutionReport, upto: int | None = None, rad
 
 
 def render_png(world: World, report: ExecutionReport, path: str | Path, radius: float = 0.2) -> Path:
+    """Draw the world and the run's trajectory, coloured by step, into a PNG at ``path``."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig, ax = plt.subplots(figsize=(9, 7), dpi=110)

@@ -43,6 +43,8 @@ class RobotSpec:
 
 
 class SimRobot:
+    """The differential-drive robot in pymunk: twists in, pose and contacts out, on a fixed step."""
+
     def __init__(self, world: World, spec: RobotSpec | None = None, pose: tuple[float, float, float] | None = None):
         self.world, self.spec = world, spec or RobotSpec()
         self.space = pymunk.Space()

@@ -55,6 +55,7 @@ def add_lora(model: nn.Module, r: int, alpha: float, targets=DEFAULT_TARGETS) ->
 
 
 def adapter_tensors(wrapped: dict[str, LoRALinear], dtype=torch.float16) -> dict[str, torch.Tensor]:
+    """The LoRA factors of ``wrapped`` as named tensors (peft's key names), ready for safetensors."""
     out = {}
     for name, m in wrapped.items():
         out[f"{_PREFIX}{name}.lora_A.weight"] = m.lora_A.detach().to(dtype).contiguous()
@@ -73,6 +74,7 @@ def save_adapter(wrapped: dict[str, LoRALinear], path: Path, r: int, alpha: floa
 
 
 def sha256_file(path: Path) -> str:
+    """The sha256 of a file, read in 1 MiB blocks."""
     h = hashlib.sha256()
     with open(path, "rb") as f:
         for block in iter(lambda: f.read(1 << 20), b""):
