@@ -69,7 +69,7 @@ def exact_match(pred, row, world=None, skip=frozenset()) -> bool:
         return False
     pred = _canon(pred, world)
     for gold in [row["gold"], *row.get("also_accept", [])]:
-        if len(pred) == len(gold) and all(_cmd_match(p, g, skip) for p, g in zip(pred, gold)):
+        if len(pred) == len(gold) and all(_cmd_match(p, g, skip) for p, g in zip(pred, gold, strict=True)):
             return True
     return False
 

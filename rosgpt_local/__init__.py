@@ -8,22 +8,52 @@ from importlib.metadata import PackageNotFoundError as _PackageNotFoundError
 from importlib.metadata import version as _version
 
 from .compiler import CompiledOntology, compile_file, compile_ontology
-from .errors import (Cancelled, CommandRejected, InputError, MissingExtraError, ModelError, ModelNotFoundError,
-                     OntologyError, PlanError, RosgptLocalError, StepError, TextTooLong, WorldError)
+from .errors import (
+    Cancelled,
+    CommandRejected,
+    InputError,
+    MissingExtraError,
+    ModelError,
+    ModelNotFoundError,
+    OntologyError,
+    PlanError,
+    RosgptLocalError,
+    StepError,
+    TextTooLong,
+    WorldError,
+)
 from .ontology import Ontology, load_ontology
 from .translator import MODES, Translation, Translator
 from .world import Place, World, load_world
 
 __all__ = [
-    "Translator", "Translation", "MODES",
-    "Ontology", "load_ontology", "CompiledOntology", "compile_ontology", "compile_file",
-    "World", "Place", "load_world",
-    "RosgptLocalError", "OntologyError", "WorldError", "ModelError", "ModelNotFoundError",
-    "InputError", "TextTooLong", "MissingExtraError", "PlanError", "CommandRejected", "StepError", "Cancelled",
+    "Translator",
+    "Translation",
+    "MODES",
+    "Ontology",
+    "load_ontology",
+    "CompiledOntology",
+    "compile_ontology",
+    "compile_file",
+    "World",
+    "Place",
+    "load_world",
+    "RosgptLocalError",
+    "OntologyError",
+    "WorldError",
+    "ModelError",
+    "ModelNotFoundError",
+    "InputError",
+    "TextTooLong",
+    "MissingExtraError",
+    "PlanError",
+    "CommandRejected",
+    "StepError",
+    "Cancelled",
     "__version__",
 ]
 
-try:    # one version: pyproject.toml's, read from the installed package's metadata
+try:  # one version: pyproject.toml's, read from the installed package's metadata
     __version__ = _version("rosgpt_local")
-except _PackageNotFoundError:    # a source tree on sys.path that was never installed
+except _PackageNotFoundError:  # a source tree on sys.path that was never installed
     __version__ = "0+unknown"

@@ -23,8 +23,16 @@ import sys
 from pathlib import Path
 
 from . import __version__
-from .errors import (InputError, MissingExtraError, ModelError, ModelNotFoundError, OntologyError, PlanError,
-                     RosgptLocalError, WorldError)
+from .errors import (
+    InputError,
+    MissingExtraError,
+    ModelError,
+    ModelNotFoundError,
+    OntologyError,
+    PlanError,
+    RosgptLocalError,
+    WorldError,
+)
 
 __all__ = ["main"]
 
@@ -37,27 +45,44 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="rosgpt-local", description="Offline, ontology-constrained natural language -> ROSGPT robot commands.")
+    p = _Parser(
+        prog="rosgpt-local", description="Offline, ontology-constrained natural language -> ROSGPT robot commands."
+    )
     p.add_argument("--debug", action="store_true", help="show the traceback of an unexpected error")
     p.add_argument("--version", action="version", version=f"rosgpt-local {__version__}")
     sub = p.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
 
     def model_opts(sp):
-        sp.add_argument("--model", default=None, help="registry name (default smollm2-135m-rosgpt, the tuned model; smollm2-135m-instruct is the base), model dir, .gguf file or hub id")
-        sp.add_argument("--ontology", default=None, help="ontology file (default grammars/ground_robot.yaml)")
+        sp.add_argument(
+            "--model",
+            default=None,
+            help="registry name (default smollm2-135m-rosgpt, the tuned model; smollm2-135m-instruct is "
+            "the base), model dir, .gguf file or hub id",
+        )
+        sp.add_argument("--ontology", default=None, help="ontology file or packaged name (default ground_robot)")
         sp.add_argument("--mode", default="constrained", help="constrained (default) or free")
         sp.add_argument("--threads", type=int, default=None, help="torch threads (default: torch's choice)")
-        sp.add_argument("--engine", default=None,
-                        help="decoding engine: fast (default: an int8 copy writes, the fp32 model checks in one "
-                             "pass; answers as fast-fp32 does), fast-fp32, fast-int8 (int8 alone: fastest, a few "
-                             "answers differ; benchmarks/REPORT.md), loop (the one-token-per-pass reference)")
-        sp.add_argument("--backend", choices=["local", "openai"], default="local",
-                        help="local (default: the model runs here) or openai: a remote OpenAI-compatible server "
-                             "(vLLM, llama.cpp server, Ollama, another rosgpt-local serve) decodes under our schema, "
-                             "and parsing, grounding and validation stay here")
+        sp.add_argument(
+            "--engine",
+            default=None,
+            help="decoding engine: fast (default: an int8 copy writes, the fp32 model checks in one "
+            "pass; answers as fast-fp32 does), fast-fp32, fast-int8 (int8 alone: fastest, a few "
+            "answers differ; benchmarks/REPORT.md), loop (the one-token-per-pass reference)",
+        )
+        sp.add_argument(
+            "--backend",
+            choices=["local", "openai"],
+            default="local",
+            help="local (default: the model runs here) or openai: a remote OpenAI-compatible server "
+            "(vLLM, llama.cpp server, Ollama, another rosgpt-local serve) decodes under our schema, "
+            "and parsing, grounding and validation stay here",
+        )
         sp.add_argument("--base-url", default=None, help="with --backend openai: the server's /v1 URL")
-        sp.add_argument("--api-model", default=None, help="with --backend openai: the model name (default: the "
-                                                          "server's first in /v1/models)")
+        sp.add_argument(
+            "--api-model",
+            default=None,
+            help="with --backend openai: the model name (default: the server's first in /v1/models)",
+        )
         sp.add_argument("--api-key", default=None, help="with --backend openai (default: $OPENAI_API_KEY, if set)")
 
     t = sub.add_parser("translate", help="text -> ROSGPT JSON command list")
@@ -76,53 +101,87 @@ def _parser() -> argparse.ArgumentParser:
     e.add_argument("--world", type=Path, default=None)
     e.add_argument("--png", type=Path, default=None)
     e.add_argument("--gif", type=Path, default=None)
-    e.add_argument("--mcap", type=Path, default=None,
-                       help="record the run (pose, twists, plan, step results, the house) as MCAP for Foxglove")
+    e.add_argument(
+        "--mcap",
+        type=Path,
+        default=None,
+        help="record the run (pose, twists, plan, step results, the house) as MCAP for Foxglove",
+    )
     e.add_argument("--json", action="store_true", help="print the execution report as JSON")
     e.add_argument("--ontology", default=None, help="ontology the commands are checked against (default ground_robot)")
-    e.add_argument("--strict", action="store_true",
-                   help="refuse what the wire schema refuses (default: accept null speeds, bare place names)")
+    e.add_argument(
+        "--strict",
+        action="store_true",
+        help="refuse what the wire schema refuses (default: accept null speeds, bare place names)",
+    )
 
     r = sub.add_parser("run", help="translate TEXT and execute it on the simulated robot")
     r.add_argument("text")
     r.add_argument("--world", type=Path, default=None)
     r.add_argument("--png", type=Path, default=None)
     r.add_argument("--gif", type=Path, default=None)
-    r.add_argument("--mcap", type=Path, default=None,
-                       help="record the run (pose, twists, plan, step results, the house) as MCAP for Foxglove")
+    r.add_argument(
+        "--mcap",
+        type=Path,
+        default=None,
+        help="record the run (pose, twists, plan, step results, the house) as MCAP for Foxglove",
+    )
     r.add_argument("--json", action="store_true")
     model_opts(r)
 
     s = sub.add_parser("serve", help="REST server (ROSGPT-compatible POST /rosgpt) and the web page")
-    s.add_argument("--host", default="127.0.0.1",
-                   help="interface to bind (default 127.0.0.1, this machine only; 0.0.0.0 exposes it to the network)")
+    s.add_argument(
+        "--host",
+        default="127.0.0.1",
+        help="interface to bind (default 127.0.0.1, this machine only; 0.0.0.0 exposes it to the network)",
+    )
     s.add_argument("--port", type=int, default=5000)
     s.add_argument("--max-pending", type=int, default=8, help="requests queued for the model before 503 (default 8)")
     s.add_argument("--timeout", type=float, default=60.0, help="seconds per request, queueing included (default 60)")
-    s.add_argument("--cors-origin", action="append", default=[], metavar="ORIGIN",
-                   help="let pages from ORIGIN (scheme://host[:port], or *) call the API from a browser; "
-                        "repeatable; off by default")
+    s.add_argument(
+        "--cors-origin",
+        action="append",
+        default=[],
+        metavar="ORIGIN",
+        help="let pages from ORIGIN (scheme://host[:port], or *) call the API from a browser; "
+        "repeatable; off by default",
+    )
     model_opts(s)
 
     ros = sub.add_parser("ros", help="run a ROS node (needs rospy or rclpy; README 'ROS')")
     ros.add_argument("node", choices=["translator", "executor", "sim-robot"])
     ros.add_argument("--ros", type=int, choices=[1, 2], default=None, help="ROS version (default: what is importable)")
-    ros.add_argument("ros_args", nargs=argparse.REMAINDER,
-                     help="ROS 1: _param:=value and name:=remap; ROS 2: --ros-args -p param:=value -r name:=remap")
+    ros.add_argument(
+        "ros_args",
+        nargs=argparse.REMAINDER,
+        help="ROS 1: _param:=value and name:=remap; ROS 2: --ros-args -p param:=value -r name:=remap",
+    )
     tr = sub.add_parser("train", help="fine-tune the model on data generated from the ontology (LoRA, CPU)")
     tr.add_argument("--out", type=Path, required=True, help="run folder: checkpoint, adapter, log, loss curve")
     tr.add_argument("--resume", action="store_true", help="go on from the run folder's checkpoint")
     from .training.train import Recipe
 
     d = Recipe()
-    for name, typ in (("samples", int), ("seed", int), ("epochs", int), ("batch", int), ("lr", float),
-                      ("rank", int), ("alpha", float), ("threads", int)):
+    for name, typ in (
+        ("samples", int),
+        ("seed", int),
+        ("epochs", int),
+        ("batch", int),
+        ("lr", float),
+        ("rank", int),
+        ("alpha", float),
+        ("threads", int),
+    ):
         tr.add_argument(f"--{name}", type=typ, default=getattr(d, name), help=f"(default {getattr(d, name)})")
     tr.add_argument("--base", default=d.base, help=f"base model (default {d.base})")
-    tr.add_argument("--ontology", default=None, help="ontology file (default grammars/ground_robot.yaml)")
+    tr.add_argument("--ontology", default=None, help="ontology file or packaged name (default ground_robot)")
     tr.add_argument("--max-steps", type=int, default=None, help="stop after this many steps (smoke runs)")
-    tr.add_argument("--install", default=None, metavar="NAME",
-                    help="copy the adapter to models/adapters/NAME.safetensors and write models/NAME.yaml")
+    tr.add_argument(
+        "--install",
+        default=None,
+        metavar="NAME",
+        help="copy the adapter to models/adapters/NAME.safetensors and write models/NAME.yaml",
+    )
     return p
 
 
@@ -135,12 +194,24 @@ def _cmd_train(args) -> int:
             raise InputError(f"--{name} must be >= 1, got {getattr(args, name)}")
     if not (args.lr > 0 and args.alpha > 0):
         raise InputError("--lr and --alpha must be > 0")
-    recipe = Recipe(base=args.base, ontology=args.ontology, samples=args.samples, seed=args.seed,
-                    epochs=args.epochs, batch=args.batch, lr=args.lr, rank=args.rank, alpha=args.alpha,
-                    threads=args.threads)
+    recipe = Recipe(
+        base=args.base,
+        ontology=args.ontology,
+        samples=args.samples,
+        seed=args.seed,
+        epochs=args.epochs,
+        batch=args.batch,
+        lr=args.lr,
+        rank=args.rank,
+        alpha=args.alpha,
+        threads=args.threads,
+    )
     log = train(recipe, args.out, exclude=heldout_texts(), resume=args.resume, max_steps=args.max_steps)
-    print(f"{log['samples']} samples, {log['steps']} steps, {log['train_seconds']:.0f} s, "
-          f"final loss {log['final_loss_mean20']}; {args.out}/adapter.safetensors", file=sys.stderr)
+    print(
+        f"{log['samples']} samples, {log['steps']} steps, {log['train_seconds']:.0f} s, "
+        f"final loss {log['final_loss_mean20']}; {args.out}/adapter.safetensors",
+        file=sys.stderr,
+    )
     if args.install:
         for path in install(args.out, args.install):
             print(f"wrote {path}", file=sys.stderr)
@@ -160,8 +231,10 @@ def _check_model_args(args) -> None:
         if not args.base_url:
             raise InputError("--backend openai needs --base-url, e.g. --base-url http://127.0.0.1:5000/v1")
         if any(v is not None for v in local.values()):
-            raise InputError(f"{', '.join(k for k, v in local.items() if v is not None)}: for the local backend only; "
-                             "with --backend openai the server chooses (--api-model names its model)")
+            raise InputError(
+                f"{', '.join(k for k, v in local.items() if v is not None)}: for the local backend only; "
+                "with --backend openai the server chooses (--api-model names its model)"
+            )
     elif any(v is not None for v in remote.values()):
         raise InputError(f"{', '.join(k for k, v in remote.items() if v is not None)}: only with --backend openai")
 
@@ -174,8 +247,9 @@ def _translator(args):
         from .backends.openai_backend import OpenAIBackend
 
         key = args.api_key or os.environ.get("OPENAI_API_KEY")
-        return Translator(args.ontology, backend=OpenAIBackend(args.base_url, args.api_model, api_key=key),
-                          mode=args.mode)
+        return Translator(
+            args.ontology, backend=OpenAIBackend(args.base_url, args.api_model, api_key=key), mode=args.mode
+        )
     return Translator(args.ontology, args.model, mode=args.mode, threads=args.threads, engine=args.engine)
 
 
@@ -196,7 +270,7 @@ def _cmd_translate(args) -> int:
     lines = args.batch.read_bytes().split(b"\n")
     if lines and lines[-1] == b"":
         lines.pop()
-    out = _open_output(args.output) if args.output else sys.stdout   # before the model loads
+    out = _open_output(args.output) if args.output else sys.stdout  # before the model loads
     tr = _translator(args)
     from tqdm import tqdm
 
@@ -214,14 +288,20 @@ def _cmd_translate(args) -> int:
                 # One bad line gets its own record; the batch goes on (a model failure included).
                 n_bad += 1
                 why = f"not valid UTF-8 ({e.reason} at byte {e.start})" if isinstance(e, UnicodeDecodeError) else str(e)
-                rec.update(text=raw.decode("utf-8", "replace"), commands=None, valid=False,
-                           error=f"line {lineno}: {why}", latency_ms=0.0)
+                rec.update(
+                    text=raw.decode("utf-8", "replace"),
+                    commands=None,
+                    valid=False,
+                    error=f"line {lineno}: {why}",
+                    latency_ms=0.0,
+                )
             try:
                 out.write(json.dumps(rec, ensure_ascii=False) + "\n")
                 out.flush()
-            except OSError as e:   # a full disk (/dev/full), a closed pipe: say so, stop
-                raise InputError(f"cannot write the output after {lineno - 1} of {len(lines)} lines: "
-                                 f"{e.strerror or e}") from None
+            except OSError as e:  # a full disk (/dev/full), a closed pipe: say so, stop
+                raise InputError(
+                    f"cannot write the output after {lineno - 1} of {len(lines)} lines: {e.strerror or e}"
+                ) from None
     finally:
         if out is not sys.stdout:
             try:
@@ -229,7 +309,7 @@ def _cmd_translate(args) -> int:
             except OSError:
                 pass
     print(f"{len(lines)} lines, {len(lines) - n_bad} valid, {n_bad} not", file=sys.stderr)
-    return 1 if n_bad else 0   # README "Exit codes": a line that did not translate is a failure
+    return 1 if n_bad else 0  # README "Exit codes": a line that did not translate is a failure
 
 
 def _open_output(path: Path):
@@ -293,7 +373,7 @@ def _execute_and_report(commands, args, mcap=None, text=None) -> int:
             raise InputError(f"cannot write --mcap {str(args.mcap)!r}: {e.strerror or e}") from None
         print(f"recording: {args.mcap}", file=sys.stderr)
     if args.json:
-        print(json.dumps(report.to_dict(), indent=2, allow_nan=False))   # strict JSON, never NaN
+        print(json.dumps(report.to_dict(), indent=2, allow_nan=False))  # strict JSON, never NaN
     else:
         print(report.summary())
     if args.png or args.gif:
@@ -354,6 +434,7 @@ def _cmd_serve(args) -> int:
 
     from .server import ServerConfig, create_app
     from .server.app import check_origin
+
     if not 0 < args.port < 65536:
         raise InputError(f"--port must be 1-65535, got {args.port}")
     if args.max_pending < 1 or args.timeout <= 0:
@@ -365,15 +446,32 @@ def _cmd_serve(args) -> int:
     except ValueError:
         loopback = False
     if not loopback:
-        print(f"rosgpt-local: warning: binding {args.host}: the API is reachable from the network and has no "
-              "authentication", file=sys.stderr)
+        print(
+            f"rosgpt-local: warning: binding {args.host}: the API is reachable from the network and has no "
+            "authentication",
+            file=sys.stderr,
+        )
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s: %(message)s")
-    app = create_app(ServerConfig(model=args.model, ontology=args.ontology, mode=args.mode, threads=args.threads,
-                                  engine=args.engine, max_pending=args.max_pending, timeout_s=args.timeout,
-                                  cors_origins=origins, backend=args.backend, base_url=args.base_url,
-                                  api_model=args.api_model, api_key=args.api_key or os.environ.get("OPENAI_API_KEY")))
-    print(f"rosgpt-local: serving on http://{args.host}:{args.port}/ (model loading; GET /healthz for readiness)",
-          file=sys.stderr)
+    app = create_app(
+        ServerConfig(
+            model=args.model,
+            ontology=args.ontology,
+            mode=args.mode,
+            threads=args.threads,
+            engine=args.engine,
+            max_pending=args.max_pending,
+            timeout_s=args.timeout,
+            cors_origins=origins,
+            backend=args.backend,
+            base_url=args.base_url,
+            api_model=args.api_model,
+            api_key=args.api_key or os.environ.get("OPENAI_API_KEY"),
+        )
+    )
+    print(
+        f"rosgpt-local: serving on http://{args.host}:{args.port}/ (model loading; GET /healthz for readiness)",
+        file=sys.stderr,
+    )
     uvicorn.run(app, host=args.host, port=args.port, log_level="info")
     return 0
 
@@ -404,8 +502,15 @@ def main(argv: list[str] | None = None) -> int:
     """The ``rosgpt-local`` command line; returns the exit code (README "Exit codes")."""
     args = _parser().parse_args(argv)
     try:
-        return {"translate": _cmd_translate, "compile": _cmd_compile, "execute": _cmd_execute, "run": _cmd_run,
-                "serve": _cmd_serve, "ros": _cmd_ros, "train": _cmd_train}[args.cmd](args)
+        return {
+            "translate": _cmd_translate,
+            "compile": _cmd_compile,
+            "execute": _cmd_execute,
+            "run": _cmd_run,
+            "serve": _cmd_serve,
+            "ros": _cmd_ros,
+            "train": _cmd_train,
+        }[args.cmd](args)
     except RosgptLocalError as e:
         print(f"rosgpt-local: error: {e}", file=sys.stderr)
         # Bad input of any kind (text, files, model name) is a usage error; a model that fails
@@ -417,6 +522,9 @@ def main(argv: list[str] | None = None) -> int:
     except Exception as e:  # noqa: BLE001 - a bug: one line for the user, the traceback on request
         if args.debug or os.environ.get("ROSGPT_DEBUG"):
             raise
-        print(f"rosgpt-local: internal error: {type(e).__name__}: {e} (a bug; run again with --debug for the "
-              "traceback, and please report it)", file=sys.stderr)
+        print(
+            f"rosgpt-local: internal error: {type(e).__name__}: {e} (a bug; run again with --debug for the "
+            "traceback, and please report it)",
+            file=sys.stderr,
+        )
         return 1

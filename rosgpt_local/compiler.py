@@ -18,7 +18,7 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any, Literal, Optional, Union
+from typing import Annotated, Any, Literal, Union
 
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints, TypeAdapter, create_model, model_validator
 
@@ -39,15 +39,13 @@ def _decode_step_model(action: Action, onto: Ontology) -> type[BaseModel]:
             continue
         if p.type == "quantity":
             pattern = f"^{quantity_regex(p.dimension)}$"
-            typ: Any = Optional[Annotated[str, StringConstraints(pattern=pattern)]]
+            typ: Any = Annotated[str, StringConstraints(pattern=pattern)] | None
         elif p.type == "bool":
-            typ = Optional[_lit([w for ws in (p.words[True], p.words[False]) for w in ws])]
+            typ = _lit([w for ws in (p.words[True], p.words[False]) for w in ws]) | None
         else:  # place
             typ = _lit(onto.world.all_place_words())
         fields[p.key] = (typ, Field(..., description=p.description or None))
-    return create_model(
-        f"Decode_{action.name}", __config__=ConfigDict(extra="forbid"), **fields
-    )
+    return create_model(f"Decode_{action.name}", __config__=ConfigDict(extra="forbid"), **fields)
 
 
 def _wire_models(action: Action, onto: Ontology) -> type[BaseModel]:
@@ -57,9 +55,9 @@ def _wire_models(action: Action, onto: Ontology) -> type[BaseModel]:
         if p.type == "quantity":
             num = Annotated[float, Field(ge=p.minimum, le=p.maximum)]
             if p.optional:
-                fields[p.name] = (Optional[num], Field(None, description=desc))
+                fields[p.name] = (num | None, Field(None, description=desc))
             elif p.name in action.one_of:
-                fields[p.name] = (Optional[num], Field(..., description=desc))
+                fields[p.name] = (num | None, Field(..., description=desc))
             else:
                 fields[p.name] = (num, Field(..., description=desc))
         elif p.type == "bool":
@@ -68,8 +66,10 @@ def _wire_models(action: Action, onto: Ontology) -> type[BaseModel]:
             fields[p.name] = (_lit([p.value]), Field(..., description=desc))
         else:
             place = create_model(
-                f"Place_{action.name}_{p.name}", __config__=ConfigDict(extra="forbid"),
-                type=(_lit(["str"]), ...), value=(_lit(onto.world.wire_values), ...),
+                f"Place_{action.name}_{p.name}",
+                __config__=ConfigDict(extra="forbid"),
+                type=(_lit(["str"]), ...),
+                value=(_lit(onto.world.wire_values), ...),
             )
             fields[p.name] = (place, Field(..., description=desc))
     one_of = action.one_of
@@ -85,8 +85,10 @@ def _wire_models(action: Action, onto: Ontology) -> type[BaseModel]:
 
     params = create_model(f"{action.name}_params", __base__=_Base, **fields)
     return create_model(
-        f"{action.name}_command", __config__=ConfigDict(extra="forbid"),
-        action=(_lit([action.name]), ...), params=(params, ...),
+        f"{action.name}_command",
+        __config__=ConfigDict(extra="forbid"),
+        action=(_lit([action.name]), ...),
+        params=(params, ...),
     )
 
 
@@ -100,8 +102,8 @@ class CompiledOntology:
 
     def __post_init__(self):
         n = self.ontology.max_steps
-        dec = Union[tuple(self.decode_models.values())]  # type: ignore[valid-type]
-        wire = Union[tuple(self.wire_models.values())]  # type: ignore[valid-type]
+        dec = Union[tuple(self.decode_models.values())]  # type: ignore[valid-type]  # noqa: UP007 - a union of a runtime tuple
+        wire = Union[tuple(self.wire_models.values())]  # type: ignore[valid-type]  # noqa: UP007 - same
         self._decode_adapter = TypeAdapter(Annotated[list[dec], Field(max_length=n)])
         self._wire_adapter = TypeAdapter(Annotated[list[wire], Field(max_length=n)])
 
@@ -166,7 +168,7 @@ def stale_schemas(ontology_path: str | Path) -> list[Path]:
     """The checked-in schema files that differ from what compiling the ontology now gives."""
     c = compile_ontology(load_ontology(ontology_path))
     stale = []
-    for path, schema in zip(schema_paths(ontology_path), (c.wire_schema(), c.decode_schema())):
+    for path, schema in zip(schema_paths(ontology_path), (c.wire_schema(), c.decode_schema()), strict=True):
         if not path.exists() or path.read_text(encoding="utf-8") != _render(schema):
             stale.append(path)
     return stale

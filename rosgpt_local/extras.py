@@ -27,7 +27,7 @@ _EXTRA_OF = {m: extra for extra, mods in EXTRAS.items() for m in mods}
 def require(module: str, purpose: str) -> ModuleType:
     """Import ``module`` (a top-level module or a dotted one below it) for ``purpose``."""
     top = module.split(".")[0]
-    extra = _EXTRA_OF[top]      # a KeyError here is a bug: every optional module has its extra
+    extra = _EXTRA_OF[top]  # a KeyError here is a bug: every optional module has its extra
     try:
         return importlib.import_module(module)
     except ImportError as e:

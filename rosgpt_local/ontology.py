@@ -25,10 +25,18 @@ from .package_data import data_path
 from .units import DIMENSIONS
 from .world import World, load_world
 
-__all__ = ["Param", "Action", "Example", "Ontology", "load_ontology", "DEFAULT_ONTOLOGY_PATH", "GRAMMARS_DIR",
-           "ontology_path"]
+__all__ = [
+    "Param",
+    "Action",
+    "Example",
+    "Ontology",
+    "load_ontology",
+    "DEFAULT_ONTOLOGY_PATH",
+    "GRAMMARS_DIR",
+    "ontology_path",
+]
 
-GRAMMARS_DIR = data_path("grammars")     # packaged ontologies (package_data.py)
+GRAMMARS_DIR = data_path("grammars")  # packaged ontologies (package_data.py)
 DEFAULT_ONTOLOGY_PATH = GRAMMARS_DIR / "ground_robot.yaml"
 
 PARAM_TYPES = ("quantity", "bool", "const", "place")
@@ -42,9 +50,31 @@ _ACTION_KEYS = {"name", "description", "params", "one_of", "rate", "phrasing"}
 _TOP_KEYS = {"name", "description", "world", "max_steps", "actions", "examples", "instructions", "phrasing"}
 # ``phrasing``: how people say things, read by the training-data generator (training/data.py).
 # Lists of strings unless noted; "{q}" stands for a quantity, "{param}" for a place.
-_ACTION_PHRASING = {"verbs", "words", "value_verbs", "quantity", "manner", "idioms", "say", "place", "no_article", "nouns"}
-_TOP_PHRASING = {"prefix", "suffix", "joiners", "first", "last", "arrived", "after", "outside",
-                 "absent_places", "nothing", "ending"}
+_ACTION_PHRASING = {
+    "verbs",
+    "words",
+    "value_verbs",
+    "quantity",
+    "manner",
+    "idioms",
+    "say",
+    "place",
+    "no_article",
+    "nouns",
+}
+_TOP_PHRASING = {
+    "prefix",
+    "suffix",
+    "joiners",
+    "first",
+    "last",
+    "arrived",
+    "after",
+    "outside",
+    "absent_places",
+    "nothing",
+    "ending",
+}
 
 
 @dataclass(frozen=True)
@@ -56,10 +86,10 @@ class Param:
     minimum: float | None = None
     maximum: float | None = None
     default: Any = None
-    optional: bool = False          # wire key omitted when no value (e.g. duration)
-    value: Any = None               # const only
+    optional: bool = False  # wire key omitted when no value (e.g. duration)
+    value: Any = None  # const only
     words: dict[bool, tuple[str, ...]] = field(default_factory=dict)
-    extract_as: str | None = None   # key in the decoding grammar (default: name)
+    extract_as: str | None = None  # key in the decoding grammar (default: name)
 
     @property
     def key(self) -> str:
@@ -156,7 +186,7 @@ def _parse_param(src: str, where: str, d: Any) -> Param:
             _fail(src, f"{where}.default", f"expected true or false, got {default!r}")
         words = d.get("words")
         if not isinstance(words, dict) or {str(k).lower() for k in words} != {"true", "false"}:
-            _fail(src, f"{where}.words", "expected a mapping with keys \"true\" and \"false\", each a list of words")
+            _fail(src, f"{where}.words", 'expected a mapping with keys "true" and "false", each a list of words')
         parsed: dict[bool, tuple[str, ...]] = {}
         for k, ws in words.items():
             if not isinstance(ws, list) or not ws or not all(isinstance(w, str) and w.strip() for w in ws):
@@ -223,13 +253,13 @@ def _strings(src, where, v, need: str | None = None) -> list[str]:
 
 def _bool_lists(src, where, v, ps, want: set, owner: str = "this action") -> dict:
     if not isinstance(v, dict):
-        _fail(src, where, "expected a mapping from bool parameter names to {\"true\": [...], \"false\": [...]}")
+        _fail(src, where, 'expected a mapping from bool parameter names to {"true": [...], "false": [...]}')
     out = {}
     for name, vals in v.items():
         if name not in {p.name for p in ps if p.type == "bool"}:
             _fail(src, f"{where}.{name}", f"not a bool parameter of {owner}")
         if not isinstance(vals, dict) or not {str(k).lower() for k in vals} <= want:
-            _fail(src, f"{where}.{name}", "expected keys \"true\" and/or \"false\"")
+            _fail(src, f"{where}.{name}", 'expected keys "true" and/or "false"')
         out[name] = {str(k).lower() == "true": _strings(src, f"{where}.{name}.{k}", ws) for k, ws in vals.items()}
     return out
 
@@ -259,33 +289,43 @@ def _parse_action_phrasing(src: str, where: str, d: Any, ps: tuple[Param, ...]) 
         if not isinstance(q, dict) or set(q) - {"typical", "say", "with"} or "say" not in q:
             _fail(src, w, "expected {typical: [lo, hi], say: [...], with: {param: [...]}}")
         typ = q.get("typical")
-        if not (isinstance(typ, list) and len(typ) == 2 and all(isinstance(x, (int, float)) for x in typ)
-                and 0 < typ[0] < typ[1]):
+        if not (
+            isinstance(typ, list)
+            and len(typ) == 2
+            and all(isinstance(x, (int, float)) for x in typ)
+            and 0 < typ[0] < typ[1]
+        ):
             _fail(src, f"{w}.typical", f"expected [lo, hi] with 0 < lo < hi, got {typ!r}")
         with_ = {}
         for other, says in (q.get("with") or {}).items():
             if other not in by_name:
                 _fail(src, f"{w}.with.{other}", "not a parameter of this action")
             with_[other] = _strings(src, f"{w}.with.{other}", says, "{q}")
-        quantity[name] = {"typical": tuple(map(float, typ)), "say": _strings(src, f"{w}.say", q["say"], "{q}"),
-                          "with": with_}
+        quantity[name] = {
+            "typical": tuple(map(float, typ)),
+            "say": _strings(src, f"{w}.say", q["say"], "{q}"),
+            "with": with_,
+        }
     if quantity:
         out["quantity"] = quantity
     idioms = []
     for i, idiom in enumerate(d.get("idioms") or []):
         w = f"{where}.idioms[{i}]"
-        if not isinstance(idiom, dict) or not {"say", "set"} <= set(idiom) <= {"say", "set", "then"} \
-                or not isinstance(idiom["set"], dict):
+        if (
+            not isinstance(idiom, dict)
+            or not {"say", "set"} <= set(idiom) <= {"say", "set", "then"}
+            or not isinstance(idiom["set"], dict)
+        ):
             _fail(src, w, "expected {say: [...], set: {param: value}, then: {action: {param: words}}}")
         for name in idiom["set"]:
             if name not in by_name:
                 _fail(src, f"{w}.set.{name}", "not a parameter of this action")
         parsed = {"say": _strings(src, f"{w}.say", idiom["say"]), "set": dict(idiom["set"])}
         then = idiom.get("then")
-        if then is not None:   # words the *next* step may use ("turn around and go the other way")
+        if then is not None:  # words the *next* step may use ("turn around and go the other way")
             if not isinstance(then, dict) or not all(isinstance(v, dict) for v in then.values()):
-                _fail(src, f"{w}.then", "expected {action: {bool param: {\"true\": [...], \"false\": [...]}}}")
-            parsed["then"] = dict(then)   # checked against the other actions in _check_then
+                _fail(src, f"{w}.then", 'expected {action: {bool param: {"true": [...], "false": [...]}}}')
+            parsed["then"] = dict(then)  # checked against the other actions in _check_then
         idioms.append(parsed)
     if idioms:
         out["idioms"] = idioms
@@ -301,8 +341,9 @@ def _check_then(src: str, acts: tuple[Action, ...]) -> None:
                 w = f"actions[{i}] ({a.name}).phrasing.idioms[{j}].then.{other}"
                 if other not in by_name:
                     _fail(src, w, f"no such action; known: {sorted(by_name)}")
-                idiom["then"][other] = _bool_lists(src, w, words, by_name[other].params, {"true", "false"},
-                                                   f"action {other!r}")
+                idiom["then"][other] = _bool_lists(
+                    src, w, words, by_name[other].params, {"true", "false"}, f"action {other!r}"
+                )
 
 
 def _parse_top_phrasing(src: str, d: Any) -> dict:
@@ -377,8 +418,17 @@ def load_ontology(path: str | Path | None = None) -> Ontology:
     instructions = data.get("instructions") or []
     if not isinstance(instructions, list) or not all(isinstance(s, str) for s in instructions):
         _fail(src, "instructions", "expected a list of strings")
-    onto = Ontology(name, str(data.get("description", "")), acts, world, max_steps, tuple(examples),
-                    tuple(instructions), src, _parse_top_phrasing(src, data.get("phrasing") or {}))
+    onto = Ontology(
+        name,
+        str(data.get("description", "")),
+        acts,
+        world,
+        max_steps,
+        tuple(examples),
+        tuple(instructions),
+        src,
+        _parse_top_phrasing(src, data.get("phrasing") or {}),
+    )
     _check_then(src, acts)
     # Examples must be valid in the decoding grammar: a stale example would teach the model
     # a format the grammar then forbids.

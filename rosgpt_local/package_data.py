@@ -33,5 +33,6 @@ def data_path(name: str) -> Path:
     if not isinstance(p, Path) or not p.is_dir():
         raise RosgptLocalError(
             f"the package's {name}/ data is missing ({p}); reinstall rosgpt_local from a wheel "
-            "or a checkout (pip install .)")
+            "or a checkout (pip install .)"
+        )
     return p

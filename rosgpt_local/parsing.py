@@ -52,7 +52,9 @@ def parse_reply(raw: str, compiled) -> ParsedReply:
     known = set(compiled.ontology.action_names)
     invented = [s.get("action") for s in value if isinstance(s, dict) and s.get("action") not in known]
     if invented:
-        return ParsedReply("invented_action", value, f"action(s) {invented} not in the ontology; allowed: {sorted(known)}")
+        return ParsedReply(
+            "invented_action", value, f"action(s) {invented} not in the ontology; allowed: {sorted(known)}"
+        )
     try:
         compiled.validate_decoded(value)
         return ParsedReply("valid", value, None, "decode")

@@ -49,8 +49,10 @@ def system_prompt(onto: Ontology) -> str:
 def short_system_prompt(onto: Ontology) -> str:
     """One line for a model trained on this ontology (training/): it knows the format already, so
     the prompt only names the task; ~30 tokens instead of ~400 with the few-shot turns."""
-    return (f"Translate the command for {onto.description or 'a robot'} into a JSON list of "
-            f"{', '.join(onto.action_names)} steps; answer [] if it asks for none of them.")
+    return (
+        f"Translate the command for {onto.description or 'a robot'} into a JSON list of "
+        f"{', '.join(onto.action_names)} steps; answer [] if it asks for none of them."
+    )
 
 
 def build_messages(onto: Ontology, text: str, few_shot: bool = True, style: str = "full") -> list[dict]:

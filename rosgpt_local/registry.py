@@ -23,7 +23,7 @@ from .package_data import data_path
 
 __all__ = ["ModelSpec", "resolve_model", "registry_names", "MODELS_DIR", "DEFAULT_MODEL", "BASE_MODEL"]
 
-MODELS_DIR = data_path("models")     # the packaged registry (package_data.py)
+MODELS_DIR = data_path("models")  # the packaged registry (package_data.py)
 DEFAULT_MODEL = "smollm2-135m-rosgpt"
 BASE_MODEL = "smollm2-135m-instruct"
 TRANSLATOR_KEYS = {"prompt", "few_shot", "segment", "ground"}
@@ -32,12 +32,12 @@ TRANSLATOR_KEYS = {"prompt", "few_shot", "segment", "ground"}
 @dataclass(frozen=True)
 class ModelSpec:
     name: str
-    path: str                  # directory or hub id given to from_pretrained
+    path: str  # directory or hub id given to from_pretrained
     gguf_file: str | None = None
     generation: dict = field(default_factory=dict)
-    origin: str = "registry"   # registry | directory | gguf | hub
-    adapter: dict | None = None        # {"path": absolute file, "sha256": ...}: merged at load
-    translator: dict = field(default_factory=dict)   # Translator defaults (TRANSLATOR_KEYS)
+    origin: str = "registry"  # registry | directory | gguf | hub
+    adapter: dict | None = None  # {"path": absolute file, "sha256": ...}: merged at load
+    translator: dict = field(default_factory=dict)  # Translator defaults (TRANSLATOR_KEYS)
 
     @property
     def max_new_tokens(self) -> int:
@@ -90,14 +90,17 @@ def _from_registry(d: dict) -> ModelSpec:
         a = d["adapter"]
         f = MODELS_DIR / a["file"]
         if not f.is_file():
-            raise ModelNotFoundError(f"model {d['name']!r}: adapter file {f} is missing; it ships in the "
-                                     "repository's models/ folder (restore it with git checkout)")
+            raise ModelNotFoundError(
+                f"model {d['name']!r}: adapter file {f} is missing; it ships in the "
+                "repository's models/ folder (restore it with git checkout)"
+            )
         adapter = {"path": str(f), "sha256": a.get("sha256")}
     translator = dict(d.get("translator") or {})
     unknown = set(translator) - TRANSLATOR_KEYS
     if unknown:
-        raise ModelNotFoundError(f"model {d['name']!r}: unknown translator setting(s) {sorted(unknown)}; "
-                                 f"allowed: {sorted(TRANSLATOR_KEYS)}")
+        raise ModelNotFoundError(
+            f"model {d['name']!r}: unknown translator setting(s) {sorted(unknown)}; allowed: {sorted(TRANSLATOR_KEYS)}"
+        )
     return ModelSpec(d["name"], str(base), gguf, dict(d.get("generation") or {}), "registry", adapter, translator)
 
 

@@ -34,8 +34,18 @@ MODES = ("constrained", "free")
 MAX_TEXT_CHARS = 1000  # longer texts are refused: a spoken command is a sentence or three
 # What each surface sends of a Translation (Translation.reply): /api/translate everything a
 # client can use, the others a subset.
-REPLY_FIELDS = ("text", "mode", "commands", "valid", "status", "error", "latency_ms", "output_tokens", "raw",
-                "warnings")
+REPLY_FIELDS = (
+    "text",
+    "mode",
+    "commands",
+    "valid",
+    "status",
+    "error",
+    "latency_ms",
+    "output_tokens",
+    "raw",
+    "warnings",
+)
 BATCH_FIELDS = ("text", "commands", "valid", "error", "latency_ms")
 
 
@@ -46,16 +56,16 @@ class Translation:
     text: str
     commands: list | None
     valid: bool
-    status: str                 # one of parsing.STATUSES
+    status: str  # one of parsing.STATUSES
     error: str | None = None
     mode: str = "constrained"
     latency_ms: float = 0.0
     output_tokens: int = 0
-    raw: list[str] = field(default_factory=list)       # the model's reply, per clause
-    decoded: list | None = None                        # the steps in the decoding format
+    raw: list[str] = field(default_factory=list)  # the model's reply, per clause
+    decoded: list | None = None  # the steps in the decoding format
     warnings: list[str] = field(default_factory=list)
-    clause_statuses: list[str] = field(default_factory=list)   # one per reply in ``raw``
-    prompt_tokens: int = 0                             # prompt tokens, all clauses together
+    clause_statuses: list[str] = field(default_factory=list)  # one per reply in ``raw``
+    prompt_tokens: int = 0  # prompt tokens, all clauses together
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -80,14 +90,16 @@ def check_text(text) -> str:
     stripped = text.strip()
     if not stripped:
         raise InputError("text is empty; give a robot command such as 'move forward 1 meter'")
-    if len(text) > MAX_TEXT_CHARS:   # as given, spaces included: what a client's schema can check
+    if len(text) > MAX_TEXT_CHARS:  # as given, spaces included: what a client's schema can check
         raise TextTooLong(f"text is {len(text)} characters; the limit is {MAX_TEXT_CHARS}")
     # A lone surrogate (JSON "\ud800", or undecodable bytes in argv) is no character: the
     # tokenizer cannot encode it, so say where it is instead of failing inside the model.
     at = next((i for i, c in enumerate(stripped) if 0xD800 <= ord(c) <= 0xDFFF), None)
     if at is not None:
-        raise InputError(f"text has a lone surrogate U+{ord(stripped[at]):04X} at character {at}, which is not "
-                         "valid Unicode; send the text as UTF-8")
+        raise InputError(
+            f"text has a lone surrogate U+{ord(stripped[at]):04X} at character {at}, which is not "
+            "valid Unicode; send the text as UTF-8"
+        )
     return stripped
 
 
@@ -109,17 +121,27 @@ class Translator:
     several Translators share one loaded model.
     """
 
-    def __init__(self, ontology: Ontology | str | Path | None = None, model: str | None = None, *,
-                 mode: str = "constrained", few_shot: bool | None = None, segment: bool | None = None,
-                 ground: bool | None = None, prompt: str | None = None, threads: int | None = None, backend=None,
-                 engine: str | None = None):
+    def __init__(
+        self,
+        ontology: Ontology | str | Path | None = None,
+        model: str | None = None,
+        *,
+        mode: str = "constrained",
+        few_shot: bool | None = None,
+        segment: bool | None = None,
+        ground: bool | None = None,
+        prompt: str | None = None,
+        threads: int | None = None,
+        backend=None,
+        engine: str | None = None,
+    ):
         self.ontology = ontology if isinstance(ontology, Ontology) else load_ontology(ontology)
         self.compiled = compile_ontology(self.ontology)
         self.mode = check_mode(mode)
         if backend is None:
             from .backends import check_engine, load_backend
 
-            engine = check_engine(engine)   # before resolving the model: a typo costs no load
+            engine = check_engine(engine)  # before resolving the model: a typo costs no load
             backend = load_backend(resolve_model(model), engine, threads=threads)
         self.backend = backend
         spec = getattr(backend, "spec", None)
@@ -139,7 +161,7 @@ class Translator:
         a GBNF grammar for llama.cpp), built from the decode schema on first use, then reused."""
         if self._constraint is None:
             self._constraint = self.backend.compile_constraint(self.compiled.decode_schema_json())
-            prime = getattr(self.backend, "prime", None)   # optional: engines that draft (fast_backend)
+            prime = getattr(self.backend, "prime", None)  # optional: engines that draft (fast_backend)
             if prime is not None:
                 prime(self._constraint, [render_steps(ex.steps) for ex in self.ontology.examples])
         return self._constraint
@@ -163,11 +185,13 @@ class Translator:
         worst = "valid"
         errors: list[str] = []
         for n, clause in enumerate(clauses or [text]):
-            cancel.check()   # a server job nobody waits for stops here (cancel.py)
+            cancel.check()  # a server job nobody waits for stops here (cancel.py)
             if len(steps) >= self.ontology.max_steps:
                 skipped += len(clauses) - n
                 break
-            prefix, suffix = self.backend.split_prompt(build_messages(self.ontology, clause, self.few_shot, self.prompt))
+            prefix, suffix = self.backend.split_prompt(
+                build_messages(self.ontology, clause, self.few_shot, self.prompt)
+            )
             gen = self.backend.generate(prefix, suffix, constraint)
             raws.append(gen.text)
             tokens += gen.reply_tokens
@@ -187,8 +211,9 @@ class Translator:
                 errors.append(f"clause {clause!r}: {parsed.status}: {parsed.error}")
         warnings: list[str] = []
         if skipped:
-            warnings.append(f"{skipped} of {n_clauses} clauses not translated: the ontology allows "
-                            f"{self.ontology.max_steps} steps")
+            warnings.append(
+                f"{skipped} of {n_clauses} clauses not translated: the ontology allows {self.ontology.max_steps} steps"
+            )
         commands = None
         if worst == "valid":
             if self.ground:
@@ -200,9 +225,21 @@ class Translator:
             commands, conv_warnings = to_wire(self.ontology, steps)
             warnings += conv_warnings
         latency = (time.perf_counter() - t0) * 1000
-        return Translation(text, commands, commands is not None, worst, "; ".join(errors) or None, mode,
-                           latency, tokens, raws, steps if worst == "valid" else None, warnings, statuses,
-                           prompt_tokens)
+        return Translation(
+            text,
+            commands,
+            commands is not None,
+            worst,
+            "; ".join(errors) or None,
+            mode,
+            latency,
+            tokens,
+            raws,
+            steps if worst == "valid" else None,
+            warnings,
+            statuses,
+            prompt_tokens,
+        )
 
     def _ground(self, text: str, steps: list[dict], warnings: list[str]) -> list[dict]:
         """Drop quantities the text never stated (they become defaults) and steps whose place the
@@ -230,16 +267,18 @@ class Translator:
         docking station" names the docking station whether the model wrote "dock" or not."""
         words = " " + " ".join(re.findall(r"[a-z]+", text.lower())) + " "
         world = self.ontology.world
-        return {world.resolve(w).name for w in world.all_place_words()
-                if " " + " ".join(re.findall(r"[a-z]+", w.lower())) + " " in words}
+        return {
+            world.resolve(w).name
+            for w in world.all_place_words()
+            if " " + " ".join(re.findall(r"[a-z]+", w.lower())) + " " in words
+        }
 
     def _collapse_repeats(self, steps: list[dict]) -> list[dict]:
-        """"go to the kitchen ... when you reach the kitchen" yields the same goal twice in a row.
+        """ "go to the kitchen ... when you reach the kitchen" yields the same goal twice in a row.
         An action whose only parameters are places is idempotent (driving to where the robot
         already is does nothing), so an identical repeat of it is dropped; the ontology, not a
         hard-coded action name, says which actions those are."""
-        idempotent = {a.name for a in self.ontology.actions
-                      if a.params and all(p.type == "place" for p in a.params)}
+        idempotent = {a.name for a in self.ontology.actions if a.params and all(p.type == "place" for p in a.params)}
         out: list[dict] = []
         for s in steps:
             if out and s == out[-1] and s["action"] in idempotent:

@@ -3,7 +3,8 @@
 Why this exists: small models copy text well and compute badly. The decoding grammar lets the
 model *copy* a number and a unit word from the sentence; this module, deterministic and tested,
 does the arithmetic. Each *dimension* (length, angle, time, speed, angular_speed) has a base unit
-(the one ROSGPT's wire format uses), the symbol that replies write it with, and a table of surface forms with their factor to it.
+(the one ROSGPT's wire format uses), the symbol that replies write it with, and a table of surface
+forms with their factor to it.
 
 Ontologies refer to dimensions by name, so a new robot's ontology needs no code change as long
 as it uses these dimensions.
@@ -20,65 +21,150 @@ __all__ = ["DIMENSIONS", "NUMBER_WORDS", "quantity_regex", "parse_quantity", "pa
 # "meters per second" never stops at "meters".
 DIMENSIONS: dict[str, dict] = {
     "length": {
-        "base": "meter", "symbol": "m",
+        "base": "meter",
+        "symbol": "m",
         "units": {
-            "meters": 1.0, "meter": 1.0, "metres": 1.0, "metre": 1.0, "m": 1.0,
-            "centimeters": 0.01, "centimeter": 0.01, "cm": 0.01,
-            "millimeters": 0.001, "millimeter": 0.001, "mm": 0.001,
-            "kilometers": 1000.0, "kilometer": 1000.0, "km": 1000.0,
-            "feet": 0.3048, "foot": 0.3048, "ft": 0.3048,
-            "inches": 0.0254, "inch": 0.0254, "in": 0.0254,
-            "yards": 0.9144, "yard": 0.9144,
-            "steps": 0.5, "step": 0.5,  # documented convention: one robot step = 0.5 m
+            "meters": 1.0,
+            "meter": 1.0,
+            "metres": 1.0,
+            "metre": 1.0,
+            "m": 1.0,
+            "centimeters": 0.01,
+            "centimeter": 0.01,
+            "cm": 0.01,
+            "millimeters": 0.001,
+            "millimeter": 0.001,
+            "mm": 0.001,
+            "kilometers": 1000.0,
+            "kilometer": 1000.0,
+            "km": 1000.0,
+            "feet": 0.3048,
+            "foot": 0.3048,
+            "ft": 0.3048,
+            "inches": 0.0254,
+            "inch": 0.0254,
+            "in": 0.0254,
+            "yards": 0.9144,
+            "yard": 0.9144,
+            "steps": 0.5,
+            "step": 0.5,  # documented convention: one robot step = 0.5 m
         },
     },
     "angle": {
-        "base": "degree", "symbol": "deg",
+        "base": "degree",
+        "symbol": "deg",
         "units": {
-            "degrees": 1.0, "degree": 1.0, "deg": 1.0,
-            "radians": 180.0 / math.pi, "radian": 180.0 / math.pi, "rad": 180.0 / math.pi,
-            "turns": 360.0, "turn": 360.0, "revolutions": 360.0, "revolution": 360.0,
-            "circles": 360.0, "circle": 360.0, "rotations": 360.0, "rotation": 360.0,
+            "degrees": 1.0,
+            "degree": 1.0,
+            "deg": 1.0,
+            "radians": 180.0 / math.pi,
+            "radian": 180.0 / math.pi,
+            "rad": 180.0 / math.pi,
+            "turns": 360.0,
+            "turn": 360.0,
+            "revolutions": 360.0,
+            "revolution": 360.0,
+            "circles": 360.0,
+            "circle": 360.0,
+            "rotations": 360.0,
+            "rotation": 360.0,
         },
     },
     "time": {
-        "base": "second", "symbol": "s",
+        "base": "second",
+        "symbol": "s",
         "units": {
-            "seconds": 1.0, "second": 1.0, "secs": 1.0, "sec": 1.0, "s": 1.0,
-            "minutes": 60.0, "minute": 60.0, "mins": 60.0, "min": 60.0,
-            "milliseconds": 0.001, "ms": 0.001,
+            "seconds": 1.0,
+            "second": 1.0,
+            "secs": 1.0,
+            "sec": 1.0,
+            "s": 1.0,
+            "minutes": 60.0,
+            "minute": 60.0,
+            "mins": 60.0,
+            "min": 60.0,
+            "milliseconds": 0.001,
+            "ms": 0.001,
         },
     },
     "speed": {
-        "base": "meter/second", "symbol": "m/s",
+        "base": "meter/second",
+        "symbol": "m/s",
         "units": {
-            "meters per second": 1.0, "meter per second": 1.0, "m/s": 1.0, "mps": 1.0,
-            "centimeters per second": 0.01, "cm/s": 0.01,
-            "kilometers per hour": 1 / 3.6, "km per hour": 1 / 3.6, "km/h": 1 / 3.6, "kmh": 1 / 3.6,
-            "miles per hour": 0.44704, "mph": 0.44704,
-            "feet per second": 0.3048, "ft/s": 0.3048,
+            "meters per second": 1.0,
+            "meter per second": 1.0,
+            "m/s": 1.0,
+            "mps": 1.0,
+            "centimeters per second": 0.01,
+            "cm/s": 0.01,
+            "kilometers per hour": 1 / 3.6,
+            "km per hour": 1 / 3.6,
+            "km/h": 1 / 3.6,
+            "kmh": 1 / 3.6,
+            "miles per hour": 0.44704,
+            "mph": 0.44704,
+            "feet per second": 0.3048,
+            "ft/s": 0.3048,
         },
     },
     "angular_speed": {
-        "base": "degree/second", "symbol": "deg/s",
+        "base": "degree/second",
+        "symbol": "deg/s",
         "units": {
-            "degrees per second": 1.0, "degree per second": 1.0, "deg/s": 1.0,
-            "radians per second": 180.0 / math.pi, "radian per second": 180.0 / math.pi,
+            "degrees per second": 1.0,
+            "degree per second": 1.0,
+            "deg/s": 1.0,
+            "radians per second": 180.0 / math.pi,
+            "radian per second": 180.0 / math.pi,
             "rad/s": 180.0 / math.pi,
-            "rpm": 6.0, "revolutions per minute": 6.0,
+            "rpm": 6.0,
+            "revolutions per minute": 6.0,
         },
     },
 }
 
 # Numbers as words that commands actually use; "a"/"an" mean one ("a meter", "an hour").
 NUMBER_WORDS: dict[str, float] = {
-    "zero": 0, "a": 1, "an": 1, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
-    "seven": 7, "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13,
-    "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18,
-    "nineteen": 19, "twenty": 20, "thirty": 30, "forty": 40, "fifty": 50, "sixty": 60,
-    "seventy": 70, "eighty": 80, "ninety": 90, "hundred": 100, "a hundred": 100,
-    "half a": 0.5, "half": 0.5, "a half": 0.5, "a quarter": 0.25, "quarter": 0.25,
-    "a quarter of a": 0.25, "one and a half": 1.5, "two and a half": 2.5,
+    "zero": 0,
+    "a": 1,
+    "an": 1,
+    "one": 1,
+    "two": 2,
+    "three": 3,
+    "four": 4,
+    "five": 5,
+    "six": 6,
+    "seven": 7,
+    "eight": 8,
+    "nine": 9,
+    "ten": 10,
+    "eleven": 11,
+    "twelve": 12,
+    "thirteen": 13,
+    "fourteen": 14,
+    "fifteen": 15,
+    "sixteen": 16,
+    "seventeen": 17,
+    "eighteen": 18,
+    "nineteen": 19,
+    "twenty": 20,
+    "thirty": 30,
+    "forty": 40,
+    "fifty": 50,
+    "sixty": 60,
+    "seventy": 70,
+    "eighty": 80,
+    "ninety": 90,
+    "hundred": 100,
+    "a hundred": 100,
+    "half a": 0.5,
+    "half": 0.5,
+    "a half": 0.5,
+    "a quarter": 0.25,
+    "quarter": 0.25,
+    "a quarter of a": 0.25,
+    "one and a half": 1.5,
+    "two and a half": 2.5,
 }
 
 # Digits: at most 4 before and 5 after the point; the converter clamps to the ontology range.
@@ -121,18 +207,23 @@ def parse_quantity(text: str, dimension: str) -> float:
     return number * DIMENSIONS[dimension]["units"][m.group(3)]
 
 
-_SMALL = {w: int(v) for w, v in NUMBER_WORDS.items() if " " not in w and v == int(v) and 0 <= v < 100
-          and w not in ("a", "an", "hundred")}
-_RUN = re.compile(r"\b(?:%s)(?:(?:[\s-]+|\s+and\s+)(?:%s|hundred|thousand|point))*\b(?:\s+point(?:\s+(?:%s))+)?"
-                  % ("|".join(_SMALL), "|".join(_SMALL), "|".join(w for w, v in _SMALL.items() if v < 10)),
-                  re.IGNORECASE)
+_SMALL = {
+    w: int(v)
+    for w, v in NUMBER_WORDS.items()
+    if " " not in w and v == int(v) and 0 <= v < 100 and w not in ("a", "an", "hundred")
+}
+_RUN = re.compile(
+    r"\b(?:%s)(?:(?:[\s-]+|\s+and\s+)(?:%s|hundred|thousand|point))*\b(?:\s+point(?:\s+(?:%s))+)?"  # noqa: UP031 - braces in a regex
+    % ("|".join(_SMALL), "|".join(_SMALL), "|".join(w for w, v in _SMALL.items() if v < 10)),
+    re.IGNORECASE,
+)
 
 
 def _run_value(run: str) -> float | None:
     words = [w for w in re.split(r"[\s-]+", run.lower()) if w and w != "and"]
     if "point" in words:
         i = words.index("point")
-        whole, frac = words[:i], words[i + 1:]
+        whole, frac = words[:i], words[i + 1 :]
         if not frac or any(_SMALL.get(w, 10) > 9 for w in frac):
             return None
         head = _run_value(" ".join(whole)) if whole else 0
@@ -154,10 +245,12 @@ def spoken_to_digits(text: str) -> str:
     """Compound number words as digits: "forty-five degrees" -> "45 degrees", "one hundred and
     twenty" -> "120", "two point four" -> "2.4". Single words ("two") are left as they are: the
     grammar's NUMBER_WORDS read them already."""
+
     def sub(m):
         run = m.group(0)
         if not re.search(r"[\s-]", run.strip()):
             return run
         v = _run_value(run)
         return run if v is None else (str(int(v)) if v == int(v) else str(v))
+
     return _RUN.sub(sub, text)

@@ -58,9 +58,9 @@ def envelope(onto: Ontology, commands: list | None, error: str | None = None) ->
 def describe(onto: Ontology, commands: list) -> str:
     """A reply a person can read, one numbered line per command, from the commands alone:
 
-        1. move forward: distance 2 m, speed 0.5 m/s
-        2. rotate counterclockwise: angle 90 deg, speed 30 deg/s
-        3. go to goal: place kitchen
+    1. move forward: distance 2 m, speed 0.5 m/s
+    2. rotate counterclockwise: angle 90 deg, speed 30 deg/s
+    3. go to goal: place kitchen
     """
     if not commands:
         return NOTHING
@@ -72,7 +72,7 @@ def _step(onto: Ontology, cmd: dict) -> str:
         action = onto.action(cmd["action"])
         params = cmd["params"]
     except (KeyError, TypeError):
-        return json.dumps(cmd, allow_nan=False)   # not one of this ontology's commands: shown as it is
+        return json.dumps(cmd, allow_nan=False)  # not one of this ontology's commands: shown as it is
     head, rest = [action.name.replace("_", " ")], []
     for p in action.params:
         v = params.get(p.name)

@@ -23,7 +23,7 @@ from .package_data import data_path
 __all__ = ["Place", "World", "load_world", "DEFAULT_WORLD_PATH", "PLACE_VALUES"]
 
 DEFAULT_WORLD_PATH = data_path("worlds") / "default_house.json"
-PLACE_VALUES = ("name", "id")   # what a command's location value holds (see the module docstring)
+PLACE_VALUES = ("name", "id")  # what a command's location value holds (see the module docstring)
 
 
 @dataclass(frozen=True)
@@ -33,7 +33,7 @@ class Place:
     y: float
     yaw: float | None = None
     aliases: tuple[str, ...] = ()
-    id: str = ""                     # the wire id when the world says place_values "id"
+    id: str = ""  # the wire id when the world says place_values "id"
 
     def __post_init__(self):
         if not self.id:
@@ -53,7 +53,7 @@ class World:
     wall_thickness: float = 0.1
     source: str = "<memory>"
     description: str = ""
-    place_values: str = "name"       # PLACE_VALUES: what go_to_goal's location value holds
+    place_values: str = "name"  # PLACE_VALUES: what go_to_goal's location value holds
     _lookup: dict = field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self):
@@ -91,7 +91,9 @@ class World:
             raise WorldError(
                 f"unknown place {name!r} in world {self.name!r}; known places: "
                 + ", ".join(self.place_names)
-                + " (aliases: " + ", ".join(f"{a}={c}" for a, c in self.aliases.items()) + ")"
+                + " (aliases: "
+                + ", ".join(f"{a}={c}" for a, c in self.aliases.items())
+                + ")"
             ) from None
 
     @property
@@ -101,12 +103,18 @@ class World:
     def to_dict(self) -> dict:
         """Everything needed to draw the world (the web page's canvas uses this)."""
         return {
-            "name": self.name, "description": self.description, "bounds": list(self.bounds),
-            "wall_thickness": self.wall_thickness, "walls": [list(w) for w in self.walls],
+            "name": self.name,
+            "description": self.description,
+            "bounds": list(self.bounds),
+            "wall_thickness": self.wall_thickness,
+            "walls": [list(w) for w in self.walls],
             "obstacles": [{"name": n, "polygon": [list(pt) for pt in poly]} for n, poly in self.obstacles],
-            "places": [{"name": p.name, "id": p.id, "x": p.x, "y": p.y, "yaw": p.yaw, "aliases": list(p.aliases)}
-                       for p in self.places],
-            "start": self.start, "place_values": self.place_values,
+            "places": [
+                {"name": p.name, "id": p.id, "x": p.x, "y": p.y, "yaw": p.yaw, "aliases": list(p.aliases)}
+                for p in self.places
+            ],
+            "start": self.start,
+            "place_values": self.place_values,
         }
 
 
@@ -115,7 +123,7 @@ def _norm(s: str) -> str:
 
 
 def snake_case(name: str) -> str:
-    """"Living Room" -> "living_room": the id form place-matching consumers use."""
+    """ "Living Room" -> "living_room": the id form place-matching consumers use."""
     return "_".join(re.findall(r"[a-z0-9]+", name.lower()))
 
 
@@ -171,7 +179,9 @@ def load_world(path: str | Path | None = None) -> World:
         for j, pt in enumerate(o["polygon"]):
             if not (isinstance(pt, list) and len(pt) == 2):
                 raise WorldError(f"{src}: obstacles[{i}].polygon[{j}]: expected [x, y], got {pt!r}")
-            pts.append((_num(pt[0], f"{src}: obstacles[{i}].polygon[{j}]"), _num(pt[1], f"{src}: obstacles[{i}].polygon[{j}]")))
+            pts.append(
+                (_num(pt[0], f"{src}: obstacles[{i}].polygon[{j}]"), _num(pt[1], f"{src}: obstacles[{i}].polygon[{j}]"))
+            )
         obstacles.append((str(o.get("name", f"obstacle {i}")), tuple(pts)))
     places = []
     seen: set[str] = set()
@@ -190,7 +200,7 @@ def load_world(path: str | Path | None = None) -> World:
             if _norm(key) in seen:
                 raise WorldError(f"{src}: places[{i}]: name or alias {key!r} is used twice")
             seen.add(_norm(key))
-        if _norm(pid) != _norm(p["name"]):   # "living_room" is "living room" already
+        if _norm(pid) != _norm(p["name"]):  # "living_room" is "living room" already
             if _norm(pid) in seen:
                 raise WorldError(f"{src}: places[{i}].id {pid!r} is another place's name, id or alias")
             seen.add(_norm(pid))
@@ -198,15 +208,23 @@ def load_world(path: str | Path | None = None) -> World:
         if not (bounds[0] < x < bounds[2] and bounds[1] < y < bounds[3]):
             raise WorldError(f"{src}: places[{i}] ({p['name']!r}) at ({x}, {y}) is outside bounds {list(bounds)}")
         yaw = p.get("yaw")
-        places.append(Place(p["name"], x, y, None if yaw is None else _num(yaw, f"{src}: places[{i}].yaw"), tuple(aliases), pid))
+        places.append(
+            Place(p["name"], x, y, None if yaw is None else _num(yaw, f"{src}: places[{i}].yaw"), tuple(aliases), pid)
+        )
     world = World(
-        name=str(data["name"]), bounds=bounds, walls=tuple(walls), obstacles=tuple(obstacles),
-        places=tuple(places), start=str(data["start"]), source=src,
+        name=str(data["name"]),
+        bounds=bounds,
+        walls=tuple(walls),
+        obstacles=tuple(obstacles),
+        places=tuple(places),
+        start=str(data["start"]),
+        source=src,
         wall_thickness=_num(data.get("wall_thickness", 0.1), f"{src}: wall_thickness"),
-        description=str(data.get("description", "")), place_values=place_values,
+        description=str(data.get("description", "")),
+        place_values=place_values,
     )
     try:
-        world.start_place
+        world.start_place  # noqa: B018 - resolving it checks that the start place exists
     except WorldError as e:
         raise WorldError(f"{src}: start: {e}") from None
     return world

@@ -18,7 +18,7 @@ def test_default_model_resolves_to_installed_gguf_and_shipped_adapter():
 def test_missing_adapter_says_where_it_ships(tmp_path, monkeypatch):
     from rosgpt_local import registry
 
-    (tmp_path / "m.yaml").write_text("name: m\nsource: {path: %s}\nadapter: {file: adapters/none.safetensors}\n" % tmp_path)
+    (tmp_path / "m.yaml").write_text(f"name: m\nsource: {{path: {tmp_path}}}\nadapter: {{file: adapters/none.safetensors}}\n")
     monkeypatch.setattr(registry, "MODELS_DIR", tmp_path)
     with pytest.raises(ModelNotFoundError, match="adapter file .*none.safetensors is missing"):
         resolve_model("m")

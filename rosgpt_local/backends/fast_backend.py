@@ -37,15 +37,22 @@ from .transformers_backend import CONSTRAINED_MAX_TOKENS, TransformersBackend
 __all__ = ["FastBackend", "QUANTIZE"]
 
 QUANTIZE = ("int8", None)
-DRAFT = 8          # draft guesses per forward pass, at most
+DRAFT = 8  # draft guesses per forward pass, at most
 SMALL_HEAD = 4096  # allowed sets up to this size get a head over their rows only
 
 
 class FastBackend(TransformersBackend):
     """``TransformersBackend`` with the fast decoding loop. Not thread-safe: serialise calls."""
 
-    def __init__(self, spec, threads: int | None = None, quantize: str | None = None, jump: bool = True,
-                 draft: bool = True, verify: bool = False):
+    def __init__(
+        self,
+        spec,
+        threads: int | None = None,
+        quantize: str | None = None,
+        jump: bool = True,
+        draft: bool = True,
+        verify: bool = False,
+    ):
         if quantize not in QUANTIZE:
             raise ModelError(f"unknown quantisation {quantize!r}; allowed: int8, none")
         if verify and quantize:
@@ -69,8 +76,23 @@ class FastBackend(TransformersBackend):
         self.engine = "fast-int8" if quantize == "int8" else "fast" if verify else "fast-fp32"
         # Counters and seconds per phase, summed over calls (benchmarks/engine_latency.py reads them).
         self.stats: dict[str, float] = dict.fromkeys(
-            ("model_tokens", "forced_tokens", "forwards", "fed_tokens", "drafted", "draft_kept",
-             "verifies", "verify_rejected", "prefill_s", "forward_s", "head_s", "verify_s", "generate_s"), 0)
+            (
+                "model_tokens",
+                "forced_tokens",
+                "forwards",
+                "fed_tokens",
+                "drafted",
+                "draft_kept",
+                "verifies",
+                "verify_rejected",
+                "prefill_s",
+                "forward_s",
+                "head_s",
+                "verify_s",
+                "generate_s",
+            ),
+            0,
+        )
 
     def compile_constraint(self, schema_json: str):
         """A ``Walk`` over the outlines-core Index: the Index plus its per-state cache."""
@@ -123,7 +145,9 @@ class FastBackend(TransformersBackend):
         return out
 
     @torch.inference_mode()
-    def generate(self, prefix: list[int], suffix: list[int], walk=None, max_new_tokens: int | None = None) -> Generation:
+    def generate(
+        self, prefix: list[int], suffix: list[int], walk=None, max_new_tokens: int | None = None
+    ) -> Generation:
         """Greedy decoding, constrained by a ``Walk`` (from compile_constraint) or free (None)."""
         max_new = max_new_tokens or (CONSTRAINED_MAX_TOKENS if walk is not None else self.spec.max_new_tokens)
         t0 = time.perf_counter()
@@ -136,8 +160,9 @@ class FastBackend(TransformersBackend):
             elif self.verify and self._drafter() is not None:
                 dcache = self._cache_for(prefix, self._draft_body, self._draft_caches)
                 caches.append(dcache)
-                out, finished, trace, eos_state = self._decode(self._draft_body, list(suffix), dcache, walk,
-                                                               walk.initial, max_new)
+                out, finished, trace, eos_state = self._decode(
+                    self._draft_body, list(suffix), dcache, walk, walk.initial, max_new
+                )
                 cache = self._cache_for(prefix, self._body)
                 caches.append(cache)
                 out, finished = self._verify(suffix, cache, walk, out, finished, trace, eos_state, max_new)
@@ -228,7 +253,7 @@ class FastBackend(TransformersBackend):
         first = True
         while True:
             chain = self._chain(walk, state, max_new - len(out))
-            hs = self._hidden(body, pending + [t for t, _, _ in chain], cache, first=first)[-(len(chain) + 1):]
+            hs = self._hidden(body, pending + [t for t, _, _ in chain], cache, first=first)[-(len(chain) + 1) :]
             first = False
             kept = 0
             choice = None
@@ -243,7 +268,7 @@ class FastBackend(TransformersBackend):
             self.stats["drafted"] += sum(1 for t, _, f in chain if not f)
             self.stats["draft_kept"] += sum(1 for t, _, f in chain[:kept] if not f)
             if kept < len(chain):
-                cache.crop(-(len(chain) - kept))   # forget the rejected draft tokens
+                cache.crop(-(len(chain) - kept))  # forget the rejected draft tokens
             for t, before, forced in chain[:kept]:
                 out.append(t)
                 trace.append((before, forced))
@@ -274,10 +299,10 @@ class FastBackend(TransformersBackend):
         From the first disagreement on, the fp32 model decodes the rest itself, so the reply is
         the fp32 model's greedy reply whatever the int8 model wrote."""
         t = time.perf_counter()
-        hs = self._hidden(self._body, list(suffix) + out, cache, first=True)[len(suffix) - 1:]
+        hs = self._hidden(self._body, list(suffix) + out, cache, first=True)[len(suffix) - 1 :]
         self.stats["verifies"] += 1
         at, choice = None, None
-        for j, (tok, (before, forced)) in enumerate(zip(out, trace)):
+        for j, (tok, (before, forced)) in enumerate(zip(out, trace, strict=True)):
             if not forced:
                 c = self._choose(walk, before, hs[j])
                 if c != tok:
@@ -292,7 +317,7 @@ class FastBackend(TransformersBackend):
             return out, finished
         self.stats["verify_rejected"] += 1
         if len(out) > at:
-            cache.crop(-(len(out) - at))      # keep suffix + the agreed tokens
+            cache.crop(-(len(out) - at))  # keep suffix + the agreed tokens
         state = trace[at][0] if at < len(trace) else eos_state
         kept = out[:at]
         if choice in self.eos_ids:

@@ -12,8 +12,8 @@ class Generation:
     text: str
     token_ids: list[int]
     prompt_tokens: int
-    finished: bool          # stopped on EOS / end of grammar (not on max_new_tokens)
-    counted: int | None = None   # the reply's token count where the ids are not known (a remote server)
+    finished: bool  # stopped on EOS / end of grammar (not on max_new_tokens)
+    counted: int | None = None  # the reply's token count where the ids are not known (a remote server)
 
     @property
     def reply_tokens(self) -> int:

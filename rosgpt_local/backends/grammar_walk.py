@@ -59,11 +59,11 @@ def token_texts(tokenizer, vocab_size: int) -> list[str]:
 
 @dataclass(frozen=True)
 class StateInfo:
-    allowed: torch.Tensor        # sorted allowed token ids (EOS included where the grammar may end)
-    final: bool                  # the grammar may end here
-    only_eos: bool               # ... and nothing else is allowed
-    jump: tuple[int, ...]        # tokens to append without the model
-    after: int                   # the state after ``jump``
+    allowed: torch.Tensor  # sorted allowed token ids (EOS included where the grammar may end)
+    final: bool  # the grammar may end here
+    only_eos: bool  # ... and nothing else is allowed
+    jump: tuple[int, ...]  # tokens to append without the model
+    after: int  # the state after ``jump``
 
 
 class Walk:
@@ -108,7 +108,7 @@ class Walk:
 
     def _forced_char(self, state: int) -> str | None:
         allowed, final = self._allowed(state)
-        if final or not allowed:   # EOS is allowed exactly where the grammar may end
+        if final or not allowed:  # EOS is allowed exactly where the grammar may end
             return None
         firsts = {self._first[a] for a in allowed}
         if len(firsts) != 1:
@@ -154,7 +154,7 @@ class Walk:
         enc = lambda v: self.tokenizer(v, add_special_tokens=False)["input_ids"]  # noqa: E731
         splits = [enc(v) for v in variants]
         out, used = [], 0
-        for column in zip(*splits):
+        for column in zip(*splits, strict=False):  # the common prefix: up to the shortest
             t = column[0]
             if any(x != t for x in column) or used + len(self._texts[t]) > len(text):
                 break

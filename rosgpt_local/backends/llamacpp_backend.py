@@ -30,18 +30,27 @@ class LlamaCppBackend:
         # the llamacpp extra; its build flags for this CPU are in DEVELOPERS.md
         Llama = require("llama_cpp", "the llama.cpp backend").Llama
         if not spec.gguf_file:
-            raise ModelNotFoundError(f"the llama.cpp backend needs a GGUF file; model {spec.name!r} is "
-                                     f"a {spec.origin} model at {spec.path}")
+            raise ModelNotFoundError(
+                f"the llama.cpp backend needs a GGUF file; model {spec.name!r} is a {spec.origin} model at {spec.path}"
+            )
         if spec.adapter:
-            raise ModelNotFoundError(f"model {spec.name!r} is a base GGUF plus a LoRA adapter, which this "
-                                     "backend does not apply; use the transformers backend, or the base model "
-                                     "(--model smollm2-135m-instruct)")
+            raise ModelNotFoundError(
+                f"model {spec.name!r} is a base GGUF plus a LoRA adapter, which this "
+                "backend does not apply; use the transformers backend, or the base model "
+                "(--model smollm2-135m-instruct)"
+            )
         self.spec = spec
         t0 = time.perf_counter()
         n = threads or os.cpu_count() or 1
         try:
-            self.llm = Llama(model_path=os.path.join(spec.path, spec.gguf_file), n_ctx=n_ctx, n_threads=n,
-                             n_threads_batch=n, verbose=False, seed=0)
+            self.llm = Llama(
+                model_path=os.path.join(spec.path, spec.gguf_file),
+                n_ctx=n_ctx,
+                n_threads=n,
+                n_threads_batch=n,
+                verbose=False,
+                seed=0,
+            )
         except (ValueError, RuntimeError) as e:
             raise ModelNotFoundError(f"llama.cpp cannot load {spec.gguf_file!r} from {spec.path}: {e}") from e
         self.load_seconds = time.perf_counter() - t0
@@ -58,8 +67,9 @@ class LlamaCppBackend:
         if self.chat_template:
             from jinja2 import Template
 
-            rendered = Template(self.chat_template).render(messages=msgs, add_generation_prompt=True,
-                                                           bos_token="", eos_token="")
+            rendered = Template(self.chat_template).render(
+                messages=msgs, add_generation_prompt=True, bos_token="", eos_token=""
+            )
         else:
             rendered = "".join(f"{m['role'].capitalize()}: {m['content']}\n" for m in msgs) + "Assistant: "
         head, tail = rendered.split(sentinel)
@@ -71,14 +81,16 @@ class LlamaCppBackend:
 
         return LlamaGrammar.from_json_schema(schema_json, verbose=False)
 
-    def generate(self, prefix: list[int], suffix: list[int], grammar=None,
-                 max_new_tokens: int | None = None) -> Generation:
+    def generate(
+        self, prefix: list[int], suffix: list[int], grammar=None, max_new_tokens: int | None = None
+    ) -> Generation:
         max_new = max_new_tokens or (4096 if grammar is not None else self.spec.max_new_tokens)
         out: list[int] = []
         finished = False
         try:
-            for tok in self.llm.generate(prefix + suffix, temp=0.0, top_k=1, top_p=1.0, min_p=0.0,
-                                         repeat_penalty=1.0, grammar=grammar):
+            for tok in self.llm.generate(
+                prefix + suffix, temp=0.0, top_k=1, top_p=1.0, min_p=0.0, repeat_penalty=1.0, grammar=grammar
+            ):
                 if tok in self.eos_ids:
                     finished = True
                     break

@@ -46,23 +46,32 @@ class RemoteSpec:
 
     name: str
     base_url: str
-    translator: dict = field(default_factory=dict)   # Translator defaults; none: the base model's
+    translator: dict = field(default_factory=dict)  # Translator defaults; none: the base model's
     max_new_tokens: int = 192
 
 
 class OpenAIBackend:
     """A backend that asks an OpenAI-compatible server, sending our prompt and the decode schema."""
 
-    def __init__(self, base_url: str, api_model: str | None = None, *, api_key: str | None = None,
-                 timeout_s: float = 30.0, retries: int = 3, backoff_s: float = 0.5, max_new_tokens: int = 192):
+    def __init__(
+        self,
+        base_url: str,
+        api_model: str | None = None,
+        *,
+        api_key: str | None = None,
+        timeout_s: float = 30.0,
+        retries: int = 3,
+        backoff_s: float = 0.5,
+        max_new_tokens: int = 192,
+    ):
         if not base_url.startswith(("http://", "https://")):
             raise InputError(f"--base-url must be an http(s) URL such as http://127.0.0.1:5000/v1, got {base_url!r}")
         if timeout_s <= 0 or retries < 0:
             raise InputError(f"timeout must be > 0 and retries >= 0, got {timeout_s} and {retries}")
         self.base_url = base_url.rstrip("/")
         self.api_key, self.timeout_s, self.retries, self.backoff_s = api_key, timeout_s, retries, backoff_s
-        self.requests = self.retried = 0   # HTTP requests made, and how many of them were retries
-        self._schema_style = "json_schema"   # or "json_object" + schema, for llama-cpp-python's server
+        self.requests = self.retried = 0  # HTTP requests made, and how many of them were retries
+        self._schema_style = "json_schema"  # or "json_object" + schema, for llama-cpp-python's server
         t0 = time.perf_counter()
         model, settings = self._discover(api_model)
         self.spec = RemoteSpec(model, self.base_url, settings, max_new_tokens)
@@ -70,15 +79,22 @@ class OpenAIBackend:
 
     # -- the backend interface (backends/__init__.py) -------------------------------------------
     def split_prompt(self, messages: list[dict]) -> tuple[list[dict], list]:
-        return messages, []   # no token ids here: the server renders its own chat template
+        return messages, []  # no token ids here: the server renders its own chat template
 
     def compile_constraint(self, schema_json: str) -> dict:
-        return {"type": "json_schema",
-                "json_schema": {"name": "rosgpt_steps", "strict": True, "schema": json.loads(schema_json)}}
+        return {
+            "type": "json_schema",
+            "json_schema": {"name": "rosgpt_steps", "strict": True, "schema": json.loads(schema_json)},
+        }
 
     def generate(self, prefix: list[dict], suffix: list, constraint: dict | None) -> Generation:
-        body = {"model": self.spec.name, "messages": prefix + list(suffix), "temperature": 0,
-                "max_tokens": self.spec.max_new_tokens, "stream": False}
+        body = {
+            "model": self.spec.name,
+            "messages": prefix + list(suffix),
+            "temperature": 0,
+            "max_tokens": self.spec.max_new_tokens,
+            "stream": False,
+        }
         if constraint is not None:
             body["response_format"] = self._format(constraint)
         try:
@@ -100,11 +116,18 @@ class OpenAIBackend:
             try:
                 json.loads(text)
             except json.JSONDecodeError:
-                raise ModelError(f"{self.base_url} ignored the response_format json schema: its reply "
-                                 f"{text[:120]!r} is not JSON, so no command is returned") from None
+                raise ModelError(
+                    f"{self.base_url} ignored the response_format json schema: its reply "
+                    f"{text[:120]!r} is not JSON, so no command is returned"
+                ) from None
         usage = reply.get("usage") or {}
-        return Generation(text, [], int(usage.get("prompt_tokens") or 0), choice.get("finish_reason") == "stop",
-                          counted=int(usage.get("completion_tokens") or 0))
+        return Generation(
+            text,
+            [],
+            int(usage.get("prompt_tokens") or 0),
+            choice.get("finish_reason") == "stop",
+            counted=int(usage.get("completion_tokens") or 0),
+        )
 
     def _format(self, constraint: dict) -> dict:
         if self._schema_style == "json_object":
@@ -122,7 +145,7 @@ class OpenAIBackend:
         except ModelError:
             if api_model is None:
                 raise
-            data = []   # a server without /models: the name given is enough
+            data = []  # a server without /models: the name given is enough
         if not isinstance(data, list):
             data = []
         entries = [d for d in data if isinstance(d, dict) and d.get("id")]
@@ -131,7 +154,7 @@ class OpenAIBackend:
             raise ModelError(f"{self.base_url}/models lists no model; give --api-model NAME")
         name = api_model or str(entry["id"])
         theirs = ((entry or {}).get("rosgpt_local") or {}).get("translator")
-        if theirs is None:   # vLLM, llama.cpp...: a model served under a registry name gets its settings
+        if theirs is None:  # vLLM, llama.cpp...: a model served under a registry name gets its settings
             theirs = registry_translator(name) or {}
         return name, {k: v for k, v in theirs.items() if k in TRANSLATOR_KEYS}
 
@@ -146,7 +169,7 @@ class OpenAIBackend:
             if attempt:
                 self.retried += 1
             self.requests += 1
-            wait = self.backoff_s * 2 ** attempt
+            wait = self.backoff_s * 2**attempt
             try:
                 req = urllib.request.Request(url, data=data, headers=headers, method=method)
                 with urllib.request.urlopen(req, timeout=self.timeout_s) as r:

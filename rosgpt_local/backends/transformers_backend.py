@@ -37,7 +37,9 @@ class TransformersBackend:
         self.model.eval()
         self.load_seconds = time.perf_counter() - t0
         tok = self.tokenizer
-        self.eos_ids = {i for i in (tok.eos_token_id, tok.convert_tokens_to_ids("<|im_end|>")) if isinstance(i, int) and i >= 0}
+        self.eos_ids = {
+            i for i in (tok.eos_token_id, tok.convert_tokens_to_ids("<|im_end|>")) if isinstance(i, int) and i >= 0
+        }
         self.vocab_size = self.model.get_output_embeddings().weight.shape[0]
         self._prefix_caches: dict[tuple, object] = {}
 
@@ -64,7 +66,9 @@ class TransformersBackend:
 
     # -- decoding -------------------------------------------------------------------------
     @torch.inference_mode()
-    def generate(self, prefix: list[int], suffix: list[int], index=None, max_new_tokens: int | None = None) -> Generation:
+    def generate(
+        self, prefix: list[int], suffix: list[int], index=None, max_new_tokens: int | None = None
+    ) -> Generation:
         """Greedy decoding. ``index``: an outlines_core Index (constrained) or None (free).
 
         Constrained decoding gets a budget of CONSTRAINED_MAX_TOKENS: the grammar is finite
@@ -170,8 +174,11 @@ def _load(spec: ModelSpec):
         if cached is not None:
             _save_atomically(cached, tok, model)
     except (OSError, ValueError) as e:
-        hint = (" (a hub id needs network access; offline, pass a local directory or .gguf file)"
-                if spec.origin == "hub" else "")
+        hint = (
+            " (a hub id needs network access; offline, pass a local directory or .gguf file)"
+            if spec.origin == "hub"
+            else ""
+        )
         raise ModelNotFoundError(f"cannot load model {spec.name!r} from {spec.path}: {e}{hint}") from e
     return tok, model
 
@@ -188,8 +195,14 @@ def _load_merged(spec: ModelSpec):
     target = None
     if base_dir is not None:
         st = os.stat(spec.adapter["path"])
-        target = base_dir.parent / disk_cache.key(base_dir.name, spec.adapter.get("sha256"), os.path.realpath(
-            spec.adapter["path"]), st.st_size, st.st_mtime_ns, "merged")
+        target = base_dir.parent / disk_cache.key(
+            base_dir.name,
+            spec.adapter.get("sha256"),
+            os.path.realpath(spec.adapter["path"]),
+            st.st_size,
+            st.st_mtime_ns,
+            "merged",
+        )
         got = _from_cache(target)
         if got is not None:
             return got
@@ -212,7 +225,9 @@ def _gguf_cache_dir(spec: ModelSpec):
     st = os.stat(f)
     import transformers
 
-    return d / disk_cache.key(os.path.realpath(f), st.st_size, st.st_mtime_ns, transformers.__version__, torch.__version__)
+    return d / disk_cache.key(
+        os.path.realpath(f), st.st_size, st.st_mtime_ns, transformers.__version__, torch.__version__
+    )
 
 
 def _save_atomically(target, tok, model) -> None:

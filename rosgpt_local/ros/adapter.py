@@ -18,10 +18,19 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Callable, Protocol
+from typing import Protocol
+from collections.abc import Callable
 
-__all__ = ["Odom", "RosAdapter", "make_adapter", "yaw_from_quaternion", "quaternion_from_yaw", "fill_odometry",
-           "odom_from_msg", "KINDS"]
+__all__ = [
+    "Odom",
+    "RosAdapter",
+    "make_adapter",
+    "yaw_from_quaternion",
+    "quaternion_from_yaw",
+    "fill_odometry",
+    "odom_from_msg",
+    "KINDS",
+]
 
 KINDS = ("string", "twist", "odom", "pose2d", "turtle")
 CONTROL_KINDS = ("twist", "odom", "pose2d", "turtle")  # subscribed keep-newest-only, no Nagle delay
@@ -75,7 +84,9 @@ def fill_odometry(m, value: Odom) -> None:
 def odom_from_msg(m, stamp: float) -> Odom:
     """An Odom from a nav_msgs/Odometry message stamped ``stamp`` seconds."""
     p, o = m.pose.pose.position, m.pose.pose.orientation
-    return Odom(p.x, p.y, yaw_from_quaternion(o.x, o.y, o.z, o.w), m.twist.twist.linear.x, m.twist.twist.angular.z, stamp)
+    return Odom(
+        p.x, p.y, yaw_from_quaternion(o.x, o.y, o.z, o.w), m.twist.twist.linear.x, m.twist.twist.angular.z, stamp
+    )
 
 
 def make_adapter(node_name: str, version: int | None = None, argv: list[str] | None = None) -> RosAdapter:
@@ -97,8 +108,10 @@ def make_adapter(node_name: str, version: int | None = None, argv: list[str] | N
     try:
         import rclpy  # noqa: F401
     except ImportError as e:
-        raise InputError(f"neither rospy (ROS 1) nor rclpy (ROS 2) is importable from this Python ({e}); "
-                         "see README 'ROS' for the .venv-ros setup") from e
+        raise InputError(
+            f"neither rospy (ROS 1) nor rclpy (ROS 2) is importable from this Python ({e}); "
+            "see README 'ROS' for the .venv-ros setup"
+        ) from e
     from .ros2 import Ros2Adapter
 
     return Ros2Adapter(node_name, argv)

@@ -35,7 +35,7 @@ from .adapter import Odom, RosAdapter
 
 __all__ = ["ExecutorNode", "RosBase", "RosRun", "parse_voice_cmd"]
 
-ODOM_STALE_S = 0.5     # no odometry for this long during a step: stop (the base may be gone)
+ODOM_STALE_S = 0.5  # no odometry for this long during a step: stop (the base may be gone)
 
 
 def parse_voice_cmd(data: str) -> list:
@@ -67,10 +67,10 @@ class RosBase:
     def __init__(self, ad: RosAdapter, origin: tuple[float, float, float]):
         self.ad, self.origin = ad, origin
         self.odom: Odom | None = None
-        self.odom_at = 0.0                  # monotonic time of the last odometry message
-        self.touching = False               # no bumper: the no-progress watchdog stands in
+        self.odom_at = 0.0  # monotonic time of the last odometry message
+        self.touching = False  # no bumper: the no-progress watchdog stands in
         self.contacts = 0
-        self._unwrap = 0.0                  # odometry yaw is wrapped; the control code wants it continuous
+        self._unwrap = 0.0  # odometry yaw is wrapped; the control code wants it continuous
         self._last_yaw: float | None = None
 
     def on_odom(self, o: Odom) -> None:
@@ -102,10 +102,18 @@ class RosBase:
 class RosRun(RunBase):
     """What sim.executor.execute_on drives: tick(v, w) = publish a twist, wait one period."""
 
-    def __init__(self, ad: RosAdapter, world: World, spec: RobotSpec, base: RosBase, send_twist, rate_hz: float,
-                 stop_event: threading.Event):
+    def __init__(
+        self,
+        ad: RosAdapter,
+        world: World,
+        spec: RobotSpec,
+        base: RosBase,
+        send_twist,
+        rate_hz: float,
+        stop_event: threading.Event,
+    ):
         self.ad, self.send_twist, self.period, self.stop_event = ad, send_twist, 1.0 / rate_hz, stop_event
-        self.first_motion_at: float | None = None   # monotonic time of the first non-zero twist
+        self.first_motion_at: float | None = None  # monotonic time of the first non-zero twist
         self._n = 0
         super().__init__(world, spec, base)
 
@@ -138,10 +146,12 @@ class ExecutorNode:
     def __init__(self, ad: RosAdapter, world: World | None = None):
         self.ad = ad
         self.world = world or load_world(ad.param("world", None) or None)
-        self.spec = RobotSpec(max_linear=float(ad.param("max_linear", RobotSpec.max_linear)),
-                              max_angular_deg=float(ad.param("max_angular_deg", RobotSpec.max_angular_deg)))
+        self.spec = RobotSpec(
+            max_linear=float(ad.param("max_linear", RobotSpec.max_linear)),
+            max_angular_deg=float(ad.param("max_angular_deg", RobotSpec.max_angular_deg)),
+        )
         self.rate_hz = float(ad.param("rate", 50.0))
-        self.mcap_dir = ad.param("mcap_dir", "") or None   # one MCAP recording per plan, when set
+        self.mcap_dir = ad.param("mcap_dir", "") or None  # one MCAP recording per plan, when set
         self._plans_run = 0
         if self.mcap_dir:
             os.makedirs(self.mcap_dir, exist_ok=True)
@@ -165,8 +175,10 @@ class ExecutorNode:
         ad.on_shutdown(self.stop)
         self._thread = threading.Thread(target=self._work, name="rosgpt-executor", daemon=True)
         self._thread.start()
-        ad.log(f"executor ready: {self.world.name}, origin {origin}, limits {self.spec.max_linear} m/s, "
-               f"{self.spec.max_angular_deg} deg/s")
+        ad.log(
+            f"executor ready: {self.world.name}, origin {origin}, limits {self.spec.max_linear} m/s, "
+            f"{self.spec.max_angular_deg} deg/s"
+        )
 
     def on_voice_cmd(self, data: str) -> None:
         received = time.monotonic()
@@ -181,7 +193,7 @@ class ExecutorNode:
             self._publish({"ok": False, "error": "plan queue full; plan dropped", "commands": commands, "steps": []})
 
     def _publish(self, report: dict) -> None:
-        self._status(json.dumps(report, allow_nan=False))   # strict JSON for every consumer
+        self._status(json.dumps(report, allow_nan=False))  # strict JSON for every consumer
 
     def _zero(self) -> None:
         for _ in range(3):  # a dropped message must not leave the robot driving
@@ -201,8 +213,18 @@ class ExecutorNode:
         report = None
         try:
             steps, start, final = execute_on(run, commands, self.world)
-            report = ExecutionReport(steps, start, final, run.trajectory, self.world.name, self.ad.now() - ros_t0,
-                                     time.perf_counter() - t0, 0, run.min_clearance, run.twists)
+            report = ExecutionReport(
+                steps,
+                start,
+                final,
+                run.trajectory,
+                self.world.name,
+                self.ad.now() - ros_t0,
+                time.perf_counter() - t0,
+                0,
+                run.min_clearance,
+                run.twists,
+            )
             rep = report.to_dict()
         except Exception as e:  # noqa: BLE001 - any failure stops the robot and is reported
             rep = {"ok": False, "error": f"{type(e).__name__}: {e}", "steps": []}

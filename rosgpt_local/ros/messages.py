@@ -12,7 +12,8 @@ adapter passes its own ``stamp`` (to write) and ``seconds`` (to read a header st
 
 from __future__ import annotations
 
-from typing import Any, Callable
+from typing import Any
+from collections.abc import Callable
 
 from geometry_msgs.msg import Pose2D, Twist
 from nav_msgs.msg import Odometry
@@ -22,7 +23,7 @@ from .adapter import KINDS, Odom, fill_odometry, odom_from_msg
 
 __all__ = ["PUBLISH_KINDS", "msg_class", "to_msg", "from_msg"]
 
-PUBLISH_KINDS = tuple(k for k in KINDS if k != "turtle")   # turtlesim's pose is read, never sent
+PUBLISH_KINDS = tuple(k for k in KINDS if k != "turtle")  # turtlesim's pose is read, never sent
 
 
 def msg_class(kind: str) -> type:

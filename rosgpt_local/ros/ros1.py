@@ -36,8 +36,13 @@ class Ros1Adapter:
         # Control streams (odometry, twists, poses): only the newest message matters and it must not
         # wait for Nagle's algorithm; a queue of stale odometry made the executor overshoot by 5 cm.
         control = kind in CONTROL_KINDS
-        rospy.Subscriber(topic, msg_class(kind), lambda m: callback(from_msg(kind, m, _seconds, rospy.get_time)),
-                         queue_size=1 if control else 10, tcp_nodelay=True)
+        rospy.Subscriber(
+            topic,
+            msg_class(kind),
+            lambda m: callback(from_msg(kind, m, _seconds, rospy.get_time)),
+            queue_size=1 if control else 10,
+            tcp_nodelay=True,
+        )
 
     def now(self) -> float:
         return rospy.get_time()

@@ -48,8 +48,9 @@ class Ros2Adapter:
 
     def subscribe(self, topic: str, kind: str, callback) -> None:
         depth = 1 if kind in CONTROL_KINDS else 10  # control streams: only the newest message matters
-        self.node.create_subscription(msg_class(kind), topic,
-                                      lambda m: callback(from_msg(kind, m, self._seconds, self.now)), depth)
+        self.node.create_subscription(
+            msg_class(kind), topic, lambda m: callback(from_msg(kind, m, self._seconds, self.now)), depth
+        )
 
     def now(self) -> float:
         return self.node.get_clock().now().nanoseconds * 1e-9

@@ -30,13 +30,19 @@ class TranslatorNode:
 
     def __init__(self, ad: RosAdapter):
         self.ad = ad
-        self.cfg = ServerConfig(model=ad.param("model", "") or None, ontology=ad.param("ontology", "") or None,
-                                mode=ad.param("mode", "constrained"), threads=int(ad.param("threads", 0)) or None,
-                                engine=ad.param("engine", "") or None,
-                                backend=ad.param("backend", "local"), base_url=ad.param("base_url", "") or None,
-                                api_model=ad.param("api_model", "") or None,
-                                max_pending=int(ad.param("max_pending", 8)), timeout_s=float(ad.param("timeout", 60.0)),
-                                on_rosgpt=self.publish_translation)
+        self.cfg = ServerConfig(
+            model=ad.param("model", "") or None,
+            ontology=ad.param("ontology", "") or None,
+            mode=ad.param("mode", "constrained"),
+            threads=int(ad.param("threads", 0)) or None,
+            engine=ad.param("engine", "") or None,
+            backend=ad.param("backend", "local"),
+            base_url=ad.param("base_url", "") or None,
+            api_model=ad.param("api_model", "") or None,
+            max_pending=int(ad.param("max_pending", 8)),
+            timeout_s=float(ad.param("timeout", 60.0)),
+            on_rosgpt=self.publish_translation,
+        )
         self._voice = ad.publisher(ad.param("voice_topic", "/voice_cmd"), "string")
         self._status = ad.publisher(ad.param("translation_topic", "rosgpt_translation"), "string")
         self.worker = ModelWorker(make_loader(self.cfg), max_pending=self.cfg.max_pending, timeout_s=self.cfg.timeout_s)
@@ -46,8 +52,11 @@ class TranslatorNode:
         if _bool(ad.param("serve", True)):
             self._serve(ad.param("host", "127.0.0.1"), int(ad.param("port", 5000)))
         ad.subscribe(ad.param("text_topic", "/text_cmd"), "string", self.on_text)
-        load.add_done_callback(lambda _f: ad.log(f"translator: model {self.worker.state} "
-                                                 f"in {self.worker.load_seconds:.1f} s {self.worker.error or ''}"))
+        load.add_done_callback(
+            lambda _f: ad.log(
+                f"translator: model {self.worker.state} in {self.worker.load_seconds:.1f} s {self.worker.error or ''}"
+            )
+        )
 
     def _serve(self, host: str, port: int) -> None:
         import uvicorn

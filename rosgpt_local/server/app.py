@@ -50,33 +50,37 @@ __all__ = ["create_app", "make_loader", "check_origin", "ServerConfig", "MAX_BOD
 
 log = logging.getLogger("rosgpt_local.server")
 
-MAX_BODY_BYTES = 64 * 1024   # a spoken command is ~100 bytes; a plan of 50 commands ~10 KB
+MAX_BODY_BYTES = 64 * 1024  # a spoken command is ~100 bytes; a plan of 50 commands ~10 KB
 MAX_PLAN_COMMANDS = 50
 STATIC = Path(__file__).resolve().parent / "static"
 
 
 @dataclass
 class ServerConfig:
-    model: str | None = None          # registry name, directory, .gguf or hub id (None: default)
+    model: str | None = None  # registry name, directory, .gguf or hub id (None: default)
     ontology: str | None = None
     mode: str = "constrained"
     threads: int | None = None
-    engine: str | None = None         # backends.ENGINES (None: the default, "fast")
-    backend: str = "local"            # or "openai": a remote server decodes (backends/openai_backend.py)
-    base_url: str | None = None       # with backend "openai": the server's /v1 URL
+    engine: str | None = None  # backends.ENGINES (None: the default, "fast")
+    backend: str = "local"  # or "openai": a remote server decodes (backends/openai_backend.py)
+    base_url: str | None = None  # with backend "openai": the server's /v1 URL
     api_model: str | None = None
     api_key: str | None = None
-    max_pending: int = 8              # requests queued for the model before 503
-    timeout_s: float = 60.0           # per request, queueing included
-    translator_factory: Any = None    # tests inject a Translator built on a tiny model
-    on_rosgpt: Any = None             # called with each /rosgpt Translation (the ROS node publishes it)
+    max_pending: int = 8  # requests queued for the model before 503
+    timeout_s: float = 60.0  # per request, queueing included
+    translator_factory: Any = None  # tests inject a Translator built on a tiny model
+    on_rosgpt: Any = None  # called with each /rosgpt Translation (the ROS node publishes it)
     cors_origins: tuple[str, ...] = ()  # origins whose pages may call the API (ROSGPT's page); none by default
 
 
-_ERROR_TEXTS = {400: "malformed or too deeply nested JSON", 413: "body or text over its limit",
-                415: "unsupported content type", 422: "a field is missing or unusable (the message names it)",
-                503: "the model is loading or failed, or the queue is full (see Retry-After)",
-                504: "the request took longer than the server's timeout"}
+_ERROR_TEXTS = {
+    400: "malformed or too deeply nested JSON",
+    413: "body or text over its limit",
+    415: "unsupported content type",
+    422: "a field is missing or unusable (the message names it)",
+    503: "the model is loading or failed, or the queue is full (see Retry-After)",
+    504: "the request took longer than the server's timeout",
+}
 
 
 def _errors(*codes: int) -> dict:
@@ -85,11 +89,16 @@ def _errors(*codes: int) -> dict:
 
 
 class RosgptReply(BaseModel):
-    text: str = Field(description="the returned commands as a person reads them, one numbered line each; "
-                                  "never a step that is not in json")
-    json_: str = Field(alias="json", description="ROSGPT's field: the JSON text of one object, the command "
-                                                 "itself for one step, {\"action\": \"sequence\", \"params\": "
-                                                 "[...]} for several, the empty sequence for none or a failure")
+    text: str = Field(
+        description="the returned commands as a person reads them, one numbered line each; "
+        "never a step that is not in json"
+    )
+    json_: str = Field(
+        alias="json",
+        description="ROSGPT's field: the JSON text of one object, the command "
+        'itself for one step, {"action": "sequence", "params": '
+        "[...]} for several, the empty sequence for none or a failure",
+    )
     commands: list | None = Field(None, description="the command list (null when the translation failed)")
     valid: bool
     status: str
@@ -101,16 +110,20 @@ class RosgptReply(BaseModel):
 # What translator.check_text accepts, said in the schema (documented, not enforced by pydantic:
 # check_text enforces it, so that a text over the limit is 413 and the message is ours).
 _TEXT_SCHEMA = {"type": "string", "minLength": 1, "maxLength": MAX_TEXT_CHARS, "pattern": r"\S"}
-_MODE_SCHEMA = {"anyOf": [{"type": "string", "enum": list(MODES)}, {"type": "null"}],
-                "description": "constrained (default) or free; null means the server's default"}
+_MODE_SCHEMA = {
+    "anyOf": [{"type": "string", "enum": list(MODES)}, {"type": "null"}],
+    "description": "constrained (default) or free; null means the server's default",
+}
 
 
 def _schema(**props):
     """Replace pydantic's property schemas with these: the constraints the server applies."""
+
     def fix(s: dict) -> None:
         for name, sch in props.items():
             desc = s["properties"][name].get("description") or sch.get("description", "")
             s["properties"][name] = {**sch, "description": desc}
+
     return fix
 
 
@@ -123,9 +136,12 @@ class TranslateRequest(BaseModel):
 class ExecuteRequest(BaseModel):
     """Exactly one of ``commands`` and ``text``."""
 
-    model_config = ConfigDict(json_schema_extra=lambda s: (
-        _schema(commands={"type": "array", "maxItems": MAX_PLAN_COMMANDS}, text=_TEXT_SCHEMA, mode=_MODE_SCHEMA)(s),
-        s.update(oneOf=[{"required": ["commands"]}, {"required": ["text"]}])))
+    model_config = ConfigDict(
+        json_schema_extra=lambda s: (
+            _schema(commands={"type": "array", "maxItems": MAX_PLAN_COMMANDS}, text=_TEXT_SCHEMA, mode=_MODE_SCHEMA)(s),
+            s.update(oneOf=[{"required": ["commands"]}, {"required": ["text"]}]),
+        )
+    )
     commands: list | None = Field(None, description=f"ROSGPT command list to run, at most {MAX_PLAN_COMMANDS}")
     text: str | None = Field(None, description="or a text to translate first")
     mode: str | None = None
@@ -158,8 +174,9 @@ class _BodyLimit:
             return await self.app(scope, receive, send)
         headers = dict(scope.get("headers") or [])
         length = headers.get(b"content-length")
-        too_big = JSONResponse(error_body(scope.get("path", ""), 413, f"request body over the {self.limit}-byte limit"),
-                               status_code=413)
+        too_big = JSONResponse(
+            error_body(scope.get("path", ""), 413, f"request body over the {self.limit}-byte limit"), status_code=413
+        )
         if length is not None and length.isdigit() and int(length) > self.limit:
             return await too_big(scope, receive, send)
         if length is not None:
@@ -196,13 +213,16 @@ def make_loader(cfg: ServerConfig):
             from ..backends.openai_backend import OpenAIBackend
             from ..translator import Translator
 
-            tr = Translator(cfg.ontology, backend=OpenAIBackend(cfg.base_url or "", cfg.api_model, api_key=cfg.api_key),
-                            mode=cfg.mode)
+            tr = Translator(
+                cfg.ontology,
+                backend=OpenAIBackend(cfg.base_url or "", cfg.api_model, api_key=cfg.api_key),
+                mode=cfg.mode,
+            )
         else:
             from ..translator import Translator
 
             tr = Translator(cfg.ontology, cfg.model, mode=cfg.mode, threads=cfg.threads, engine=cfg.engine)
-        tr.constraint  # compile (or load) the grammar now, not on the first request
+        tr.constraint  # noqa: B018 - compile (or load) the grammar now, not on the first request
         # Two warm-up commands: the first fills the prompt cache, the second lets an engine build
         # what it builds only once a process translates more than once (the fast engine's int8
         # drafter), so that no client request pays for either.
@@ -215,11 +235,14 @@ def make_loader(cfg: ServerConfig):
 
 def check_origin(origin: str) -> str:
     """An origin as browsers send it: ``scheme://host[:port]``, no path, or ``*`` (any page)."""
-    if origin == "*" or re.fullmatch(r"https?://[A-Za-z0-9.\-]+(:[0-9]{1,5})?|https?://\[[0-9A-Fa-f:.]+\](:[0-9]{1,5})?",
-                                     origin or ""):
+    if origin == "*" or re.fullmatch(
+        r"https?://[A-Za-z0-9.\-]+(:[0-9]{1,5})?|https?://\[[0-9A-Fa-f:.]+\](:[0-9]{1,5})?", origin or ""
+    ):
         return origin
-    raise InputError(f"CORS origin {origin!r} is not scheme://host[:port] (no path, no trailing slash) or '*'; "
-                     "e.g. http://localhost:8080")
+    raise InputError(
+        f"CORS origin {origin!r} is not scheme://host[:port] (no path, no trailing slash) or '*'; "
+        "e.g. http://localhost:8080"
+    )
 
 
 def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = None) -> FastAPI:
@@ -245,25 +268,33 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         if own_worker:
             worker.shutdown()
 
-    app = FastAPI(title="rosgpt_local", version=__version__, lifespan=lifespan,
-                  description="Offline, ontology-constrained natural language -> ROSGPT robot commands. "
-                              "ROSGPT-compatible POST /rosgpt plus a JSON API and a web page.")
+    app = FastAPI(
+        title="rosgpt_local",
+        version=__version__,
+        lifespan=lifespan,
+        description="Offline, ontology-constrained natural language -> ROSGPT robot commands. "
+        "ROSGPT-compatible POST /rosgpt plus a JSON API and a web page.",
+    )
     app.state.worker = worker
     app.state.config = cfg
 
     # -- errors: always JSON with a message, never a traceback --------------------------------
     @app.exception_handler(HTTPError)
     async def _http_error(request, exc: HTTPError):
-        return JSONResponse(error_body(request.url.path, exc.status, exc.detail, exc.param), status_code=exc.status,
-                            headers=exc.headers)
+        return JSONResponse(
+            error_body(request.url.path, exc.status, exc.detail, exc.param), status_code=exc.status, headers=exc.headers
+        )
 
     @app.exception_handler(StarletteHTTPException)
-    async def _framework_error(request, exc: StarletteHTTPException):   # 404, 405, an unparsable body
+    async def _framework_error(request, exc: StarletteHTTPException):  # 404, 405, an unparsable body
         detail = exc.detail if isinstance(exc.detail, str) else str(exc.detail)
         if exc.status_code == 400 and "parsing the body" in detail:
             detail = "malformed body: not valid JSON (or form data), or nested too deeply"
-        return JSONResponse(error_body(request.url.path, exc.status_code, detail), status_code=exc.status_code,
-                            headers=getattr(exc, "headers", None))
+        return JSONResponse(
+            error_body(request.url.path, exc.status_code, detail),
+            status_code=exc.status_code,
+            headers=getattr(exc, "headers", None),
+        )
 
     @app.exception_handler(RequestValidationError)
     async def _validation(request, exc: RequestValidationError):
@@ -319,22 +350,49 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
     # -- endpoints ----------------------------------------------------------------------------
     @app.get("/healthz", summary="readiness: loading, ready or failed")
     async def healthz():
-        body = {"status": worker.state, "ready": worker.state == "ready", "error": worker.error,
-                "load_seconds": None if worker.load_seconds is None else round(worker.load_seconds, 2),
-                "queued": worker.pending, "max_pending": worker.max_pending, "timeout_s": worker.timeout_s}
+        body = {
+            "status": worker.state,
+            "ready": worker.state == "ready",
+            "error": worker.error,
+            "load_seconds": None if worker.load_seconds is None else round(worker.load_seconds, 2),
+            "queued": worker.pending,
+            "max_pending": worker.max_pending,
+            "timeout_s": worker.timeout_s,
+        }
         if worker.state == "ready":
             tr = worker.obj
             body.update(model=tr.backend.spec.name, ontology=tr.ontology.name, mode=cfg.mode)
         return JSONResponse(body, status_code=200 if worker.state == "ready" else 503)
 
-    @app.post("/rosgpt", summary="ROSGPT-compatible: form field text_command",
-              responses={200: {"model": RosgptReply, "description": "the translation"},
-                         **_errors(400, 413, 415, 422, 503, 504)},
-              openapi_extra={"requestBody": {"required": True, "content": {
-                  "application/x-www-form-urlencoded": {"schema": {"type": "object", "required": ["text_command"],
-                                                                   "properties": {"text_command": _TEXT_SCHEMA}}},
-                  "application/json": {"schema": {"type": "object", "required": ["text_command"],
-                                                  "properties": {"text_command": _TEXT_SCHEMA}}}}}})
+    @app.post(
+        "/rosgpt",
+        summary="ROSGPT-compatible: form field text_command",
+        responses={
+            200: {"model": RosgptReply, "description": "the translation"},
+            **_errors(400, 413, 415, 422, 503, 504),
+        },
+        openapi_extra={
+            "requestBody": {
+                "required": True,
+                "content": {
+                    "application/x-www-form-urlencoded": {
+                        "schema": {
+                            "type": "object",
+                            "required": ["text_command"],
+                            "properties": {"text_command": _TEXT_SCHEMA},
+                        }
+                    },
+                    "application/json": {
+                        "schema": {
+                            "type": "object",
+                            "required": ["text_command"],
+                            "properties": {"text_command": _TEXT_SCHEMA},
+                        }
+                    },
+                },
+            }
+        },
+    )
     async def rosgpt(request: Request):
         ctype = request.headers.get("content-type", "").split(";")[0].strip().lower()
         if ctype in ("application/x-www-form-urlencoded", "multipart/form-data"):
@@ -353,35 +411,47 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         elif not ctype and not await request.body():
             text = None  # an empty POST: the field is simply missing
         else:
-            raise HTTPError(415, f"unsupported content type {ctype or '(none)'!r}; send a form field "
-                                 "text_command or a JSON body {\"text_command\": ...}")
+            raise HTTPError(
+                415,
+                f"unsupported content type {ctype or '(none)'!r}; send a form field "
+                'text_command or a JSON body {"text_command": ...}',
+            )
         if text is None:
             raise HTTPError(422, "missing field 'text_command'")
         text = _check_text(text, "text_command")
         t = await on_model(request, _translate, text, cfg.mode)
         if cfg.on_rosgpt is not None and t.valid:
             cfg.on_rosgpt(t)
-        return {**envelope(worker.obj.ontology, t.commands, t.error),
-                **t.reply(("commands", "valid", "status", "error", "latency_ms", "warnings"))}
+        return {
+            **envelope(worker.obj.ontology, t.commands, t.error),
+            **t.reply(("commands", "valid", "status", "error", "latency_ms", "warnings")),
+        }
 
-    @app.post("/api/translate", summary="text -> command list, validity, latency",
-              responses=_errors(400, 413, 422, 503, 504))
+    @app.post(
+        "/api/translate", summary="text -> command list, validity, latency", responses=_errors(400, 413, 422, 503, 504)
+    )
     async def api_translate(req: TranslateRequest, request: Request):
         text = _check_text(req.text, "text")
         mode = _check_mode(req.mode, cfg.mode)
         t = await on_model(request, _translate, text, mode)
         return t.reply()
 
-    @app.post("/api/execute", summary="run commands (or a text, translated first) on the simulated robot",
-              responses=_errors(400, 413, 422, 503, 504))
+    @app.post(
+        "/api/execute",
+        summary="run commands (or a text, translated first) on the simulated robot",
+        responses=_errors(400, 413, 422, 503, 504),
+    )
     async def api_execute(req: ExecuteRequest, request: Request):
         for name in ("commands", "text"):
             if name in req.model_fields_set and getattr(req, name) is None:
-                raise HTTPError(422, f"field {name!r} is null; give a {'list' if name == 'commands' else 'string'} "
-                                     "or leave it out", param=name)
+                raise HTTPError(
+                    422,
+                    f"field {name!r} is null; give a {'list' if name == 'commands' else 'string'} or leave it out",
+                    param=name,
+                )
         if (req.commands is None) == (req.text is None):
             raise HTTPError(422, "give exactly one of 'commands' (a ROSGPT command list) or 'text'")
-        mode = _check_mode(req.mode, cfg.mode)   # checked even when unused: the schema says which modes exist
+        mode = _check_mode(req.mode, cfg.mode)  # checked even when unused: the schema says which modes exist
         translation = None
         commands = req.commands
         if req.text is not None:
@@ -411,7 +481,11 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
     def ready():
         """The Translator, or 503 while the model loads (or after it failed to)."""
         if worker.state != "ready":
-            detail = f"the model failed to load: {worker.error}" if worker.state == "failed" else "the model is still loading"
+            detail = (
+                f"the model failed to load: {worker.error}"
+                if worker.state == "failed"
+                else "the model is still loading"
+            )
             raise HTTPError(503, detail, {"Retry-After": "5"})
         return worker.obj
 
@@ -427,9 +501,14 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
 
     app.mount("/static", StaticFiles(directory=STATIC), name="static")
     app.add_middleware(_BodyLimit, limit=MAX_BODY_BYTES)
-    if origins:   # added last, so outermost: refusals (413, 415, 503) carry the header too
+    if origins:  # added last, so outermost: refusals (413, 415, 503) carry the header too
         from fastapi.middleware.cors import CORSMiddleware
 
-        app.add_middleware(CORSMiddleware, allow_origins=origins, allow_methods=["GET", "POST"],
-                           allow_headers=["Content-Type"], max_age=600)
+        app.add_middleware(
+            CORSMiddleware,
+            allow_origins=origins,
+            allow_methods=["GET", "POST"],
+            allow_headers=["Content-Type"],
+            max_age=600,
+        )
     return app

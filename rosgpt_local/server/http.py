@@ -9,8 +9,18 @@ from __future__ import annotations
 
 from pydantic import BaseModel, Field
 
-from ..errors import (Busy, Cancelled, ClientGone, InputError, ModelError, NotReady, PlanError,
-                      RosgptLocalError, TextTooLong, TimedOut)
+from ..errors import (
+    Busy,
+    Cancelled,
+    ClientGone,
+    InputError,
+    ModelError,
+    NotReady,
+    PlanError,
+    RosgptLocalError,
+    TextTooLong,
+    TimedOut,
+)
 
 __all__ = ["HTTPError", "ErrorBody", "OpenAIErrorBody", "error_body", "OPENAI_PREFIX", "STATUS_OF", "status_of"]
 
@@ -24,8 +34,8 @@ STATUS_OF: tuple[tuple[type[RosgptLocalError], int], ...] = (
     (NotReady, 503),
     (Busy, 503),
     (TimedOut, 504),
-    (Cancelled, 504),      # stopped because its request timed out (or its client left: 499 first)
-    (ClientGone, 499),     # nginx's "client closed request": logged, nobody reads the body
+    (Cancelled, 504),  # stopped because its request timed out (or its client left: 499 first)
+    (ClientGone, 499),  # nginx's "client closed request": logged, nobody reads the body
     (ModelError, 503),
 )
 
@@ -68,6 +78,11 @@ def error_body(path: str, status: int, message: str, param: str | None = None) -
     if not path.startswith(OPENAI_PREFIX):
         return {"detail": message}
     kind = "invalid_request_error" if status < 500 else "server_error"
-    code = {404: "not_found", 413: "request_too_large", 415: "unsupported_media_type", 503: "overloaded",
-            504: "timeout"}.get(status)
+    code = {
+        404: "not_found",
+        413: "request_too_large",
+        415: "unsupported_media_type",
+        503: "overloaded",
+        504: "timeout",
+    }.get(status)
     return {"error": {"message": message, "type": kind, "param": param, "code": code}}

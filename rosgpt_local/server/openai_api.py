@@ -45,13 +45,18 @@ from ..registry import TRANSLATOR_KEYS
 from ..wire import rosgpt_json
 from .http import HTTPError, OpenAIErrorBody
 
-_ERRORS = {400: "a request this server cannot honour (the message names the field)", 413: "body or text over its limit",
-           422: "a field is missing or unusable", 503: "the model is loading or failed, or the queue is full",
-           504: "the request took longer than the server's timeout"}
+_ERRORS = {
+    400: "a request this server cannot honour (the message names the field)",
+    413: "body or text over its limit",
+    422: "a field is missing or unusable",
+    503: "the model is loading or failed, or the queue is full",
+    504: "the request took longer than the server's timeout",
+}
 
 
 def _errors(*codes: int) -> dict:
     return {c: {"model": OpenAIErrorBody, "description": _ERRORS[c]} for c in codes}
+
 
 __all__ = ["add_openai_routes", "command_text"]
 
@@ -75,8 +80,11 @@ def _request_schema(s: dict) -> None:
     for name in ("tools", "functions"):
         p[name] = {"anyOf": [{"type": "array", "maxItems": 0}, {"type": "null"}], "description": "not supported"}
     p["logprobs"] = {"anyOf": [{"const": False}, {"type": "null"}], "description": "not supported"}
-    p["messages"]["contains"] = {"type": "object", "required": ["role", "content"],
-                                 "properties": {"role": {"const": "user"}}}
+    p["messages"]["contains"] = {
+        "type": "object",
+        "required": ["role", "content"],
+        "properties": {"role": {"const": "user"}},
+    }
 
 
 class ChatRequest(BaseModel):
@@ -107,8 +115,10 @@ def _text_of(content: Any, i: int) -> str:
         for j, part in enumerate(content):
             if not (isinstance(part, dict) and part.get("type") == "text" and isinstance(part.get("text"), str)):
                 kind = part.get("type") if isinstance(part, dict) else type(part).__name__
-                raise _refuse(f"messages[{i}].content[{j}]: only text parts are understood, got {kind!r}",
-                              f"messages[{i}].content")
+                raise _refuse(
+                    f"messages[{i}].content[{j}]: only text parts are understood, got {kind!r}",
+                    f"messages[{i}].content",
+                )
             parts.append(part["text"])
         return "\n".join(parts)
     raise _refuse(f"messages[{i}].content: expected a string or text parts", f"messages[{i}].content")
@@ -120,7 +130,7 @@ def command_text(messages: list[ChatMessage]) -> tuple[str, bool]:
         if messages[i].role == "user":
             text = _text_of(messages[i].content, i)
             lines = _PROMPT_LINE.findall(text)
-            if lines and "returns:" not in text[text.rfind("prompt:"):]:
+            if lines and "returns:" not in text[text.rfind("prompt:") :]:
                 return lines[-1].strip().strip('"'), True
             return text, False
     raise _refuse("no user message: the last user message is the command to translate", "messages")
@@ -146,10 +156,16 @@ def _check_honourable(req: ChatRequest, compiled) -> str:
             return "wire"
         if isinstance(schema, dict) and _same_schema(schema, compiled.decode_schema()):
             return "decode"
-        raise _refuse("response_format json_schema: only this ontology's wire schema (GET /v1/models lists it "
-                      "under rosgpt_local.wire_schema) or its decode schema can be produced", "response_format")
-    raise _refuse(f"response_format type {rf.get('type')!r} is not supported; use text, json_object or "
-                  "json_schema with the wire schema", "response_format")
+        raise _refuse(
+            "response_format json_schema: only this ontology's wire schema (GET /v1/models lists it "
+            "under rosgpt_local.wire_schema) or its decode schema can be produced",
+            "response_format",
+        )
+    raise _refuse(
+        f"response_format type {rf.get('type')!r} is not supported; use text, json_object or "
+        "json_schema with the wire schema",
+        "response_format",
+    )
 
 
 def _same_schema(a: dict, b: dict) -> bool:
@@ -169,13 +185,25 @@ def add_openai_routes(app: FastAPI, ready, on_model, check_text) -> None:
     async def models():
         tr = ready()
         schema = compile_ontology(tr.ontology).wire_schema()
-        settings = {k: getattr(tr, k) for k in sorted(TRANSLATOR_KEYS)}   # so a remote client prompts alike
-        return {"object": "list", "data": [{"id": tr.backend.spec.name, "object": "model", "created": started,
-                                            "owned_by": "rosgpt_local",
-                                            "rosgpt_local": {"wire_schema": schema, "translator": settings}}]}
+        settings = {k: getattr(tr, k) for k in sorted(TRANSLATOR_KEYS)}  # so a remote client prompts alike
+        return {
+            "object": "list",
+            "data": [
+                {
+                    "id": tr.backend.spec.name,
+                    "object": "model",
+                    "created": started,
+                    "owned_by": "rosgpt_local",
+                    "rosgpt_local": {"wire_schema": schema, "translator": settings},
+                }
+            ],
+        }
 
-    @app.post("/v1/chat/completions", summary="OpenAI-compatible: the last user message -> the command JSON",
-              responses=_errors(400, 413, 422, 503, 504))
+    @app.post(
+        "/v1/chat/completions",
+        summary="OpenAI-compatible: the last user message -> the command JSON",
+        responses=_errors(400, 413, 422, 503, 504),
+    )
     async def chat_completions(req: ChatRequest, request: Request):
         text, rosgpt_prompt = command_text(req.messages)
         tr = ready()
@@ -189,14 +217,28 @@ def add_openai_routes(app: FastAPI, ready, on_model, check_text) -> None:
             content = rosgpt_json(t.commands)
         else:
             content = json.dumps(t.commands, allow_nan=False)
-        usage = {"prompt_tokens": t.prompt_tokens, "completion_tokens": t.output_tokens,
-                 "total_tokens": t.prompt_tokens + t.output_tokens}
+        usage = {
+            "prompt_tokens": t.prompt_tokens,
+            "completion_tokens": t.output_tokens,
+            "total_tokens": t.prompt_tokens + t.output_tokens,
+        }
         head = {"id": f"chatcmpl-{uuid.uuid4().hex}", "created": int(time.time()), "model": tr.backend.spec.name}
         extra = {"rosgpt_local": t.reply(("warnings", "latency_ms"))}
         if not req.stream:
-            return {**head, "object": "chat.completion",
-                    "choices": [{"index": 0, "message": {"role": "assistant", "content": content, "refusal": None},
-                                 "finish_reason": "stop", "logprobs": None}], "usage": usage, **extra}
+            return {
+                **head,
+                "object": "chat.completion",
+                "choices": [
+                    {
+                        "index": 0,
+                        "message": {"role": "assistant", "content": content, "refusal": None},
+                        "finish_reason": "stop",
+                        "logprobs": None,
+                    }
+                ],
+                "usage": usage,
+                **extra,
+            }
         include_usage = bool((req.stream_options or {}).get("include_usage"))
 
         def events():

@@ -20,7 +20,7 @@ import math
 import threading
 import time
 from concurrent.futures import Future, ThreadPoolExecutor
-from typing import Awaitable, Callable
+from collections.abc import Awaitable, Callable
 
 from .. import cancel
 from ..errors import Busy, Cancelled, ClientGone, NotReady, TimedOut
@@ -48,9 +48,9 @@ class ModelWorker:
         self._lock = threading.Lock()
         self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="rosgpt-model")
         self._started = time.perf_counter()
-        self.service_s: float | None = None   # moving average of a job's run time (admission control)
-        self.cancelled = 0                    # jobs told to stop because nobody waited any more
-        self.stopped = 0                      # of those, jobs that were running and stopped at a safe point
+        self.service_s: float | None = None  # moving average of a job's run time (admission control)
+        self.cancelled = 0  # jobs told to stop because nobody waited any more
+        self.stopped = 0  # of those, jobs that were running and stopped at a safe point
 
     def start(self) -> Future:
         """Begin loading in the worker thread; returns the load's future."""
@@ -89,13 +89,15 @@ class ModelWorker:
                 raise Busy(f"{self._pending} requests are queued (the limit is {self.max_pending})")
             wait = self.expected_wait()
             if wait > self.timeout_s and self._pending:
-                raise Busy(f"{self._pending} requests are queued; at {self.service_s:.2f} s each this one would "
-                           f"wait ~{wait:.0f} s, over the {self.timeout_s:g} s timeout")
+                raise Busy(
+                    f"{self._pending} requests are queued; at {self.service_s:.2f} s each this one would "
+                    f"wait ~{wait:.0f} s, over the {self.timeout_s:g} s timeout"
+                )
             self._pending += 1
         event = cancel_event or threading.Event()
 
         def job(obj):
-            if event.is_set():   # nobody waits for it any more: do not start it
+            if event.is_set():  # nobody waits for it any more: do not start it
                 raise TimedOut("cancelled before it started")
             t0 = time.perf_counter()
             try:
@@ -155,7 +157,7 @@ class ModelWorker:
                     return waiter.result()
                 if disconnected is not None and await disconnected():
                     raise ClientGone("the client disconnected")
-        except BaseException:   # TimedOut, ClientGone, or the handler itself cancelled
+        except BaseException:  # TimedOut, ClientGone, or the handler itself cancelled
             self._abandon(fut, event)
             raise
 

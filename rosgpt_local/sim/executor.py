@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 import time
+from itertools import pairwise
 from typing import Any, Protocol
 
 import numpy as np
@@ -40,13 +41,24 @@ from .planner import GridPlanner, _segment_distance
 from .report import ExecutionReport, StepResult
 from .robot import RobotSpec, SimRobot
 
-__all__ = ["execute_plan", "execute_on", "validate_command", "Run", "RunBase", "SimRun", "Blocked", "StepTimeout", "GOAL_SPEED",
-           "PLAN_BUDGET_S", "amount_limits"]
+__all__ = [
+    "execute_plan",
+    "execute_on",
+    "validate_command",
+    "Run",
+    "RunBase",
+    "SimRun",
+    "Blocked",
+    "StepTimeout",
+    "GOAL_SPEED",
+    "PLAN_BUDGET_S",
+    "amount_limits",
+]
 
-GOAL_SPEED = 0.5          # m/s cruise speed of go_to_goal
-_SAMPLE_EVERY = 5         # physics steps per trajectory sample (20 Hz)
-PLAN_BUDGET_S = 1800.0    # simulated seconds one plan may take, all its steps together
-_AMOUNTS = ("length", "angle", "time")   # dimensions that say how much a step does
+GOAL_SPEED = 0.5  # m/s cruise speed of go_to_goal
+_SAMPLE_EVERY = 5  # physics steps per trajectory sample (20 Hz)
+PLAN_BUDGET_S = 1800.0  # simulated seconds one plan may take, all its steps together
+_AMOUNTS = ("length", "angle", "time")  # dimensions that say how much a step does
 
 
 def _wrap(a: float) -> float:
@@ -61,8 +73,12 @@ def amount_limits(onto: Ontology | None = None) -> dict[tuple[str, str], float]:
     """(action, param) -> the ontology's maximum, for the params that say how much a step does
     (a length, an angle, a time): the translator clamps to these, the executor refuses above them.
     Speeds are not here: the robot's own limits clamp them (with a warning)."""
-    return {(a.name, p.name): float(p.maximum) for a in _ontology(onto).actions for p in a.params
-            if p.type == "quantity" and p.maximum is not None and p.dimension in _AMOUNTS}
+    return {
+        (a.name, p.name): float(p.maximum)
+        for a in _ontology(onto).actions
+        for p in a.params
+        if p.type == "quantity" and p.maximum is not None and p.dimension in _AMOUNTS
+    }
 
 
 def _check_place(where: str, loc, world: World, strict: bool):
@@ -87,8 +103,7 @@ def _check_number(where: str, p: Param, v, strict: bool) -> None:
         raise CommandRejected(f"{where}: {p.name} {v:g} is below the ontology's minimum {p.minimum:g}")
 
 
-def validate_command(i: int, cmd, world: World, ontology: Ontology | None = None,
-                     strict: bool = False) -> dict:
+def validate_command(i: int, cmd, world: World, ontology: Ontology | None = None, strict: bool = False) -> dict:
     """Check one command against its action in the ontology; return normalised params (with
     ``place`` resolved in ``world`` and ``_defaulted``, the speeds filled in) or raise
     CommandRejected naming the command and field.
@@ -137,12 +152,12 @@ def validate_command(i: int, cmd, world: World, ontology: Ontology | None = None
         elif v is not None:
             _check_number(where, p, v, strict)
         elif p.name not in act.one_of and p.default is not None and p.dimension not in _AMOUNTS:
-            out[p.name] = float(p.default)       # a speed left null or out: the ontology's default
+            out[p.name] = float(p.default)  # a speed left null or out: the ontology's default
             defaulted.append(p.name)
     if act.one_of and all(params.get(k) is None for k in act.one_of):
         raise CommandRejected(f"{where}: give {' or '.join(act.one_of)}")
     if strict:
-        try:   # the compiled wire model itself, so strict means exactly the published schema
+        try:  # the compiled wire model itself, so strict means exactly the published schema
             compile_ontology(onto).wire_models[action].model_validate(cmd)
         except ValidationError as e:
             err = e.errors()[0]
@@ -184,11 +199,11 @@ class RunBase:
 
     def __init__(self, world: World, spec: RobotSpec, robot):
         self.world, self.spec, self.robot = world, spec, robot
-        self.trajectory: list[tuple] = []   # (t, x, y, yaw, step index)
-        self.twists: list[tuple] = []       # (t, v, w): the commanded twist, sampled with the pose
+        self.trajectory: list[tuple] = []  # (t, x, y, yaw, step index)
+        self.twists: list[tuple] = []  # (t, v, w): the commanded twist, sampled with the pose
         self.twist = (0.0, 0.0)
         self.step_index = 0
-        self.budget_s, self.budget_end = math.inf, math.inf   # execute_on sets the plan's budget
+        self.budget_s, self.budget_end = math.inf, math.inf  # execute_on sets the plan's budget
         self.min_clearance = math.inf
         self._walls = np.array(world.walls, dtype=float)
         self._planner: GridPlanner | None = None
@@ -237,7 +252,7 @@ class _Watch:
 
     def __init__(self, run: Run, timeout: float):
         self.run, self.timeout = run, timeout
-        self.budget_end = run.budget_end   # the plan's budget (execute_on sets it)
+        self.budget_end = run.budget_end  # the plan's budget (execute_on sets it)
         self.deadline = min(run.robot.time + timeout, self.budget_end)
         self.window_start = run.robot.time
         self.window_pose = run.robot.pose
@@ -250,8 +265,7 @@ class _Watch:
             raise Blocked(f"contact with a wall at ({x:.2f}, {y:.2f})")
         if r.time > self.deadline:
             if self.deadline == self.budget_end:
-                raise StepTimeout(f"the plan's budget of {self.run.budget_s:g} s "
-                               "is spent")
+                raise StepTimeout(f"the plan's budget of {self.run.budget_s:g} s is spent")
             raise StepTimeout(f"step did not finish within its {self.timeout:.0f} s timeout")
         if not commanded:
             self.window_start, self.window_pose = r.time, r.pose
@@ -341,7 +355,7 @@ def _do_goal(run: Run, p: dict, warnings: list[str], label: str) -> None:
         path = run.planner.plan((x, y), (place.x, place.y))
     except NoPathError as e:
         raise Blocked(f"no path to {place.name}: {e}") from None
-    length = sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(path, path[1:]))
+    length = sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in pairwise(path))
     watch = _Watch(run, length / GOAL_SPEED * 2.0 + len(path) * math.pi / s.max_angular + 10.0)
     k_turn = 2.5
     for i, (wx, wy) in enumerate(path[1:], 1):
@@ -366,10 +380,15 @@ def _do_goal(run: Run, p: dict, warnings: list[str], label: str) -> None:
 _HANDLERS = {"move": _do_move, "rotate": _do_rotate, "go_to_goal": _do_goal}
 
 
-def execute_plan(commands, world: World | None = None, spec: RobotSpec | None = None,
-                 start_pose: tuple[float, float, float] | None = None,
-                 budget_s: float = PLAN_BUDGET_S, ontology: Ontology | None = None,
-                 strict: bool = False) -> ExecutionReport:
+def execute_plan(
+    commands,
+    world: World | None = None,
+    spec: RobotSpec | None = None,
+    start_pose: tuple[float, float, float] | None = None,
+    budget_s: float = PLAN_BUDGET_S,
+    ontology: Ontology | None = None,
+    strict: bool = False,
+) -> ExecutionReport:
     """Run ``commands`` (a list of ROSGPT commands) and report what happened to each; the
     commands are checked against ``ontology`` (default ground_robot), leniently unless
     ``strict`` (:func:`validate_command`)."""
@@ -378,28 +397,46 @@ def execute_plan(commands, world: World | None = None, spec: RobotSpec | None = 
     t_wall = time.perf_counter()
     run = SimRun(world, spec, start_pose)
     steps, start, final = execute_on(run, commands, world, budget_s, ontology, strict)
-    return ExecutionReport(steps, start, final, run.trajectory, world.name, run.robot.time,
-                           time.perf_counter() - t_wall, run.robot.contacts, run.min_clearance, run.twists)
+    return ExecutionReport(
+        steps,
+        start,
+        final,
+        run.trajectory,
+        world.name,
+        run.robot.time,
+        time.perf_counter() - t_wall,
+        run.robot.contacts,
+        run.min_clearance,
+        run.twists,
+    )
 
 
-def execute_on(run: Run, commands, world: World, budget_s: float = PLAN_BUDGET_S,
-               ontology: Ontology | None = None, strict: bool = False) -> tuple[list[StepResult], tuple, tuple]:
+def execute_on(
+    run: Run,
+    commands,
+    world: World,
+    budget_s: float = PLAN_BUDGET_S,
+    ontology: Ontology | None = None,
+    strict: bool = False,
+) -> tuple[list[StepResult], tuple, tuple]:
     """Validate, then run each command on ``run`` (a :class:`Run`: the simulated robot, or the
     ROS executor's). Returns (steps, start pose, final pose)."""
     start = run.robot.pose
     run.budget_s, run.budget_end = budget_s, run.robot.time + budget_s
     if not isinstance(commands, list):
         commands = [commands]
-    check_finite(commands)   # every entry point (CLI, server, ROS) passes here
+    check_finite(commands)  # every entry point (CLI, server, ROS) passes here
     steps: list[StepResult] = []
     checked: list[dict | None] = []
     for i, cmd in enumerate(commands, 1):
         action = cmd.get("action") if isinstance(cmd, dict) and isinstance(cmd.get("action"), str) else "?"
         try:
             params = validate_command(i, cmd, world, ontology, strict)
-            if action not in _HANDLERS:   # valid in its ontology, but this robot has no such motion
-                raise CommandRejected(f"command {i} ({action}): the simulated ground robot cannot run "
-                                      f"{action!r}; it runs {', '.join(_HANDLERS)}")
+            if action not in _HANDLERS:  # valid in its ontology, but this robot has no such motion
+                raise CommandRejected(
+                    f"command {i} ({action}): the simulated ground robot cannot run "
+                    f"{action!r}; it runs {', '.join(_HANDLERS)}"
+                )
             checked.append(params)
             steps.append(StepResult(i, action, "pending", command=cmd))
         except CommandRejected as e:
@@ -411,7 +448,7 @@ def execute_on(run: Run, commands, world: World, budget_s: float = PLAN_BUDGET_S
                 s.status, s.message = "skipped", "not run: the plan has rejected commands, so nothing moved"
     else:
         stop_reason = None
-        for s, params in zip(steps, checked):
+        for s, params in zip(steps, checked, strict=True):
             if stop_reason:
                 s.status, s.message = "skipped", f"not run: {stop_reason}"
                 continue
@@ -433,8 +470,8 @@ def execute_on(run: Run, commands, world: World, budget_s: float = PLAN_BUDGET_S
             run.sample()
             s.end_pose = run.robot.pose
             s.sim_time = run.robot.time - t0
-            seg = run.trajectory[traj0 - 1 if traj0 else 0:]
-            s.distance = sum(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in zip(seg, seg[1:]))
+            seg = run.trajectory[traj0 - 1 if traj0 else 0 :]
+            s.distance = sum(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in pairwise(seg))
             for pt in seg[1:]:
                 turned += _wrap(pt[3] - yaw_prev)
                 yaw_prev = pt[3]

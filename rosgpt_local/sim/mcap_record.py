@@ -40,24 +40,59 @@ _COLOR = {"type": "object", "properties": {k: {"type": "number"} for k in "rgba"
 
 SCHEMAS: dict[str, dict] = {
     "foxglove.PoseInFrame": {"timestamp": _TIME, "frame_id": {"type": "string"}, "pose": _POSE},
-    "foxglove.FrameTransform": {"timestamp": _TIME, "parent_frame_id": {"type": "string"},
-                                "child_frame_id": {"type": "string"}, "translation": _VEC, "rotation": _QUAT},
-    "foxglove.SceneUpdate": {"deletions": {"type": "array"}, "entities": {"type": "array", "items": {
-        "type": "object", "properties": {"timestamp": _TIME, "frame_id": {"type": "string"}, "id": {"type": "string"},
-                                         "lines": {"type": "array"}, "spheres": {"type": "array"},
-                                         "texts": {"type": "array"}}}}},
-    "foxglove.Log": {"timestamp": _TIME, "level": {"type": "integer"}, "message": {"type": "string"},
-                     "name": {"type": "string"}, "file": {"type": "string"}, "line": {"type": "integer"}},
+    "foxglove.FrameTransform": {
+        "timestamp": _TIME,
+        "parent_frame_id": {"type": "string"},
+        "child_frame_id": {"type": "string"},
+        "translation": _VEC,
+        "rotation": _QUAT,
+    },
+    "foxglove.SceneUpdate": {
+        "deletions": {"type": "array"},
+        "entities": {
+            "type": "array",
+            "items": {
+                "type": "object",
+                "properties": {
+                    "timestamp": _TIME,
+                    "frame_id": {"type": "string"},
+                    "id": {"type": "string"},
+                    "lines": {"type": "array"},
+                    "spheres": {"type": "array"},
+                    "texts": {"type": "array"},
+                },
+            },
+        },
+    },
+    "foxglove.Log": {
+        "timestamp": _TIME,
+        "level": {"type": "integer"},
+        "message": {"type": "string"},
+        "name": {"type": "string"},
+        "file": {"type": "string"},
+        "line": {"type": "integer"},
+    },
     "rosgpt_local.Twist": {"linear": _VEC, "angular": _VEC},
     "rosgpt_local.Commands": {"text": {"type": ["string", "null"]}, "commands": {"type": "array"}},
-    "rosgpt_local.StepStatus": {"index": {"type": "integer"}, "action": {"type": "string"},
-                                "status": {"type": "string"}, "message": {"type": "string"},
-                                "end_pose": {"type": ["object", "null"]}, "sim_time": {"type": "number"}},
+    "rosgpt_local.StepStatus": {
+        "index": {"type": "integer"},
+        "action": {"type": "string"},
+        "status": {"type": "string"},
+        "message": {"type": "string"},
+        "end_pose": {"type": ["object", "null"]},
+        "sim_time": {"type": "number"},
+    },
 }
-TOPICS = {"/scene": "foxglove.SceneUpdate", "/tf": "foxglove.FrameTransform", "/pose": "foxglove.PoseInFrame",
-          "/cmd_vel": "rosgpt_local.Twist", "/commands": "rosgpt_local.Commands",
-          "/step_status": "rosgpt_local.StepStatus", "/log": "foxglove.Log"}
-_LOG_INFO, _LOG_WARNING = 2, 3   # foxglove.Log levels
+TOPICS = {
+    "/scene": "foxglove.SceneUpdate",
+    "/tf": "foxglove.FrameTransform",
+    "/pose": "foxglove.PoseInFrame",
+    "/cmd_vel": "rosgpt_local.Twist",
+    "/commands": "rosgpt_local.Commands",
+    "/step_status": "rosgpt_local.StepStatus",
+    "/log": "foxglove.Log",
+}
+_LOG_INFO, _LOG_WARNING = 2, 3  # foxglove.Log levels
 
 
 def _stamp(t: float) -> dict:
@@ -70,7 +105,7 @@ def _ns(t: float) -> int:
 
 
 def _quat(yaw: float) -> dict:
-    return dict(zip("xyzw", quaternion_from_yaw(yaw)))
+    return dict(zip("xyzw", quaternion_from_yaw(yaw), strict=True))
 
 
 def _point(x: float, y: float, z: float = 0.0) -> dict:
@@ -81,27 +116,77 @@ _ORIGIN = {"position": _point(0.0, 0.0), "orientation": _quat(0.0)}
 
 
 def _scene(world: World) -> dict:
-    grey, brown, blue = {"r": 0.3, "g": 0.3, "b": 0.3, "a": 1}, {"r": 0.6, "g": 0.4, "b": 0.2, "a": 1}, \
-        {"r": 0.1, "g": 0.4, "b": 0.9, "a": 0.8}
-    walls = [{"type": 2, "pose": _ORIGIN, "thickness": world.wall_thickness, "scale_invariant": False,
-              "points": [p for x1, y1, x2, y2 in world.walls for p in (_point(x1, y1), _point(x2, y2))],
-              "color": grey, "colors": [], "indices": []}]   # 2 = LINE_LIST: one segment per wall
-    obstacles = [{"type": 1, "pose": _ORIGIN, "thickness": 0.05, "scale_invariant": False,
-                  "points": [_point(x, y) for x, y in poly], "color": brown, "colors": [], "indices": []}
-                 for _, poly in world.obstacles]   # 1 = LINE_LOOP
-    spheres = [{"pose": {"position": _point(p.x, p.y), "orientation": _quat(0.0)},
-                "size": _point(0.25, 0.25, 0.25), "color": blue} for p in world.places]
-    texts = [{"pose": {"position": _point(p.x, p.y, 0.4), "orientation": _quat(0.0)}, "billboard": True,
-              "font_size": 14.0, "scale_invariant": True, "color": {"r": 1, "g": 1, "b": 1, "a": 1}, "text": p.name}
-             for p in world.places]
-    entity = {"timestamp": _stamp(0.0), "frame_id": "map", "id": f"world {world.name}", "lifetime": {"sec": 0, "nsec": 0},
-              "frame_locked": False, "metadata": [], "arrows": [], "cubes": [], "spheres": spheres, "cylinders": [],
-              "lines": walls + obstacles, "triangles": [], "texts": texts, "models": []}
+    grey, brown, blue = (
+        {"r": 0.3, "g": 0.3, "b": 0.3, "a": 1},
+        {"r": 0.6, "g": 0.4, "b": 0.2, "a": 1},
+        {"r": 0.1, "g": 0.4, "b": 0.9, "a": 0.8},
+    )
+    walls = [
+        {
+            "type": 2,
+            "pose": _ORIGIN,
+            "thickness": world.wall_thickness,
+            "scale_invariant": False,
+            "points": [p for x1, y1, x2, y2 in world.walls for p in (_point(x1, y1), _point(x2, y2))],
+            "color": grey,
+            "colors": [],
+            "indices": [],
+        }
+    ]  # 2 = LINE_LIST: one segment per wall
+    obstacles = [
+        {
+            "type": 1,
+            "pose": _ORIGIN,
+            "thickness": 0.05,
+            "scale_invariant": False,
+            "points": [_point(x, y) for x, y in poly],
+            "color": brown,
+            "colors": [],
+            "indices": [],
+        }
+        for _, poly in world.obstacles
+    ]  # 1 = LINE_LOOP
+    spheres = [
+        {
+            "pose": {"position": _point(p.x, p.y), "orientation": _quat(0.0)},
+            "size": _point(0.25, 0.25, 0.25),
+            "color": blue,
+        }
+        for p in world.places
+    ]
+    texts = [
+        {
+            "pose": {"position": _point(p.x, p.y, 0.4), "orientation": _quat(0.0)},
+            "billboard": True,
+            "font_size": 14.0,
+            "scale_invariant": True,
+            "color": {"r": 1, "g": 1, "b": 1, "a": 1},
+            "text": p.name,
+        }
+        for p in world.places
+    ]
+    entity = {
+        "timestamp": _stamp(0.0),
+        "frame_id": "map",
+        "id": f"world {world.name}",
+        "lifetime": {"sec": 0, "nsec": 0},
+        "frame_locked": False,
+        "metadata": [],
+        "arrows": [],
+        "cubes": [],
+        "spheres": spheres,
+        "cylinders": [],
+        "lines": walls + obstacles,
+        "triangles": [],
+        "texts": texts,
+        "models": [],
+    }
     return {"deletions": [], "entities": [entity]}
 
 
-def write_mcap(out: str | IO[bytes], world: World, report: ExecutionReport, commands: list | None = None,
-               text: str | None = None) -> None:
+def write_mcap(
+    out: str | IO[bytes], world: World, report: ExecutionReport, commands: list | None = None, text: str | None = None
+) -> None:
     """Write the run to ``out`` (a path or a binary file, which is closed). Needs the ``mcap`` extra."""
     Writer = require("mcap.writer", "--mcap").Writer
     f = open(out, "wb") if isinstance(out, str) else out
@@ -116,30 +201,74 @@ def write_mcap(out: str | IO[bytes], world: World, report: ExecutionReport, comm
         seq = {t: 0 for t in TOPICS}
 
         def put(topic: str, t: float, msg: dict) -> None:
-            w.add_message(ids[topic], log_time=_ns(t), publish_time=_ns(t), sequence=seq[topic],
-                          data=json.dumps(msg, allow_nan=False).encode())
+            w.add_message(
+                ids[topic],
+                log_time=_ns(t),
+                publish_time=_ns(t),
+                sequence=seq[topic],
+                data=json.dumps(msg, allow_nan=False).encode(),
+            )
             seq[topic] += 1
 
         t0 = report.trajectory[0][0] if report.trajectory else 0.0
         put("/scene", 0.0, _scene(world))
-        put("/commands", 0.0, {"text": text, "commands": commands if commands is not None else
-                               [s.command for s in report.steps]})
+        put(
+            "/commands",
+            0.0,
+            {"text": text, "commands": commands if commands is not None else [s.command for s in report.steps]},
+        )
         for t, x, y, yaw, _step in report.trajectory:
-            put("/tf", t - t0, {"timestamp": _stamp(t - t0), "parent_frame_id": "map", "child_frame_id": "base_link",
-                                "translation": _point(x, y), "rotation": _quat(yaw)})
-            put("/pose", t - t0, {"timestamp": _stamp(t - t0), "frame_id": "map",
-                                  "pose": {"position": _point(x, y), "orientation": _quat(yaw)}})
+            put(
+                "/tf",
+                t - t0,
+                {
+                    "timestamp": _stamp(t - t0),
+                    "parent_frame_id": "map",
+                    "child_frame_id": "base_link",
+                    "translation": _point(x, y),
+                    "rotation": _quat(yaw),
+                },
+            )
+            put(
+                "/pose",
+                t - t0,
+                {
+                    "timestamp": _stamp(t - t0),
+                    "frame_id": "map",
+                    "pose": {"position": _point(x, y), "orientation": _quat(yaw)},
+                },
+            )
         for t, v, om in report.twists:
             put("/cmd_vel", t - t0, {"linear": _point(v, 0.0), "angular": _point(0.0, 0.0, om)})
         end = 0.0
         for s in report.steps:
             end += s.sim_time
             d = s.to_dict()
-            put("/step_status", end, {"index": s.index, "action": s.action, "status": s.status, "message": s.message,
-                                      "end_pose": d["end_pose"], "sim_time": d["sim_time"]})
+            put(
+                "/step_status",
+                end,
+                {
+                    "index": s.index,
+                    "action": s.action,
+                    "status": s.status,
+                    "message": s.message,
+                    "end_pose": d["end_pose"],
+                    "sim_time": d["sim_time"],
+                },
+            )
             line = f"step {s.index} ({s.action}): {s.status}" + (f": {s.message}" if s.message else "")
-            put("/log", end, {"timestamp": _stamp(end), "level": _LOG_INFO if s.status == "done" else _LOG_WARNING,
-                              "message": line, "name": "rosgpt_local.executor", "file": "", "line": 0})
+            put(
+                "/log",
+                end,
+                {
+                    "timestamp": _stamp(end),
+                    "level": _LOG_INFO if s.status == "done" else _LOG_WARNING,
+                    "message": line,
+                    "name": "rosgpt_local.executor",
+                    "file": "",
+                    "line": 0,
+                },
+            )
         w.finish()
     finally:
         f.close()

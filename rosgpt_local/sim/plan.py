@@ -16,7 +16,7 @@ from ..errors import PlanError
 
 __all__ = ["load_plan", "check_finite", "as_plan"]
 
-SEQUENCE = "sequence"   # ROSGPT's action name for a list of steps (wire.py writes it)
+SEQUENCE = "sequence"  # ROSGPT's action name for a list of steps (wire.py writes it)
 
 
 def check_finite(commands) -> None:
@@ -38,7 +38,7 @@ def check_finite(commands) -> None:
 def as_plan(value, where: str = "the plan") -> list:
     """Any ROSGPT form (see the module docstring) -> the command list; PlanError names what is
     wrong. The commands themselves are the executor's to check (it rejects unknown actions)."""
-    if isinstance(value, dict) and "json" in value and "action" not in value:   # the envelope
+    if isinstance(value, dict) and "json" in value and "action" not in value:  # the envelope
         inner = value["json"]
         if isinstance(inner, str):
             if not inner.strip():
@@ -62,8 +62,10 @@ def as_plan(value, where: str = "the plan") -> list:
     elif isinstance(value, dict):
         value = [value]
     if not isinstance(value, list):
-        raise PlanError(f"{where}: expected a command list, a command, ROSGPT's sequence or its "
-                        f"{{\"text\", \"json\"}} envelope, got {type(value).__name__}")
+        raise PlanError(
+            f"{where}: expected a command list, a command, ROSGPT's sequence or its "
+            f'{{"text", "json"}} envelope, got {type(value).__name__}'
+        )
     check_finite(value)
     return value
 
@@ -102,12 +104,16 @@ def load_plan(path: str | Path) -> list:
         try:
             rec = _loads(line, path, f" line {n}")
         except json.JSONDecodeError as e:
-            raise PlanError(f"plan file {str(path)!r} line {n}: not JSON ({e.msg}); expected a JSON array, "
-                            "or JSONL records with a 'commands' list") from None
+            raise PlanError(
+                f"plan file {str(path)!r} line {n}: not JSON ({e.msg}); expected a JSON array, "
+                "or JSONL records with a 'commands' list"
+            ) from None
         if not isinstance(rec, dict) or "commands" not in rec:
             raise PlanError(f"plan file {str(path)!r} line {n}: a JSONL record needs a 'commands' key")
         if rec["commands"] is None:
-            raise PlanError(f"plan file {str(path)!r} line {n}: commands is null (translation failed: {rec.get('error')})")
+            raise PlanError(
+                f"plan file {str(path)!r} line {n}: commands is null (translation failed: {rec.get('error')})"
+            )
         if not isinstance(rec["commands"], list):
             raise PlanError(f"plan file {str(path)!r} line {n}: commands must be a list")
         commands.extend(rec["commands"])

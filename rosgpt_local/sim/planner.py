@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import heapq
 import math
+from itertools import pairwise
 
 import numpy as np
 from matplotlib.path import Path as MplPath
@@ -44,19 +45,21 @@ class GridPlanner:
             dist = np.minimum(dist, _segment_distance(X, Y, *w) - half)
         pts = np.stack([X.ravel(), Y.ravel()], axis=1)
         for _name, poly in world.obstacles:
-            for a, b in zip(poly, poly[1:] + poly[:1]):
+            for a, b in pairwise(poly + poly[:1]):
                 dist = np.minimum(dist, _segment_distance(X, Y, a[0], a[1], b[0], b[1]))
             inside = MplPath(poly).contains_points(pts).reshape(X.shape)
             dist[inside] = 0.0
-        self.clearance = dist                       # metres from the cell centre to the nearest wall
+        self.clearance = dist  # metres from the cell centre to the nearest wall
         self.blocked = dist < radius + margin
         self.los_blocked = dist < radius + margin + 0.05
         # Extra cost near walls: 0 beyond 0.5 m of clearance above the blocked band.
         self.penalty = np.clip((radius + margin + 0.5 - dist) / 0.5, 0, 1) * 2.0
 
     def cell(self, x: float, y: float) -> tuple[int, int]:
-        return (min(self.nx - 1, max(0, int((x - self.x0) / self.res))),
-                min(self.ny - 1, max(0, int((y - self.y0) / self.res))))
+        return (
+            min(self.nx - 1, max(0, int((x - self.x0) / self.res))),
+            min(self.ny - 1, max(0, int((y - self.y0) / self.res))),
+        )
 
     def centre(self, c: tuple[int, int]) -> tuple[float, float]:
         return (self.x0 + (c[0] + 0.5) * self.res, self.y0 + (c[1] + 0.5) * self.res)
@@ -74,8 +77,16 @@ class GridPlanner:
     def plan(self, start: tuple[float, float], goal: tuple[float, float]) -> list[tuple[float, float]]:
         """Waypoints from start to goal (both included), or NoPathError."""
         s, g = self._nearest_free(self.cell(*start)), self._nearest_free(self.cell(*goal))
-        moves = [(1, 0, 1.0), (-1, 0, 1.0), (0, 1, 1.0), (0, -1, 1.0),
-                 (1, 1, math.sqrt(2)), (1, -1, math.sqrt(2)), (-1, 1, math.sqrt(2)), (-1, -1, math.sqrt(2))]
+        moves = [
+            (1, 0, 1.0),
+            (-1, 0, 1.0),
+            (0, 1, 1.0),
+            (0, -1, 1.0),
+            (1, 1, math.sqrt(2)),
+            (1, -1, math.sqrt(2)),
+            (-1, 1, math.sqrt(2)),
+            (-1, -1, math.sqrt(2)),
+        ]
         blocked, penalty = self.blocked, self.penalty
         gx, gy = g
         open_heap = [(0.0, 0.0, s)]

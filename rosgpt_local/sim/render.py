@@ -16,6 +16,7 @@ from .report import ExecutionReport  # noqa: E402
 
 __all__ = ["render_png", "render_gif", "draw"]
 
+
 def _draw_world(ax, world: World):
     for x1, y1, x2, y2 in world.walls:
         ax.plot([x1, x2], [y1, y2], color="black", lw=3, solid_capstyle="butt")
@@ -43,10 +44,22 @@ def draw(ax, world: World, report: ExecutionReport, upto: int | None = None, rad
     for s in report.steps:
         pts = [p for p in traj if p[4] == s.index]
         if pts:
-            ax.plot([p[1] for p in pts], [p[2] for p in pts], color=cmap((s.index - 1) % 10), lw=2,
-                    label=f"{s.index}. {s.action} ({s.status})")
-            ax.annotate(str(s.index), (pts[0][1], pts[0][2]), fontsize=9, weight="bold",
-                        color=cmap((s.index - 1) % 10), xytext=(-10, -12), textcoords="offset points")
+            ax.plot(
+                [p[1] for p in pts],
+                [p[2] for p in pts],
+                color=cmap((s.index - 1) % 10),
+                lw=2,
+                label=f"{s.index}. {s.action} ({s.status})",
+            )
+            ax.annotate(
+                str(s.index),
+                (pts[0][1], pts[0][2]),
+                fontsize=9,
+                weight="bold",
+                color=cmap((s.index - 1) % 10),
+                xytext=(-10, -12),
+                textcoords="offset points",
+            )
     if traj:
         t, x, y, yaw, _ = traj[-1]
         ax.add_patch(Circle((x, y), radius, fill=False, color="tab:blue", lw=1.5))

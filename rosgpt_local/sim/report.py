@@ -22,14 +22,14 @@ def _pose(p):
 
 @dataclass
 class StepResult:
-    index: int                      # 1-based position in the plan
+    index: int  # 1-based position in the plan
     action: str
-    status: str                     # one of STEP_STATUSES
+    status: str  # one of STEP_STATUSES
     message: str = ""
     start_pose: tuple | None = None
     end_pose: tuple | None = None
-    distance: float = 0.0           # metres travelled (path length)
-    rotation_deg: float = 0.0       # net signed yaw change, CCW positive
+    distance: float = 0.0  # metres travelled (path length)
+    rotation_deg: float = 0.0  # net signed yaw change, CCW positive
     sim_time: float = 0.0
     warnings: list[str] = field(default_factory=list)
     command: dict | None = None
@@ -49,13 +49,13 @@ class ExecutionReport:
     steps: list[StepResult]
     start_pose: tuple
     final_pose: tuple
-    trajectory: list[tuple]          # (t, x, y, yaw, step_index) sampled at 20 Hz
+    trajectory: list[tuple]  # (t, x, y, yaw, step_index) sampled at 20 Hz
     world: str
     sim_time: float = 0.0
     wall_time: float = 0.0
     contacts: int = 0
     min_clearance: float = math.inf  # closest approach of the robot's edge to a wall (m)
-    twists: list[tuple] = field(default_factory=list)   # (t, v, w) commanded, sampled with the trajectory
+    twists: list[tuple] = field(default_factory=list)  # (t, v, w) commanded, sampled with the trajectory
 
     @property
     def ok(self) -> bool:
@@ -71,25 +71,38 @@ class ExecutionReport:
 
     def to_dict(self) -> dict:
         return {
-            "ok": self.ok, "world": self.world,
+            "ok": self.ok,
+            "world": self.world,
             "steps": [s.to_dict() for s in self.steps],
-            "start_pose": _pose(self.start_pose), "final_pose": _pose(self.final_pose),
-            "warnings": self.warnings, "sim_time": round(self.sim_time, 3),
-            "wall_time": round(self.wall_time, 4), "contacts": self.contacts,
+            "start_pose": _pose(self.start_pose),
+            "final_pose": _pose(self.final_pose),
+            "warnings": self.warnings,
+            "sim_time": round(self.sim_time, 3),
+            "wall_time": round(self.wall_time, 4),
+            "contacts": self.contacts,
             "min_clearance": None if math.isinf(self.min_clearance) else round(self.min_clearance, 4),
             "trajectory": [[round(v, 4) for v in p[:4]] + [p[4]] for p in self.trajectory],
         }
 
     def summary(self) -> str:
-        lines = [f"world {self.world}: {len(self.steps)} step(s), "
-                 + ("all done" if self.ok else "NOT all done")]
+        lines = [f"world {self.world}: {len(self.steps)} step(s), " + ("all done" if self.ok else "NOT all done")]
         for s in self.steps:
-            pose = f" -> ({s.end_pose[0]:.2f}, {s.end_pose[1]:.2f}, {_yaw_deg(s.end_pose[2]):.0f}°)" if s.end_pose else ""
-            moved = f", {s.distance:.2f} m, {s.rotation_deg:+.1f}°, {s.sim_time:.1f} s" if s.status not in ("rejected", "skipped") else ""
-            lines.append(f"  {s.index}. {s.action:<10} {s.status:<8}{moved}{pose}" + (f"  {s.message}" if s.message else ""))
+            pose = (
+                f" -> ({s.end_pose[0]:.2f}, {s.end_pose[1]:.2f}, {_yaw_deg(s.end_pose[2]):.0f}°)" if s.end_pose else ""
+            )
+            moved = (
+                f", {s.distance:.2f} m, {s.rotation_deg:+.1f}°, {s.sim_time:.1f} s"
+                if s.status not in ("rejected", "skipped")
+                else ""
+            )
+            lines.append(
+                f"  {s.index}. {s.action:<10} {s.status:<8}{moved}{pose}" + (f"  {s.message}" if s.message else "")
+            )
             for w in s.warnings:
                 lines.append(f"       warning: {w}")
         x, y, yaw = self.final_pose
-        lines.append(f"final pose: x={x:.3f} m, y={y:.3f} m, yaw={_yaw_deg(yaw):.1f}°; "
-                     f"sim {self.sim_time:.1f} s in {self.wall_time:.2f} s wall ({self.speedup:.0f}x real time)")
+        lines.append(
+            f"final pose: x={x:.3f} m, y={y:.3f} m, yaw={_yaw_deg(yaw):.1f}°; "
+            f"sim {self.sim_time:.1f} s in {self.wall_time:.2f} s wall ({self.speedup:.0f}x real time)"
+        )
         return "\n".join(lines)

@@ -25,13 +25,13 @@ class RobotSpec:
     """Physical parameters and documented velocity limits (ROSGPT's turtlesim parser capped
     1.0 m/s and 30 deg/s; commands above a limit are clamped and the report says so)."""
 
-    radius: float = 0.2            # m, a TurtleBot-sized base
-    mass: float = 8.0              # kg
-    max_linear: float = 1.0        # m/s
+    radius: float = 0.2  # m, a TurtleBot-sized base
+    mass: float = 8.0  # kg
+    max_linear: float = 1.0  # m/s
     max_angular_deg: float = 30.0  # deg/s
-    max_accel: float = 1.0         # m/s^2
+    max_accel: float = 1.0  # m/s^2
     max_ang_accel_deg: float = 180.0  # deg/s^2
-    dt: float = 0.01               # s, fixed physics step (100 Hz)
+    dt: float = 0.01  # s, fixed physics step (100 Hz)
 
     @property
     def max_angular(self) -> float:
@@ -69,11 +69,11 @@ class SimRobot:
         self.shape.collision_type = ROBOT
         self.shape.friction = 0.0
         self.space.add(self.body, self.shape)
-        self.touching = False       # in contact with a wall during the last step
-        self.contacts = 0           # contact begin events since creation
+        self.touching = False  # in contact with a wall during the last step
+        self.contacts = 0  # contact begin events since creation
         self.space.on_collision(ROBOT, WALL, begin=self._on_begin, pre_solve=self._on_touch)
-        self.v = 0.0                # current forward speed (m/s), after acceleration limits
-        self.w = 0.0                # current yaw rate (rad/s)
+        self.v = 0.0  # current forward speed (m/s), after acceleration limits
+        self.w = 0.0  # current yaw rate (rad/s)
         self.time = 0.0
 
     def _on_begin(self, arbiter, space, data):

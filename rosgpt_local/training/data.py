@@ -45,7 +45,7 @@ __all__ = ["Sample", "Generator", "generate", "normalise", "number_words", "form
 @dataclass(frozen=True)
 class Sample:
     text: str
-    steps: tuple[dict, ...]       # decode format, keys in ontology order
+    steps: tuple[dict, ...]  # decode format, keys in ontology order
 
 
 def normalise(text: str) -> str:
@@ -55,8 +55,10 @@ def normalise(text: str) -> str:
 
 
 # -- numbers ---------------------------------------------------------------------------------
-_ONES = ("zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen "
-         "fifteen sixteen seventeen eighteen nineteen").split()
+_ONES = (
+    "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen "
+    "fifteen sixteen seventeen eighteen nineteen"
+).split()
 _TENS = "_ _ twenty thirty forty fifty sixty seventy eighty ninety".split()
 
 
@@ -89,7 +91,7 @@ def number_words(value: float, rnd: random.Random) -> tuple[str, bool] | None:
         return f"{_int_words(whole, rnd)} and a half", False
     if frac == 0.25 and whole == 0:
         return "a quarter", True
-    if value < 100 and round(value * 10) == value * 10:   # "two point four"
+    if value < 100 and round(value * 10) == value * 10:  # "two point four"
         return f"{_int_words(whole, rnd)} point {_ONES[int(round(frac * 10))]}", False
     return None
 
@@ -105,8 +107,13 @@ def _nice(lo: float, hi: float, rnd: random.Random) -> float:
     quarter when small (2 meters, 150 cm, 45 degrees, 1500 ms, 0.3 m/s)."""
     v = math.exp(rnd.uniform(math.log(lo), math.log(hi)))
     if v >= 20:
-        step = rnd.choice([100, 500, 1000]) if v >= 1000 else rnd.choice([10, 25, 50, 100]) if v >= 100 \
+        step = (
+            rnd.choice([100, 500, 1000])
+            if v >= 1000
+            else rnd.choice([10, 25, 50, 100])
+            if v >= 100
             else rnd.choice([5, 5, 10, 1])
+        )
         return float(max(step, round(v / step) * step))
     if v >= 2:
         return float(round(v)) if rnd.random() < 0.75 else round(v * 2) / 2 if rnd.random() < 0.5 else round(v, 1)
@@ -136,8 +143,10 @@ class Generator:
         self._then: dict = {}
         self._said_then: dict = {}
         if not self.actions:
-            raise OntologyError(f"{onto.source}: no action has a phrasing section; the generator needs "
-                                "at least one (README 'Ontology files')")
+            raise OntologyError(
+                f"{onto.source}: no action has a phrasing section; the generator needs "
+                "at least one (README 'Ontology files')"
+            )
         for a in self.actions:
             if "verbs" not in a.phrasing and "say" not in a.phrasing and "idioms" not in a.phrasing:
                 raise OntologyError(f"{onto.source}: action {a.name}: phrasing needs verbs, say or idioms")
@@ -176,7 +185,7 @@ class Generator:
             said = digits if rnd.random() < 0.8 else said
             singular = True
         fitting = [u for u in forms if _is_abbrev(u) or _is_plural(u) != singular] or forms
-        unit = rnd.choice(fitting if rnd.random() < 0.92 else forms)   # people say "10 meter" too
+        unit = rnd.choice(fitting if rnd.random() < 0.92 else forms)  # people say "10 meter" too
         if modifier:
             return f"{said}{rnd.choice(['-', ' '])}{unit}", f"{digits} {unit}"
         return f"{said} {unit}", f"{digits} {unit}"
@@ -225,7 +234,7 @@ class Generator:
         return text.replace("{n}", said)
 
     def _noun_clause(self, a: Action, step: dict) -> tuple[str, dict]:
-        """"make a 90-degree turn to the left": the quantity as a modifier, unit singular."""
+        """ "make a 90-degree turn to the left": the quantity as a modifier, unit singular."""
         rnd = self.rnd
         p = a.param(a.one_of[0])
         said, target = self.quantity(p, a.phrasing["quantity"][p.name]["typical"], modifier=True)
@@ -264,7 +273,7 @@ class Generator:
         context = self._then.get(a.name, {})
         for p in bools:
             if step[p.key] is None and p.name in context and rnd.random() < 0.7:
-                value = rnd.choice(sorted(context[p.name]))   # "... and move the other way"
+                value = rnd.choice(sorted(context[p.name]))  # "... and move the other way"
                 parts.append(rnd.choice(context[p.name][value]))
                 step[p.key] = self._canonical(p, value)
             if step[p.key] is None and rnd.random() < 0.75:
@@ -286,7 +295,7 @@ class Generator:
         for name in stated:
             parts.append(self._say_quantity(a, name, step, stated))
         if not stated and not parts and verb in ph["verbs"] and bools and rnd.random() < 0.7:
-            p = bools[0]   # a bare verb ("head") says little: mostly add a direction
+            p = bools[0]  # a bare verb ("head") says little: mostly add a direction
             value = rnd.random() < 0.5
             parts.append(self._say_bool(a, p, value))
             step[p.key] = self._canonical(p, value)
@@ -324,11 +333,11 @@ class Generator:
         """The same action again without its verb: "... then backward 1 meter", "... then the office"."""
         for verb in sorted(a.phrasing.get("verbs", []), key=len, reverse=True):
             if text.startswith(verb + " "):
-                return text[len(verb) + 1:]
+                return text[len(verb) + 1 :]
         for tpl in a.phrasing.get("say", []):
             head = tpl.split("{", 1)[0]
             if head and text.startswith(head) and len(text) > len(head):
-                return self.rnd.choice(["", "to "]) + text[len(head):]
+                return self.rnd.choice(["", "to "]) + text[len(head) :]
         return text
 
     # ---- sentences ----
@@ -336,7 +345,7 @@ class Generator:
         rnd = self.rnd
         absent = rnd.choice(self.ph.get("absent_places", ["garage"]))
         placed = [a for a in self.actions if "say" in a.phrasing and self.ph.get("absent_places")]
-        if placed and rnd.random() < 0.25:   # any way of saying "go to" a place the world lacks
+        if placed and rnd.random() < 0.25:  # any way of saying "go to" a place the world lacks
             a = rnd.choice(placed)
             text = rnd.choice(a.phrasing["say"])
             for p in a.params:
@@ -370,25 +379,29 @@ class Generator:
                 continue  # "go to the kitchen, then go to the kitchen": collapsed anyway
             prev = clauses[-1][1] if clauses else None
             if prev and prev["action"] == a.name and rnd.random() < (0.4 if "say" in a.phrasing else 0.2):
-                text = self._elide(a, text)   # "go to the kitchen and then the bedroom"
+                text = self._elide(a, text)  # "go to the kitchen and then the bedroom"
             clauses.append((text, step))
             if i == n and self._said_then and n < self.onto.max_steps and rnd.random() < 0.6:
-                n += 1   # an idiom whose next step has its own words: show them more often
+                n += 1  # an idiom whose next step has its own words: show them more often
         if ph.get("outside") and rnd.random() < 0.2:
             at = rnd.randrange(len(clauses) + 1)
             text = self.outside_clause()
-            if at and "{absent}" in " ".join(ph["outside"]) and rnd.random() < 0.3 and \
-                    any(p.type == "place" for p in self.onto.action(clauses[at - 1][1]["action"]).params):
+            if (
+                at
+                and "{absent}" in " ".join(ph["outside"])
+                and rnd.random() < 0.3
+                and any(p.type == "place" for p in self.onto.action(clauses[at - 1][1]["action"]).params)
+            ):
                 text = rnd.choice(["to the ", "the "]) + rnd.choice(ph.get("absent_places", ["garage"]))
-            clauses.insert(at, (text, None))   # "go to the office and then to the garden"
+            clauses.insert(at, (text, None))  # "go to the office and then to the garden"
         if clauses and clauses[-1][1] and ph.get("ending") and rnd.random() < 0.15:
             end = rnd.choice(ph["ending"])
-            if rnd.random() < 0.3:   # "... three times before coming to a halt"
+            if rnd.random() < 0.3:  # "... three times before coming to a halt"
                 words = end.split(" ", 1)
                 text, step = clauses[-1]
                 clauses[-1] = (f"{text} before {' '.join([_gerund(words[0])] + words[1:])}", step)
             else:
-                clauses.append((end, None))     # "... and stop": no step
+                clauses.append((end, None))  # "... and stop": no step
         if len(clauses) == 2 and all(c[1] for c in clauses) and rnd.random() < 0.25 and ph.get("after"):
             text = self._ordered(clauses)
         else:
@@ -397,7 +410,7 @@ class Generator:
         return Sample(self._decorate(text), steps)
 
     def _ordered(self, clauses) -> str:
-        """"after you A, B" / "B before ..." : two steps whose order the words give."""
+        """ "after you A, B" / "B before ..." : two steps whose order the words give."""
         (a, _), (b, _) = clauses
         tpl = self.rnd.choice(self.ph["after"])
         words = a.split(" ", 1)
@@ -471,8 +484,8 @@ def generate(onto: Ontology, n: int, seed: int = 0, exclude=()) -> list[Sample]:
         key = normalise(s.text)
         if not key or key in seen or len(s.steps) > onto.max_steps or leak_key(s.text) in banned:
             continue
-        gen.compiled.validate_decoded(list(s.steps))   # the grammar the model will be held to
-        to_wire(onto, list(s.steps))                    # and what the robot then receives
+        gen.compiled.validate_decoded(list(s.steps))  # the grammar the model will be held to
+        to_wire(onto, list(s.steps))  # and what the robot then receives
         seen.add(key)
         out.append(s)
     return out

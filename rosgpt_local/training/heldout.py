@@ -20,7 +20,7 @@ __all__ = ["clause_keys", "eval_dir", "eval_row_text", "heldout_texts", "leak_ke
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 EVAL_COMMAND_FILES = ("ground_robot_commands.txt", "uav_commands.txt", "robotic_arm_commands.txt")
-DEV_EVAL_FILE = EVAL_COMMAND_FILES[0]   # the file the dev set's rows point into (benchmarks/devset.py)
+DEV_EVAL_FILE = EVAL_COMMAND_FILES[0]  # the file the dev set's rows point into (benchmarks/devset.py)
 
 
 def leak_key(text: str) -> str:
@@ -35,9 +35,9 @@ def leak_key(text: str) -> str:
         True
     """
     t = re.sub(r"[^\w\s.]|[.](?!\d)", " ", spoken_to_digits(text.lower()))
-    t = _AND_A_HALF.sub(_plus_half, " ".join(t.split()))   # "three and a half", "3 and a half"
+    t = _AND_A_HALF.sub(_plus_half, " ".join(t.split()))  # "three and a half", "3 and a half"
     t = f" {t} "
-    for phrase in _PHRASES:                       # "half a", "a hundred", "a quarter of a", ...
+    for phrase in _PHRASES:  # "half a", "a hundred", "a quarter of a", ...
         t = t.replace(f" {phrase} ", f" {_fmt(NUMBER_WORDS[phrase])} ")
     return " ".join(_digits(w) for w in t.split())
 
@@ -73,11 +73,14 @@ def heldout_texts(root: Path = REPO_ROOT, require_eval: bool = True) -> list[str
     raises InputError (training would not know what to keep out), unless ``require_eval`` is off."""
     texts: list[str] = []
     d = eval_dir()
-    lines = {name: (d / name).read_text(encoding="utf-8").splitlines()
-             for name in EVAL_COMMAND_FILES if (d / name).is_file()}
+    lines = {
+        name: (d / name).read_text(encoding="utf-8").splitlines() for name in EVAL_COMMAND_FILES if (d / name).is_file()
+    }
     if not lines and require_eval:
-        raise InputError(f"no ROSGPT evaluation commands in {d}: training must know them to keep them out "
-                         "of its data; set ROSGPT_EVAL_DIR to the evaluation folder")
+        raise InputError(
+            f"no ROSGPT evaluation commands in {d}: training must know them to keep them out "
+            "of its data; set ROSGPT_EVAL_DIR to the evaluation folder"
+        )
     ground_lines = lines.get(DEV_EVAL_FILE)
     for f in sorted((root / "benchmarks" / "data").glob("*.jsonl")):
         for line in f.read_text(encoding="utf-8").splitlines():

@@ -17,8 +17,15 @@ from torch import nn
 
 from ..errors import ModelError
 
-__all__ = ["LoRALinear", "add_lora", "adapter_tensors", "save_adapter", "merge_adapter", "sha256_file",
-           "DEFAULT_TARGETS"]
+__all__ = [
+    "LoRALinear",
+    "add_lora",
+    "adapter_tensors",
+    "save_adapter",
+    "merge_adapter",
+    "sha256_file",
+    "DEFAULT_TARGETS",
+]
 
 DEFAULT_TARGETS = ("q_proj", "k_proj", "v_proj", "o_proj", "gate_proj", "up_proj", "down_proj")
 _PREFIX = "base_model.model."
@@ -68,8 +75,9 @@ def save_adapter(wrapped: dict[str, LoRALinear], path: Path, r: int, alpha: floa
     from safetensors.torch import save_file
 
     path.parent.mkdir(parents=True, exist_ok=True)
-    save_file(adapter_tensors(wrapped), str(path), metadata={"r": str(r), "lora_alpha": str(alpha),
-                                                             "format": "peft-lora"})
+    save_file(
+        adapter_tensors(wrapped), str(path), metadata={"r": str(r), "lora_alpha": str(alpha), "format": "peft-lora"}
+    )
     return sha256_file(path)
 
 
@@ -92,15 +100,17 @@ def merge_adapter(model: nn.Module, path: Path, sha256: str | None = None) -> in
     if not path.is_file():
         raise ModelError(f"adapter file {path} is missing")
     if sha256 and sha256_file(path) != sha256:
-        raise ModelError(f"adapter file {path} does not match its sha256 {sha256[:12]}...: it was altered "
-                         "or truncated; restore it from the repository")
+        raise ModelError(
+            f"adapter file {path} does not match its sha256 {sha256[:12]}...: it was altered "
+            "or truncated; restore it from the repository"
+        )
     with safe_open(str(path), framework="pt") as f:
         meta = f.metadata() or {}
         try:
             scale = float(meta["lora_alpha"]) / float(meta["r"])
         except (KeyError, ValueError):
             raise ModelError(f"adapter file {path} has no r / lora_alpha in its header") from None
-        names = sorted({k[len(_PREFIX):].rsplit(".lora_", 1)[0] for k in f.keys()})
+        names = sorted({k[len(_PREFIX) :].rsplit(".lora_", 1)[0] for k in f.keys()})
         for name in names:
             try:
                 layer = model.get_submodule(name)
@@ -109,7 +119,9 @@ def merge_adapter(model: nn.Module, path: Path, sha256: str | None = None) -> in
             a = f.get_tensor(f"{_PREFIX}{name}.lora_A.weight").float()
             b = f.get_tensor(f"{_PREFIX}{name}.lora_B.weight").float()
             if (b.shape[0], a.shape[1]) != tuple(layer.weight.shape):
-                raise ModelError(f"adapter {path.name}: {name} is {b.shape[0]}x{a.shape[1]}, "
-                                 f"the model's is {tuple(layer.weight.shape)}")
+                raise ModelError(
+                    f"adapter {path.name}: {name} is {b.shape[0]}x{a.shape[1]}, "
+                    f"the model's is {tuple(layer.weight.shape)}"
+                )
             layer.weight += scale * (b @ a)
     return len(names)

@@ -29,14 +29,14 @@ __all__ = ["Recipe", "train", "encode", "install", "data_jsonl"]
 
 @dataclass(frozen=True)
 class Recipe:
-    base: str = "smollm2-135m-instruct"   # registry.BASE_MODEL
-    ontology: str | None = None        # default: grammars/ground_robot.yaml
+    base: str = "smollm2-135m-instruct"  # registry.BASE_MODEL
+    ontology: str | None = None  # default: grammars/ground_robot.yaml
     samples: int = 5000
     seed: int = 0
     epochs: int = 1
     batch: int = 8
     lr: float = 1e-3
-    warmup: float = 0.05               # share of the steps
+    warmup: float = 0.05  # share of the steps
     rank: int = 16
     alpha: float = 32
     threads: int = 2
@@ -75,8 +75,8 @@ def _batches(lengths: list[int], batch: int, epochs: int, seed: int) -> list[lis
         window = batch * 16
         epoch = []
         for i in range(0, len(idx), window):
-            chunk = sorted(idx[i:i + window], key=lambda j: lengths[j])
-            epoch += [chunk[k:k + batch] for k in range(0, len(chunk), batch)]
+            chunk = sorted(idx[i : i + window], key=lambda j: lengths[j])
+            epoch += [chunk[k : k + batch] for k in range(0, len(chunk), batch)]
         rnd.shuffle(epoch)
         out += epoch
     return out
@@ -92,7 +92,7 @@ def _plot(losses: list[float], path: Path) -> None:
     ax.plot(range(1, len(losses) + 1), losses, lw=0.7, alpha=0.5, label="per step")
     k = 20
     if len(losses) >= k:
-        avg = [sum(losses[i - k:i]) / k for i in range(k, len(losses) + 1)]
+        avg = [sum(losses[i - k : i]) / k for i in range(k, len(losses) + 1)]
         ax.plot(range(k, len(losses) + 1), avg, lw=1.6, label=f"mean of {k}")
     ax.set_yscale("log")
     ax.set_xlabel("step")
@@ -104,8 +104,9 @@ def _plot(losses: list[float], path: Path) -> None:
     plt.close(fig)
 
 
-def train(recipe: Recipe, out: Path, exclude=(), resume: bool = False, progress: bool = True,
-          max_steps: int | None = None) -> dict:
+def train(
+    recipe: Recipe, out: Path, exclude=(), resume: bool = False, progress: bool = True, max_steps: int | None = None
+) -> dict:
     """Run the recipe; writes out/adapter.safetensors, out/train_log.json, out/loss.png.
 
     ``exclude``: held-out texts (dev set, evaluation data) that must not be generated.
@@ -128,7 +129,7 @@ def train(recipe: Recipe, out: Path, exclude=(), resume: bool = False, progress:
     samples = generate(onto, recipe.samples, recipe.seed, exclude)
     gen_seconds = time.perf_counter() - t0
     data = data_jsonl(samples)
-    (out / "data.jsonl").write_text(data, encoding="utf-8")   # what was trained on, for reading
+    (out / "data.jsonl").write_text(data, encoding="utf-8")  # what was trained on, for reading
     data_sha = hashlib.sha256(data.encode("utf-8")).hexdigest()
     backend = TransformersBackend(resolve_model(recipe.base), threads=recipe.threads)
     torch.set_num_threads(recipe.threads)
@@ -141,8 +142,14 @@ def train(recipe: Recipe, out: Path, exclude=(), resume: bool = False, progress:
     params = [p for m in wrapped.values() for p in (m.lora_A, m.lora_B)]
     opt = torch.optim.AdamW(params, lr=recipe.lr, weight_decay=0.0)
     warm = max(1, int(recipe.warmup * len(batches)))
-    sched = torch.optim.lr_scheduler.LambdaLR(opt, lambda s: min(1.0, (s + 1) / warm) * 0.5 * (
-        1 + math.cos(math.pi * min(1.0, max(0, s - warm) / max(1, len(batches) - warm)))))
+    sched = torch.optim.lr_scheduler.LambdaLR(
+        opt,
+        lambda s: (
+            min(1.0, (s + 1) / warm)
+            * 0.5
+            * (1 + math.cos(math.pi * min(1.0, max(0, s - warm) / max(1, len(batches) - warm))))
+        ),
+    )
     step, losses, seconds = 0, [], 0.0
     if ckpt_path.exists():
         ck = torch.load(ckpt_path, weights_only=False)
@@ -157,10 +164,20 @@ def train(recipe: Recipe, out: Path, exclude=(), resume: bool = False, progress:
 
     def checkpoint():
         tmp = ckpt_path.with_suffix(".tmp")
-        torch.save({"recipe_key": recipe.key(), "step": step, "losses": losses, "seconds": seconds,
-                    "lora": {f"{n}.{w}": getattr(m, f"lora_{w}").detach().clone()
-                             for n, m in wrapped.items() for w in "AB"},
-                    "opt": opt.state_dict(), "sched": sched.state_dict()}, tmp)
+        torch.save(
+            {
+                "recipe_key": recipe.key(),
+                "step": step,
+                "losses": losses,
+                "seconds": seconds,
+                "lora": {
+                    f"{n}.{w}": getattr(m, f"lora_{w}").detach().clone() for n, m in wrapped.items() for w in "AB"
+                },
+                "opt": opt.state_dict(),
+                "sched": sched.state_dict(),
+            },
+            tmp,
+        )
         os.replace(tmp, ckpt_path)
         _plot(losses, out / "loss.png")
 
@@ -179,9 +196,9 @@ def train(recipe: Recipe, out: Path, exclude=(), resume: bool = False, progress:
         att = torch.zeros_like(ids)
         target = torch.full_like(ids, -100)
         for r, (seq, start) in enumerate(ids_b):
-            ids[r, :len(seq)] = torch.tensor(seq)
-            att[r, :len(seq)] = 1
-            target[r, start:len(seq)] = torch.tensor(seq[start:])
+            ids[r, : len(seq)] = torch.tensor(seq)
+            att[r, : len(seq)] = 1
+            target[r, start : len(seq)] = torch.tensor(seq[start:])
         # position t predicts token t+1: keep the positions whose next token is an answer token
         nxt = target[:, 1:]
         where = nxt != -100
@@ -206,15 +223,24 @@ def train(recipe: Recipe, out: Path, exclude=(), resume: bool = False, progress:
     model.eval()
     sha = save_adapter(wrapped, out / "adapter.safetensors", recipe.rank, recipe.alpha)
     log = {
-        "recipe": asdict(recipe), "samples": len(samples), "steps": step, "planned_steps": len(batches),
-        "stopped_early": step < len(batches), "train_tokens": sum(lengths),
+        "recipe": asdict(recipe),
+        "samples": len(samples),
+        "steps": step,
+        "planned_steps": len(batches),
+        "stopped_early": step < len(batches),
+        "train_tokens": sum(lengths),
         "answer_tokens": sum(len(ids) - s for ids, s in encoded),
-        "train_seconds": round(seconds, 1), "generate_seconds": round(gen_seconds, 2),
+        "train_seconds": round(seconds, 1),
+        "generate_seconds": round(gen_seconds, 2),
         "tokens_per_second_this_run": round(tokens_run / max(time.perf_counter() - t_this, 1e-9), 1),
         "final_loss_mean20": round(sum(losses[-20:]) / max(1, len(losses[-20:])), 5),
-        "first_loss": losses[0] if losses else None, "losses": losses,
-        "data_sha256": data_sha, "adapter_sha256": sha, "adapter_bytes": (out / "adapter.safetensors").stat().st_size,
-        "torch_threads": torch.get_num_threads(), "cpus": os.cpu_count(),
+        "first_loss": losses[0] if losses else None,
+        "losses": losses,
+        "data_sha256": data_sha,
+        "adapter_sha256": sha,
+        "adapter_bytes": (out / "adapter.safetensors").stat().st_size,
+        "torch_threads": torch.get_num_threads(),
+        "cpus": os.cpu_count(),
     }
     (out / "train_log.json").write_text(json.dumps(log, indent=1) + "\n", encoding="utf-8")
     return log
@@ -244,22 +270,49 @@ def install(run: Path, name: str) -> list[Path]:
     entry = {
         "name": name,
         "description": f"{base['description']}, LoRA-specialised to the "
-                       f"{Path(recipe['ontology'] or 'ground_robot.yaml').stem} ontology",
+        f"{Path(recipe['ontology'] or 'ground_robot.yaml').stem} ontology",
         "source": base["source"],
         "install": base.get("install"),
         "prompt_format": base.get("prompt_format", "chat_template"),
         "generation": base.get("generation", {}),
-        "adapter": {"file": f"adapters/{name}.safetensors", "sha256": sha256_file(dst),
-                    "r": recipe["rank"], "lora_alpha": recipe["alpha"], "merge": "once at load"},
+        "adapter": {
+            "file": f"adapters/{name}.safetensors",
+            "sha256": sha256_file(dst),
+            "r": recipe["rank"],
+            "lora_alpha": recipe["alpha"],
+            "merge": "once at load",
+        },
         # Whole sentences, no grounding: measured best for a tuned model (benchmarks/REPORT.md)
         "translator": {"prompt": "short", "few_shot": False, "segment": False, "ground": False},
-        "recipe": {k: log[k] for k in ("samples", "steps", "train_tokens", "answer_tokens", "train_seconds",
-                                       "final_loss_mean20", "torch_threads", "data_sha256") if k in log}
-                  | {"settings": recipe, "command": "rosgpt-local train --out RUN " + " ".join(
-                      f"--{k} {v}" for k, v in recipe.items() if v is not None and k not in ("base", "ontology")
-                      and k != "checkpoint_every" and k != "warmup") + f" --install {name}"},
+        "recipe": {
+            k: log[k]
+            for k in (
+                "samples",
+                "steps",
+                "train_tokens",
+                "answer_tokens",
+                "train_seconds",
+                "final_loss_mean20",
+                "torch_threads",
+                "data_sha256",
+            )
+            if k in log
+        }
+        | {
+            "settings": recipe,
+            "command": "rosgpt-local train --out RUN "
+            + " ".join(
+                f"--{k} {v}"
+                for k, v in recipe.items()
+                if v is not None and k not in ("base", "ontology") and k != "checkpoint_every" and k != "warmup"
+            )
+            + f" --install {name}",
+        },
     }
     path = registry.MODELS_DIR / f"{name}.yaml"
-    path.write_text(f"# Written by `rosgpt-local train --install {name}`; the recipe below rebuilds it.\n"
-                    + yaml.safe_dump(entry, sort_keys=False, width=100), encoding="utf-8")
+    path.write_text(
+        f"# Written by `rosgpt-local train --install {name}`; the recipe below rebuilds it.\n"
+        + yaml.safe_dump(entry, sort_keys=False, width=100),
+        encoding="utf-8",
+    )
     return [dst, path]

@@ -22,7 +22,7 @@ class LiveServer:
         self.server = uvicorn.Server(uvicorn.Config(app, log_level="warning", lifespan="on"))
         self.thread = threading.Thread(target=self.server.run, kwargs={"sockets": [self.sock]}, daemon=True)
 
-    def start(self, wait_ready: bool = True, timeout: float = 300.0) -> "LiveServer":
+    def start(self, wait_ready: bool = True, timeout: float = 300.0) -> LiveServer:
         self.thread.start()
         t0 = time.time()
         while time.time() - t0 < timeout:

@@ -66,8 +66,8 @@ def test_translate_and_execute(server):
 
 @pytest.mark.parametrize("number", ["NaN", "Infinity", "-Infinity", "1e999"])
 def test_a_non_finite_number_in_a_plan_is_422_naming_it_not_500(server, number):
-    body = ('{"commands": [{"action": "move", "params": {"is_forward": true, "distance": %s, '
-            '"linear_speed": 0.5}}]}' % number)
+    body = ('{"commands": [{"action": "move", "params": {"is_forward": true, "distance": NUMBER, '
+            '"linear_speed": 0.5}}]}').replace("NUMBER", number)
     r = requests.post(server.url + "/api/execute", data=body, headers={"Content-Type": "application/json"})
     assert r.status_code == 422, r.text
     assert "non-finite number" in r.json()["detail"] and "[0].params.distance" in r.json()["detail"]
