@@ -17,7 +17,7 @@ ROS_PY := /usr/bin/python3
 ROS_VENV := .venv-ros
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: constraints setup system-deps ros-setup demo test test-fast test-llamacpp bench bench-full bench-engines train clean
+.PHONY: check constraints setup system-deps ros-setup demo test test-fast test-llamacpp bench bench-full bench-engines train clean
 
 $(BIN)/rosgpt-local: pyproject.toml constraints.txt
 	$(PY) -m venv $(VENV)
@@ -52,7 +52,13 @@ ros-setup: setup system-deps
 	echo "import site; site.addsitedir('$$main')" > $$site/rosgpt_local_main_venv.pth
 	$(ROS_VENV)/bin/python -c 'import rospy, torch, rosgpt_local; print("ROS python ready:", rospy.__file__)'
 
-test: setup system-deps ros-setup
+# Lint, format and types: ruff on the code, tests and benchmarks, mypy on the package.
+check: setup
+	$(BIN)/ruff check rosgpt_local tests benchmarks
+	$(BIN)/ruff format --check rosgpt_local
+	$(BIN)/mypy
+
+test: setup system-deps ros-setup check
 	ROSGPT_REQUIRE_BROWSER=1 ROSGPT_REQUIRE_ROS=1 ROSGPT_REQUIRE_EVAL=1 $(BIN)/python -m pytest -q
 
 test-fast: setup

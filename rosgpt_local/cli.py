@@ -21,6 +21,7 @@ import json
 import os
 import sys
 from pathlib import Path
+from typing import Any
 
 from . import __version__
 from .errors import (
@@ -277,7 +278,7 @@ def _cmd_translate(args) -> int:
     n_bad = 0
     try:
         for lineno, raw in enumerate(tqdm(lines, desc="translating", unit="cmd", file=sys.stderr), 1):
-            rec = {"line": lineno}
+            rec: dict[str, Any] = {"line": lineno}
             try:
                 text = raw.decode("utf-8").rstrip("\r")
                 r = tr.translate(text)

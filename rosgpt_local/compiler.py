@@ -29,7 +29,7 @@ __all__ = ["CompiledOntology", "compile_ontology", "compile_file", "schema_paths
 
 
 def _lit(values):
-    return Literal[tuple(values)]  # type: ignore[valid-type]
+    return Literal[tuple(values)]
 
 
 def _decode_step_model(action: Action, onto: Ontology) -> type[BaseModel]:
@@ -102,8 +102,8 @@ class CompiledOntology:
 
     def __post_init__(self):
         n = self.ontology.max_steps
-        dec = Union[tuple(self.decode_models.values())]  # type: ignore[valid-type]  # noqa: UP007 - a union of a runtime tuple
-        wire = Union[tuple(self.wire_models.values())]  # type: ignore[valid-type]  # noqa: UP007 - same
+        dec = Union[tuple(self.decode_models.values())]  # noqa: UP007 - a union of a runtime tuple
+        wire = Union[tuple(self.wire_models.values())]  # noqa: UP007 - same
         self._decode_adapter = TypeAdapter(Annotated[list[dec], Field(max_length=n)])
         self._wire_adapter = TypeAdapter(Annotated[list[wire], Field(max_length=n)])
 

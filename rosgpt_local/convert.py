@@ -8,6 +8,8 @@ defaults from the ontology, speed from distance/duration, and clamping to the on
 
 from __future__ import annotations
 
+from typing import Any
+
 from .compiler import compile_ontology
 from .ontology import Ontology
 from .units import parse_quantity
@@ -26,7 +28,7 @@ def to_wire(onto: Ontology, steps: list[dict]) -> tuple[list[dict], list[str]]:
     out: list[dict] = []
     for i, step in enumerate(steps):
         action = onto.action(step["action"])
-        vals: dict[str, object] = {}
+        vals: dict[str, Any] = {}
         for p in action.params:
             if p.type == "const":
                 vals[p.name] = p.value

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -34,6 +35,7 @@ __all__ = [
     "DEFAULT_ONTOLOGY_PATH",
     "GRAMMARS_DIR",
     "ontology_path",
+    "default_ontology",
 ]
 
 GRAMMARS_DIR = data_path("grammars")  # packaged ontologies (package_data.py)
@@ -82,7 +84,7 @@ class Param:
     name: str
     type: str
     description: str = ""
-    dimension: str | None = None
+    dimension: str = ""  # a quantity's (units.DIMENSIONS); "" for other types
     minimum: float | None = None
     maximum: float | None = None
     default: Any = None
@@ -368,6 +370,13 @@ def ontology_path(ref: str | Path | None = None) -> Path:
         shipped = sorted(f.stem for f in GRAMMARS_DIR.glob("*.yaml"))
         raise OntologyError(f"{ref}: no such ontology file, and not one the package ships ({', '.join(shipped)})")
     return p
+
+
+@lru_cache(maxsize=1)
+def default_ontology() -> Ontology:
+    """The packaged default ontology, loaded once (an Ontology is frozen, and the package's files
+    do not change while it runs): for callers that check many commands against it."""
+    return load_ontology()
 
 
 def load_ontology(path: str | Path | None = None) -> Ontology:

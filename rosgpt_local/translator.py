@@ -32,6 +32,14 @@ __all__ = ["Translator", "Translation", "MODES", "MAX_TEXT_CHARS", "REPLY_FIELDS
 
 MODES = ("constrained", "free")
 MAX_TEXT_CHARS = 1000  # longer texts are refused: a spoken command is a sentence or three
+# What counts as blank around a text: Python's whitespace (str.isspace) and the byte-order mark,
+# spelled out so that the OpenAPI pattern (NONBLANK_PATTERN) means the same in every regex
+# engine (ECMA's \s and Python's differ on U+001C-U+001F, U+0085 and U+FEFF).
+BLANK = (
+    "\t\n\x0b\x0c\r\x1c\x1d\x1e\x1f \x85\xa0\u1680\u2000\u2001\u2002\u2003\u2004\u2005\u2006\u2007\u2008"
+    "\u2009\u200a\u2028\u2029\u202f\u205f\u3000\ufeff"
+)
+NONBLANK_PATTERN = "[^" + "".join(f"\\u{ord(c):04x}" for c in BLANK) + "]"
 # What each surface sends of a Translation (Translation.reply): /api/translate everything a
 # client can use, the others a subset.
 REPLY_FIELDS = (
@@ -87,7 +95,7 @@ def check_text(text) -> str:
     """The text as the translator takes it (stripped); InputError (TextTooLong) if unusable."""
     if not isinstance(text, str):
         raise InputError(f"text must be a string, got {type(text).__name__}")
-    stripped = text.strip()
+    stripped = text.strip(BLANK)
     if not stripped:
         raise InputError("text is empty; give a robot command such as 'move forward 1 meter'")
     if len(text) > MAX_TEXT_CHARS:  # as given, spaces included: what a client's schema can check
@@ -150,7 +158,7 @@ class Translator:
         self.few_shot = bool(pick("few_shot", few_shot, True))
         self.segment = bool(pick("segment", segment, True))
         self.ground = bool(pick("ground", ground, True))
-        self.prompt = pick("prompt", prompt, "full")
+        self.prompt: str = str(pick("prompt", prompt, "full"))
         if self.prompt not in PROMPT_STYLES:
             raise InputError(f"unknown prompt style {self.prompt!r}; allowed: {', '.join(PROMPT_STYLES)}")
         self._constraint = None
@@ -206,7 +214,7 @@ class Translator:
             if STATUSES.index(parsed.status) > STATUSES.index(worst):
                 worst = parsed.status
             if parsed.status == "valid":
-                steps.extend(parsed.steps)
+                steps.extend(parsed.steps or [])
             else:
                 errors.append(f"clause {clause!r}: {parsed.status}: {parsed.error}")
         warnings: list[str] = []
@@ -255,7 +263,7 @@ class Translator:
                 if p.type == "quantity" and v is not None and not is_grounded(v, p.dimension, stated):
                     warnings.append(f"step {i + 1} ({step['action']}): dropped {p.key}={v!r}, not stated in the text")
                     step[p.key] = None
-                if p.type == "place" and self.ontology.world.resolve(v).name not in named:
+                if p.type == "place" and self.ontology.world.resolve(str(v)).name not in named:
                     warnings.append(f"step {i + 1} ({step['action']}): dropped, place {v!r} is not named in the text")
                     keep = False
             if keep:

@@ -161,16 +161,18 @@ def load_world(path: str | Path | None = None) -> World:
     b = data["bounds"]
     if not (isinstance(b, list) and len(b) == 4):
         raise WorldError(f"{src}: bounds: expected [xmin, ymin, xmax, ymax], got {b!r}")
-    bounds = tuple(_num(v, f"{src}: bounds[{i}]") for i, v in enumerate(b))
+    x0, y0, x1, y1 = (_num(v, f"{src}: bounds[{i}]") for i, v in enumerate(b))
+    bounds = (x0, y0, x1, y1)
     if bounds[2] <= bounds[0] or bounds[3] <= bounds[1]:
         raise WorldError(f"{src}: bounds: xmax/ymax must exceed xmin/ymin, got {b!r}")
-    walls = []
+    walls: list[tuple[float, float, float, float]] = []
     if not isinstance(data["walls"], list):
         raise WorldError(f"{src}: walls: expected a list of [x1, y1, x2, y2]")
     for i, w in enumerate(data["walls"]):
         if not (isinstance(w, list) and len(w) == 4):
             raise WorldError(f"{src}: walls[{i}]: expected [x1, y1, x2, y2], got {w!r}")
-        walls.append(tuple(_num(v, f"{src}: walls[{i}][{j}]") for j, v in enumerate(w)))
+        wx0, wy0, wx1, wy1 = (_num(v, f"{src}: walls[{i}][{j}]") for j, v in enumerate(w))
+        walls.append((wx0, wy0, wx1, wy1))
     obstacles = []
     for i, o in enumerate(data.get("obstacles", [])):
         if not (isinstance(o, dict) and isinstance(o.get("polygon"), list) and len(o["polygon"]) >= 3):

@@ -130,3 +130,22 @@ def test_clause_work_is_bounded_by_the_step_bound(tiny_translator):
     assert len(calls) <= 2 * bound, len(calls)
     assert r.valid and len(r.commands) <= bound
     assert any("clauses not translated" in w for w in r.warnings), r.warnings
+
+
+def test_blank_is_pythons_whitespace_and_the_bom_and_the_schema_pattern_agrees():
+    """The OpenAPI text pattern and check_text agree on every character (schemathesis found
+    U+001E: ECMA's \\S took it for a character, Python's strip() for a space)."""
+    import re
+
+    from rosgpt_local.errors import InputError
+    from rosgpt_local.translator import BLANK, NONBLANK_PATTERN, check_text
+
+    assert set(BLANK) == {chr(c) for c in range(0x110000) if chr(c).isspace()} | {"\ufeff"}
+    for c in [*BLANK, "\u200b", "a", "\x00", "\ud7ff"]:
+        in_schema = re.search(NONBLANK_PATTERN, c) is not None
+        try:
+            check_text(c)
+            accepted = True
+        except InputError:
+            accepted = False
+        assert in_schema == accepted, repr(c)

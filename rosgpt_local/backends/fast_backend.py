@@ -320,6 +320,7 @@ class FastBackend(TransformersBackend):
             cache.crop(-(len(out) - at))  # keep suffix + the agreed tokens
         state = trace[at][0] if at < len(trace) else eos_state
         kept = out[:at]
+        assert choice is not None, "a disagreement always has the fp32 model's choice"
         if choice in self.eos_ids:
             return kept, True
         kept.append(choice)

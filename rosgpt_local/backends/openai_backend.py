@@ -149,10 +149,13 @@ class OpenAIBackend:
         if not isinstance(data, list):
             data = []
         entries = [d for d in data if isinstance(d, dict) and d.get("id")]
-        entry = next((d for d in entries if d["id"] == api_model), None) if api_model else (entries or [None])[0]
-        if entry is None and api_model is None:
+        entry = next((d for d in entries if d["id"] == api_model), None) if api_model else next(iter(entries), None)
+        if api_model:
+            name = api_model
+        elif entry is None:
             raise ModelError(f"{self.base_url}/models lists no model; give --api-model NAME")
-        name = api_model or str(entry["id"])
+        else:
+            name = str(entry["id"])
         theirs = ((entry or {}).get("rosgpt_local") or {}).get("translator")
         if theirs is None:  # vLLM, llama.cpp...: a model served under a registry name gets its settings
             theirs = registry_translator(name) or {}

@@ -191,14 +191,16 @@ def _load_merged(spec: ModelSpec):
     from ..training.lora import merge_adapter
 
     _prepare(spec)
+    adapter = spec.adapter
+    assert adapter is not None, "only called for a spec with an adapter"
     base_dir = _gguf_cache_dir(spec)
     target = None
     if base_dir is not None:
-        st = os.stat(spec.adapter["path"])
+        st = os.stat(adapter["path"])
         target = base_dir.parent / disk_cache.key(
             base_dir.name,
-            spec.adapter.get("sha256"),
-            os.path.realpath(spec.adapter["path"]),
+            adapter.get("sha256"),
+            os.path.realpath(adapter["path"]),
             st.st_size,
             st.st_mtime_ns,
             "merged",
@@ -208,7 +210,7 @@ def _load_merged(spec: ModelSpec):
             return got
     tok, model = _load(spec)
     with torch.no_grad():
-        merge_adapter(model, spec.adapter["path"], spec.adapter.get("sha256"))
+        merge_adapter(model, adapter["path"], adapter.get("sha256"))
     if target is not None:
         _save_atomically(target, tok, model)
     return tok, model

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import threading
+from typing import Any
 
 from ..server.app import ServerConfig, create_app, make_loader
 from ..server.worker import ModelWorker
@@ -46,7 +47,7 @@ class TranslatorNode:
         self._voice = ad.publisher(ad.param("voice_topic", "/voice_cmd"), "string")
         self._status = ad.publisher(ad.param("translation_topic", "rosgpt_translation"), "string")
         self.worker = ModelWorker(make_loader(self.cfg), max_pending=self.cfg.max_pending, timeout_s=self.cfg.timeout_s)
-        self.server = None
+        self.server: Any = None  # uvicorn.Server, when the REST API is on
         ad.on_shutdown(self.stop)
         load = self.worker.start()
         if _bool(ad.param("serve", True)):

@@ -40,7 +40,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from .. import __version__
 from ..errors import Busy, Cancelled, ClientGone, InputError, ModelError, NotReady, RosgptLocalError, TimedOut
-from ..translator import MAX_TEXT_CHARS, MODES, check_text
+from ..translator import MAX_TEXT_CHARS, MODES, NONBLANK_PATTERN, check_text
 from ..wire import envelope
 from .http import ErrorBody, HTTPError, error_body, status_of
 from .openai_api import add_openai_routes
@@ -109,7 +109,7 @@ class RosgptReply(BaseModel):
 
 # What translator.check_text accepts, said in the schema (documented, not enforced by pydantic:
 # check_text enforces it, so that a text over the limit is 413 and the message is ours).
-_TEXT_SCHEMA = {"type": "string", "minLength": 1, "maxLength": MAX_TEXT_CHARS, "pattern": r"\S"}
+_TEXT_SCHEMA = {"type": "string", "minLength": 1, "maxLength": MAX_TEXT_CHARS, "pattern": NONBLANK_PATTERN}
 _MODE_SCHEMA = {
     "anyOf": [{"type": "string", "enum": list(MODES)}, {"type": "null"}],
     "description": "constrained (default) or free; null means the server's default",
@@ -133,15 +133,15 @@ class TranslateRequest(BaseModel):
     mode: str | None = None
 
 
+def _execute_schema(s: dict) -> None:
+    _schema(commands={"type": "array", "maxItems": MAX_PLAN_COMMANDS}, text=_TEXT_SCHEMA, mode=_MODE_SCHEMA)(s)
+    s.update(oneOf=[{"required": ["commands"]}, {"required": ["text"]}])
+
+
 class ExecuteRequest(BaseModel):
     """Exactly one of ``commands`` and ``text``."""
 
-    model_config = ConfigDict(
-        json_schema_extra=lambda s: (
-            _schema(commands={"type": "array", "maxItems": MAX_PLAN_COMMANDS}, text=_TEXT_SCHEMA, mode=_MODE_SCHEMA)(s),
-            s.update(oneOf=[{"required": ["commands"]}, {"required": ["text"]}]),
-        )
-    )
+    model_config = ConfigDict(json_schema_extra=lambda s: _execute_schema(s))
     commands: list | None = Field(None, description=f"ROSGPT command list to run, at most {MAX_PLAN_COMMANDS}")
     text: str | None = Field(None, description="or a text to translate first")
     mode: str | None = None
@@ -256,7 +256,7 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         raise InputError("backend 'openai' needs base_url, the server's /v1 URL")
     origins = [check_origin(o) for o in cfg.cors_origins]
     own_worker = worker is None
-    if own_worker:
+    if worker is None:
         worker = ModelWorker(make_loader(cfg), max_pending=cfg.max_pending, timeout_s=cfg.timeout_s)
 
     @asynccontextmanager
@@ -461,6 +461,7 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
             if not t.valid:
                 return {"translation": translation, "report": None}
             commands = t.commands
+        assert commands is not None  # exactly one of commands/text, and a valid translation has a list
         if len(commands) > MAX_PLAN_COMMANDS:
             raise HTTPError(413, f"{len(commands)} commands; the limit is {MAX_PLAN_COMMANDS}")
         # The simulation is CPU work too: it runs in the model thread, so it queues fairly with
@@ -472,7 +473,7 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         from ..sim.executor import execute_plan
 
         try:
-            return execute_plan(commands, tr.ontology.world).to_dict()
+            return execute_plan(commands, tr.ontology.world, ontology=tr.ontology).to_dict()
         except Cancelled:
             raise
         except RosgptLocalError as e:

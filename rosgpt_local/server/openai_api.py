@@ -202,7 +202,26 @@ def add_openai_routes(app: FastAPI, ready, on_model, check_text) -> None:
     @app.post(
         "/v1/chat/completions",
         summary="OpenAI-compatible: the last user message -> the command JSON",
-        responses=_errors(400, 413, 422, 503, 504),
+        responses={
+            200: {
+                "description": 'a chat.completion object; with "stream": true, server-sent events of '
+                "chat.completion.chunk objects ending with data: [DONE]",
+                # one server-sent event, as SSE readers (and schemathesis) parse it
+                "content": {
+                    "text/event-stream": {
+                        "schema": {
+                            "type": "object",
+                            "required": ["data"],
+                            "properties": {
+                                "data": {"type": "string", "description": "a chat.completion.chunk as JSON, or [DONE]"},
+                                "event": {"type": "string"},
+                            },
+                        }
+                    }
+                },
+            },
+            **_errors(400, 413, 422, 503, 504),
+        },
     )
     async def chat_completions(req: ChatRequest, request: Request):
         text, rosgpt_prompt = command_text(req.messages)

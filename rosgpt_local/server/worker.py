@@ -19,8 +19,9 @@ import asyncio
 import math
 import threading
 import time
-from concurrent.futures import Future, ThreadPoolExecutor
 from collections.abc import Awaitable, Callable
+from concurrent.futures import Future, ThreadPoolExecutor
+from typing import Any
 
 from .. import cancel
 from ..errors import Busy, Cancelled, ClientGone, NotReady, TimedOut
@@ -42,7 +43,7 @@ class ModelWorker:
         self.state = "loading"
         self.error: str | None = None
         self.load_seconds: float | None = None
-        self.obj = None
+        self.obj: Any = None  # what load() returned (the Translator), once ready
         self._load = load
         self._pending = 0
         self._lock = threading.Lock()

@@ -34,7 +34,7 @@ from pydantic import ValidationError
 from .. import cancel
 from ..compiler import compile_ontology
 from ..errors import Blocked, CommandRejected, NoPathError, StepTimeout, WorldError
-from ..ontology import Ontology, Param, load_ontology
+from ..ontology import Ontology, Param, default_ontology
 from ..world import World, load_world
 from .plan import check_finite
 from .planner import GridPlanner, _segment_distance
@@ -66,7 +66,7 @@ def _wrap(a: float) -> float:
 
 
 def _ontology(onto: Ontology | None) -> Ontology:
-    return onto if onto is not None else load_ontology()
+    return onto if onto is not None else default_ontology()
 
 
 def amount_limits(onto: Ontology | None = None) -> dict[tuple[str, str], float]:
@@ -306,6 +306,7 @@ def _do_move(run: Run, p: dict, warnings: list[str], label: str) -> None:
             run.tick(sign * vc, max(-s.max_angular, min(s.max_angular, 2.0 * _wrap(yaw0 - yaw))))
             watch.check(True)
     else:
+        assert t is not None, "validate_command: one of the amount and the duration is given"
         watch = _Watch(run, t + 5.0)
         end = run.robot.time + t
         while run.robot.time < end - 1e-9:
@@ -340,6 +341,7 @@ def _do_rotate(run: Run, p: dict, warnings: list[str], label: str) -> None:
             run.tick(0.0, sign * wc)
             watch.check(True)
     else:
+        assert t is not None, "validate_command: one of the amount and the duration is given"
         watch = _Watch(run, t + 5.0)
         end = run.robot.time + t
         while run.robot.time < end - 1e-9:
@@ -429,7 +431,8 @@ def execute_on(
     steps: list[StepResult] = []
     checked: list[dict | None] = []
     for i, cmd in enumerate(commands, 1):
-        action = cmd.get("action") if isinstance(cmd, dict) and isinstance(cmd.get("action"), str) else "?"
+        given = cmd.get("action") if isinstance(cmd, dict) else None
+        action = given if isinstance(given, str) else "?"
         try:
             params = validate_command(i, cmd, world, ontology, strict)
             if action not in _HANDLERS:  # valid in its ontology, but this robot has no such motion
@@ -448,7 +451,7 @@ def execute_on(
                 s.status, s.message = "skipped", "not run: the plan has rejected commands, so nothing moved"
     else:
         stop_reason = None
-        for s, params in zip(steps, checked, strict=True):
+        for s, normalised in zip(steps, checked, strict=True):
             if stop_reason:
                 s.status, s.message = "skipped", f"not run: {stop_reason}"
                 continue
@@ -458,7 +461,8 @@ def execute_on(
             yaw_prev, turned = s.start_pose[2], 0.0
             label = f"step {s.index} ({s.action})"
             try:
-                _HANDLERS[s.action](run, params, s.warnings, label)
+                assert normalised is not None  # no command was rejected
+                _HANDLERS[s.action](run, normalised, s.warnings, label)
                 run.settle()
                 s.status = "done"
             except Blocked as e:

@@ -115,7 +115,7 @@ class GridPlanner:
             cells.append(came[cells[-1]])
         cells.reverse()
         pts = self._shorten(cells)
-        return [tuple(start)] + [self.centre(c) for c in pts[1:-1]] + [tuple(goal)]
+        return [(start[0], start[1])] + [self.centre(c) for c in pts[1:-1]] + [(goal[0], goal[1])]
 
     def _line_free(self, a, b) -> bool:
         n = int(max(abs(b[0] - a[0]), abs(b[1] - a[1]))) * 2 + 1

@@ -386,11 +386,12 @@ class Generator:
         if ph.get("outside") and rnd.random() < 0.2:
             at = rnd.randrange(len(clauses) + 1)
             text = self.outside_clause()
+            before = clauses[at - 1][1] if at else None  # a step: nothing outside was inserted yet
             if (
-                at
+                before is not None
                 and "{absent}" in " ".join(ph["outside"])
                 and rnd.random() < 0.3
-                and any(p.type == "place" for p in self.onto.action(clauses[at - 1][1]["action"]).params)
+                and any(p.type == "place" for p in self.onto.action(before["action"]).params)
             ):
                 text = rnd.choice(["to the ", "the "]) + rnd.choice(ph.get("absent_places", ["garage"]))
             clauses.insert(at, (text, None))  # "go to the office and then to the garden"
@@ -398,8 +399,8 @@ class Generator:
             end = rnd.choice(ph["ending"])
             if rnd.random() < 0.3:  # "... three times before coming to a halt"
                 words = end.split(" ", 1)
-                text, step = clauses[-1]
-                clauses[-1] = (f"{text} before {' '.join([_gerund(words[0])] + words[1:])}", step)
+                last_text, last_step = clauses[-1]
+                clauses[-1] = (f"{last_text} before {' '.join([_gerund(words[0])] + words[1:])}", last_step)
             else:
                 clauses.append((end, None))  # "... and stop": no step
         if len(clauses) == 2 and all(c[1] for c in clauses) and rnd.random() < 0.25 and ph.get("after"):

@@ -118,10 +118,8 @@ def merge_adapter(model: nn.Module, path: Path, sha256: str | None = None) -> in
                 raise ModelError(f"adapter {path.name} adapts {name!r}, which this model does not have") from None
             a = f.get_tensor(f"{_PREFIX}{name}.lora_A.weight").float()
             b = f.get_tensor(f"{_PREFIX}{name}.lora_B.weight").float()
-            if (b.shape[0], a.shape[1]) != tuple(layer.weight.shape):
-                raise ModelError(
-                    f"adapter {path.name}: {name} is {b.shape[0]}x{a.shape[1]}, "
-                    f"the model's is {tuple(layer.weight.shape)}"
-                )
+            shape = tuple(layer.get_parameter("weight").shape)
+            if (b.shape[0], a.shape[1]) != shape:
+                raise ModelError(f"adapter {path.name}: {name} is {b.shape[0]}x{a.shape[1]}, the model's is {shape}")
             layer.weight += scale * (b @ a)
     return len(names)
