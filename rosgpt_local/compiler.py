@@ -20,8 +20,18 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Field, StringConstraints, TypeAdapter, create_model, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    StringConstraints,
+    TypeAdapter,
+    ValidationError,
+    create_model,
+    model_validator,
+)
 
+from .errors import OntologyError
 from .ontology import Action, Ontology, load_ontology
 from .units import quantity_regex
 
@@ -132,7 +142,9 @@ class CompiledOntology:
 
 
 def compile_ontology(onto: Ontology) -> CompiledOntology:
-    """Compile once per ontology object: the result is memoised on the (frozen) ontology."""
+    """Compile once per ontology object: the result is memoised on the (frozen) ontology.
+    The ontology's examples must be valid in the decoding grammar (OntologyError otherwise): a
+    stale example would teach the model a format the grammar then forbids."""
     cached = onto.__dict__.get("_compiled")
     if cached is None:
         cached = CompiledOntology(
@@ -140,6 +152,13 @@ def compile_ontology(onto: Ontology) -> CompiledOntology:
             {a.name: _decode_step_model(a, onto) for a in onto.actions},
             {a.name: _wire_models(a, onto) for a in onto.actions},
         )
+        for i, ex in enumerate(onto.examples):
+            try:
+                cached.validate_decoded(list(ex.steps))
+            except ValidationError as e:
+                raise OntologyError(
+                    f"{onto.source}: examples[{i}] ({ex.text!r}): does not match the decoding grammar: {e}"
+                ) from None
         object.__setattr__(onto, "_compiled", cached)
     return cached
 

@@ -439,14 +439,4 @@ def load_ontology(path: str | Path | None = None) -> Ontology:
         _parse_top_phrasing(src, data.get("phrasing") or {}),
     )
     _check_then(src, acts)
-    # Examples must be valid in the decoding grammar: a stale example would teach the model
-    # a format the grammar then forbids.
-    from .compiler import compile_ontology
-
-    compiled = compile_ontology(onto)
-    for i, ex in enumerate(onto.examples):
-        try:
-            compiled.validate_decoded(list(ex.steps))
-        except Exception as e:
-            _fail(src, f"examples[{i}] ({ex.text!r})", f"does not match the decoding grammar: {e}")
-    return onto
+    return onto  # its examples are checked against the grammar when it is compiled (compiler.py)

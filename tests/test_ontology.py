@@ -67,7 +67,7 @@ def test_malformed_ontology_names_file_field_and_allowed(tmp_path, mutate, match
     mutate(d)
     p = _write(tmp_path, d)
     with pytest.raises(OntologyError, match=match) as e:
-        load_ontology(p)
+        compile_ontology(load_ontology(p))   # examples are checked when compiled, the rest at load
     assert str(p) in str(e.value)
 
 

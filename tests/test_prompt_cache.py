@@ -1,0 +1,92 @@
+"""The prompt (built from the ontology alone), the disk cache, and the grammar index cache."""
+
+from __future__ import annotations
+
+import json
+import pickle
+
+import pytest
+
+from rosgpt_local import cache, load_ontology
+from rosgpt_local.prompt import build_messages, render_steps, short_system_prompt, system_prompt
+
+
+@pytest.fixture(scope="module")
+def onto():
+    return load_ontology()
+
+
+def test_the_system_prompt_names_every_action_key_and_place(onto):
+    text = system_prompt(onto)
+    for a in onto.actions:
+        assert f'"{a.name}"' in text
+        for p in a.params:
+            assert (f'"{p.key}"' in text) == (p.type != "const"), p.name   # consts are the code's
+    for place in onto.world.all_place_words():
+        assert place in text
+    assert text.endswith("\n".join(onto.instructions)) if onto.instructions else True
+
+
+def test_few_shot_turns_are_the_ontologys_examples_in_the_grammars_own_form(onto):
+    msgs = build_messages(onto, "turn left", few_shot=True)
+    assert msgs[0]["role"] == "system" and msgs[-1] == {"role": "user", "content": "turn left"}
+    pairs = msgs[1:-1]
+    assert len(pairs) == 2 * len(onto.examples)
+    for ex, (u, a) in zip(onto.examples, zip(pairs[::2], pairs[1::2], strict=True), strict=True):
+        assert u == {"role": "user", "content": ex.text}
+        assert a["role"] == "assistant" and json.loads(a["content"]) == list(ex.steps)
+        assert a["content"] == render_steps(ex.steps) and " " not in a["content"].replace(ex.text, "").split('"')[0]
+
+
+def test_the_short_prompt_is_one_line_and_has_no_examples(onto):
+    msgs = build_messages(onto, "go home", few_shot=False, style="short")
+    assert [m["role"] for m in msgs] == ["system", "user"]
+    assert msgs[0]["content"] == short_system_prompt(onto) and "\n" not in msgs[0]["content"]
+    with pytest.raises(ValueError, match="unknown prompt style"):
+        build_messages(onto, "go home", style="long")
+
+
+def test_cache_dir_follows_the_environment(tmp_path, monkeypatch):
+    monkeypatch.setenv("ROSGPT_LOCAL_CACHE", str(tmp_path / "c"))
+    d = cache.cache_dir("index")
+    assert d == tmp_path / "c" / "index" and d.is_dir()
+    for off in ("off", "0", "no", "false", "OFF"):
+        monkeypatch.setenv("ROSGPT_LOCAL_CACHE", off)
+        assert cache.cache_dir("index") is None
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    monkeypatch.setenv("ROSGPT_LOCAL_CACHE", str(blocker))   # unwritable: run uncached, do not fail
+    assert cache.cache_dir("index") is None
+
+
+def test_cache_keys_are_stable_and_distinguish_their_parts():
+    assert cache.key("a", 1) == cache.key("a", 1)
+    assert cache.key("a", 1) != cache.key("a1") != cache.key("a", "1", None)
+    assert len(cache.key("x")) == 24 and cache.key("\ud800") == cache.key("\ud800")   # any str
+
+
+def test_the_grammar_index_is_cached_on_disk_and_a_corrupt_entry_is_rebuilt(tmp_path, monkeypatch,
+                                                                            smollm2_tokenizer):
+    from rosgpt_local import compile_ontology
+    from rosgpt_local.backends import outlines_constraint as oc
+
+    monkeypatch.setenv("ROSGPT_LOCAL_CACHE", str(tmp_path))
+    monkeypatch.setattr(oc, "_MEMO", {})
+    schema = compile_ontology(load_ontology()).decode_schema_json()
+    first = oc.build_index(smollm2_tokenizer, schema)
+
+    def same(a, b):
+        return a.get_transitions() == b.get_transitions() and a.get_final_states() == b.get_final_states()
+
+    files = list((tmp_path / "index").glob("*.pickle"))
+    assert len(files) == 1
+    monkeypatch.setattr(oc, "_MEMO", {})          # a new process: from the disk this time
+    again = oc.build_index(smollm2_tokenizer, schema)
+    assert same(again, first) and again is not first
+    files[0].write_bytes(b"truncated")            # a corrupt entry: rebuilt, and rewritten
+    monkeypatch.setattr(oc, "_MEMO", {})
+    rebuilt = oc.build_index(smollm2_tokenizer, schema)
+    assert same(rebuilt, first)
+    assert pickle.loads(files[0].read_bytes()) is not None
+    other = oc.build_index(smollm2_tokenizer, schema, whitespace_pattern=r"[ ]?")
+    assert len(list((tmp_path / "index").glob("*.pickle"))) == 2 and not same(other, first)
