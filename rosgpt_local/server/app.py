@@ -42,7 +42,7 @@ from .. import __version__
 from ..errors import Busy, Cancelled, ClientGone, InputError, ModelError, NotReady, RosgptLocalError, TimedOut
 from ..translator import MAX_TEXT_CHARS, MODES, NONBLANK_PATTERN, check_text
 from ..wire import envelope
-from .http import ErrorBody, HTTPError, error_body, status_of
+from .http import HTTPError, error_body, error_responses, status_of
 from .openai_api import add_openai_routes
 from .worker import ModelWorker
 
@@ -73,19 +73,7 @@ class ServerConfig:
     cors_origins: tuple[str, ...] = ()  # origins whose pages may call the API (ROSGPT's page); none by default
 
 
-_ERROR_TEXTS = {
-    400: "malformed or too deeply nested JSON",
-    413: "body or text over its limit",
-    415: "unsupported content type",
-    422: "a field is missing or unusable (the message names it)",
-    503: "the model is loading or failed, or the queue is full (see Retry-After)",
-    504: "the request took longer than the server's timeout",
-}
-
-
-def _errors(*codes: int) -> dict:
-    """OpenAPI ``responses`` for these error statuses, all with the ErrorBody shape."""
-    return {c: {"model": ErrorBody, "description": _ERROR_TEXTS[c]} for c in codes}
+_errors = error_responses  # OpenAPI responses for error statuses, in ErrorBody's shape (http.py)
 
 
 class RosgptReply(BaseModel):

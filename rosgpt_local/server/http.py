@@ -22,7 +22,17 @@ from ..errors import (
     TimedOut,
 )
 
-__all__ = ["HTTPError", "ErrorBody", "OpenAIErrorBody", "error_body", "OPENAI_PREFIX", "STATUS_OF", "status_of"]
+__all__ = [
+    "HTTPError",
+    "ErrorBody",
+    "OpenAIErrorBody",
+    "error_body",
+    "OPENAI_PREFIX",
+    "STATUS_OF",
+    "status_of",
+    "ERROR_TEXTS",
+    "error_responses",
+]
 
 OPENAI_PREFIX = "/v1/"
 
@@ -43,6 +53,22 @@ STATUS_OF: tuple[tuple[type[RosgptLocalError], int], ...] = (
 def status_of(e: RosgptLocalError) -> int:
     """The HTTP status of one of the package's exceptions (500 for one the table lacks: a bug)."""
     return next((status for cls, status in STATUS_OF if isinstance(e, cls)), 500)
+
+
+# What each error status means, in the OpenAPI document of every route (ours and /v1).
+ERROR_TEXTS = {
+    400: "malformed or too deeply nested JSON, or a request this server cannot honour (the message names the field)",
+    413: "body or text over its limit",
+    415: "unsupported content type",
+    422: "a field is missing or unusable (the message names it)",
+    503: "the model is loading or failed, or the queue is full or too slow (see Retry-After)",
+    504: "the request took longer than the server's timeout",
+}
+
+
+def error_responses(*codes: int, model: type[BaseModel] | None = None) -> dict:
+    """OpenAPI ``responses`` for these error statuses, with ``model`` (default ErrorBody) as body."""
+    return {c: {"model": model or ErrorBody, "description": ERROR_TEXTS[c]} for c in codes}
 
 
 class HTTPError(RosgptLocalError):

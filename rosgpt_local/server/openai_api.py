@@ -43,19 +43,12 @@ from ..compiler import compile_ontology
 from ..prompt import render_steps
 from ..registry import TRANSLATOR_KEYS
 from ..wire import rosgpt_json
-from .http import HTTPError, OpenAIErrorBody
-
-_ERRORS = {
-    400: "a request this server cannot honour (the message names the field)",
-    413: "body or text over its limit",
-    422: "a field is missing or unusable",
-    503: "the model is loading or failed, or the queue is full",
-    504: "the request took longer than the server's timeout",
-}
+from .http import HTTPError, OpenAIErrorBody, error_responses
 
 
 def _errors(*codes: int) -> dict:
-    return {c: {"model": OpenAIErrorBody, "description": _ERRORS[c]} for c in codes}
+    """OpenAPI responses for error statuses, in OpenAI's error shape."""
+    return error_responses(*codes, model=OpenAIErrorBody)
 
 
 __all__ = ["add_openai_routes", "command_text"]

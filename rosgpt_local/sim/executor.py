@@ -26,6 +26,7 @@ from __future__ import annotations
 import math
 import time
 from itertools import pairwise
+from collections.abc import Callable
 from typing import Any, Protocol
 
 import numpy as np
@@ -284,6 +285,16 @@ def _clamp(value, limit, name, unit, warnings, label):
     return value
 
 
+def _for_duration(run: Run, t: float | None, twist: Callable[[], tuple[float, float]]) -> None:
+    """Command ``twist()`` (asked again every tick) for ``t`` simulated seconds, watched."""
+    assert t is not None, "validate_command: one of the amount and the duration is given"
+    watch = _Watch(run, t + 5.0)
+    end = run.robot.time + t
+    while run.robot.time < end - 1e-9:
+        run.tick(*twist())
+        watch.check(True)
+
+
 def _do_move(run: Run, p: dict, warnings: list[str], label: str) -> None:
     s = run.spec
     v = p.get("linear_speed")
@@ -305,14 +316,10 @@ def _do_move(run: Run, p: dict, warnings: list[str], label: str) -> None:
             vc = max(0.03, min(v, math.sqrt(2 * s.max_accel * 0.9 * rem)))
             run.tick(sign * vc, max(-s.max_angular, min(s.max_angular, 2.0 * _wrap(yaw0 - yaw))))
             watch.check(True)
-    else:
-        assert t is not None, "validate_command: one of the amount and the duration is given"
-        watch = _Watch(run, t + 5.0)
-        end = run.robot.time + t
-        while run.robot.time < end - 1e-9:
-            yaw = run.robot.pose[2]
-            run.tick(sign * v, max(-s.max_angular, min(s.max_angular, 2.0 * _wrap(yaw0 - yaw))))
-            watch.check(True)
+    else:  # for a duration, holding the heading
+        _for_duration(
+            run, t, lambda: (sign * v, max(-s.max_angular, min(s.max_angular, 2.0 * _wrap(yaw0 - run.robot.pose[2]))))
+        )
 
 
 def _do_rotate(run: Run, p: dict, warnings: list[str], label: str) -> None:
@@ -341,12 +348,7 @@ def _do_rotate(run: Run, p: dict, warnings: list[str], label: str) -> None:
             run.tick(0.0, sign * wc)
             watch.check(True)
     else:
-        assert t is not None, "validate_command: one of the amount and the duration is given"
-        watch = _Watch(run, t + 5.0)
-        end = run.robot.time + t
-        while run.robot.time < end - 1e-9:
-            run.tick(0.0, sign * w)
-            watch.check(True)
+        _for_duration(run, t, lambda: (0.0, sign * w))
 
 
 def _do_goal(run: Run, p: dict, warnings: list[str], label: str) -> None:
