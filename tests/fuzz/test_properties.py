@@ -49,7 +49,7 @@ class Recording(executor.SimRun):
         super().tick(v, w)
 
 
-@settings(max_examples=150, deadline=None, derandomize=True)
+@settings(max_examples=1500, deadline=None, derandomize=True)
 @given(plan=st.lists(command, max_size=6))
 def test_any_plan_is_safe(plan):
     run = Recording(WORLD, SPEC, None)
@@ -69,7 +69,7 @@ def test_any_plan_is_safe(plan):
 unicode_texts = st.text(alphabet=st.characters(codec="utf-8"), min_size=0, max_size=80)
 
 
-@settings(max_examples=60, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=600, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(text=unicode_texts)
 def test_any_text_is_a_valid_command_list_or_a_clean_error(tiny_translator, text):
     try:
