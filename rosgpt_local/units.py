@@ -2,7 +2,7 @@
 
 Why this exists: small models copy text well and compute badly. The decoding grammar lets the
 model *copy* a number and a unit word from the sentence; this module, deterministic and tested,
-does the arithmetic. Each *dimension* (length, angle, time, speed, angular_speed) has a base unit
+does the arithmetic. Each *dimension* (length, angle, time, speed, angular_speed, force) has a base unit
 (the one ROSGPT's wire format uses), the symbol that replies write it with, and a table of surface
 forms with their factor to it.
 
@@ -119,6 +119,29 @@ DIMENSIONS: dict[str, dict] = {
             "rad/s": 180.0 / math.pi,
             "rpm": 6.0,
             "revolutions per minute": 6.0,
+        },
+    },
+    # A gripper's force (ROSGPT's robotic arm: grip_object(force) in newtons). Only this new
+    # dimension was added: a unit added to an existing one would change the ground robot's
+    # generated training data, which the shipped adapter's recorded hash pins.
+    "force": {
+        "base": "newton",
+        "symbol": "N",
+        "units": {
+            "newtons": 1.0,
+            "newton": 1.0,
+            "n": 1.0,
+            "kilonewtons": 1000.0,
+            "kilonewton": 1000.0,
+            "kn": 1000.0,
+            "kilograms-force": 9.80665,
+            "kilogram-force": 9.80665,
+            "kilograms of force": 9.80665,
+            "kgf": 9.80665,
+            "pounds-force": 4.4482216152605,
+            "pound-force": 4.4482216152605,
+            "pounds of force": 4.4482216152605,
+            "lbf": 4.4482216152605,
         },
     },
 }

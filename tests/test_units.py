@@ -11,6 +11,9 @@ from rosgpt_local.units import parse_quantity
     ("20 km per hour", "speed", 20 / 3.6), ("20 km/h", "speed", 20 / 3.6), ("0.5 m/s", "speed", 0.5),
     ("a quarter turn", "angle", 90.0), ("3.14159 radians", "angle", 180.0 * 3.14159 / math.pi),
     ("10 degrees per second", "angular_speed", 10.0), ("ninety degrees", "angle", 90.0),
+    ("10 newtons", "force", 10.0), ("10 N", "force", 10.0), ("2 kgf", "force", 2 * 9.80665),
+    ("1.5 kilograms-force", "force", 1.5 * 9.80665), ("3 lbf", "force", 3 * 4.4482216152605),
+    ("ten newtons", "force", 10.0),
 ])
 def test_parse_quantity(text, dim, expected):
     assert parse_quantity(text, dim) == pytest.approx(expected)
@@ -40,3 +43,10 @@ def test_grounding_sees_compound_number_words():
     from rosgpt_local.clauses import text_quantities
 
     assert text_quantities("Turn right by forty five degrees") == {("angle", 45.0)}
+
+
+def test_a_force_is_stated_in_a_text_and_does_not_take_other_quantities():
+    from rosgpt_local.clauses import text_quantities
+
+    assert text_quantities("grip with 10 newtons for 2 seconds") == {("force", 10.0), ("time", 2.0)}
+    assert ("force", 10.0) not in text_quantities("move 10 meters north")
