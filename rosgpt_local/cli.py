@@ -45,6 +45,13 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
+def _robots() -> list[str]:
+    """The robots the package ships an ontology for (grammars/*.yaml)."""
+    from .ontology import GRAMMARS_DIR
+
+    return sorted(f.stem for f in GRAMMARS_DIR.glob("*.yaml"))
+
+
 def _parser() -> argparse.ArgumentParser:
     p = _Parser(
         prog="rosgpt-local", description="Offline, ontology-constrained natural language -> ROSGPT robot commands."
@@ -52,6 +59,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--debug", action="store_true", help="show the traceback of an unexpected error")
     p.add_argument("--version", action="version", version=f"rosgpt-local {__version__}")
     sub = p.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
+
+    def robot_opt(sp):
+        sp.add_argument("--robot", default=None, choices=_robots(), help="a packaged robot (= --ontology NAME)")
 
     def model_opts(sp):
         sp.add_argument(
@@ -61,6 +71,7 @@ def _parser() -> argparse.ArgumentParser:
             "the base), model dir, .gguf file or hub id",
         )
         sp.add_argument("--ontology", default=None, help="ontology file or packaged name (default ground_robot)")
+        robot_opt(sp)
         sp.add_argument("--mode", default="constrained", help="constrained (default) or free")
         sp.add_argument("--threads", type=int, default=None, help="torch threads (default: torch's choice)")
         sp.add_argument(
@@ -110,6 +121,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     e.add_argument("--json", action="store_true", help="print the execution report as JSON")
     e.add_argument("--ontology", default=None, help="ontology the commands are checked against (default ground_robot)")
+    robot_opt(e)
     e.add_argument(
         "--strict",
         action="store_true",
@@ -502,6 +514,11 @@ def _cmd_ros(args) -> int:
 def main(argv: list[str] | None = None) -> int:
     """The ``rosgpt-local`` command line; returns the exit code (README "Exit codes")."""
     args = _parser().parse_args(argv)
+    if getattr(args, "robot", None):
+        if args.ontology:
+            print("rosgpt-local: error: give --robot or --ontology, not both", file=sys.stderr)
+            return 2
+        args.ontology = args.robot
     try:
         return {
             "translate": _cmd_translate,

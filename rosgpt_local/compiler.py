@@ -32,14 +32,32 @@ from pydantic import (
 )
 
 from .errors import OntologyError
-from .ontology import Action, Ontology, load_ontology
+from .ontology import WIRE_TYPE, Action, Ontology, load_ontology
 from .units import quantity_regex
 
-__all__ = ["CompiledOntology", "compile_ontology", "compile_file", "schema_paths", "stale_schemas"]
+__all__ = ["CompiledOntology", "compile_ontology", "compile_file", "schema_paths", "stale_schemas", "tuple_regex"]
 
 
 def _lit(values):
     return Literal[tuple(values)]
+
+
+_NUMBER = r"-?[0-9]+(?:\.[0-9]+)?"
+
+
+def tuple_regex(size: tuple[int, ...]) -> str:
+    """``(a, b[, c])``: ``size`` numbers in parentheses, as a text writes coordinates."""
+    return "|".join(rf"\({_NUMBER}(?:, {_NUMBER}){{{n - 1}}}\)" for n in size)
+
+
+def _typed(action: Action, p, value_type: Any) -> type[BaseModel]:
+    """ROSGPT's typed wire value: {"type": "float" | "str" | "tuple", "value": ...}."""
+    return create_model(
+        f"Typed_{action.name}_{p.name}",
+        __config__=ConfigDict(extra="forbid"),
+        type=(_lit([WIRE_TYPE[p.type]]), ...),
+        value=(value_type, ...),
+    )
 
 
 def _decode_step_model(action: Action, onto: Ontology) -> type[BaseModel]:
@@ -52,6 +70,14 @@ def _decode_step_model(action: Action, onto: Ontology) -> type[BaseModel]:
             typ: Any = Annotated[str, StringConstraints(pattern=pattern)] | None
         elif p.type == "bool":
             typ = _lit([w for ws in (p.words[True], p.words[False]) for w in ws]) | None
+        elif p.type == "enum":
+            typ = _lit(p.enum_words)
+            if p.optional or p.default is not None:
+                typ = typ | None
+        elif p.type == "tuple":
+            typ = Annotated[str, StringConstraints(pattern=f"^(?:{tuple_regex(p.size)})$")]
+            if p.optional:
+                typ = typ | None
         else:  # place
             typ = _lit(onto.world.all_place_words())
         fields[p.key] = (typ, Field(..., description=p.description or None))
@@ -63,7 +89,9 @@ def _wire_models(action: Action, onto: Ontology) -> type[BaseModel]:
     for p in action.params:
         desc = p.description or None
         if p.type == "quantity":
-            num = Annotated[float, Field(ge=p.minimum, le=p.maximum)]
+            num: Any = Annotated[float, Field(ge=p.minimum, le=p.maximum)]
+            if p.wire == "typed":
+                num = _typed(action, p, num)
             if p.optional:
                 fields[p.name] = (num | None, Field(None, description=desc))
             elif p.name in action.one_of:
@@ -74,6 +102,18 @@ def _wire_models(action: Action, onto: Ontology) -> type[BaseModel]:
             fields[p.name] = (bool, Field(..., description=desc))
         elif p.type == "const":
             fields[p.name] = (_lit([p.value]), Field(..., description=desc))
+        elif p.type in ("enum", "tuple"):
+            val: Any = (
+                _lit(p.values)
+                if p.type == "enum"
+                else Annotated[str, StringConstraints(pattern=f"^(?:{tuple_regex(p.size)})$")]
+            )
+            if p.wire == "typed":
+                val = _typed(action, p, val)
+            if p.optional:
+                fields[p.name] = (val | None, Field(None, description=desc))
+            else:
+                fields[p.name] = (val, Field(..., description=desc))
         else:
             place = create_model(
                 f"Place_{action.name}_{p.name}",

@@ -11,7 +11,7 @@ from __future__ import annotations
 from typing import Any
 
 from .compiler import compile_ontology
-from .ontology import Ontology
+from .ontology import WIRE_TYPE, Ontology
 from .units import parse_quantity
 
 __all__ = ["to_wire"]
@@ -20,6 +20,12 @@ __all__ = ["to_wire"]
 def _round(x: float) -> float | int:
     r = round(x, 4)
     return int(r) if r == int(r) else r
+
+
+def _tuple_text(text: str) -> str:
+    """``"(40.71280, -74.0060,100)"`` -> ``"(40.7128, -74.006, 100)"``: ROSGPT's tuple string."""
+    nums = [float(x) for x in text.strip("() ").split(",")]
+    return "(" + ", ".join(str(_round(x)) for x in nums) + ")"  # digits only, as the wire pattern wants
 
 
 def to_wire(onto: Ontology, steps: list[dict]) -> tuple[list[dict], list[str]]:
@@ -38,9 +44,15 @@ def to_wire(onto: Ontology, steps: list[dict]) -> tuple[list[dict], list[str]]:
             elif p.type == "place":
                 world = onto.world
                 vals[p.name] = {"type": "str", "value": world.wire_value(world.resolve(step[p.key]))}
+            elif p.type == "enum":
+                word = step.get(p.key)
+                vals[p.name] = p.default if word is None else p.enum_word(word)
+            elif p.type == "tuple":
+                text = step.get(p.key)
+                vals[p.name] = None if text is None else _tuple_text(text)
             else:
                 text = step.get(p.key)
-                vals[p.name] = None if text is None else parse_quantity(text, p.dimension)
+                vals[p.name] = None if text is None else parse_quantity(text, p.dimension) / p.unit_factor
         if action.rate:
             t, n, d = action.rate["target"], action.rate["numerator"], action.rate["denominator"]
             if vals[t] is None and vals[n] is not None and vals[d]:
@@ -65,6 +77,8 @@ def to_wire(onto: Ontology, steps: list[dict]) -> tuple[list[dict], list[str]]:
                 v = _round(clamped)
             if v is None and p.optional:
                 continue
+            if p.wire == "typed" and v is not None:
+                v = {"type": WIRE_TYPE[p.type], "value": v}
             params[p.name] = v
         out.append({"action": action.name, "params": params})
     compile_ontology(onto).validate_wire(out)  # the guarantee: what we emit is the wire schema

@@ -9,6 +9,14 @@ Parameter types:
     bool      ``words`` maps "true"/"false" to the words the model copies ("left", "right")
     const     a fixed wire value (ROSGPT's ``"unit": "meter"``); the model never writes it
     place     a named place of the robot's world; aliases are accepted and canonicalised
+    enum      one of ``values`` (a joint name, a direction); ``words`` adds synonyms per value
+    tuple     numbers in parentheses, ``size`` of them ("(40.71, -74.0, 100)"): coordinates
+
+A quantity's ``unit`` (one of its dimension's units) is the unit of its wire value and range,
+when that is not the base unit (ROSGPT's arm extends in centimeters).
+``wire: typed`` (quantity, enum, tuple) writes the value as ROSGPT's UAV and arm structures do,
+``{"type": "float" | "str" | "tuple", "value": ...}``; ``wire: plain`` (the default for quantity
+and enum) writes the bare value, as the ground robot's structure does.
 """
 
 from __future__ import annotations
@@ -41,9 +49,25 @@ __all__ = [
 GRAMMARS_DIR = data_path("grammars")  # packaged ontologies (package_data.py)
 DEFAULT_ONTOLOGY_PATH = GRAMMARS_DIR / "ground_robot.yaml"
 
-PARAM_TYPES = ("quantity", "bool", "const", "place")
+PARAM_TYPES = ("quantity", "bool", "const", "place", "enum", "tuple")
+WIRE_FORMS = ("plain", "typed")
+WIRE_TYPE = {"quantity": "float", "enum": "str", "tuple": "tuple"}  # the "type" of a typed wire value
 _PARAM_KEYS = {
-    "quantity": {"name", "type", "dimension", "minimum", "maximum", "default", "optional", "description", "extract_as"},
+    "quantity": {
+        "name",
+        "type",
+        "dimension",
+        "minimum",
+        "maximum",
+        "default",
+        "optional",
+        "description",
+        "extract_as",
+        "wire",
+        "unit",
+    },
+    "enum": {"name", "type", "values", "words", "default", "optional", "description", "extract_as", "wire"},
+    "tuple": {"name", "type", "size", "optional", "description", "extract_as", "wire"},
     "bool": {"name", "type", "default", "words", "description", "extract_as"},
     "const": {"name", "type", "value", "description"},
     "place": {"name", "type", "description", "extract_as"},
@@ -90,8 +114,32 @@ class Param:
     default: Any = None
     optional: bool = False  # wire key omitted when no value (e.g. duration)
     value: Any = None  # const only
-    words: dict[bool, tuple[str, ...]] = field(default_factory=dict)
+    words: dict[Any, tuple[str, ...]] = field(default_factory=dict)  # bool: True/False; enum: value -> synonyms
     extract_as: str | None = None  # key in the decoding grammar (default: name)
+    values: tuple[str, ...] = ()  # enum only: the wire values
+    size: tuple[int, ...] = ()  # tuple only: how many numbers it may have
+    wire: str = "plain"  # "typed": {"type": WIRE_TYPE[type], "value": v} on the wire
+    unit: str = ""  # quantity only: the unit of its wire value and range ("" = the dimension's base)
+
+    @property
+    def unit_factor(self) -> float:
+        """Base units per wire unit (100 cm -> 1 m: 0.01); 1 for the base unit."""
+        return float(DIMENSIONS[self.dimension]["units"][self.unit]) if self.unit else 1.0
+
+    @property
+    def unit_symbol(self) -> str:
+        return self.unit or DIMENSIONS[self.dimension]["symbol"]
+
+    def enum_word(self, word: str) -> str:
+        """The enum value a decoded word stands for (a value, or one of its synonyms)."""
+        if word in self.values:
+            return word
+        return next(v for v, ws in self.words.items() if word in ws)
+
+    @property
+    def enum_words(self) -> list[str]:
+        """Every word the grammar lets the model write for this enum: the values, then synonyms."""
+        return [*self.values, *(w for v in self.values for w in self.words.get(v, ()) if w not in self.values)]
 
     @property
     def key(self) -> str:
@@ -181,7 +229,12 @@ def _parse_param(src: str, where: str, d: Any) -> Param:
         optional = d.get("optional", False)
         if not isinstance(optional, bool):
             _fail(src, f"{where}.optional", f"expected true or false, got {optional!r}")
-        kw.update(dimension=dim, minimum=lo, maximum=hi, default=default, optional=optional)
+        unit = d.get("unit", "")
+        if unit and unit not in DIMENSIONS[dim]["units"]:
+            _fail(
+                src, f"{where}.unit", f"{unit!r} is not a unit of {dim}; allowed: {', '.join(DIMENSIONS[dim]['units'])}"
+            )
+        kw.update(dimension=dim, minimum=lo, maximum=hi, default=default, optional=optional, unit=unit)
     elif typ == "bool":
         default = d.get("default")
         if not isinstance(default, bool):
@@ -202,6 +255,42 @@ def _parse_param(src: str, where: str, d: Any) -> Param:
         if "value" not in d or not isinstance(d["value"], (str, int, float, bool)):
             _fail(src, f"{where}.value", f"expected a string, number or boolean, got {d.get('value')!r}")
         kw.update(value=d["value"])
+    elif typ == "enum":
+        values = d.get("values")
+        if not isinstance(values, list) or not values or not all(isinstance(v, str) and v.strip() for v in values):
+            _fail(src, f"{where}.values", f"expected a non-empty list of strings, got {values!r}")
+        if len(set(values)) != len(values):
+            _fail(src, f"{where}.values", f"duplicate value(s) in {values!r}")
+        syn: dict[Any, tuple[str, ...]] = {}
+        for v, ws in (d.get("words") or {}).items():
+            if v not in values:
+                _fail(src, f"{where}.words.{v}", f"not one of the values {values}")
+            if not isinstance(ws, list) or not all(isinstance(w, str) and w.strip() for w in ws):
+                _fail(src, f"{where}.words.{v}", f"expected a list of words, got {ws!r}")
+            syn[v] = tuple(ws)
+        seen: dict[str, str] = {}
+        for v in values:
+            for w in (v, *syn.get(v, ())):
+                if seen.setdefault(w, v) != v:
+                    _fail(src, f"{where}.words", f"word {w!r} means both {seen[w]!r} and {v!r}")
+        default = d.get("default")
+        if default is not None and default not in values:
+            _fail(src, f"{where}.default", f"{default!r} is not one of {values}")
+        kw.update(values=tuple(values), words=syn, default=default)
+    elif typ == "tuple":
+        size = d.get("size", [2, 3])
+        size = [size] if isinstance(size, int) else size
+        if not isinstance(size, list) or not size or not all(isinstance(n, int) and 1 <= n <= 6 for n in size):
+            _fail(src, f"{where}.size", f"expected a count or a list of counts from 1 to 6, got {d.get('size')!r}")
+        kw.update(size=tuple(sorted(set(size))))
+    if typ in WIRE_TYPE:
+        wire = d.get("wire", "typed" if typ == "tuple" else "plain")
+        if wire not in WIRE_FORMS:
+            _fail(src, f"{where}.wire", f"{wire!r} is not allowed; allowed: {', '.join(WIRE_FORMS)}")
+        optional = d.get("optional", False)
+        if not isinstance(optional, bool):
+            _fail(src, f"{where}.optional", f"expected true or false, got {optional!r}")
+        kw.update(wire=wire, optional=optional)
     return Param(**kw)
 
 

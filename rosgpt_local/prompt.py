@@ -24,6 +24,14 @@ def _param_line(p, onto: Ontology) -> str:
     if p.type == "bool":
         t, f = p.words[True], p.words[False]
         return f'"{p.key}": one of {", ".join(t + f)}, or null'
+    if p.type == "enum":
+        nullable = ", or null" if p.optional or p.default is not None else ""
+        return f'"{p.key}": one of {", ".join(p.enum_words)}{nullable}'
+    if p.type == "tuple":
+        n = " or ".join(str(k) for k in p.size)
+        return f'"{p.key}": {n} numbers in parentheses as the text says them, e.g. "(40.7, -74.0, 100)"' + (
+            ", or null" if p.optional else ""
+        )
     return f'"{p.key}": one of {", ".join(onto.world.all_place_words())}'
 
 

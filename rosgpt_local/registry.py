@@ -21,7 +21,16 @@ import yaml
 from .errors import ModelNotFoundError
 from .package_data import data_path
 
-__all__ = ["ModelSpec", "resolve_model", "registry_names", "MODELS_DIR", "DEFAULT_MODEL", "BASE_MODEL"]
+__all__ = [
+    "ModelSpec",
+    "resolve_model",
+    "registry_names",
+    "MODELS_DIR",
+    "DEFAULT_MODEL",
+    "BASE_MODEL",
+    "default_model",
+    "trained_for",
+]
 
 MODELS_DIR = data_path("models")  # the packaged registry (package_data.py)
 DEFAULT_MODEL = "smollm2-135m-rosgpt"
@@ -102,6 +111,25 @@ def _from_registry(d: dict) -> ModelSpec:
             f"model {d['name']!r}: unknown translator setting(s) {sorted(unknown)}; allowed: {sorted(TRANSLATOR_KEYS)}"
         )
     return ModelSpec(d["name"], str(base), gguf, dict(d.get("generation") or {}), "registry", adapter, translator)
+
+
+def trained_for(name: str) -> str | None:
+    """The ontology registry model ``name`` was specialised to (its ``ontology:`` key, else its
+    recipe's, the packaged default when that is null), or None for a general model."""
+    d = _registry().get(name) or {}
+    if d.get("ontology"):
+        return str(d["ontology"])
+    if "recipe" not in d:
+        return None
+    from .ontology import default_ontology
+
+    return (d["recipe"].get("settings") or {}).get("ontology") or default_ontology().name
+
+
+def default_model(ontology_name: str) -> str:
+    """The model to use when none is named: the specialised default for the ontology it was
+    trained on, the general base model (few-shot, full prompt) for any other robot."""
+    return DEFAULT_MODEL if trained_for(DEFAULT_MODEL) in (None, ontology_name) else BASE_MODEL
 
 
 def resolve_model(name: str | None = None) -> ModelSpec:

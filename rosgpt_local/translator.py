@@ -26,7 +26,7 @@ from .errors import InputError, ModelError, TextTooLong
 from .ontology import Ontology, load_ontology
 from .parsing import STATUSES, parse_reply
 from .prompt import PROMPT_STYLES, build_messages, render_steps
-from .registry import resolve_model
+from .registry import default_model, resolve_model
 
 __all__ = ["Translator", "Translation", "MODES", "MAX_TEXT_CHARS", "REPLY_FIELDS", "BATCH_FIELDS", "check_text"]
 
@@ -150,7 +150,8 @@ class Translator:
             from .backends import check_engine, load_backend
 
             engine = check_engine(engine)  # before resolving the model: a typo costs no load
-            backend = load_backend(resolve_model(model), engine, threads=threads)
+            # a model specialised to another robot is no default for this one (registry.default_model)
+            backend = load_backend(resolve_model(model or default_model(self.ontology.name)), engine, threads=threads)
         self.backend = backend
         spec = getattr(backend, "spec", None)
         tuned = dict(getattr(spec, "translator", None) or {})

@@ -25,7 +25,6 @@ import json
 from .errors import WorldError
 from .ontology import Ontology
 from .sim.plan import SEQUENCE
-from .units import DIMENSIONS
 
 __all__ = ["SEQUENCE", "rosgpt_object", "rosgpt_json", "envelope", "describe", "NOTHING"]
 
@@ -83,8 +82,12 @@ def _step(onto: Ontology, cmd: dict) -> str:
             head.append(p.words[bool(v)][0])
         elif p.type == "place" and isinstance(v, dict):
             rest.append(f"{label} {_place(onto, v.get('value'))}")
+        elif p.wire == "typed" and isinstance(v, dict):
+            v = v.get("value")
+            unit = f" {p.unit_symbol}" if p.type == "quantity" else ""
+            rest.append(f"{label} {v:g}{unit}" if isinstance(v, (int, float)) else f"{label} {v}")
         elif p.type == "quantity":
-            rest.append(f"{label} {v:g} {DIMENSIONS[p.dimension]['symbol']}")
+            rest.append(f"{label} {v:g} {p.unit_symbol}")
         else:
             rest.append(f"{label} {v}")
     return " ".join(head) + (": " + ", ".join(rest) if rest else "")

@@ -24,6 +24,7 @@ step, so the same plan always gives the same trajectory.
 from __future__ import annotations
 
 import math
+import re
 import time
 from itertools import pairwise
 from collections.abc import Callable
@@ -33,9 +34,9 @@ import numpy as np
 from pydantic import ValidationError
 
 from .. import cancel
-from ..compiler import compile_ontology
+from ..compiler import compile_ontology, tuple_regex
 from ..errors import Blocked, CommandRejected, NoPathError, StepTimeout, WorldError
-from ..ontology import Ontology, Param, default_ontology
+from ..ontology import WIRE_TYPE, Ontology, Param, default_ontology
 from ..world import World, load_world
 from .plan import check_finite
 from .planner import GridPlanner, _segment_distance
@@ -135,14 +136,39 @@ def validate_command(i: int, cmd, world: World, ontology: Ontology | None = None
     if unknown:
         raise CommandRejected(f"{where}: unknown param(s) {sorted(unknown)}; allowed: {sorted(names)}")
     for p in act.params:
-        required = p.type in ("bool", "place") or strict and not p.optional and p.name not in act.one_of
+        required = (
+            p.type in ("bool", "place")
+            or p.type in ("enum", "tuple")
+            and not p.optional
+            and p.default is None
+            or strict
+            and not p.optional
+            and p.name not in act.one_of
+        )
         if required and p.name not in params:
             raise CommandRejected(f"{where}: missing param {p.name!r}")
     out = dict(params)
     defaulted = []
     for p in act.params:
         v = params.get(p.name)
-        if p.type == "const":
+        if p.type in WIRE_TYPE and isinstance(v, dict):  # ROSGPT's typed form: {"type", "value"}
+            if set(v) - {"type", "value"} or v.get("type", WIRE_TYPE[p.type]) != WIRE_TYPE[p.type]:
+                raise CommandRejected(
+                    f"{where}: {p.name} must be {{'type': {WIRE_TYPE[p.type]!r}, 'value': ...}}, got {v!r}"
+                )
+            v = out[p.name] = v.get("value")
+        if p.type == "enum" and v is not None:
+            if v not in p.values:
+                raise CommandRejected(f"{where}: {p.name} {v!r} is not allowed; allowed: {', '.join(p.values)}")
+        elif p.type == "tuple" and v is not None:
+            if not isinstance(v, str) or not re.fullmatch(tuple_regex(p.size), v):
+                raise CommandRejected(
+                    f"{where}: {p.name} must be {' or '.join(map(str, p.size))} numbers as '(a, b, ...)', got {v!r}"
+                )
+        elif p.type in ("enum", "tuple"):
+            if p.default is not None:
+                out[p.name] = p.default
+        elif p.type == "const":
             if p.name in params and v != p.value:
                 raise CommandRejected(f"{where}: {p.name} {v!r} is not allowed; allowed: {p.value!r}")
         elif p.type == "bool":

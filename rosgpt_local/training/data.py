@@ -148,6 +148,12 @@ class Generator:
                 "at least one (README 'Ontology files')"
             )
         for a in self.actions:
+            unsupported = [p.name for p in a.params if p.type in ("enum", "tuple")]
+            if unsupported:  # the sentence composer knows quantities, booleans and places only (so far)
+                raise OntologyError(
+                    f"{onto.source}: action {a.name}: the training-data generator cannot say enum or tuple "
+                    f"parameters yet ({', '.join(unsupported)}); leave its phrasing out to train without it"
+                )
             if "verbs" not in a.phrasing and "say" not in a.phrasing and "idioms" not in a.phrasing:
                 raise OntologyError(f"{onto.source}: action {a.name}: phrasing needs verbs, say or idioms")
             missing = [n for n in a.one_of if n not in a.phrasing.get("quantity", {})] if "verbs" in a.phrasing else []

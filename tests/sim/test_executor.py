@@ -181,14 +181,19 @@ def _wire_variants(onto):
                 del q[p.name]
                 bad.append({"action": c["action"], "params": q})
             if p.type == "quantity" and p.maximum is not None:
-                bad.append({"action": c["action"], "params": {**c["params"], p.name: p.maximum * 2 + 1}})
+                over = p.maximum * 2 + 1
+                typed = {"type": "float", "value": over} if p.wire == "typed" else over
+                bad.append({"action": c["action"], "params": {**c["params"], p.name: typed}})
+            if p.type == "enum":
+                bad.append({"action": c["action"], "params": {**c["params"], p.name: "sideways"}})
             if p.type == "const":
                 bad.append({"action": c["action"], "params": {**c["params"], p.name: "furlong"}})
         bad.append({"action": c["action"], "params": {**c["params"], "colour": "red"}})
     return good, bad
 
 
-def test_strict_executor_and_wire_schema_agree_on_every_action():
+@pytest.mark.parametrize("robot", ["ground_robot", "uav", "robotic_arm"])
+def test_strict_executor_and_wire_schema_agree_on_every_action(robot):
     """Every command of the shipped ontology that the wire schema accepts, the strict executor
     accepts, and every one the wire schema refuses, it refuses (the lenient one may accept a
     missing speed or unit: tested below)."""
@@ -198,7 +203,7 @@ def test_strict_executor_and_wire_schema_agree_on_every_action():
     from rosgpt_local.errors import CommandRejected
     from rosgpt_local.sim.executor import validate_command
 
-    onto = load_ontology()
+    onto = load_ontology(robot)
     wire = compile_ontology(onto).wire_models
     good, bad = _wire_variants(onto)
     for c in good + bad:
@@ -213,7 +218,7 @@ def test_strict_executor_and_wire_schema_agree_on_every_action():
         except CommandRejected:
             executor_ok = False
         assert schema_ok == executor_ok, c
-    assert len(bad) > 20
+    assert len(bad) > 10
 
 
 def test_lenient_accepts_what_gpt_writes_and_strict_does_not():
