@@ -309,6 +309,25 @@ def _reliability(outdir: Path) -> list[str]:
     return L
 
 
+def _robots(outdir: Path) -> list[str]:
+    """ROSGPT's UAV and arm commands under their own grammars (benchmarks/robots_stress.py)."""
+    e, source = _source(outdir, "robots_stress")
+    if e is None:
+        return []
+    L = ["## The UAV and the robotic arm: every evaluation command under its robot's grammar", "",
+         f"{source}; model `{e['model']}` (the tuned model knows the ground robot only), few-shot with each "
+         "ontology file's own examples, constrained; the two robots interleaved line by line. Unlabelled, so no "
+         "accuracy yet; *empty* counts replies with no step (the command asked for nothing the ontology has, or "
+         "the model said so).", "",
+         "| robot | lines | valid | actions outside the ontology | errors | empty | steps/command | p50 ms | p95 ms |",
+         "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for name, r in e["robots"].items():
+        lines = r["inputs"] if r["every"] == 1 else f"{r['inputs']} (every {r['every']}th)"
+        L.append(f"| {name} | {lines} of {r['lines_in_file']} | {r['valid']} | {r['outside_ontology']} | "
+                 f"{r['errors']} | {r['empty']} | {r['steps_mean']} | {r['p50_ms']:.0f} | {r['p95_ms']:.0f} |")
+    return L + [""]
+
+
 def write_report(results: dict, path: Path | None = None) -> Path:
     """Write REPORT.md (default benchmarks/REPORT.md) and its plots (in results/ beside it)."""
     path = path or HERE / "REPORT.md"
@@ -362,7 +381,7 @@ def write_report(results: dict, path: Path | None = None) -> Path:
               "number words (`heldout.leak_key`; `tests/training/test_data.py`).", ""]
     if results.get("llamacpp_skipped"):
         L += [f"llama.cpp peer not run: {results['llamacpp_skipped']}", ""]
-    L += _engines(outdir) + _remote(outdir) + _reliability(outdir)
+    L += _engines(outdir) + _remote(outdir) + _reliability(outdir) + _robots(outdir)
     L += ["## Dev set, all configurations side by side", "",
           f"{results['dev_rows_scored']} of the {results['dev_rows_total']} labelled commands "
           f"(`benchmarks/data/ground_robot_dev.jsonl`" + (f", rows 1, {1 + results['every']}, {1 + 2 * results['every']}, ..." if results["every"] > 1 else "") + ").", ""]
