@@ -54,7 +54,6 @@ __all__ = [
     "StepTimeout",
     "GOAL_SPEED",
     "PLAN_BUDGET_S",
-    "amount_limits",
 ]
 
 GOAL_SPEED = 0.5  # m/s cruise speed of go_to_goal
@@ -69,18 +68,6 @@ def _wrap(a: float) -> float:
 
 def _ontology(onto: Ontology | None) -> Ontology:
     return onto if onto is not None else default_ontology()
-
-
-def amount_limits(onto: Ontology | None = None) -> dict[tuple[str, str], float]:
-    """(action, param) -> the ontology's maximum, for the params that say how much a step does
-    (a length, an angle, a time): the translator clamps to these, the executor refuses above them.
-    Speeds are not here: the robot's own limits clamp them (with a warning)."""
-    return {
-        (a.name, p.name): float(p.maximum)
-        for a in _ontology(onto).actions
-        for p in a.params
-        if p.type == "quantity" and p.maximum is not None and p.dimension in _AMOUNTS
-    }
 
 
 def _check_place(where: str, loc, world: World, strict: bool):
