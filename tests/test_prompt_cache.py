@@ -24,7 +24,10 @@ def test_the_system_prompt_names_every_action_key_and_place(onto):
             assert (f'"{p.key}"' in text) == (p.type != "const"), p.name   # consts are the code's
     for place in onto.world.all_place_words():
         assert place in text
-    assert text.endswith("\n".join(onto.instructions)) if onto.instructions else True
+    import dataclasses
+
+    told = dataclasses.replace(onto, instructions=("Never leave the house.",))
+    assert system_prompt(told).endswith("\nNever leave the house.") and "Never leave" not in text
 
 
 def test_few_shot_turns_are_the_ontologys_examples_in_the_grammars_own_form(onto):
