@@ -5,7 +5,8 @@
 In one process, interleaved command by command, on the same dev rows, model file and prompt:
 
 - the tuned default model (short prompt, its registry settings) on engines ``fast`` (the default:
-  int8 drafts, fp32 checks), ``fast-fp32``, ``fast-int8`` and ``loop`` (the previous
+  an int8 copy writes, the fp32 model checks the replies with a close choice), ``fast-exact`` (it
+  checks every reply), ``fast-fp32``, ``fast-int8`` and ``loop`` (the previous
   one-token-per-pass loop), on every ``--every``-th row;
 - **naive outlines**: outlines' own ``Generator`` over ``outlines.from_transformers(...)`` on the
   same merged weights, with the same decode JSON schema and the same compact-whitespace rule, as a
@@ -118,6 +119,7 @@ def summary(recs: list[dict]) -> dict:
                    forced_share=round(tot["forced_tokens"] / max(1, sum(r["tokens"] for r in recs)), 3),
                    draft_kept_share=round(tot["draft_kept"] / max(1, tot["drafted"]), 3),
                    verify_rejected=f"{tot['verify_rejected']:.0f} of {tot['verifies']:.0f}",
+                   verify_skipped=int(tot.get("verify_skipped", 0)),
                    phase_ms_per_cmd={k[:-2]: round(1000 * tot[k] / n, 1)
                                      for k in ("prefill_s", "forward_s", "verify_s", "head_s", "generate_s")})
         gen = out["phase_ms_per_cmd"]
@@ -158,7 +160,8 @@ def main(argv=None) -> int:
     res: dict = {"machine": machine(), "every": args.every, "peer_every": args.peer_every,
                  "dev_rows_total": len(dev), "load_seconds": {}}
     backends = {}
-    for name, sp, engine in (("fast", spec, "fast"), ("fast-fp32", spec, "fast-fp32"), ("fast-int8", spec, "fast-int8"),
+    for name, sp, engine in (("fast", spec, "fast"), ("fast-exact", spec, "fast-exact"),
+                             ("fast-fp32", spec, "fast-fp32"), ("fast-int8", spec, "fast-int8"),
                              ("loop", spec, "loop"), ("base fast", base, "fast")):
         t = time.perf_counter()
         backends[name] = load_backend(sp, engine, threads=args.threads)
@@ -212,6 +215,7 @@ def main(argv=None) -> int:
     res["on_peer_rows"] = {n: summary([r for r in rs if r["id"] in peer_ids]) for n, rs in recs.items() if rs}
     p = res["on_peer_rows"]
     ratios = {"loop / fast (p50)": p["loop"]["p50_ms"] / p["fast"]["p50_ms"],
+              "fast-exact / fast (p50)": p["fast-exact"]["p50_ms"] / p["fast"]["p50_ms"],
               "fast-fp32 / fast (p50)": p["fast-fp32"]["p50_ms"] / p["fast"]["p50_ms"],
               "naive outlines / fast (p50)": p["naive outlines"]["p50_ms"] / p["fast"]["p50_ms"],
               "loop / fast-int8 (p50)": p["loop"]["p50_ms"] / p["fast-int8"]["p50_ms"]}

@@ -199,6 +199,32 @@ def _source(outdir: Path, script: str) -> tuple[dict | None, str]:
                f"`torch.get_num_threads()` = {m['torch_threads']}")
 
 
+def _checked(s: dict) -> str:
+    """ "k of n" commands the fp32 model checked, from an engine summary."""
+    done = s.get("verify_rejected", "– of –").split(" of ")[-1]
+    return f"{done} of {s['n']}"
+
+
+def _quantisation(outdir: Path) -> list[str]:
+    """The int8 copy's error and the margin gate's calibration (benchmarks/quantisation.py)."""
+    q, source = _source(outdir, "quantisation")
+    if q is None:
+        return []
+    L = [f"The int8 copy against the fp32 model ({source}), on {q['n']} commands from the training "
+         f"generator (seed {q['seed']}; no dev-set or evaluation text, since the gate's margin is chosen "
+         "from these numbers). Teacher-forced on the fp32 model's replies:", "",
+         "| int8 blocks | mean abs logit error | argmax agrees |", "|---|---:|---:|"]
+    for name, v in q["logit_error"].items():
+        L.append(f"| {name} | {v['mean_abs_logit_error']} | {v['argmax_agrees']} of {v['positions']} |")
+    L += ["", f"Decoded, the int8 copy's reply differed from the fp32 model's on {q['replies_differ']} of {q['n']}; "
+          f"the smallest margin in each of those replies: {', '.join(map(str, q['margins_of_differing_replies']))} "
+          "logits. Replies that would stand unchecked at each gate margin (and how many of those differ):", "",
+          "| margin | stand unchecked | of them differ |", "|---:|---:|---:|"]
+    for t, g in q["gate"].items():
+        L.append(f"| {t} | {g['stand']} of {q['n']} | {g['stand_but_differ']} |")
+    return L + [""]
+
+
 def _engines(outdir: Path) -> list[str]:
     """The engine comparison of benchmarks/engine_latency.py (results/engine_latency.json)."""
     e, source = _source(outdir, "engine_latency")
@@ -222,7 +248,7 @@ def _engines(outdir: Path) -> list[str]:
         return (f"| {name} | {s['n']} | {_ms(s['p50_ms'])} | {_ms(s['p95_ms'])} | {s['tokens_per_cmd']} | {asked} | "
                 f"{fwd} | {share} | {kept} | {_pct(s['exact'])} |")
 
-    names = {"fast": "tuned, **fast** (default)", "fast-fp32": "tuned, fast-fp32", "fast-int8": "tuned, fast-int8", "loop": "tuned, loop (previous)",
+    names = {"fast": "tuned, **fast** (default)", "fast-exact": "tuned, fast-exact", "fast-fp32": "tuned, fast-fp32", "fast-int8": "tuned, fast-int8", "loop": "tuned, loop (previous)",
              "naive outlines": "tuned, naive outlines 1.3", "base fast": "base few-shot, fast",
              "base llama.cpp": "base few-shot, llama.cpp + GBNF"}
     L += [row(names.get(n, n), s) for n, s in e["engines"].items()]
@@ -236,8 +262,11 @@ def _engines(outdir: Path) -> list[str]:
               " (*prefill*: each model's first forward pass over the command's text, with the first forced tokens, "
               "and the fp32 model's checking pass; *forward*: the drafting int8 model's other passes; *verify*: the "
               "checking pass alone; *head*: logits over the allowed rows; *mask and loop*: the grammar walk and "
-              f"Python; *outside generate*: parsing and conversion). The checking model overruled the draft on "
-              f"{e['engines']['fast'].get('verify_rejected', '–')} commands.", ""]
+              f"Python; *outside generate*: parsing and conversion). The fp32 model checked "
+              f"{_checked(e['engines']['fast'])} commands (the rest stood on the margin gate) and overruled "
+              f"the int8 copy on {e['engines']['fast'].get('verify_rejected', '–')} of them; fast-exact checked "
+              f"every command and overruled on {e['engines'].get('fast-exact', {}).get('verify_rejected', '–')}.", ""]
+    L += _quantisation(outdir)
     ch = e.get("changed_vs_loop", {})
     for n, items in ch.items():
         better = sum(1 for x in items if x["exact"] and not x["loop_exact"])

@@ -78,8 +78,9 @@ def _parser() -> argparse.ArgumentParser:
             "--engine",
             default=None,
             help="decoding engine: fast (default: an int8 copy writes, the fp32 model checks in one "
-            "pass; answers as fast-fp32 does), fast-fp32, fast-int8 (int8 alone: fastest, a few "
-            "answers differ; benchmarks/REPORT.md), loop (the one-token-per-pass reference)",
+            "pass any reply with a close choice), fast-exact (the fp32 model checks every reply; "
+            "answers as fast-fp32 does), fast-fp32, fast-int8 (int8 alone: a few answers differ; "
+            "benchmarks/REPORT.md), loop (the one-token-per-pass reference)",
         )
         sp.add_argument(
             "--backend",

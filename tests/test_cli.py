@@ -57,7 +57,7 @@ def test_batch_survives_bad_lines(tiny_model_dir, tmp_path):
     (["translate", "--batch", "/nonexistent/in.txt"], 2, "does not exist"),
     (["translate"], 2, "give either TEXT or --batch"),
     (["translate", "go", "--model", "no-such-model"], 2, "unknown model 'no-such-model'"),
-    (["translate", "go", "--engine", "turbo"], 2, "unknown engine 'turbo'; allowed: fast, fast-fp32, fast-int8, loop"),
+    (["translate", "go", "--engine", "turbo"], 2, "unknown engine 'turbo'; allowed: fast, fast-exact, fast-fp32, fast-int8, loop"),
     (["serve", "--engine", "turbo"], 2, "unknown engine 'turbo'"),
     (["bogus"], 2, "invalid choice"),
     (["execute", "/nonexistent/plan.json"], 2, "does not exist"),

@@ -80,6 +80,7 @@ def _noisy_drafter(backend, noise: float):
             p.add_(noise * p.std() * torch.randn(p.shape, generator=g, dtype=p.dtype))
     backend._draft_body = draft
     backend.verify = True
+    backend.verify_margin = None  # check every reply ("fast-exact"); the gate has its own test
     return backend
 
 
@@ -196,30 +197,84 @@ def test_free_decoding_matches_the_loop(engines):
 
 
 def test_an_unknown_engine_is_refused_before_any_model_loads():
-    with pytest.raises(InputError, match="unknown engine 'turbo'; allowed: fast, fast-fp32, fast-int8, loop"):
+    with pytest.raises(InputError, match="unknown engine 'turbo'; allowed: fast, fast-exact, fast-fp32, fast-int8, loop"):
         Translator(model="no-such-model-either", engine="turbo")
 
 
-@pytest.mark.parametrize("engine", ["fast", "fast-int8"])
+@pytest.mark.parametrize("engine", ["fast", "fast-exact", "fast-int8"])
 def test_int8_engines_run_and_stay_inside_the_grammar(tiny_model_dir, engine):
     from rosgpt_local.backends import load_backend
+    from rosgpt_local.backends.fast_backend import Int8Linear
     from rosgpt_local.registry import resolve_model
 
     b = load_backend(resolve_model(str(tiny_model_dir)), engine)
     assert b.engine == engine
     tr = Translator(backend=b)
     r = tr.translate("go to the kitchen")
-    if engine == "fast":   # the int8 drafter is built at the second command, not for a one-shot run
+    if engine != "fast-int8":   # the drafter is built at the second command, not for a one-shot run
         assert b._draft_body is None and b.stats["verifies"] == 0
         tr.translate("turn right")
-        assert b.stats["verifies"] == 1
-    int8 = b._draft_body if engine == "fast" else b._body
-    assert any(type(m).__module__.startswith("torch.ao.nn.quantized.dynamic") for m in int8.modules())
-    if engine == "fast":   # the checking model keeps its fp32 blocks; the copy shares the rest
-        assert not any(type(m).__module__.startswith("torch.ao") for m in b._body.modules())
-        assert b._draft_body.embed_tokens.weight is b._body.embed_tokens.weight
+        assert b.stats["verifies"] + b.stats["verify_skipped"] == 1
+        assert b.last_margin is not None
+    assert any(isinstance(m, Int8Linear) for m in b._draft_body.modules())
+    assert not any(isinstance(m, torch.nn.Linear) for m in b._draft_body.modules())
+    # The fp32 blocks stay fp32 (they compute the prompt prefix and check); the copy shares the rest.
+    assert not any(type(m).__module__.startswith("torch.ao") or isinstance(m, Int8Linear) for m in b._body.modules())
+    assert b._draft_body.embed_tokens.weight is b._body.embed_tokens.weight
     r = tr.translate("rotate 90 degrees to the left")
     assert r.valid and r.status == "valid"
+
+
+def test_the_int8_copy_starts_from_the_fp32_prefix_cache(tiny_model_dir):
+    """The int8 copy's cache of the prompt prefix holds the fp32 model's keys and values (a copy:
+    decoding appends to each cache on its own)."""
+    from rosgpt_local.backends import load_backend
+    from rosgpt_local.registry import resolve_model
+
+    b = load_backend(resolve_model(str(tiny_model_dir)), "fast-int8")
+    tr = Translator(backend=b)
+    tr.translate("go to the kitchen")
+    prefix, _ = b.split_prompt(build_messages(tr.ontology, "x", tr.few_shot, tr.prompt))
+    fp32, int8 = b._prefix_caches[tuple(prefix)], b._draft_caches[tuple(prefix)]
+    assert fp32.get_seq_length() == int8.get_seq_length() == len(prefix)
+    for a, c in zip(fp32.layers, int8.layers, strict=True):
+        assert torch.equal(a.keys, c.keys) and torch.equal(a.values, c.values)
+        assert a.keys.data_ptr() != c.keys.data_ptr()
+
+
+@pytest.mark.parametrize("text", PROBES)
+def test_the_margin_gate_checks_exactly_the_replies_with_a_close_choice(engines, text):
+    """A reply whose smallest margin is m stands at verify_margin = m (the drafter's reply) and is
+    checked just above it (the checking model's reply); None checks always, as fast-exact does."""
+    b = engines[0]["verify-far"]
+    want, _ = _generate(engines[0]["jump"], text)
+    try:
+        b.verify_margin = None
+        assert _generate(b, text)[0].token_ids == want.token_ids
+        m = b.last_margin
+        assert m is not None and m >= 0
+        b.verify_margin = m
+        before = dict(b.stats)
+        stood, _ = _generate(b, text)
+        assert (b.stats["verify_skipped"] - before["verify_skipped"], b.stats["verifies"] - before["verifies"]) == (1, 0)
+        b.verify_margin = m + 1e-6
+        before = dict(b.stats)
+        checked, _ = _generate(b, text)
+        assert (b.stats["verify_skipped"] - before["verify_skipped"], b.stats["verifies"] - before["verifies"]) == (0, 1)
+        assert checked.token_ids == want.token_ids
+        if stood.token_ids != want.token_ids:
+            DRAFT_DIFFERED.append(text)
+    finally:
+        b.verify_margin = None
+
+
+DRAFT_DIFFERED: list[str] = []
+
+
+def test_the_gate_test_saw_a_draft_the_check_would_overrule():
+    """The far drafter's own reply differed from the checker's at least once above, so letting a
+    reply stand was a real choice, not one that could only ever agree."""
+    assert DRAFT_DIFFERED
 
 
 def test_token_texts_equal_decoding_each_id(smollm2_tokenizer):

@@ -13,9 +13,11 @@ Every backend offers the same small interface, which is all the Translator uses:
 
 ``fast_backend``: transformers weights with jump-forward over forced text, draft-and-verify of
 the model's own earlier choices, cached per-state masks and a head over the allowed rows only
-(``grammar_walk``). Engine "fast" (the default) lets an int8 copy of the blocks write the reply
-and the fp32 model check it in one pass, so it answers exactly as "fast-fp32" does; "fast-int8"
-answers with the int8 copy alone (faster, a few answers differ: benchmarks/REPORT.md). ``transformers_backend``
+(``grammar_walk``). Engine "fast-exact" lets an int8 copy of the blocks write the reply and the
+fp32 model check it in one pass, so it answers exactly as "fast-fp32" does; "fast" (the default)
+checks only replies with a close choice (a margin under ``VERIFY_MARGIN`` logits), so it answers
+as "fast-fp32" does wherever the int8 copy is sure; "fast-int8" answers with the int8 copy alone
+(a few answers differ: benchmarks/REPORT.md). ``transformers_backend``
 (engine "loop"): the plain one-token-per-pass greedy loop, constrained by an outlines-core Index
 (``outlines_constraint``), kept as the reference the fast engine is tested against.
 ``llamacpp_backend``: llama.cpp through llama-cpp-python on the same GGUF file, constrained by the
@@ -27,7 +29,7 @@ from __future__ import annotations
 
 __all__ = ["ENGINES", "DEFAULT_ENGINE", "check_engine", "load_backend"]
 
-ENGINES = ("fast", "fast-fp32", "fast-int8", "loop")
+ENGINES = ("fast", "fast-exact", "fast-fp32", "fast-int8", "loop")
 DEFAULT_ENGINE = "fast"
 
 
@@ -48,8 +50,9 @@ def load_backend(spec, engine: str | None = None, threads: int | None = None):
         from .transformers_backend import TransformersBackend
 
         return TransformersBackend(spec, threads=threads)
-    from .fast_backend import FastBackend
+    from .fast_backend import VERIFY_MARGIN, FastBackend
 
-    if engine == "fast":
-        return FastBackend(spec, threads=threads, verify=True)
+    if engine in ("fast", "fast-exact"):
+        margin = VERIFY_MARGIN if engine == "fast" else None
+        return FastBackend(spec, threads=threads, verify=True, verify_margin=margin)
     return FastBackend(spec, threads=threads, quantize="int8" if engine == "fast-int8" else None)

@@ -12,10 +12,23 @@ forced by the grammar. This engine (numbers: benchmarks/engine_latency.py, REPOR
    would not have chosen there (the model's own choice replaces it): lossless, fewer passes;
 3. keeps **per-state masks** as cached id tensors, asks no logits where the grammar allows one
    token, and computes the LM head **only over the allowed rows** (the head is 49152 x 576);
-4. with ``verify=True`` (engine "fast"), an **int8 copy** of the blocks (dynamic quantisation per
-   output channel, ~2x cheaper per pass) writes the whole reply that way, and the fp32 model checks
-   it in one pass, decoding on by itself from the first disagreement: the answer is the fp32
-   model's. ``quantize="int8"`` (engine "fast-int8") answers with the int8 blocks alone.
+4. with ``verify=True``, an **int8 copy** of the blocks (dynamic quantisation per output channel,
+   the activations' full 8-bit range, ~2x cheaper per pass) writes the whole reply, and the fp32
+   model checks it in one pass, decoding on by itself from the first disagreement: the answer is
+   the fp32 model's. Engine "fast-exact" always checks. Engine "fast" (the default) checks only
+   a reply in which some choice was close: where every choice the int8 model made beat the
+   runner-up by ``VERIFY_MARGIN`` logits or more, its reply stands. ``quantize="int8"`` (engine
+   "fast-int8") answers with the int8 blocks alone.
+5. The int8 copy starts from the **fp32 model's key/value cache of the prompt prefix**: quantising
+   activations over the whole few-hundred-token prefix at once (one scale for every token, its
+   outliers included) was the largest int8 error here (benchmarks/quantisation.py measures it).
+
+Why a margin, and why 3 logits: the int8 copy's logits are off by about 0.9 (mean) from the fp32
+model's, so a choice won by a wide margin is the same choice in both. On 200 generated commands
+(not the dev set; ``benchmarks/quantisation.py``) the int8 reply differed from the fp32 one on 11,
+and each of those had a choice closer than 1.1 logits; at 3, no reply that differs stands, and
+about half of the replies (107 of 200) stand unchecked. The margin is measured, not proven:
+"fast-exact" is there for a user who needs the fp32 model's reply whatever it costs.
 
 Same interface as ``TransformersBackend`` (split_prompt, compile_constraint, generate), so the
 Translator does not know which engine it holds. ``jump``, ``draft`` and ``verify`` switch the parts
@@ -34,11 +47,12 @@ from ..errors import ModelError
 from .generation import Generation
 from .transformers_backend import CONSTRAINED_MAX_TOKENS, TransformersBackend
 
-__all__ = ["FastBackend", "QUANTIZE"]
+__all__ = ["FastBackend", "QUANTIZE", "VERIFY_MARGIN"]
 
 QUANTIZE = ("int8", None)
 DRAFT = 8  # draft guesses per forward pass, at most
 SMALL_HEAD = 4096  # allowed sets up to this size get a head over their rows only
+VERIFY_MARGIN = 3.0  # logits; see the module docstring
 
 
 class FastBackend(TransformersBackend):
@@ -52,6 +66,7 @@ class FastBackend(TransformersBackend):
         jump: bool = True,
         draft: bool = True,
         verify: bool = False,
+        verify_margin: float | None = None,
     ):
         if quantize not in QUANTIZE:
             raise ModelError(f"unknown quantisation {quantize!r}; allowed: int8, none")
@@ -64,16 +79,26 @@ class FastBackend(TransformersBackend):
         self.draft_max = DRAFT
         # The head's weight (tied to the embedding in SmolLM2) stays fp32 and is used directly.
         self._head = self.model.get_output_embeddings().weight.detach()
-        self._body = self.model.get_decoder()
-        self._draft_body = None
+        self._body = self.model.get_decoder()  # fp32: the prompt prefix always, and checks
+        self._draft_body = None  # the int8 copy, which drafts (verify) or answers (quantize)
         self._draft_caches: dict[tuple, object] = {}
         self._walks: dict[tuple, object] = {}
+        self.quantize = quantize
         if quantize == "int8":
-            self._body = _int8(self._body)
+            self._draft_body = _int8_copy(self._body)
         self.verify = verify
+        self.verify_margin = verify_margin  # None: check every reply
         self._constrained_calls = 0
+        self._margin: float | None = None  # the smallest margin of the current int8 reply
+        self.last_margin: float | None = None  # ... and of the last one (None: no int8 reply)
         self.load_seconds = time.perf_counter() - t0
-        self.engine = "fast-int8" if quantize == "int8" else "fast" if verify else "fast-fp32"
+        self.engine = (
+            "fast-int8"
+            if quantize == "int8"
+            else ("fast" if verify_margin is not None else "fast-exact")
+            if verify
+            else "fast-fp32"
+        )
         # Counters and seconds per phase, summed over calls (benchmarks/engine_latency.py reads them).
         self.stats: dict[str, float] = dict.fromkeys(
             (
@@ -85,6 +110,7 @@ class FastBackend(TransformersBackend):
                 "draft_kept",
                 "verifies",
                 "verify_rejected",
+                "verify_skipped",
                 "prefill_s",
                 "forward_s",
                 "head_s",
@@ -157,15 +183,28 @@ class FastBackend(TransformersBackend):
                 cache = self._cache_for(prefix, self._body)
                 caches.append(cache)
                 out, finished = self._free(suffix, cache, max_new)
-            elif self.verify and self._drafter() is not None:
-                dcache = self._cache_for(prefix, self._draft_body, self._draft_caches)
-                caches.append(dcache)
-                out, finished, trace, eos_state = self._decode(
-                    self._draft_body, list(suffix), dcache, walk, walk.initial, max_new
-                )
-                cache = self._cache_for(prefix, self._body)
+            elif self.quantize:
+                cache = self._draft_cache_for(prefix)
                 caches.append(cache)
-                out, finished = self._verify(suffix, cache, walk, out, finished, trace, eos_state, max_new)
+                out, finished, _, _ = self._decode(self._draft_body, list(suffix), cache, walk, walk.initial, max_new)
+            elif self.verify and self._drafter() is not None:
+                dcache = self._draft_cache_for(prefix)
+                caches.append(dcache)
+                self._margin = float("inf")
+                try:
+                    out, finished, trace, eos_state = self._decode(
+                        self._draft_body, list(suffix), dcache, walk, walk.initial, max_new
+                    )
+                    self.last_margin = self._margin
+                    wide = finished and self.verify_margin is not None and self._margin >= self.verify_margin
+                finally:
+                    self._margin = None
+                if wide:
+                    self.stats["verify_skipped"] += 1
+                else:
+                    cache = self._cache_for(prefix, self._body)
+                    caches.append(cache)
+                    out, finished = self._verify(suffix, cache, walk, out, finished, trace, eos_state, max_new)
             else:
                 cache = self._cache_for(prefix, self._body)
                 caches.append(cache)
@@ -181,6 +220,23 @@ class FastBackend(TransformersBackend):
         text = self.tokenizer.decode(out, skip_special_tokens=False)
         return Generation(text, out, len(prefix) + len(suffix), finished)
 
+    def _draft_cache_for(self, prefix: list[int]):
+        """The int8 copy's cache of ``prefix``: a copy of the fp32 model's (see the docstring)."""
+        from transformers import DynamicCache
+
+        from .transformers_backend import PREFIX_CACHES
+
+        key = tuple(prefix)
+        cache = self._draft_caches.pop(key, None)
+        if cache is None:
+            cache = DynamicCache()
+            for i, layer in enumerate(self._cache_for(prefix, self._body).layers):
+                cache.update(layer.keys.clone(), layer.values.clone(), i)
+        self._draft_caches[key] = cache  # most recently used last
+        while len(self._draft_caches) > PREFIX_CACHES:
+            self._draft_caches.pop(next(iter(self._draft_caches)))
+        return cache
+
     def _drafter(self):
         """The int8 copy of the blocks that drafts for the fp32 model, built at the second
         constrained command: quantising takes ~1.5 s here, which a one-shot process (one
@@ -188,9 +244,7 @@ class FastBackend(TransformersBackend):
         with the same answer."""
         self._constrained_calls += 1
         if self._draft_body is None and self._constrained_calls >= 2:
-            # Shares every tensor but the quantised Linear weights with the fp32 model.
-            shared = {id(t): t for t in self._body.parameters()}
-            self._draft_body = _int8(copy.deepcopy(self._body, memo=shared))
+            self._draft_body = _int8_copy(self._body)
         return self._draft_body
 
     def _free(self, suffix: list[int], cache, max_new: int) -> tuple[list[int], bool]:
@@ -235,7 +289,11 @@ class FastBackend(TransformersBackend):
 
     def _choose(self, walk, state: int, h: torch.Tensor) -> int:
         info = walk.info(state)
-        tok = int(info.allowed[int(torch.argmax(self._logits(h, info.allowed)))])
+        logits = self._logits(h, info.allowed)
+        if self._margin is not None and len(logits) > 1:  # an int8 reply the gate may let stand
+            top = torch.topk(logits, 2).values
+            self._margin = min(self._margin, float(top[0] - top[1]))
+        tok = int(info.allowed[int(torch.argmax(logits))])
         walk.last_choice[state] = tok
         self.stats["model_tokens"] += 1
         return tok
@@ -331,14 +389,37 @@ class FastBackend(TransformersBackend):
         return kept + rest, fin
 
 
-def _int8(module: torch.nn.Module) -> torch.nn.Module:
-    """Dynamic int8 quantisation of every Linear in ``module`` (weights int8, activations
-    quantised per call). torch marks the eager API deprecated in favour of torchao, which is not
-    a dependency here; the kernels (fbgemm/onednn) are the same and ship in the CPU wheel."""
+class Int8Linear(torch.nn.Module):
+    """A Linear with int8 weights (one scale per output row) and int8 activations quantised per
+    call (fbgemm/onednn, in the CPU wheel), over the activations' full 8-bit range: torch's
+    ``DynamicQuantizedLinear`` asks for 7 bits (``reduce_range=True``), which here doubled the
+    mean logit error (benchmarks/quantisation.py)."""
+
+    def __init__(self, dynamic):  # a torch.ao.nn.quantized.dynamic.Linear
+        super().__init__()
+        self.in_features, self.out_features = dynamic.in_features, dynamic.out_features
+        self._packed = dynamic._packed_params._packed_params
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return torch.ops.quantized.linear_dynamic(x, self._packed, reduce_range=False)
+
+
+def _int8_copy(body: torch.nn.Module) -> torch.nn.Module:
+    """An int8 copy of ``body`` sharing every tensor but the Linear weights with it. torch marks
+    the eager quantisation API deprecated in favour of torchao, which is not a dependency here;
+    the kernels are the same and ship in the CPU wheel."""
+    from torch.ao.nn.quantized.dynamic import Linear as DynamicQuantizedLinear
     from torch.ao.quantization import per_channel_dynamic_qconfig, quantize_dynamic
 
+    shared = {id(t): t for t in body.parameters()}
+    copied = copy.deepcopy(body, memo=shared)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)
         warnings.simplefilter("ignore", UserWarning)
         # One scale per output row: per-tensor scales changed 2 of 29 dev answers here.
-        return quantize_dynamic(module, {torch.nn.Linear: per_channel_dynamic_qconfig}, inplace=True)
+        quantize_dynamic(copied, {torch.nn.Linear: per_channel_dynamic_qconfig}, inplace=True)
+    for name, module in list(copied.named_modules()):
+        if isinstance(module, DynamicQuantizedLinear):
+            parent, _, attr = name.rpartition(".")
+            setattr(copied.get_submodule(parent), attr, Int8Linear(module))
+    return copied

@@ -1,0 +1,135 @@
+"""The int8 copy against the fp32 model, and the margin the "fast" engine's gate needs.
+
+    python benchmarks/quantisation.py [--n 200] [--seed 4242] [--threads 2]
+
+On ``--n`` commands from the training generator (``--seed`` is not the training seed; no dev-set
+or evaluation text is used, since the margin is chosen from these numbers):
+
+1. **Logit error**, teacher-forced on the fp32 model's own replies: mean |int8 - fp32| logit and
+   how often the argmax agrees, for torch's ``DynamicQuantizedLinear`` (7-bit activations) with
+   its own prefix cache (the engine before), the same with the fp32 prefix cache, and our
+   ``Int8Linear`` (8-bit activations) with the fp32 prefix cache (the engine now).
+2. **The gate**: the int8 copy's reply and its smallest margin (top choice minus runner-up, in
+   logits, over every choice it made) against the fp32 model's reply, per command; for each
+   threshold, how many replies would stand unchecked and how many of those differ from fp32's.
+
+Writes results/quantisation.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+from run_benchmarks import machine  # noqa: E402
+
+OUT = HERE / "results" / "quantisation.json"
+THRESHOLDS = (0.5, 1, 1.5, 2, 2.5, 3, 4, 5, 6)
+
+
+def _old_int8(body):
+    """torch's dynamic int8 Linear as it comes (reduce_range=True), sharing the rest of ``body``."""
+    import copy
+    import warnings
+
+    import torch
+    from torch.ao.quantization import per_channel_dynamic_qconfig, quantize_dynamic
+
+    shared = {id(t): t for t in body.parameters()}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return quantize_dynamic(copy.deepcopy(body, memo=shared), {torch.nn.Linear: per_channel_dynamic_qconfig})
+
+
+def logit_error(b, seqs, variants) -> dict:
+    import torch
+    from transformers import DynamicCache
+
+    def run(body, prefix_body, pre, suf, rep):
+        cache = DynamicCache()
+        prefix_body(input_ids=torch.tensor([pre]), cache=cache, use_cache=True)
+        h = body(input_ids=torch.tensor([suf + rep]), cache=cache, use_cache=True).last_hidden_state[0]
+        return h[len(suf) - 1 : -1] @ b._head.t()
+
+    out = {}
+    with torch.inference_mode():
+        ref = [run(b._body, b._body, *s) for s in seqs]
+        for name, (body, prefix_body) in variants.items():
+            err = agree = n = 0.0
+            for s, want in zip(seqs, ref, strict=True):
+                got = run(body, prefix_body, *s)
+                err += float((got - want).abs().mean()) * len(want)
+                agree += int((got.argmax(1) == want.argmax(1)).sum())
+                n += len(want)
+            out[name] = {"mean_abs_logit_error": round(err / n, 3), "argmax_agrees": int(agree), "positions": int(n)}
+            print(f"  {name}: mean |dlogit| {err / n:.3f}, argmax agrees {int(agree)}/{int(n)}", flush=True)
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--n", type=int, default=200)
+    ap.add_argument("--seed", type=int, default=4242)
+    ap.add_argument("--threads", type=int, default=2)
+    args = ap.parse_args(argv)
+    import torch
+
+    torch.set_num_threads(args.threads)
+    from rosgpt_local import Translator, load_ontology
+    from rosgpt_local.backends import load_backend
+    from rosgpt_local.prompt import build_messages
+    from rosgpt_local.registry import resolve_model
+    from rosgpt_local.training.data import generate
+
+    onto = load_ontology(None)
+    texts = [s.text for s in generate(onto, args.n, seed=args.seed)]
+    b = load_backend(resolve_model(None), "fast-exact", threads=args.threads)
+    tr = Translator(onto, backend=b)
+    tr.translate("move forward 1 meter")
+    tr.translate("turn left")  # the second command builds the int8 copy
+    res: dict = {"machine": machine(), "n": args.n, "seed": args.seed, "model": b.spec.name}
+    t0 = time.perf_counter()
+    rows = []
+    for i, text in enumerate(texts):
+        b.verify_margin = 0.0  # every int8 reply stands: the int8 copy's answer, and its margin
+        r8 = tr.translate(text)
+        margin = b.last_margin
+        b.verify_margin = None  # every reply is checked: the fp32 model's answer
+        r32 = tr.translate(text)
+        rows.append({"margin": margin, "same": r8.raw == r32.raw, "raw32": r32.raw})
+        if (i + 1) % 50 == 0:
+            print(f"  {i + 1}/{len(texts)} {time.perf_counter() - t0:.0f} s", file=sys.stderr, flush=True)
+    differ = sorted(r["margin"] for r in rows if not r["same"])
+    res["replies_differ"] = len(differ)
+    res["margins_of_differing_replies"] = [round(m, 3) for m in differ]
+    res["gate"] = {
+        str(t): {"stand": sum(r["margin"] >= t for r in rows),
+                 "stand_but_differ": sum(r["margin"] >= t and not r["same"] for r in rows)}
+        for t in THRESHOLDS}
+    print(f"int8 replies that differ from fp32: {len(differ)}/{len(rows)}; their smallest margins: {res['margins_of_differing_replies']}")
+    for t, g in res["gate"].items():
+        print(f"  gate at {t}: {g['stand']}/{len(rows)} stand unchecked, {g['stand_but_differ']} of them differ")
+    # Teacher-forced logit error on the first 40 commands' fp32 replies.
+    seqs = []
+    for text, r in zip(texts[:40], rows, strict=False):
+        pre, suf = b.split_prompt(build_messages(onto, text, tr.few_shot, tr.prompt))
+        seqs.append((pre, suf, b.tokenizer(r["raw32"][0], add_special_tokens=False)["input_ids"]))
+    old = _old_int8(b._body)
+    res["logit_error"] = logit_error(b, seqs, {
+        "torch DynamicQuantizedLinear (7-bit activations), its own prefix cache (before)": (old, old),
+        "torch DynamicQuantizedLinear (7-bit activations), fp32 prefix cache": (old, b._body),
+        "Int8Linear (8-bit activations), fp32 prefix cache (now)": (b._draft_body, b._body)})
+    res["seconds"] = round(time.perf_counter() - t0)
+    OUT.parent.mkdir(exist_ok=True)
+    OUT.write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
