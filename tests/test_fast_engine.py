@@ -245,48 +245,25 @@ def test_the_int8_copy_starts_from_the_fp32_prefix_cache(tiny_model_dir):
 @pytest.mark.parametrize("text", PROBES)
 def test_the_margin_gate_checks_exactly_the_replies_with_a_close_choice(engines, text):
     """A reply whose smallest margin is m stands at verify_margin = m (the drafter's reply) and is
-    checked just above it; where every choice is close, the check covers the whole reply, which
-    is then the checking model's; None checks always, as fast-exact does."""
+    checked just above it (the checking model's reply); None checks always, as fast-exact does."""
     b = engines[0]["verify-far"]
     want, _ = _generate(engines[0]["jump"], text)
-
-    def run(margin):
-        b.verify_margin = margin
-        before = dict(b.stats)
-        got, _ = _generate(b, text)
-        return got, (b.stats["verify_skipped"] - before["verify_skipped"], b.stats["verifies"] - before["verifies"])
-
     try:
-        got, counts = run(None)
-        assert got.token_ids == want.token_ids and counts == (0, 1)
+        b.verify_margin = None
+        assert _generate(b, text)[0].token_ids == want.token_ids
         m = b.last_margin
         assert m is not None and m >= 0
-        stood, counts = run(m)
-        assert counts == (1, 0)
-        _, counts = run(m + 1e-6)
-        assert counts == (0, 1)
-        got, counts = run(1e9)  # every choice is close (one with a single allowed token cannot be)
-        assert got.token_ids == want.token_ids and counts == (0, 1)
+        b.verify_margin = m
+        before = dict(b.stats)
+        stood, _ = _generate(b, text)
+        assert (b.stats["verify_skipped"] - before["verify_skipped"], b.stats["verifies"] - before["verifies"]) == (1, 0)
+        b.verify_margin = m + 1e-6
+        before = dict(b.stats)
+        checked, _ = _generate(b, text)
+        assert (b.stats["verify_skipped"] - before["verify_skipped"], b.stats["verifies"] - before["verifies"]) == (0, 1)
+        assert checked.token_ids == want.token_ids
         if stood.token_ids != want.token_ids:
             DRAFT_DIFFERED.append(text)
-    finally:
-        b.verify_margin = None
-
-
-def test_the_check_covers_the_reply_up_to_its_last_close_choice(engines):
-    """Choices after the last close one stand: the checking pass is fed only the tokens up to it."""
-    b = engines[0]["verify-far"]
-    trace = [(0, True), (1, False), (2, True), (3, False), (4, False), (5, True)]
-    out = list(range(6))
-    try:
-        b.verify_margin = 3.0
-        assert b._check_upto(out, trace, [5.0, 5.0, 5.0], True) == 0
-        assert b._check_upto(out, trace, [5.0, 1.0, 5.0], True) == 4  # the token at 3, and all before it
-        assert b._check_upto(out, trace, [1.0, 5.0, 5.0], True) == 2
-        assert b._check_upto(out, trace, [5.0, 5.0, 5.0, 1.0], True) == 7  # the end was close: all, and the end
-        assert b._check_upto(out, trace, [5.0, 5.0, 5.0], False) == 7  # cut by the budget: all
-        b.verify_margin = None
-        assert b._check_upto(out, trace, [5.0, 5.0, 5.0], True) == 7
     finally:
         b.verify_margin = None
 

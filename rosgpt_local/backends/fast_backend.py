@@ -16,9 +16,8 @@ forced by the grammar. This engine (numbers: benchmarks/engine_latency.py, REPOR
    the activations' full 8-bit range, ~2x cheaper per pass) writes the whole reply, and the fp32
    model checks it in one pass, decoding on by itself from the first disagreement: the answer is
    the fp32 model's. Engine "fast-exact" always checks. Engine "fast" (the default) checks only
-   the close choices: where every choice the int8 model made beat the runner-up by
-   ``VERIFY_MARGIN`` logits or more, its reply stands; otherwise the check covers the reply up to
-   its last close choice, and what follows stands on its margins. ``quantize="int8"`` (engine
+   a reply in which some choice was close: where every choice the int8 model made beat the
+   runner-up by ``VERIFY_MARGIN`` logits or more, its reply stands. ``quantize="int8"`` (engine
    "fast-int8") answers with the int8 blocks alone.
 5. The int8 copy starts from the **fp32 model's key/value cache of the prompt prefix**: quantising
    activations over the whole few-hundred-token prefix at once (one scale for every token, its
@@ -90,8 +89,8 @@ class FastBackend(TransformersBackend):
         self.verify = verify
         self.verify_margin = verify_margin  # None: check every reply
         self._constrained_calls = 0
-        self._margins: list[float] | None = None  # per choice of the int8 reply being written
-        self.last_margin: float | None = None  # the smallest of the last one's (None: no int8 reply)
+        self._margin: float | None = None  # the smallest margin of the current int8 reply
+        self.last_margin: float | None = None  # ... and of the last one (None: no int8 reply)
         self.load_seconds = time.perf_counter() - t0
         self.engine = (
             "fast-int8"
@@ -191,22 +190,21 @@ class FastBackend(TransformersBackend):
             elif self.verify and self._drafter() is not None:
                 dcache = self._draft_cache_for(prefix)
                 caches.append(dcache)
-                margins: list[float] = []
-                self._margins = margins
+                self._margin = float("inf")
                 try:
                     out, finished, trace, eos_state = self._decode(
                         self._draft_body, list(suffix), dcache, walk, walk.initial, max_new
                     )
+                    self.last_margin = self._margin
+                    wide = finished and self.verify_margin is not None and self._margin >= self.verify_margin
                 finally:
-                    self._margins = None
-                self.last_margin = min(margins, default=float("inf"))
-                upto = self._check_upto(out, trace, margins, finished)
-                if upto == 0:
+                    self._margin = None
+                if wide:
                     self.stats["verify_skipped"] += 1
                 else:
                     cache = self._cache_for(prefix, self._body)
                     caches.append(cache)
-                    out, finished = self._verify(suffix, cache, walk, out, finished, trace, eos_state, max_new, upto)
+                    out, finished = self._verify(suffix, cache, walk, out, finished, trace, eos_state, max_new)
             else:
                 cache = self._cache_for(prefix, self._body)
                 caches.append(cache)
@@ -292,9 +290,9 @@ class FastBackend(TransformersBackend):
     def _choose(self, walk, state: int, h: torch.Tensor) -> int:
         info = walk.info(state)
         logits = self._logits(h, info.allowed)
-        if self._margins is not None:  # an int8 reply, whose wide choices may stand unchecked
-            top = torch.topk(logits, 2).values if len(logits) > 1 else None
-            self._margins.append(float(top[0] - top[1]) if top is not None else float("inf"))
+        if self._margin is not None and len(logits) > 1:  # an int8 reply the gate may let stand
+            top = torch.topk(logits, 2).values
+            self._margin = min(self._margin, float(top[0] - top[1]))
         tok = int(info.allowed[int(torch.argmax(logits))])
         walk.last_choice[state] = tok
         self.stats["model_tokens"] += 1
@@ -353,41 +351,22 @@ class FastBackend(TransformersBackend):
             if len(out) >= max_new:
                 return out, False, trace, None
 
-    def _check_upto(self, out: list[int], trace, margins: list[float], finished: bool) -> int:
-        """How much of the int8 reply the fp32 model must check: 0 (none: every choice won by
-        ``verify_margin`` or more), up to and including its last close choice, or all of it and
-        its end (len(out) + 1: no gate, the end was close, or the reply was cut by the budget).
-        ``margins`` holds one entry per choice the int8 model made, in order: its non-forced
-        tokens, then, where it chose to end, that choice."""
-        if self.verify_margin is None or not finished:
-            return len(out) + 1
-        chosen = [j for j, (_, forced) in enumerate(trace) if not forced]
-        assert len(margins) in (len(chosen), len(chosen) + 1), "one margin per choice"
-        close = [k for k, m in enumerate(margins) if m < self.verify_margin]
-        if not close:
-            return 0
-        return chosen[close[-1]] + 1 if close[-1] < len(chosen) else len(out) + 1
-
-    def _verify(
-        self, suffix, cache, walk, out, finished, trace, eos_state, max_new, upto: int | None = None
-    ) -> tuple[list[int], bool]:
+    def _verify(self, suffix, cache, walk, out, finished, trace, eos_state, max_new) -> tuple[list[int], bool]:
         """The fp32 model checks the int8 model's reply in one forward pass: at every token the
         int8 model chose (and where it chose to end), the fp32 model's own masked argmax must agree.
         From the first disagreement on, the fp32 model decodes the rest itself, so the reply is
-        the fp32 model's greedy reply whatever the int8 model wrote. ``upto`` (see _check_upto)
-        checks only the reply's first ``upto`` tokens; the rest stands on its margins."""
+        the fp32 model's greedy reply whatever the int8 model wrote."""
         t = time.perf_counter()
-        n = len(out) if upto is None else min(upto, len(out))
-        hs = self._hidden(self._body, list(suffix) + out[:n], cache, first=True)[len(suffix) - 1 :]
+        hs = self._hidden(self._body, list(suffix) + out, cache, first=True)[len(suffix) - 1 :]
         self.stats["verifies"] += 1
         at, choice = None, None
-        for j, (tok, (before, forced)) in enumerate(zip(out[:n], trace[:n], strict=True)):
+        for j, (tok, (before, forced)) in enumerate(zip(out, trace, strict=True)):
             if not forced:
                 c = self._choose(walk, before, hs[j])
                 if c != tok:
                     at, choice = j, c
                     break
-        if at is None and n == len(out) and (upto is None or upto > n) and finished and eos_state is not None:
+        if at is None and finished and eos_state is not None:
             c = self._choose(walk, eos_state, hs[len(out)])
             if c not in self.eos_ids:
                 at, choice = len(out), c
@@ -395,8 +374,8 @@ class FastBackend(TransformersBackend):
         if at is None:
             return out, finished
         self.stats["verify_rejected"] += 1
-        if n > at:
-            cache.crop(-(n - at))  # keep suffix + the agreed tokens
+        if len(out) > at:
+            cache.crop(-(len(out) - at))  # keep suffix + the agreed tokens
         state = trace[at][0] if at < len(trace) else eos_state
         kept = out[:at]
         assert choice is not None, "a disagreement always has the fp32 model's choice"
