@@ -4,6 +4,8 @@
 name: robotic_arm
 description: a robotic arm with a gripper
 max_steps: 8
+simulator: robotic_arm  # sim/arm.py runs the commands
+world: arm_cell         # the packaged work cell: the arm's base, the object, a crate
 
 actions:
   - name: move_joint

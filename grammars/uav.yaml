@@ -6,6 +6,8 @@
 name: uav
 description: a drone (UAV) that flies, hovers, rotates and lands
 max_steps: 8
+simulator: uav          # sim/uav.py flies the commands
+world: uav_field        # the packaged field: geo origin, geofence, no-fly zones, landing zones
 
 actions:
   - name: navigate_to_point

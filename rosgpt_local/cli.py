@@ -45,14 +45,9 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
-def _robots() -> list[str]:
-    """The robots the package ships an ontology for (grammars/*.yaml)."""
-    from .ontology import GRAMMARS_DIR
-
-    return sorted(f.stem for f in GRAMMARS_DIR.glob("*.yaml"))
-
-
 def _parser() -> argparse.ArgumentParser:
+    from .ontology import packaged_robots  # the names --robot takes
+
     p = _Parser(
         prog="rosgpt-local", description="Offline, ontology-constrained natural language -> ROSGPT robot commands."
     )
@@ -61,7 +56,7 @@ def _parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
 
     def robot_opt(sp):
-        sp.add_argument("--robot", default=None, choices=_robots(), help="a packaged robot (= --ontology NAME)")
+        sp.add_argument("--robot", default=None, choices=packaged_robots(), help="a packaged robot (= --ontology NAME)")
 
     def model_opts(sp):
         sp.add_argument(
@@ -370,14 +365,13 @@ def _open_mcap(args):
 
 
 def _execute_and_report(commands, args, mcap=None, text=None) -> int:
-    from .sim.executor import execute_plan
+    from .ontology import load_ontology
+    from .sim.simulate import simulate
     from .world import load_world
 
-    from .ontology import load_ontology
-
-    world = load_world(args.world)
     onto = load_ontology(args.ontology)
-    report = execute_plan(commands, world, ontology=onto, strict=getattr(args, "strict", False))
+    world = load_world(args.world) if args.world else onto.world  # the robot's own world by default
+    report = simulate(commands, onto, world, strict=getattr(args, "strict", False))
     if mcap is not None:
         from .sim.mcap_record import write_mcap
 

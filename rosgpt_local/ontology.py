@@ -32,7 +32,7 @@ import yaml
 from .errors import OntologyError
 from .package_data import data_path
 from .units import DIMENSIONS
-from .world import World, load_world
+from .world import World, load_world, world_path
 
 __all__ = [
     "Param",
@@ -44,6 +44,8 @@ __all__ = [
     "GRAMMARS_DIR",
     "ontology_path",
     "default_ontology",
+    "packaged_robots",
+    "SIMULATORS",
 ]
 
 GRAMMARS_DIR = data_path("grammars")  # packaged ontologies (package_data.py)
@@ -73,7 +75,18 @@ _PARAM_KEYS = {
     "place": {"name", "type", "description", "extract_as"},
 }
 _ACTION_KEYS = {"name", "description", "params", "one_of", "rate", "phrasing"}
-_TOP_KEYS = {"name", "description", "world", "max_steps", "actions", "examples", "instructions", "phrasing"}
+_TOP_KEYS = {
+    "name",
+    "description",
+    "world",
+    "simulator",
+    "max_steps",
+    "actions",
+    "examples",
+    "instructions",
+    "phrasing",
+}
+SIMULATORS = ("ground_robot", "uav", "robotic_arm", "none")  # sim/simulate.py runs each
 # ``phrasing``: how people say things, read by the training-data generator (training/data.py).
 # Lists of strings unless noted; "{q}" stands for a quantity, "{param}" for a place.
 _ACTION_PHRASING = {
@@ -176,6 +189,7 @@ class Ontology:
     instructions: tuple[str, ...]
     source: str
     phrasing: dict = field(default_factory=dict, compare=False)
+    simulator: str = "ground_robot"  # SIMULATORS: which simulated robot executes its commands
 
     @property
     def action_names(self) -> list[str]:
@@ -468,6 +482,11 @@ def default_ontology() -> Ontology:
     return load_ontology()
 
 
+def packaged_robots() -> list[str]:
+    """The robots the package ships an ontology for (grammars/*.yaml): the names ``--robot`` takes."""
+    return sorted(f.stem for f in GRAMMARS_DIR.glob("*.yaml"))
+
+
 def load_ontology(path: str | Path | None = None) -> Ontology:
     """Load and validate an ontology file (YAML or JSON), given by path or packaged name
     (:func:`ontology_path`). Raises OntologyError naming file and field."""
@@ -500,9 +519,15 @@ def load_ontology(path: str | Path | None = None) -> Ontology:
         _fail(src, "actions", f"duplicate action name(s) {sorted(dup)}")
     world_ref = data.get("world", "default")
     if not isinstance(world_ref, str):
-        _fail(src, "world", f"expected 'default' or a path, got {world_ref!r}")
+        _fail(src, "world", f"expected 'default', a packaged world's name or a path, got {world_ref!r}")
+    simulator = data.get("simulator", "ground_robot")
+    if simulator not in SIMULATORS:
+        _fail(src, "simulator", f"expected one of {', '.join(SIMULATORS)}, got {simulator!r}")
     try:
-        world = load_world(None if world_ref == "default" else path.parent / world_ref)
+        packaged = world_path(world_ref)
+        world = load_world(
+            None if world_ref == "default" else packaged if packaged != Path(world_ref) else path.parent / world_ref
+        )
     except Exception as e:  # WorldError carries its own details
         _fail(src, "world", str(e))
     max_steps = data.get("max_steps", 8)
@@ -526,6 +551,7 @@ def load_ontology(path: str | Path | None = None) -> Ontology:
         tuple(instructions),
         src,
         _parse_top_phrasing(src, data.get("phrasing") or {}),
+        simulator,
     )
     _check_then(src, acts)
     return onto  # its examples are checked against the grammar when it is compiled (compiler.py)

@@ -20,7 +20,7 @@ from pathlib import Path
 from .errors import WorldError
 from .package_data import data_path
 
-__all__ = ["Place", "World", "load_world", "DEFAULT_WORLD_PATH", "PLACE_VALUES"]
+__all__ = ["Place", "World", "load_world", "world_path", "DEFAULT_WORLD_PATH", "PLACE_VALUES"]
 
 DEFAULT_WORLD_PATH = data_path("worlds") / "default_house.json"
 PLACE_VALUES = ("name", "id")  # what a command's location value holds (see the module docstring)
@@ -54,6 +54,7 @@ class World:
     source: str = "<memory>"
     description: str = ""
     place_values: str = "name"  # PLACE_VALUES: what go_to_goal's location value holds
+    geo_origin: tuple[float, float] | None = None  # (lat, lon) of (0, 0): a drone's coordinates
     _lookup: dict = field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self):
@@ -115,6 +116,7 @@ class World:
             ],
             "start": self.start,
             "place_values": self.place_values,
+            **({"geo_origin": list(self.geo_origin)} if self.geo_origin else {}),
         }
 
 
@@ -133,9 +135,32 @@ def _num(v, where: str) -> float:
     return float(v)
 
 
+def _geo(v, src: str) -> tuple[float, float] | None:
+    if v is None:
+        return None
+    if not (isinstance(v, list) and len(v) == 2):
+        raise WorldError(f"{src}: geo_origin: expected [latitude, longitude], got {v!r}")
+    lat, lon = _num(v[0], f"{src}: geo_origin[0]"), _num(v[1], f"{src}: geo_origin[1]")
+    if not (-90 < lat < 90 and -180 <= lon <= 180):
+        raise WorldError(f"{src}: geo_origin: ({lat:g}, {lon:g}) is not a latitude and longitude")
+    return lat, lon
+
+
+def world_path(ref: str | Path | None) -> Path:
+    """A world file: a path, or the name of a packaged world (``default_house``, ``uav_field``)."""
+    if ref is None:
+        return DEFAULT_WORLD_PATH
+    p = Path(ref)
+    packaged = data_path("worlds") / f"{p.name}.json"
+    if p.suffix == "" and len(p.parts) == 1 and not p.exists() and packaged.is_file():
+        return packaged
+    return p
+
+
 def load_world(path: str | Path | None = None) -> World:
-    """Load and validate a world file (default: the shipped house). Errors name file and field."""
-    path = Path(path) if path is not None else DEFAULT_WORLD_PATH
+    """Load and validate a world file, given by path or packaged name (default: the shipped house).
+    Errors name file and field."""
+    path = world_path(path)
     src = str(path)
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
@@ -146,7 +171,7 @@ def load_world(path: str | Path | None = None) -> World:
     if not isinstance(data, dict):
         raise WorldError(f"{src}: top level must be an object with keys name, bounds, walls, places, start")
     required = ["name", "bounds", "walls", "places", "start"]
-    optional = ["description", "units", "wall_thickness", "obstacles", "place_values"]
+    optional = ["description", "units", "wall_thickness", "obstacles", "place_values", "geo_origin"]
     unknown = set(data) - set(required) - set(optional)
     if unknown:
         raise WorldError(f"{src}: unknown key(s) {sorted(unknown)}; allowed: {required} + {', '.join(optional)}")
@@ -224,6 +249,7 @@ def load_world(path: str | Path | None = None) -> World:
         wall_thickness=_num(data.get("wall_thickness", 0.1), f"{src}: wall_thickness"),
         description=str(data.get("description", "")),
         place_values=place_values,
+        geo_origin=_geo(data.get("geo_origin"), src),
     )
     try:
         world.start_place  # noqa: B018 - resolving it checks that the start place exists

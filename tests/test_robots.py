@@ -142,3 +142,68 @@ def test_the_enum_and_tuple_checks_of_an_ontology_file(tmp_path):
         with pytest.raises(OntologyError, match=msg):
             load_ontology(f)
     assert direction["default"] == "forward"
+
+
+SURVEY_DRONE = """
+name: survey_drone
+description: a survey drone over an orchard
+simulator: uav
+world: orchard.json
+actions:
+  - name: fly
+    description: fly in a compass direction or up and down
+    params:
+      - {name: speed, type: quantity, dimension: speed, minimum: 0, maximum: 10, default: 4}
+      - {name: altitude, type: quantity, dimension: length, minimum: 0, maximum: 120, optional: true}
+      - {name: direction, type: enum, values: [north, south, east, west, up, down], default: north}
+      - {name: duration, type: quantity, dimension: time, minimum: 0, maximum: 600, optional: true}
+  - name: hover
+    description: stay in place
+    params:
+      - {name: duration, type: quantity, dimension: time, minimum: 0, maximum: 600, default: 5}
+  - name: land
+    description: land where the drone is
+    params: []
+examples:
+  - text: "Go up to 30 meters"
+    steps:
+      - {action: fly, speed: null, altitude: "30 meters", direction: up, duration: null}
+  - text: "Wait a bit, then land"
+    steps:
+      - {action: hover, duration: null}
+      - {action: land}
+"""
+
+ORCHARD = {"name": "orchard", "geo_origin": [44.5, 11.3], "bounds": [-300, -300, 300, 300], "walls": [],
+           "obstacles": [{"name": "barn", "polygon": [[40, -20], [80, -20], [80, 20], [40, 20]]}],
+           "places": [{"name": "pad", "x": 0, "y": 0, "yaw": 0}], "start": "pad"}
+
+
+def test_a_fourth_robot_from_its_files_alone(tmp_path, tiny_model_dir):
+    """A new robot is an ontology file and a world file: it compiles, the model is constrained to its
+    actions, and the simulator its file names flies its commands in its world, barn included."""
+    from rosgpt_local import Translator
+    from rosgpt_local.sim.simulate import simulate
+
+    (tmp_path / "orchard.json").write_text(json.dumps(ORCHARD))
+    (tmp_path / "survey_drone.yaml").write_text(SURVEY_DRONE)
+    onto = load_ontology(tmp_path / "survey_drone.yaml")
+    assert onto.simulator == "uav" and onto.world.name == "orchard"
+    compiled = compile_ontology(onto)
+    tr = Translator(onto, str(tiny_model_dir))
+    for text in ["fly east for 5 seconds", "land", "wave"]:
+        r = tr.translate(text)
+        assert r.valid, (text, r.error)
+        compiled.validate_wire(r.commands)
+        assert {c["action"] for c in r.commands} <= {"fly", "hover", "land"}
+    plan = [{"action": "fly", "params": {"speed": 4, "altitude": 15, "direction": "up", "duration": None}},
+            {"action": "fly", "params": {"speed": 8, "altitude": None, "direction": "east", "duration": 20}},
+            {"action": "land", "params": {}}]
+    r = simulate(plan, onto)
+    assert r.world == "orchard" and r.steps[0].status == "done"
+    assert r.steps[1].status == "blocked" and "no-fly zone" in r.steps[1].message  # the barn at x 40
+    assert r.steps[2].status == "skipped"
+    plan[1]["params"]["direction"] = "north"
+    r = simulate(plan, onto)
+    assert r.ok, r.summary()
+    assert r.steps[1].end_pose[1] == pytest.approx(8 * 20, abs=2) and r.steps[2].end_altitude == 0

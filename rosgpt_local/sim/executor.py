@@ -41,6 +41,7 @@ from ..world import World, load_world
 from .plan import check_finite
 from .planner import GridPlanner, _segment_distance
 from .report import ExecutionReport, StepResult
+from .steps import check_plan, run_steps
 from .robot import RobotSpec, SimRobot
 
 __all__ = [
@@ -443,58 +444,42 @@ def execute_on(
     if not isinstance(commands, list):
         commands = [commands]
     check_finite(commands)  # every entry point (CLI, server, ROS) passes here
-    steps: list[StepResult] = []
-    checked: list[dict | None] = []
-    for i, cmd in enumerate(commands, 1):
-        given = cmd.get("action") if isinstance(cmd, dict) else None
-        action = given if isinstance(given, str) else "?"
+
+    def check(i: int, cmd) -> dict:
+        params = validate_command(i, cmd, world, ontology, strict)
+        if cmd["action"] not in _HANDLERS:  # valid in its ontology, but this robot has no such motion
+            raise CommandRejected(
+                f"command {i} ({cmd['action']}): the simulated ground robot cannot run "
+                f"{cmd['action']!r}; it runs {', '.join(_HANDLERS)}"
+            )
+        return params
+
+    def run_one(s: StepResult, normalised: dict) -> None:
+        run.step_index = s.index
+        s.start_pose = run.robot.pose
+        t0, traj0 = run.robot.time, len(run.trajectory)
+        yaw_prev, turned = s.start_pose[2], 0.0
+        label = f"step {s.index} ({s.action})"
         try:
-            params = validate_command(i, cmd, world, ontology, strict)
-            if action not in _HANDLERS:  # valid in its ontology, but this robot has no such motion
-                raise CommandRejected(
-                    f"command {i} ({action}): the simulated ground robot cannot run "
-                    f"{action!r}; it runs {', '.join(_HANDLERS)}"
-                )
-            checked.append(params)
-            steps.append(StepResult(i, action, "pending", command=cmd))
-        except CommandRejected as e:
-            checked.append(None)
-            steps.append(StepResult(i, action, "rejected", str(e), command=cmd if isinstance(cmd, dict) else None))
-    if any(s.status == "rejected" for s in steps):
-        for s in steps:
-            if s.status == "pending":
-                s.status, s.message = "skipped", "not run: the plan has rejected commands, so nothing moved"
-    else:
-        stop_reason = None
-        for s, normalised in zip(steps, checked, strict=True):
-            if stop_reason:
-                s.status, s.message = "skipped", f"not run: {stop_reason}"
-                continue
-            run.step_index = s.index
-            s.start_pose = run.robot.pose
-            t0, traj0 = run.robot.time, len(run.trajectory)
-            yaw_prev, turned = s.start_pose[2], 0.0
-            label = f"step {s.index} ({s.action})"
-            try:
-                assert normalised is not None  # no command was rejected
-                _HANDLERS[s.action](run, normalised, s.warnings, label)
-                run.settle()
-                s.status = "done"
-            except Blocked as e:
-                run.settle()
-                s.status, s.message = "blocked", str(e)
-            except StepTimeout as e:
-                run.settle()
-                s.status, s.message = "timeout", str(e)
-            run.sample()
-            s.end_pose = run.robot.pose
-            s.sim_time = run.robot.time - t0
-            seg = run.trajectory[traj0 - 1 if traj0 else 0 :]
-            s.distance = sum(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in pairwise(seg))
-            for pt in seg[1:]:
-                turned += _wrap(pt[3] - yaw_prev)
-                yaw_prev = pt[3]
-            s.rotation_deg = math.degrees(turned)
-            if s.status != "done":
-                stop_reason = f"step {s.index} was {s.status} (safety first: the rest of the plan is not executed)"
+            _HANDLERS[s.action](run, normalised, s.warnings, label)
+            run.settle()
+            s.status = "done"
+        except Blocked as e:
+            run.settle()
+            s.status, s.message = "blocked", str(e)
+        except StepTimeout as e:
+            run.settle()
+            s.status, s.message = "timeout", str(e)
+        run.sample()
+        s.end_pose = run.robot.pose
+        s.sim_time = run.robot.time - t0
+        seg = run.trajectory[traj0 - 1 if traj0 else 0 :]
+        s.distance = sum(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in pairwise(seg))
+        for pt in seg[1:]:
+            turned += _wrap(pt[3] - yaw_prev)
+            yaw_prev = pt[3]
+        s.rotation_deg = math.degrees(turned)
+
+    steps, checked = check_plan(commands, check)
+    run_steps(steps, checked, run_one)
     return steps, start, run.robot.pose

@@ -217,7 +217,8 @@ def write_mcap(
             0.0,
             {"text": text, "commands": commands if commands is not None else [s.command for s in report.steps]},
         )
-        for t, x, y, yaw, _step in report.trajectory:
+        for t, x, y, yaw, _step, *alt in report.trajectory:  # a drone's samples carry its altitude
+            z = alt[0] if alt else 0.0
             put(
                 "/tf",
                 t - t0,
@@ -225,7 +226,7 @@ def write_mcap(
                     "timestamp": _stamp(t - t0),
                     "parent_frame_id": "map",
                     "child_frame_id": "base_link",
-                    "translation": _point(x, y),
+                    "translation": _point(x, y, z),
                     "rotation": _quat(yaw),
                 },
             )
@@ -235,7 +236,7 @@ def write_mcap(
                 {
                     "timestamp": _stamp(t - t0),
                     "frame_id": "map",
-                    "pose": {"position": _point(x, y), "orientation": _quat(yaw)},
+                    "pose": {"position": _point(x, y, z), "orientation": _quat(yaw)},
                 },
             )
         for t, v, om in report.twists:

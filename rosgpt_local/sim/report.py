@@ -33,9 +33,21 @@ class StepResult:
     sim_time: float = 0.0
     warnings: list[str] = field(default_factory=list)
     command: dict | None = None
+    start_altitude: float | None = None  # m, a robot that flies (sim/uav.py); None otherwise
+    end_altitude: float | None = None
+    joints: dict | None = None  # an arm's joint angles (deg) and extension after the step (sim/arm.py)
+    holding: bool | None = None  # an arm's gripper holds the object after the step
 
     def to_dict(self):
         d = asdict(self)
+        for k in ("joints", "holding"):
+            if d[k] is None:
+                del d[k]
+        for k in ("start_altitude", "end_altitude"):
+            if d[k] is None:
+                del d[k]  # a ground robot's report is as it was
+            else:
+                d[k] = round(d[k], 3)
         d["start_pose"] = _pose(self.start_pose) if self.start_pose else None
         d["end_pose"] = _pose(self.end_pose) if self.end_pose else None
         d["distance"] = round(self.distance, 4)
@@ -49,13 +61,14 @@ class ExecutionReport:
     steps: list[StepResult]
     start_pose: tuple
     final_pose: tuple
-    trajectory: list[tuple]  # (t, x, y, yaw, step_index) sampled at 20 Hz
+    trajectory: list[tuple]  # (t, x, y, yaw, step_index[, altitude]) sampled at 20 Hz (drone: 10 Hz)
     world: str
     sim_time: float = 0.0
     wall_time: float = 0.0
     contacts: int = 0
     min_clearance: float = math.inf  # closest approach of the robot's edge to a wall (m)
     twists: list[tuple] = field(default_factory=list)  # (t, v, w) commanded, sampled with the trajectory
+    poses: list[tuple] = field(default_factory=list)  # an arm's (step, link points, object, held) per step
 
     @property
     def ok(self) -> bool:
@@ -81,7 +94,24 @@ class ExecutionReport:
             "wall_time": round(self.wall_time, 4),
             "contacts": self.contacts,
             "min_clearance": None if math.isinf(self.min_clearance) else round(self.min_clearance, 4),
-            "trajectory": [[round(v, 4) for v in p[:4]] + [p[4]] for p in self.trajectory],
+            **(
+                {
+                    "poses": [
+                        {
+                            "step": st,
+                            "points": [[round(v, 4) for v in q] for q in pts],
+                            "object": [round(v, 4) for v in obj],
+                            "holding": held,
+                        }
+                        for st, pts, obj, held in self.poses
+                    ]
+                }
+                if self.poses
+                else {}
+            ),
+            "trajectory": [
+                [round(v, 4) for v in p[:4]] + [p[4]] + [round(v, 4) for v in p[5:]] for p in self.trajectory
+            ],
         }
 
     def summary(self) -> str:
@@ -90,6 +120,8 @@ class ExecutionReport:
             pose = (
                 f" -> ({s.end_pose[0]:.2f}, {s.end_pose[1]:.2f}, {_yaw_deg(s.end_pose[2]):.0f}°)" if s.end_pose else ""
             )
+            if s.end_pose and s.end_altitude is not None:
+                pose += f" at {s.end_altitude:.1f} m"
             moved = (
                 f", {s.distance:.2f} m, {s.rotation_deg:+.1f}°, {s.sim_time:.1f} s"
                 if s.status not in ("rejected", "skipped")
