@@ -28,6 +28,7 @@ import logging
 import re
 from contextlib import asynccontextmanager
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -39,6 +40,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from .. import __version__
+from ..ontology import load_ontology, packaged_robots
 from ..errors import Busy, Cancelled, ClientGone, InputError, ModelError, NotReady, RosgptLocalError, TimedOut
 from ..translator import MAX_TEXT_CHARS, MODES, NONBLANK_PATTERN, check_text
 from ..wire import envelope
@@ -126,6 +128,12 @@ def _execute_schema(s: dict) -> None:
     s.update(oneOf=[{"required": ["commands"]}, {"required": ["text"]}])
 
 
+@lru_cache(maxsize=8)
+def _packaged(name: str):
+    """A packaged robot's ontology, loaded once."""
+    return load_ontology(name)
+
+
 class ExecuteRequest(BaseModel):
     """Exactly one of ``commands`` and ``text``."""
 
@@ -133,6 +141,11 @@ class ExecuteRequest(BaseModel):
     commands: list | None = Field(None, description=f"ROSGPT command list to run, at most {MAX_PLAN_COMMANDS}")
     text: str | None = Field(None, description="or a text to translate first")
     mode: str | None = None
+    robot: str | None = Field(
+        None,
+        description="a packaged robot whose simulator runs the commands (GET /api/world lists them); "
+        "default and for a text: the robot this server translates for",
+    )
 
 
 def _check_text(text: Any, field: str) -> str:
@@ -440,9 +453,17 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         if (req.commands is None) == (req.text is None):
             raise HTTPError(422, "give exactly one of 'commands' (a ROSGPT command list) or 'text'")
         mode = _check_mode(req.mode, cfg.mode)  # checked even when unused: the schema says which modes exist
+        onto = _robot(req.robot)
         translation = None
         commands = req.commands
         if req.text is not None:
+            if onto is not ready().ontology:
+                raise HTTPError(
+                    422,
+                    f"this server translates for {ready().ontology.name!r}; start one with --robot "
+                    f"{onto.name} to translate for {onto.name!r} (commands run for any packaged robot)",
+                    param="robot",
+                )
             text = _check_text(req.text, "text")
             t = await on_model(request, _translate, text, mode)
             translation = t.reply(("text", "commands", "valid", "status", "latency_ms", "warnings"))
@@ -454,14 +475,23 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
             raise HTTPError(413, f"{len(commands)} commands; the limit is {MAX_PLAN_COMMANDS}")
         # The simulation is CPU work too: it runs in the model thread, so it queues fairly with
         # translations and is bounded by the same limits.
-        report = await on_model(request, _simulate, commands)
+        report = await on_model(request, _simulate, commands, onto)
         return {"translation": translation, "report": report}
 
-    def _simulate(tr, commands):
-        from ..sim.executor import execute_plan
+    def _robot(name):
+        """The ontology of robot ``name`` (None: the one this server translates for); 422 if unknown."""
+        served = ready().ontology
+        if name is None or name == served.name:
+            return served
+        if name not in packaged_robots():
+            raise HTTPError(422, f"unknown robot {name!r}; packaged: {', '.join(packaged_robots())}", param="robot")
+        return _packaged(name)
+
+    def _simulate(tr, commands, onto):
+        from ..sim.simulate import simulate
 
         try:
-            return execute_plan(commands, tr.ontology.world, ontology=tr.ontology).to_dict()
+            return simulate(commands, onto).to_dict()
         except Cancelled:
             raise
         except RosgptLocalError as e:
@@ -478,9 +508,21 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
             raise HTTPError(503, detail, {"Retry-After": "5"})
         return worker.obj
 
-    @app.get("/api/world", summary="walls, obstacles and places of the robot's world", responses=_errors(503))
-    async def api_world():
-        return ready().ontology.world.to_dict()
+    @app.get(
+        "/api/world",
+        summary="walls, obstacles and places of a robot's world, which robot and simulator it is, and the robots",
+        responses=_errors(422, 503),
+    )
+    async def api_world(robot: str | None = None):
+        served = ready().ontology
+        onto = _robot(robot)
+        return {
+            **onto.world.to_dict(),
+            "robot": onto.name,
+            "simulator": onto.simulator,
+            "translates": onto is served,  # a text can be sent for this robot
+            "robots": packaged_robots(),
+        }
 
     add_openai_routes(app, ready, on_model, _check_text)
 

@@ -86,6 +86,46 @@ def test_world_page_and_docs(server):
     assert requests.get(server.url + "/docs").status_code == 200
 
 
+UP = {"action": "fly", "params": {"speed": 3, "altitude": 20, "direction": {"type": "str", "value": "up"},
+                                  "duration": None}}
+
+
+def test_every_packaged_robot_has_its_world_and_runs_its_commands(server):
+    served = requests.get(server.url + "/api/world").json()
+    assert served["robot"] == "ground_robot" and served["translates"] and served["simulator"] == "ground_robot"
+    assert served["robots"] == ["ground_robot", "robotic_arm", "uav"]
+    uav = requests.get(server.url + "/api/world", params={"robot": "uav"}).json()
+    assert uav["name"] == "uav_field" and uav["simulator"] == "uav" and not uav["translates"]
+    assert len(uav["geo_origin"]) == 2
+    r = requests.post(server.url + "/api/execute", json={"commands": [UP], "robot": "uav"})
+    assert r.status_code == 200, r.text
+    rep = r.json()["report"]
+    assert rep["ok"] and rep["world"] == "uav_field" and rep["steps"][0]["end_altitude"] == pytest.approx(20, abs=0.05)
+    grip = {"action": "grip_object", "params": {"force": {"type": "float", "value": 5},
+                                                "duration": {"type": "float", "value": 1}}}
+    rep = requests.post(server.url + "/api/execute", json={"commands": [grip], "robot": "robotic_arm"}).json()["report"]
+    assert rep["world"] == "arm_cell" and rep["steps"][0]["holding"] is False and len(rep["poses"]) == 2
+    # The ground robot's commands are refused by the drone's checks, by name.
+    rep = requests.post(server.url + "/api/execute", json={"commands": [MOVE], "robot": "uav"}).json()["report"]
+    assert rep["steps"][0]["status"] == "rejected" and "unknown action 'move'" in rep["steps"][0]["message"]
+
+
+@pytest.mark.parametrize("kwargs, needle", [
+    ({"params": {"robot": "submarine"}}, "unknown robot 'submarine'; packaged: ground_robot, robotic_arm, uav"),
+])
+def test_an_unknown_robot_is_refused(server, kwargs, needle):
+    r = requests.get(server.url + "/api/world", **kwargs)
+    assert r.status_code == 422 and needle in r.json()["detail"]
+    r = requests.post(server.url + "/api/execute", json={"commands": [MOVE], "robot": "submarine"})
+    assert r.status_code == 422 and needle in r.json()["detail"]
+
+
+def test_a_text_for_a_robot_this_server_does_not_translate_for_is_refused(server):
+    r = requests.post(server.url + "/api/execute", json={"text": "climb to 20 meters", "robot": "uav"})
+    assert r.status_code == 422
+    assert "this server translates for 'ground_robot'; start one with --robot uav" in r.json()["detail"]
+
+
 @pytest.mark.parametrize("path,kwargs,status,needle", [
     ("/rosgpt", {"data": {}}, 422, "missing field 'text_command'"),
     ("/rosgpt", {"data": {"text_command": "   "}}, 422, "empty"),

@@ -95,3 +95,42 @@ def test_bad_input_shows_a_message_in_the_page(real_server, browser):
     browser.find_element(By.ID, "send").click()
     wait.until(lambda d: "413" in d.find_element(By.ID, "status").text)
     assert "limit is 1000" in browser.find_element(By.ID, "status").text
+
+
+def test_pick_another_robot_and_run_a_command_list_for_it(real_server, browser):
+    """The robot selector redraws that robot's world; a JSON command list runs in its simulator:
+    the drone climbs (the canvas shows its altitude), the arm moves its shoulder (its links drawn)."""
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support.ui import Select, WebDriverWait
+
+    browser.get_log("browser")  # the log so far is the earlier tests' (the 413 one's refusal)
+    browser.get(real_server.url + "/")
+    wait = WebDriverWait(browser, 120)
+    wait.until(lambda d: d.find_element(By.ID, "send").is_enabled())
+    canvas = browser.find_element(By.ID, "canvas")
+    wait.until(lambda d: canvas.get_attribute("data-robot") == "ground_robot")
+
+    def run(robot, commands):
+        Select(browser.find_element(By.ID, "robot")).select_by_value(robot)
+        wait.until(lambda d: canvas.get_attribute("data-robot") == robot)
+        browser.execute_script("document.getElementById('command').value = arguments[0]", json.dumps(commands))
+        browser.find_element(By.ID, "send").click()
+        wait.until(lambda d: "ran the command list" in d.find_element(By.ID, "status").text)
+        wait.until(lambda d: canvas.get_attribute("data-animation") == "done")
+        return [r.get_attribute("data-status") for r in browser.find_elements(By.CSS_SELECTOR, "#steps tbody tr")]
+
+    up = {"action": "fly", "params": {"speed": 3, "altitude": 30, "direction": {"type": "str", "value": "up"},
+                                      "duration": None}}
+    assert run("uav", [up]) == ["done"]
+    assert float(canvas.get_attribute("data-altitude")) == pytest.approx(30, abs=0.1)
+    assert "altitude 30.0 m" in browser.find_element(By.ID, "final-pose").text
+    shoulder = {"action": "move_joint", "params": {"joint_name": {"type": "str", "value": "shoulder"},
+                                                   "angle": {"type": "float", "value": 30},
+                                                   "direction": {"type": "str", "value": "down"},
+                                                   "speed": {"type": "float", "value": 30}}}
+    assert run("robotic_arm", [shoulder]) == ["done"]
+    assert float(canvas.get_attribute("data-arm-x")) > 0.3  # the fingertips moved forward and down
+    errors = [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+    assert errors == []
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    assert browser.save_screenshot(str(ARTIFACTS / "web_page_robotic_arm.png"))

@@ -4,7 +4,7 @@
 
 const $ = (id) => document.getElementById(id);
 const canvas = $("canvas"), ctx = canvas.getContext("2d");
-let world = null, animation = null;
+let world = null, animation = null, poses = [];
 
 function setStatus(text, isError = false) {
   $("status").textContent = text;
@@ -36,7 +36,24 @@ function transform() {
   return { s, tx: (x) => pad + (x - x0) * s, ty: (y) => canvas.height - pad - (y - y0) * s };
 }
 
-function drawWorld(trail = [], robot = null) {
+// The arm (simulator robotic_arm) is seen from the side: the floor, and its links at a pose.
+function drawArm(tx, ty, pose) {
+  ctx.strokeStyle = "#666"; ctx.lineWidth = 2;
+  ctx.beginPath(); ctx.moveTo(tx(world.bounds[0]), ty(0)); ctx.lineTo(tx(world.bounds[2]), ty(0)); ctx.stroke();
+  if (!pose) return;
+  const [sx, sy] = pose.points[0];
+  ctx.strokeStyle = "#1b5e20"; ctx.lineWidth = 6;
+  ctx.beginPath();
+  pose.points.forEach(([x, y], i) => (i ? ctx.lineTo(tx(x), ty(y)) : ctx.moveTo(tx(x), ty(y))));
+  ctx.stroke();
+  const [ox, oy] = pose.object;
+  ctx.fillStyle = pose.holding ? "#fb8c00" : "#8d6e63";
+  ctx.fillRect(tx(ox) - 6, ty(oy) - 6, 12, 12);
+  canvas.dataset.armX = pose.points[pose.points.length - 1][0].toFixed(3);
+  canvas.dataset.baseX = sx.toFixed(3) + "," + sy.toFixed(3);
+}
+
+function drawWorld(trail = [], robot = null, pose = null) {
   if (!world) return;
   const { s, tx, ty } = transform();
   ctx.clearRect(0, 0, canvas.width, canvas.height);
@@ -63,25 +80,39 @@ function drawWorld(trail = [], robot = null) {
     trail.forEach((p, i) => (i ? ctx.lineTo(tx(p[1]), ty(p[2])) : ctx.moveTo(tx(p[1]), ty(p[2]))));
     ctx.stroke();
   }
+  if (world.simulator === "robotic_arm") { drawArm(tx, ty, pose); return; }
   if (robot) {
-    const [x, y, yaw] = robot, r = 0.2 * s;
+    const [x, y, yaw] = robot, r = Math.max(6, 0.2 * s);
     ctx.fillStyle = "#43a047"; ctx.strokeStyle = "#1b5e20"; ctx.lineWidth = 2;
     ctx.beginPath(); ctx.arc(tx(x), ty(y), r, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
     ctx.beginPath(); ctx.moveTo(tx(x), ty(y));
     ctx.lineTo(tx(x) + Math.cos(yaw) * r, ty(y) - Math.sin(yaw) * r); ctx.stroke();
     canvas.dataset.robotX = x.toFixed(3); canvas.dataset.robotY = y.toFixed(3);
+    if (robot.length > 3) {  // a drone: its altitude
+      ctx.fillStyle = "#333"; ctx.textAlign = "left";
+      ctx.fillText(`altitude ${robot[3].toFixed(1)} m`, 24, 24);
+      canvas.dataset.altitude = robot[3].toFixed(2);
+    }
   }
 }
 
-async function loadWorld() {
-  const r = await fetch("api/world");
+async function loadWorld(robot = null) {
+  const r = await fetch("api/world" + (robot ? `?robot=${encodeURIComponent(robot)}` : ""));
   if (!r.ok) return;
   world = await r.json();
+  const select = $("robot");
+  if (!select.options.length) {
+    for (const name of world.robots) select.add(new Option(name, name));
+  }
+  select.value = world.robot;
+  canvas.dataset.robot = world.robot;
+  poses = [];
   const start = world.places.find((p) => p.name === world.start);
   drawWorld([], start ? [start.x, start.y, start.yaw || 0] : null);
 }
 
-// Replays the trajectory [t, x, y, yaw, step] at 4x real time (long plans: at most ~8 s).
+// Replays the trajectory [t, x, y, yaw, step(, altitude)] at 4x real time (long plans: at most
+// ~8 s); an arm shows its pose after the step before the one running.
 function animate(traj) {
   if (animation) cancelAnimationFrame(animation);
   canvas.dataset.animation = "running";
@@ -94,7 +125,9 @@ function animate(traj) {
     const t = t0 + ((now - wall0) / 1000) * speed;
     while (i < traj.length - 1 && traj[i + 1][0] <= t) i++;
     const p = traj[i];
-    drawWorld(traj.slice(0, i + 1), [p[1], p[2], p[3]]);
+    const pose = poses.filter((q) => q.step < p[4]).pop() || poses[0];
+    drawWorld(traj.slice(0, i + 1), p.length > 5 ? [p[1], p[2], p[3], p[5]] : [p[1], p[2], p[3]],
+      i === traj.length - 1 ? poses[poses.length - 1] : pose);
     if (i < traj.length - 1) animation = requestAnimationFrame(frame);
     else { animation = null; canvas.dataset.animation = "done"; }
   };
@@ -117,8 +150,10 @@ function showSteps(report) {
     body.appendChild(tr);
   }
   const fp = report && report.final_pose;
+  const last = report && report.steps.length ? report.steps[report.steps.length - 1] : null;
+  const alt = last && last.end_altitude !== undefined ? `, altitude ${last.end_altitude.toFixed(1)} m` : "";
   $("final-pose").textContent = fp ?
-    `final pose: x=${fp.x.toFixed(2)} m, y=${fp.y.toFixed(2)} m, yaw=${fp.yaw_deg.toFixed(0)}° · ` +
+    `final pose: x=${fp.x.toFixed(2)} m, y=${fp.y.toFixed(2)} m, yaw=${fp.yaw_deg.toFixed(0)}°${alt} · ` +
     `${report.sim_time.toFixed(1)} s simulated` : "";
 }
 
@@ -127,9 +162,15 @@ async function send(text) {
   setStatus("translating…");
   $("commands").textContent = "…";
   try {
+    // A JSON list is run as commands, for any robot; other text is translated first.
+    let commands = null;
+    if (text.startsWith("[")) {
+      try { commands = JSON.parse(text); } catch (e) { setStatus(`not a JSON command list: ${e.message}`, true); return; }
+    }
+    const body = commands ? { commands, robot: $("robot").value } :
+      { text, mode: $("free").checked ? "free" : "constrained", robot: $("robot").value };
     const r = await fetch("api/execute", {
-      method: "POST", headers: { "Content-Type": "application/json" },
-      body: JSON.stringify({ text, mode: $("free").checked ? "free" : "constrained" }),
+      method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body),
     });
     let data;
     try { data = await r.json(); } catch (e) { data = { detail: `HTTP ${r.status}` }; }
@@ -139,10 +180,16 @@ async function send(text) {
       return;
     }
     const t = data.translation;
-    $("commands").textContent = t.commands === null ? `no valid commands (${t.status})` :
-      JSON.stringify(t.commands, null, 2);
+    if (t) {
+      $("commands").textContent = t.commands === null ? `no valid commands (${t.status})` :
+        JSON.stringify(t.commands, null, 2);
+      setStatus(`translated in ${t.latency_ms.toFixed(0)} ms` + (t.warnings.length ? ` · ${t.warnings.join("; ")}` : ""));
+    } else {
+      $("commands").textContent = JSON.stringify(commands, null, 2);
+      setStatus("ran the command list");
+    }
     showSteps(data.report);
-    setStatus(`translated in ${t.latency_ms.toFixed(0)} ms` + (t.warnings.length ? ` · ${t.warnings.join("; ")}` : ""));
+    poses = data.report && data.report.poses ? data.report.poses : [];
     if (data.report) animate(data.report.trajectory);
   } catch (e) {
     setStatus(`request failed: ${e}`, true);
@@ -181,5 +228,6 @@ if (!Recognition) {
   });
 }
 
+$("robot").addEventListener("change", () => loadWorld($("robot").value));
 $("send").disabled = true;
 pollHealth();
