@@ -205,6 +205,10 @@ def _checked(s: dict) -> str:
     return f"{done} of {s['n']}"
 
 
+def _overruled(s: dict) -> str:
+    return s.get("verify_rejected", "– of –").split(" of ")[0]
+
+
 def _quantisation(outdir: Path) -> list[str]:
     """The int8 copy's error and the margin gate's calibration (benchmarks/quantisation.py)."""
     q, source = _source(outdir, "quantisation")
@@ -264,8 +268,8 @@ def _engines(outdir: Path) -> list[str]:
               "checking pass alone; *head*: logits over the allowed rows; *mask and loop*: the grammar walk and "
               f"Python; *outside generate*: parsing and conversion). The fp32 model checked "
               f"{_checked(e['engines']['fast'])} commands (the rest stood on the margin gate) and overruled "
-              f"the int8 copy on {e['engines']['fast'].get('verify_rejected', '–')} of them; fast-exact checked "
-              f"every command and overruled on {e['engines'].get('fast-exact', {}).get('verify_rejected', '–')}.", ""]
+              f"the int8 copy on {_overruled(e['engines']['fast'])} of them; fast-exact checked every command and "
+              f"overruled on {e['engines'].get('fast-exact', {}).get('verify_rejected', '–')}.", ""]
     L += _quantisation(outdir)
     ch = e.get("changed_vs_loop", {})
     for n, items in ch.items():

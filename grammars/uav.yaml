@@ -117,6 +117,9 @@ actions:
         description: (latitude, longitude) to land at; null lands where the drone is
 
 examples:
+  - text: "Rise to 40 meters"
+    steps:
+      - {action: fly, speed: null, altitude: "40 meters", direction: up, duration: null}
   - text: "Climb upward at 3 m/s for 8 seconds"
     steps:
       - {action: fly, speed: "3 m/s", altitude: null, direction: up, duration: "8 seconds"}

@@ -10,8 +10,11 @@ Endpoints (OpenAPI docs at /docs):
                           empty sequence} (wire.py), plus our "commands" (the list), "valid",
                           "status", "error", "latency_ms", "warnings"
     POST /api/translate   {"text", "mode"?} -> the translation record
-    POST /api/execute     {"commands"} or {"text", "mode"?} -> the simulator's report + trajectory
-    GET  /api/world       walls, obstacles and places, for drawing
+    POST /api/execute     {"commands"} or {"text", "mode"?}, "robot"? -> the simulator's report +
+                          trajectory (commands run for any packaged robot; a text for the one
+                          this server translates for)
+    GET  /api/world       ?robot= : that robot's walls, obstacles and places, for drawing, its
+                          simulator, and the packaged robots
     GET  /healthz         200 {"status": "ready", ...}; 503 while "loading" or when "failed"
     GET  /                the web page (plain files shipped in the package)
 
