@@ -35,7 +35,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from fastapi import FastAPI, Request
+from fastapi import FastAPI, Query, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import FileResponse, JSONResponse
 from fastapi.staticfiles import StaticFiles
@@ -148,6 +148,7 @@ class ExecuteRequest(BaseModel):
         None,
         description="a packaged robot whose simulator runs the commands (GET /api/world lists them); "
         "default and for a text: the robot this server translates for",
+        json_schema_extra={"enum": [*packaged_robots(), None]},  # as the server checks it (_robot)
     )
 
 
@@ -443,7 +444,7 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
     @app.post(
         "/api/execute",
         summary="run commands (or a text, translated first) on the simulated robot",
-        responses=_errors(400, 413, 422, 503, 504),
+        responses=_errors(400, 409, 413, 422, 503, 504),
     )
     async def api_execute(req: ExecuteRequest, request: Request):
         for name in ("commands", "text"):
@@ -462,7 +463,7 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         if req.text is not None:
             if onto is not ready().ontology:
                 raise HTTPError(
-                    422,
+                    409,
                     f"this server translates for {ready().ontology.name!r}; start one with --robot "
                     f"{onto.name} to translate for {onto.name!r} (commands run for any packaged robot)",
                     param="robot",
@@ -516,7 +517,11 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         summary="walls, obstacles and places of a robot's world, which robot and simulator it is, and the robots",
         responses=_errors(422, 503),
     )
-    async def api_world(robot: str | None = None):
+    async def api_world(
+        robot: str | None = Query(
+            None, description="a packaged robot (default: this server's)", json_schema_extra={"enum": packaged_robots()}
+        ),
+    ):
         served = ready().ontology
         onto = _robot(robot)
         return {

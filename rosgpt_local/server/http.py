@@ -58,6 +58,7 @@ def status_of(e: RosgptLocalError) -> int:
 # What each error status means, in the OpenAPI document of every route (ours and /v1).
 ERROR_TEXTS = {
     400: "malformed or too deeply nested JSON, or a request this server cannot honour (the message names the field)",
+    409: "the request conflicts with how this server is set up (a text for a robot it does not translate for)",
     413: "body or text over its limit",
     415: "unsupported content type",
     422: "a field is missing or unusable (the message names it)",

@@ -122,7 +122,7 @@ def test_an_unknown_robot_is_refused(server, kwargs, needle):
 
 def test_a_text_for_a_robot_this_server_does_not_translate_for_is_refused(server):
     r = requests.post(server.url + "/api/execute", json={"text": "climb to 20 meters", "robot": "uav"})
-    assert r.status_code == 422
+    assert r.status_code == 409  # a valid request this server, set up for another robot, cannot serve
     assert "this server translates for 'ground_robot'; start one with --robot uav" in r.json()["detail"]
 
 
