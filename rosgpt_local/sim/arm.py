@@ -40,9 +40,8 @@ from ..errors import Blocked, CommandRejected, StepTimeout
 from ..ontology import Ontology, load_ontology
 from ..world import World
 from .executor import PLAN_BUDGET_S, validate_command
-from .plan import check_finite
 from .report import ExecutionReport, StepResult
-from .steps import check_plan, run_steps
+from .steps import check_plan, clamp, run_steps
 
 __all__ = ["ArmSpec", "SimArm", "execute_arm_plan", "GRIP_FRICTION", "JOINTS"]
 
@@ -321,15 +320,8 @@ def _check(i: int, cmd, world: World, onto: Ontology) -> dict:
     return p
 
 
-def _clamp(v: float, top: float, name: str, unit: str, warnings: list[str], label: str) -> float:
-    if v > top:
-        warnings.append(f"{label}: {name} {v:g} {unit} is above the arm's limit {top:g} {unit}; clamped")
-        return top
-    return v
-
-
 def _do_move_joint(c: _Cell, p: dict, warnings: list[str], label: str) -> None:
-    speed = _clamp(float(p["speed"]), c.spec.max_speed, "speed", "deg/s", warnings, label)
+    speed = clamp(float(p["speed"]), c.spec.max_speed, "speed", "deg/s", warnings, label, "arm")
     if speed <= 0:
         raise Blocked("speed is 0: the joint cannot move")
     sign = 1.0 if p["direction"] in ("up", "counterclockwise") else -1.0
@@ -339,7 +331,7 @@ def _do_move_joint(c: _Cell, p: dict, warnings: list[str], label: str) -> None:
 def _do_extend(c: _Cell, p: dict, warnings: list[str], label: str) -> None:
     s, a = c.spec, c.arm
     length = float(p["extension_length"]) / 100.0  # the wire unit is centimeters
-    speed = _clamp(float(p["speed"]), s.max_extend_speed, "speed", "cm/s", warnings, label) / 100.0
+    speed = clamp(float(p["speed"]), s.max_extend_speed, "speed", "cm/s", warnings, label, "arm") / 100.0
     if speed <= 0:
         raise Blocked("speed is 0: the forearm cannot extend")
     target = a.extension + length
@@ -363,7 +355,7 @@ def _between_fingers(c: _Cell) -> bool:
 
 def _do_grip(c: _Cell, p: dict, warnings: list[str], label: str) -> None:
     s, a = c.spec, c.arm
-    force = _clamp(float(p["force"]), s.max_force, "force", "N", warnings, label)
+    force = clamp(float(p["force"]), s.max_force, "force", "N", warnings, label, "arm")
     duration = float(p["duration"])
     for _ in range(max(1, int(duration / s.dt))):
         c.tick()
@@ -434,9 +426,6 @@ def execute_arm_plan(
     spec = spec or ArmSpec()
     onto = ontology or load_ontology("robotic_arm")
     t_wall = time.perf_counter()
-    if not isinstance(commands, list):
-        commands = [commands]
-    check_finite(commands)
     c = _Cell(world, spec, budget_s)
 
     def check(i: int, cmd) -> dict:

@@ -38,10 +38,9 @@ from ..compiler import compile_ontology, tuple_regex
 from ..errors import Blocked, CommandRejected, NoPathError, StepTimeout, WorldError
 from ..ontology import WIRE_TYPE, Ontology, Param, default_ontology
 from ..world import World, load_world
-from .plan import check_finite
 from .planner import GridPlanner, _segment_distance
 from .report import ExecutionReport, StepResult
-from .steps import check_plan, run_steps
+from .steps import check_plan, clamp, run_steps
 from .robot import RobotSpec, SimRobot
 
 __all__ = [
@@ -292,13 +291,6 @@ class _Watch:
             self.window_start, self.window_pose = r.time, r.pose
 
 
-def _clamp(value, limit, name, unit, warnings, label):
-    if value > limit:
-        warnings.append(f"{label}: {name} {value:g} {unit} is above the robot's limit {limit:g} {unit}; clamped")
-        return limit
-    return value
-
-
 def _for_duration(run: Run, t: float | None, twist: Callable[[], tuple[float, float]]) -> None:
     """Command ``twist()`` (asked again every tick) for ``t`` simulated seconds, watched."""
     assert t is not None, "validate_command: one of the amount and the duration is given"
@@ -314,7 +306,7 @@ def _do_move(run: Run, p: dict, warnings: list[str], label: str) -> None:
     v = p.get("linear_speed")
     if "linear_speed" in p["_defaulted"]:
         warnings.append(f"{label}: linear_speed not given; using {v:g} m/s")
-    v = _clamp(v, s.max_linear, "linear_speed", "m/s", warnings, label)
+    v = clamp(v, s.max_linear, "linear_speed", "m/s", warnings, label)
     if v <= 0:
         raise Blocked("linear_speed is 0: the robot cannot move")
     sign = 1.0 if p["is_forward"] else -1.0
@@ -341,7 +333,7 @@ def _do_rotate(run: Run, p: dict, warnings: list[str], label: str) -> None:
     w = p.get("angular_velocity")
     if "angular_velocity" in p["_defaulted"]:
         warnings.append(f"{label}: angular_velocity not given; using {w:g} deg/s")
-    w = math.radians(_clamp(w, s.max_angular_deg, "angular_velocity", "deg/s", warnings, label))
+    w = math.radians(clamp(w, s.max_angular_deg, "angular_velocity", "deg/s", warnings, label))
     if w <= 0:
         raise Blocked("angular_velocity is 0: the robot cannot turn")
     sign = -1.0 if p["is_clockwise"] else 1.0  # REP 103: clockwise is negative yaw
@@ -441,9 +433,6 @@ def execute_on(
     ROS executor's). Returns (steps, start pose, final pose)."""
     start = run.robot.pose
     run.budget_s, run.budget_end = budget_s, run.robot.time + budget_s
-    if not isinstance(commands, list):
-        commands = [commands]
-    check_finite(commands)  # every entry point (CLI, server, ROS) passes here
 
     def check(i: int, cmd) -> dict:
         params = validate_command(i, cmd, world, ontology, strict)

@@ -15,14 +15,19 @@ from collections.abc import Callable
 from typing import Any
 
 from ..errors import CommandRejected
+from .plan import check_finite
 from .report import StepResult
 
-__all__ = ["check_plan", "run_steps"]
+__all__ = ["check_plan", "run_steps", "clamp"]
 
 
-def check_plan(commands: list, check: Callable[[int, Any], dict]) -> tuple[list[StepResult], list[dict | None]]:
+def check_plan(commands, check: Callable[[int, Any], dict]) -> tuple[list[StepResult], list[dict | None]]:
     """One StepResult per command ("pending", or "rejected" with ``check``'s message), and the
-    checked params (None where rejected). With any rejection, the pending ones are skipped."""
+    checked params (None where rejected). With any rejection, the pending ones are skipped.
+    ``commands`` may be one command; a non-finite number anywhere is a PlanError (plan.py)."""
+    if not isinstance(commands, list):
+        commands = [commands]
+    check_finite(commands)  # every entry point (CLI, server, ROS) and every robot passes here
     steps: list[StepResult] = []
     checked: list[dict | None] = []
     for i, cmd in enumerate(commands, 1):
@@ -55,3 +60,11 @@ def run_steps(steps: list[StepResult], checked: list[dict | None], run_one: Call
         run_one(s, params)
         if s.status != "done":
             stop = f"step {s.index} was {s.status} (safety first: the rest of the plan is not executed)"
+
+
+def clamp(value, limit: float, name: str, unit: str, warnings: list[str], label: str, who: str = "robot") -> float:
+    """``value`` capped at ``limit``; a capped value gets a warning naming the step and field."""
+    if value > limit:
+        warnings.append(f"{label}: {name} {value:g} {unit} is above the {who}'s limit {limit:g} {unit}; clamped")
+        return limit
+    return value

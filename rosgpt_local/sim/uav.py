@@ -40,9 +40,8 @@ from ..errors import Blocked, CommandRejected, StepTimeout
 from ..ontology import Ontology, load_ontology
 from ..world import World
 from .executor import PLAN_BUDGET_S, _wrap, validate_command
-from .plan import check_finite
 from .report import ExecutionReport, StepResult
-from .steps import check_plan, run_steps
+from .steps import check_plan, clamp, run_steps
 
 __all__ = ["UavSpec", "SimUav", "execute_uav_plan", "to_local", "CRUISE_SPEED", "TAKEOFF_ALTITUDE"]
 
@@ -176,8 +175,8 @@ class _Flight:
             u = self.uav
             if math.hypot(*u.vel) < 1e-3 and abs(u.vz) < 1e-3:
                 break
-            self.uav.step(0.0, 0.0, 0.0 if u.alt > 0 else 0.0, 0.0)
-            u.alt = max(0.0, u.alt)
+            u.step(0.0, 0.0, 0.0, 0.0)
+            u.alt = max(0.0, u.alt)  # braking a descent may not take it below the ground
         self.uav.vel, self.uav.vz = (0.0, 0.0), 0.0
 
     # -- motion primitives ----------------------------------------------------------------
@@ -259,13 +258,6 @@ _COMPASS = {"north": math.pi / 2, "south": -math.pi / 2, "east": 0.0, "west": ma
 _BODY = {"forward": 0.0, "backward": math.pi, "left": math.pi / 2, "right": -math.pi / 2}
 
 
-def _clamp(v: float, top: float, name: str, unit: str, warnings: list[str], label: str) -> float:
-    if v > top:
-        warnings.append(f"{label}: {name} {v:g} {unit} is above the drone's limit {top:g} {unit}; clamped")
-        return top
-    return v
-
-
 def _airborne(f: _Flight, warnings: list[str], label: str) -> None:
     if f.uav.alt < 0.5:
         warnings.append(f"{label}: on the ground; took off to {TAKEOFF_ALTITUDE:g} m first")
@@ -278,7 +270,8 @@ def _do_fly(f: _Flight, p: dict, warnings: list[str], label: str) -> None:
     speed = float(p["speed"])
     if d in ("up", "down"):
         top = s.max_climb if d == "up" else s.max_descent
-        rate = top if "speed" in p["_defaulted"] else _clamp(speed, top, "vertical speed", "m/s", warnings, label)
+        given = "speed" not in p["_defaulted"]
+        rate = clamp(speed, top, "vertical speed", "m/s", warnings, label, "drone") if given else top
         if alt is not None and (alt < f.uav.alt) == (d == "up") and abs(alt - f.uav.alt) > 0.02:
             warnings.append(
                 f"{label}: altitude {alt:g} m is {'below' if d == 'up' else 'above'} the drone "
@@ -292,7 +285,7 @@ def _do_fly(f: _Flight, p: dict, warnings: list[str], label: str) -> None:
             target = alt
             f.for_time(t, lambda: (0.0, 0.0), lambda: f._vz_to(target, rate) if target is not None else sign * rate)
         return
-    speed = _clamp(speed, s.max_speed, "speed", "m/s", warnings, label)
+    speed = clamp(speed, s.max_speed, "speed", "m/s", warnings, label, "drone")
     _airborne(f, warnings, label)
     if d in _COMPASS:
         heading = _COMPASS[d]
@@ -319,7 +312,7 @@ def _do_hover(f: _Flight, p: dict, warnings: list[str], label: str) -> None:
 
 def _do_rotate(f: _Flight, p: dict, warnings: list[str], label: str) -> None:
     s = f.spec
-    w = _clamp(float(p["angular_velocity"]), s.max_yaw_rate_deg, "angular_velocity", "deg/s", warnings, label)
+    w = clamp(float(p["angular_velocity"]), s.max_yaw_rate_deg, "angular_velocity", "deg/s", warnings, label, "drone")
     if w <= 0:
         raise Blocked("angular_velocity is 0: the drone cannot turn")
     sign = -1.0 if p["is_clockwise"] else 1.0
@@ -371,9 +364,6 @@ def execute_uav_plan(
     spec = spec or UavSpec()
     onto = ontology or load_ontology("uav")
     t_wall = time.perf_counter()
-    if not isinstance(commands, list):
-        commands = [commands]
-    check_finite(commands)
     f = _Flight(world, spec, budget_s)
 
     def check(i: int, cmd) -> dict:
