@@ -207,3 +207,21 @@ def test_a_fourth_robot_from_its_files_alone(tmp_path, tiny_model_dir):
     r = simulate(plan, onto)
     assert r.ok, r.summary()
     assert r.steps[1].end_pose[1] == pytest.approx(8 * 20, abs=2) and r.steps[2].end_altitude == 0
+
+
+def test_the_simulator_key_is_checked_and_none_runs_nothing(tmp_path):
+    """An unknown simulator is an OntologyError naming the field and the choices; ``none`` rejects
+    every step by name (a robot with a grammar and no simulation), and nothing moves."""
+    from rosgpt_local.sim.simulate import simulate
+
+    (tmp_path / "orchard.json").write_text(json.dumps(ORCHARD))
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(SURVEY_DRONE.replace("simulator: uav", "simulator: teleporter"))
+    with pytest.raises(OntologyError, match="simulator: expected one of ground_robot, uav, robotic_arm, none, "
+                                            "got 'teleporter'"):
+        load_ontology(bad)
+    quiet = tmp_path / "quiet.yaml"
+    quiet.write_text(SURVEY_DRONE.replace("simulator: uav", "simulator: none"))
+    r = simulate([{"action": "land", "params": {}}], load_ontology(quiet))
+    assert [s.status for s in r.steps] == ["rejected"] and "has no simulator" in r.steps[0].message
+    assert not r.ok and r.trajectory == []
