@@ -48,6 +48,36 @@ actions:
         description: joint speed in degrees per second
       - {name: unit, type: const, value: degrees}
       - {name: unit_speed, type: const, value: degrees/s}
+    phrasing:
+      say:
+        - "rotate the {joint_name} joint {direction:clockwise|counterclockwise} by {angle}[ at {speed}]"
+        - "rotate the {joint_name} joint by {angle} {direction:clockwise|counterclockwise}[ at {speed}]"
+        - "turn the {joint_name} {direction:clockwise|counterclockwise} {angle}"
+        - "turn the {joint_name} joint {angle} {direction:clockwise|counterclockwise}[ at a speed of {speed}]"
+        - "twist the {joint_name:wrist|base} {direction:clockwise|counterclockwise} by {angle}"
+        - "spin the {joint_name:base|wrist|gripper} {angle} {direction:clockwise|counterclockwise}"
+        - "rotate the {joint_name} {direction:clockwise|counterclockwise}[ at {speed}]"
+        - "raise the {joint_name:shoulder|elbow|wrist} by {angle}{direction=up}[ at {speed}]"
+        - "lift the {joint_name:shoulder|elbow|wrist} {angle}{direction=up}"
+        - "lower the {joint_name:shoulder|elbow|wrist} by {angle}{direction=down}[ at {speed}]"
+        - "drop the {joint_name:shoulder|elbow|wrist} {angle}{direction=down}"
+        - "move the {joint_name} joint {direction:up|down} by {angle}[ at {speed}]"
+        - "move the {joint_name} {direction} {angle}[ at {speed}]"
+        - "bend the {joint_name:elbow|wrist} {direction:up|down} {angle}"
+        - "tilt the {joint_name:wrist|shoulder} {direction:up|down} by {angle}"
+        - "swing the {joint_name:shoulder|base} {direction:clockwise|counterclockwise} by {angle}[ at {speed}]"
+        - "move the {joint_name} joint {angle} at {speed} {direction}"
+        - "rotate the {joint_name} joint by {angle}[ at {speed}]"
+        - "move the {joint_name} {angle}"
+      words:
+        direction:
+          clockwise: [to the right, in a clockwise direction]
+          counterclockwise: [to the left, in a counterclockwise direction, counter-clockwise, anti-clockwise]
+          up: [upwards, upward]
+          down: [downwards, downward]
+      quantity:
+        angle: {typical: [5, 180]}
+        speed: {typical: [2, 60]}
 
   - name: extend_arm
     description: extend (or retract) the arm by a length, at a speed
@@ -73,6 +103,22 @@ actions:
         description: extension speed in centimeters per second
       - {name: unit_length, type: const, value: centimeters}
       - {name: unit_speed, type: const, value: cm/s}
+    phrasing:
+      say:
+        - "extend the arm by {extension_length}[ at {speed}]"
+        - "extend the arm {extension_length}"
+        - "reach out {extension_length}"
+        - "stretch the arm out by {extension_length}[ at a speed of {speed}]"
+        - "extend {extension_length}[ at {speed}]"
+        - "push the arm out {extension_length}"
+        - "lengthen the arm by {extension_length}"
+        - "extend the arm"
+        - "extend the arm at {speed}"
+        - "reach forward by {extension_length}[ at {speed}]"
+        - "slide the forearm out {extension_length}"
+      quantity:
+        extension_length: {typical: [1, 60]}
+        speed: {typical: [0.5, 20]}
 
   - name: grip_object
     description: close the gripper on the object with a force, for a time
@@ -95,10 +141,36 @@ actions:
         description: how long to close the gripper, in seconds
       - {name: unit_force, type: const, value: newtons}
       - {name: unit_duration, type: const, value: seconds}
+    phrasing:
+      say:
+        - "grip the object with a force of {force}[ for {duration}]"
+        - "grab the object with {force}"
+        - "close the gripper with {force}[ for {duration}]"
+        - "grasp the object"
+        - "grasp the object with a force of {force}"
+        - "grip the object[ for {duration}]"
+        - "apply a grip force of {force}"
+        - "hold the object with {force} for {duration}"
+        - "pick up the object with a force of {force}"
+        - "lift the object with a force of {force}"
+        - "use a force of {force} to hold the object"
+        - "clamp the object with {force}"
+        - "grip it with {force}[ for {duration}]"
+        - "close the gripper"
+        - "squeeze the object with {force}"
+        - "take hold of the part with a force of {force}"
+        - "grab it"
+      quantity:
+        force: {typical: [1, 50]}
+        duration: {typical: [1, 30]}
 
   - name: release_grip
     description: open the gripper and let go of the object
     params: []
+    phrasing:
+      say: ["release the object", "let go", "open the gripper", "release your grip", "drop the object",
+            "let it go", "release it", "let go of the object", "open the claw", "release the grip",
+            "put the object down and let go", "open your hand"]
 
   - name: set_orientation
     description: turn the end effector to an orientation
@@ -112,6 +184,56 @@ actions:
           downward: [down, facing down]
           inverted: [upside down]
         description: the orientation to take
+    phrasing:
+      say:
+        - "set the orientation to {orientation}"
+        - "turn the gripper {orientation}"
+        - "orient the end effector {orientation}"
+        - "make the gripper {orientation}"
+        - "put the tool in the {orientation:upright|horizontal|inverted} position"
+        - "point the gripper {orientation:upright|downward}"
+        - "change the orientation to {orientation}"
+        - "rotate the end effector to {orientation:upright|horizontal|inverted}"
+        - "hold the tool {orientation}"
+      words:
+        orientation:
+          upright: [vertical, pointing up, straight up]
+          horizontal: [level, flat]
+          downward: [pointing down, straight down]
+          inverted: [upside-down]
+
+# Sentence-level phrasing for the training-data generator (README "Ontology files").
+phrasing:
+  prefix: ["please ", "arm, ", "robot, ", "could you ", "I want you to ", "now ", "okay, ", "kindly "]
+  suffix: [" please", " now", ", thanks", " carefully"]
+  joiners: [", then ", " and then ", " and ", ", ", ". Then ", ". After that, ", "; ", ", next "]
+  first: ["first ", "first, "]
+  last: [", finally ", ". Finally, ", " and finally "]
+  after: ["after you {a}, {b}", "once you {a}, {b}", "{a} before you {b}", "after {a_ing}, {b}"]
+  outside:
+    - move to position X:40, Y:20, Z:10
+    - go to the point X:10, Y:5, Z:30
+    - wave hello
+    - paint the panel
+    - weld the seam
+    - pour the water
+    - sort the parts by color
+    - dance
+    - scan the barcode
+    - wipe the table
+    - stack the boxes
+    - screw in the bolt
+    - return to the starting position
+    - take a picture of the part
+    - measure the temperature
+  nothing:
+    - what are you holding?
+    - how strong is your grip?
+    - good morning
+    - are you ready?
+    - nice work
+    - how many joints do you have?
+    - thanks, that was great
 
 examples:
   - text: "Turn the elbow up by 20 degrees at 5 degrees per second"

@@ -17,6 +17,12 @@ actions:
         type: tuple
         size: [2, 3]
         description: (latitude, longitude) or (latitude, longitude, altitude in meters)
+    phrasing:
+      say: ["fly to {coordinates}", "navigate to {coordinates}", "go to the point {coordinates}",
+            "head to the coordinates {coordinates}", "proceed to {coordinates}", "fly to the waypoint {coordinates}",
+            "navigate to the location {coordinates}", "travel to coordinates {coordinates}",
+            "move to the position {coordinates}", "reach the point {coordinates}", "make your way to {coordinates}",
+            "set course for {coordinates}", "fly over to the point at {coordinates}"]
 
   - name: fly
     description: fly in a direction at a speed, at an altitude, for a time
@@ -56,6 +62,63 @@ actions:
       - {name: unit_speed, type: const, value: m/s}
       - {name: unit_altitude, type: const, value: meters}
       - {name: unit_duration, type: const, value: seconds}
+    phrasing:
+      say:
+        - "fly {direction:north|south|east|west|forward|backward|left|right}[ at {speed}] for {duration}"
+        - "fly {direction:north|south|east|west|forward|backward|left|right} for {duration}[ at {speed}]"
+        - "head {direction:north|south|east|west} for {duration}[ at {speed}]"
+        - "fly {direction:north|south|east|west|forward|backward|left|right}[ at {speed}]"
+        - "move {direction:forward|backward|left|right} for {duration}"
+        - "travel {direction:north|south|east|west} at a speed of {speed}[ for {duration}]"
+        - "cruise {direction:north|south|east|west|forward}[ at {speed}] for {duration}"
+        - "fly {direction:north|south|east|west|forward} at an altitude of {altitude}[ at {speed}][ for {duration}]"
+        - "fly {direction:north|south|east|west|forward|backward|left|right} at {speed}[ for {duration}]"
+        - "keep an altitude of {altitude} and fly {direction:north|south|east|west|forward} for {duration}"
+        - "fly at {speed} {direction:north|south|east|west|forward|backward}[ for {duration}]"
+        - "go {direction:north|south|east|west|forward|backward|left|right} for {duration}"
+        - "drift {direction:left|right} for {duration}"
+        - "fly for {duration}[ at {speed}]"
+        - "fly at {speed} for {duration}"
+        - "keep flying for {duration}"
+        - "ascend to {altitude}{direction=up}[ at {speed}]"
+        - "climb to {altitude}{direction=up}"
+        - "rise to an altitude of {altitude}{direction=up}"
+        - "go up to {altitude}{direction=up}[ at {speed}]"
+        - "ascend to an altitude of {altitude}{direction=up}[ at a rate of {speed}]"
+        - "climb to a height of {altitude}{direction=up}"
+        - "increase your altitude to {altitude}{direction=up}"
+        - "gain altitude until you reach {altitude}{direction=up}"
+        - "take off and climb to {altitude}{direction=up}"
+        - "perform a vertical climb to {altitude}{direction=up}[ at {speed}]"
+        - "descend to {altitude}{direction=down}[ at {speed}]"
+        - "descend to an altitude of {altitude}{direction=down}"
+        - "lower your altitude to {altitude}{direction=down}"
+        - "drop to {altitude}{direction=down}"
+        - "come down to {altitude}{direction=down}[ at {speed}]"
+        - "reduce your altitude to {altitude}{direction=down}"
+        - "climb[ at {speed}] for {duration}{direction=up}"
+        - "ascend for {duration}{direction=up}[ at {speed}]"
+        - "go up for {duration}{direction=up}"
+        - "descend[ at {speed}] for {duration}{direction=down}"
+        - "go down for {duration}{direction=down}"
+        - "fly {direction:up|down} for {duration}[ at {speed}]"
+        - "fly {direction:up|down} to {altitude}"
+      words:
+        direction:
+          forward: [straight ahead, forwards]
+          backward: [backwards, in reverse]
+          left: [to the left, sideways to the left]
+          right: [to the right, sideways to the right]
+          north: [northward, due north, to the north]
+          south: [southward, due south, to the south]
+          east: [eastward, due east, to the east]
+          west: [westward, due west, to the west]
+          up: [upward, straight up]
+          down: [downward, straight down]
+      quantity:
+        speed: {typical: [1, 25]}
+        altitude: {typical: [5, 500]}
+        duration: {typical: [2, 900]}
 
   - name: hover
     description: stay in place for a time, at an altitude
@@ -78,6 +141,27 @@ actions:
         description: altitude in meters to hover at
       - {name: unit_duration, type: const, value: seconds}
       - {name: unit_altitude, type: const, value: meters}
+    phrasing:
+      say:
+        - "hover for {duration}"
+        - "hover in place for {duration}"
+        - "hold your position for {duration}"
+        - "stay in the air for {duration}"
+        - "hover[ at {altitude}] for {duration}"
+        - "hover at {altitude}"
+        - "hover at an altitude of {altitude}[ for {duration}]"
+        - "maintain your position for {duration}"
+        - "stay where you are for {duration}"
+        - "remain stationary for {duration}"
+        - "hover"
+        - "hold position"
+        - "hover in place"
+        - "keep hovering at {altitude} for {duration}"
+        - "stay suspended in one spot for {duration}"
+        - "wait in the air for {duration}"
+      quantity:
+        duration: {typical: [2, 1800]}
+        altitude: {typical: [5, 400]}
 
   - name: rotate
     description: turn in place (yaw) clockwise or counterclockwise
@@ -106,6 +190,27 @@ actions:
           "false": [counterclockwise, anticlockwise, left]
         description: true turns clockwise (right), false counterclockwise (left)
       - {name: unit, type: const, value: degrees}
+    phrasing:
+      say:
+        - "rotate {is_clockwise} by {angle}[ at {angular_velocity}]"
+        - "rotate {is_clockwise} by {angle} at an angular speed of {angular_velocity}"
+        - "turn {is_clockwise} {angle}"
+        - "yaw {is_clockwise} by {angle}[ at {angular_velocity}]"
+        - "rotate {angle} {is_clockwise}[ at {angular_velocity}]"
+        - "turn {is_clockwise}"
+        - "spin {is_clockwise} {angle}"
+        - "turn {is_clockwise} by {angle} with an angular velocity of {angular_velocity}"
+        - "make a {angle} turn {is_clockwise}"
+        - "rotate by {angle}"
+        - "yaw {is_clockwise}"
+        - "turn to the {is_clockwise:true|false}"
+      words:
+        is_clockwise:
+          "true": [to the right, in a clockwise direction]
+          "false": [to the left, in a counterclockwise direction, counter-clockwise]
+      quantity:
+        angle: {typical: [10, 360]}
+        angular_velocity: {typical: [5, 90]}
 
   - name: land
     description: land, at coordinates (latitude, longitude) when given
@@ -115,6 +220,48 @@ actions:
         size: [2]
         optional: true
         description: (latitude, longitude) to land at; null lands where the drone is
+    phrasing:
+      say: ["land", "land now", "touch down", "set down", "land at the landing zone", "land at {location}",
+            "touch down at {location}", "land at the point {location}", "come down and land", "land safely",
+            "land at the designated landing zone", "make a landing", "land at coordinates {location}",
+            "return to the ground", "perform a landing"]
+
+# Sentence-level phrasing for the training-data generator (README "Ontology files").
+phrasing:
+  prefix: ["please ", "drone, ", "hey drone, ", "could you ", "I want you to ", "now ", "okay, ", "kindly "]
+  suffix: [" please", " now", ", thanks", " right away"]
+  joiners: [", then ", " and then ", " and ", ", ", ". Then ", ". After that, ", "; ", ", next "]
+  first: ["first ", "first, "]
+  last: [", finally ", ". Finally, ", " and finally "]
+  after: ["after you {a}, {b}", "once you {a}, {b}", "{a} before you {b}", "after {a_ing}, {b}"]
+  outside:
+    - take aerial photographs
+    - capture a video of the area
+    - drop the payload
+    - fly in a circle
+    - perform a barrel roll
+    - do a loop
+    - scan the area for people
+    - follow the red car
+    - fly in a zigzag pattern
+    - inspect the bridge
+    - spray the field
+    - count the cows
+    - turn on your camera
+    - flash your lights
+    - deliver the package
+    - start recording
+    - search for survivors
+    - map the area
+  nothing:
+    - how high can you fly?
+    - what is your battery level?
+    - good morning
+    - is it windy today?
+    - nice flight
+    - where are you?
+    - can you hear me?
+    - thanks, that was great
 
 examples:
   - text: "Rise to 40 meters"

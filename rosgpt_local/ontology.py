@@ -22,6 +22,7 @@ and enum) writes the bare value, as the ground robot's structure does.
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -89,6 +90,10 @@ _TOP_KEYS = {
 SIMULATORS = ("ground_robot", "uav", "robotic_arm", "none")  # sim/simulate.py runs each
 # ``phrasing``: how people say things, read by the training-data generator (training/data.py).
 # Lists of strings unless noted; "{q}" stands for a quantity, "{param}" for a place.
+# A ``say`` template's slots (SLOT): "{param}" says a value of any type, "{param:a|b}" one of those
+# values, "{param=a}" says nothing and sets ``a`` (the words imply it: "ascend" is up); "[...]" is
+# said or left out (then its slots stay null).
+SLOT = re.compile(r"\{(\w+)(?::([\w|-]+)|=([\w-]+))?\}")
 _ACTION_PHRASING = {
     "verbs",
     "words",
@@ -369,6 +374,41 @@ def _bool_lists(src, where, v, ps, want: set, owner: str = "this action") -> dic
     return out
 
 
+def _value_lists(src, where, v, ps) -> dict:
+    """``words``: per bool parameter {"true": [...], "false": [...]}, per enum {value: [...]}."""
+    if not isinstance(v, dict):
+        _fail(src, where, "expected a mapping from bool or enum parameter names to their words")
+    by_name = {p.name: p for p in ps}
+    bools = {k: w for k, w in v.items() if k in by_name and by_name[k].type == "bool"}
+    out = _bool_lists(src, where, bools, ps, {"true", "false"}) if bools else {}
+    for name, vals in v.items():
+        if name in bools:
+            continue
+        p = by_name.get(name)
+        if p is None or p.type != "enum":
+            _fail(src, f"{where}.{name}", "not a bool or enum parameter of this action")
+        if not isinstance(vals, dict) or not set(map(str, vals)) <= set(p.values):
+            _fail(src, f"{where}.{name}", f"expected a mapping from values {list(p.values)} to words")
+        out[name] = {str(k): _strings(src, f"{where}.{name}.{k}", ws) for k, ws in vals.items()}
+    return out
+
+
+def _check_slots(src, where, tpl: str, by_name: dict) -> None:
+    """Every slot of a ``say`` template names a parameter; its values are the parameter's."""
+    if tpl.count("[") != tpl.count("]") or re.search(r"\[[^\]]*\[", tpl):
+        _fail(src, where, f"unbalanced or nested [...] in {tpl!r}")
+    for m in re.finditer(r"\{[^}]*\}", tpl):
+        slot = SLOT.fullmatch(m.group(0))
+        p = by_name.get(slot.group(1)) if slot else None
+        if p is None or p.type == "const":
+            known = sorted(n for n, q in by_name.items() if q.type != "const")
+            _fail(src, where, f"slot {m.group(0)} names no parameter; known: {known}")
+        values = (slot.group(2) or slot.group(3) or "").split("|")
+        allowed = p.values if p.type == "enum" else ("true", "false") if p.type == "bool" else ()
+        if values != [""] and not set(values) <= set(allowed):
+            _fail(src, where, f"slot {m.group(0)}: {p.name} takes {list(allowed) or 'no listed values'}")
+
+
 def _parse_action_phrasing(src: str, where: str, d: Any, ps: tuple[Param, ...]) -> dict:
     if not isinstance(d, dict):
         _fail(src, where, f"expected a mapping, got {d!r}")
@@ -381,18 +421,22 @@ def _parse_action_phrasing(src: str, where: str, d: Any, ps: tuple[Param, ...]) 
         if k in d:
             out[k] = _strings(src, f"{where}.{k}", d[k], {"place": "{name}", "nouns": "{q}"}.get(k))
     places = [p.name for p in ps if p.type == "place"]
-    if "say" in d:
-        out["say"] = _strings(src, f"{where}.say", d["say"], "{" + places[0] + "}" if places else None)
-    for k in ("words", "value_verbs"):
-        if k in d:
-            out[k] = _bool_lists(src, f"{where}.{k}", d[k], ps, {"true", "false"})
+    only_place = places and all(p.type in ("place", "const") for p in ps)
+    if "say" in d:  # a place action's templates all name its place (the original form)
+        out["say"] = _strings(src, f"{where}.say", d["say"], "{" + places[0] + "}" if only_place else None)
+        for i, tpl in enumerate(out["say"]):
+            _check_slots(src, f"{where}.say[{i}]", tpl, by_name)
+    if "value_verbs" in d:
+        out["value_verbs"] = _bool_lists(src, f"{where}.value_verbs", d["value_verbs"], ps, {"true", "false"})
+    if "words" in d:  # bool words keyed "true"/"false", enum words keyed by value
+        out["words"] = _value_lists(src, f"{where}.words", d["words"], ps)
     quantity = {}
     for name, q in (d.get("quantity") or {}).items():
         w = f"{where}.quantity.{name}"
         if name not in by_name or by_name[name].type != "quantity":
             _fail(src, w, "not a quantity parameter of this action")
-        if not isinstance(q, dict) or set(q) - {"typical", "say", "with"} or "say" not in q:
-            _fail(src, w, "expected {typical: [lo, hi], say: [...], with: {param: [...]}}")
+        if not isinstance(q, dict) or set(q) - {"typical", "say", "with"} or "typical" not in q:
+            _fail(src, w, "expected {typical: [lo, hi], say: [...], with: {param: [...]}} (say optional)")
         typ = q.get("typical")
         if not (
             isinstance(typ, list)
@@ -408,7 +452,7 @@ def _parse_action_phrasing(src: str, where: str, d: Any, ps: tuple[Param, ...]) 
             with_[other] = _strings(src, f"{w}.with.{other}", says, "{q}")
         quantity[name] = {
             "typical": tuple(map(float, typ)),
-            "say": _strings(src, f"{w}.say", q["say"], "{q}"),
+            "say": _strings(src, f"{w}.say", q.get("say", ["{q}"]), "{q}"),
             "with": with_,
         }
     if quantity:
@@ -426,6 +470,8 @@ def _parse_action_phrasing(src: str, where: str, d: Any, ps: tuple[Param, ...]) 
             if name not in by_name:
                 _fail(src, f"{w}.set.{name}", "not a parameter of this action")
         parsed = {"say": _strings(src, f"{w}.say", idiom["say"]), "set": dict(idiom["set"])}
+        for k, tpl in enumerate(parsed["say"]):  # "{n}" is the idiom's count; other slots as in say
+            _check_slots(src, f"{w}.say[{k}]", tpl.replace("{n}", ""), by_name)
         then = idiom.get("then")
         if then is not None:  # words the *next* step may use ("turn around and go the other way")
             if not isinstance(then, dict) or not all(isinstance(v, dict) for v in then.values()):

@@ -138,6 +138,9 @@ DIMENSIONS: dict[str, dict] = {
             "kilogram-force": 9.80665,
             "kilograms of force": 9.80665,
             "kgf": 9.80665,
+            "kilograms": 9.80665,  # "a force of 15 kilograms": ROSGPT's arm commands mean kilograms-force
+            "kilogram": 9.80665,
+            "kg": 9.80665,
             "pounds-force": 4.4482216152605,
             "pound-force": 4.4482216152605,
             "pounds of force": 4.4482216152605,

@@ -36,7 +36,7 @@ from dataclasses import dataclass
 from ..compiler import compile_ontology
 from ..convert import to_wire
 from ..errors import OntologyError
-from ..ontology import Action, Ontology, Param
+from ..ontology import SLOT, Action, Ontology, Param
 from ..units import DIMENSIONS
 
 __all__ = ["Sample", "Generator", "generate", "normalise", "number_words", "format_number"]
@@ -148,12 +148,16 @@ class Generator:
                 "at least one (README 'Ontology files')"
             )
         for a in self.actions:
-            unsupported = [p.name for p in a.params if p.type in ("enum", "tuple")]
-            if unsupported:  # the sentence composer knows quantities, booleans and places only (so far)
-                raise OntologyError(
-                    f"{onto.source}: action {a.name}: the training-data generator cannot say enum or tuple "
-                    f"parameters yet ({', '.join(unsupported)}); leave its phrasing out to train without it"
-                )
+            for tpl in a.phrasing.get("say", []) + [t for i in a.phrasing.get("idioms", []) for t in i["say"]]:
+                for m in SLOT.finditer(tpl):  # a said quantity needs its typical range
+                    if m.group(1) == "n":  # an idiom's count
+                        continue
+                    q = a.param(m.group(1))
+                    if q.type == "quantity" and not m.group(3) and q.name not in a.phrasing.get("quantity", {}):
+                        raise OntologyError(
+                            f"{onto.source}: action {a.name}: slot {m.group(0)} needs "
+                            f"phrasing.quantity.{q.name}.typical"
+                        )
             if "verbs" not in a.phrasing and "say" not in a.phrasing and "idioms" not in a.phrasing:
                 raise OntologyError(f"{onto.source}: action {a.name}: phrasing needs verbs, say or idioms")
             missing = [n for n in a.one_of if n not in a.phrasing.get("quantity", {})] if "verbs" in a.phrasing else []
@@ -170,14 +174,16 @@ class Generator:
         for form, f in units.items():
             groups.setdefault(f, []).append(form)
         factors = list(groups)
-        lo, hi = typical
+        own = p.unit_factor  # base units per wire unit: the typical range is in the wire unit
+        first = own if p.unit else factors[0]
+        lo, hi = typical[0] * own, typical[1] * own
         for _ in range(50):
-            f = factors[0] if modifier or rnd.random() < 0.45 else rnd.choice(factors)
+            f = first if modifier or rnd.random() < 0.45 else rnd.choice(factors)
             v = _nice(lo / f, hi / f, rnd)
-            wire, digits = v * f, format_number(v)
+            wire, digits = v * f / own, format_number(v)
             ok_range = (p.minimum is None or wire >= p.minimum) and (p.maximum is None or wire <= p.maximum)
             # other units are said in round numbers or halves/quarters ("3 feet", "half a turn")
-            said_ok = f == factors[0] or v in (0.25, 0.5, 0.75) or (v >= 1 and v * 2 == int(v * 2))
+            said_ok = f == first or v in (0.25, 0.5, 0.75) or (v >= 1 and v * 2 == int(v * 2))
             if v > 0 and ok_range and said_ok and re.fullmatch(r"[0-9]{1,4}([.][0-9]{1,5})?", digits):
                 break
         words = number_words(v, rnd) if rnd.random() < 0.3 and v < 1000 else None
@@ -237,7 +243,7 @@ class Generator:
         for name, v in idiom["set"].items():
             step[a.param(name).key] = str(v).replace("{n}", str(n))
         self._said_then = idiom.get("then", {})
-        return text.replace("{n}", said)
+        return self._fill(a, text.replace("{n}", said), step)
 
     def _noun_clause(self, a: Action, step: dict) -> tuple[str, dict]:
         """ "make a 90-degree turn to the left": the quantity as a modifier, unit singular."""
@@ -255,15 +261,64 @@ class Generator:
         return self._maybe_speed(a, step, parts, exclude=set(a.one_of)), step
 
     def _template_clause(self, a: Action, step: dict) -> tuple[str, dict]:
-        text = self.rnd.choice(a.phrasing["say"])
-        for p in a.params:
+        return self._fill(a, self.rnd.choice(a.phrasing["say"]), step), step
+
+    def _fill(self, a: Action, text: str, step: dict) -> str:
+        """A ``say`` template with its slots said and their values in ``step`` (ontology.SLOT):
+        "[...]" kept or dropped, "{p}" any value, "{p:a|b}" one of those, "{p=a}" a silent value."""
+        rnd = self.rnd
+        text = re.sub(r"\[([^\]]*)\]", lambda m: m.group(1) if rnd.random() < 0.5 else "", text)
+
+        def say(m: re.Match) -> str:
+            p = a.param(m.group(1))
+            if m.group(3):  # {p=value}: implied by the words
+                step[p.key] = m.group(3) if p.type == "enum" else self._canonical(p, m.group(3) == "true")
+                return ""
+            allowed = m.group(2).split("|") if m.group(2) else None
             if p.type == "place":
-                word = self.rnd.choice(self.world.all_place_words())
+                word = rnd.choice(self.world.all_place_words())
                 bare = word in a.phrasing.get("no_article", [])
-                form = "{name}" if bare else self.rnd.choice(a.phrasing.get("place", ["the {name}"]))
-                text = text.replace("{" + p.name + "}", form.replace("{name}", word))
+                form = "{name}" if bare else rnd.choice(a.phrasing.get("place", ["the {name}"]))
                 step[p.key] = self.world.resolve(word).name
-        return text, step
+                return form.replace("{name}", word)
+            if p.type == "quantity":
+                said, step[p.key] = self.quantity(p, a.phrasing["quantity"][p.name]["typical"])
+                return said
+            if p.type == "bool":
+                value = rnd.choice([v == "true" for v in allowed] if allowed else [True, False])
+                step[p.key] = self._canonical(p, value)
+                return self._say_bool(a, p, value)
+            if p.type == "enum":
+                value = rnd.choice(allowed or list(p.values))
+                step[p.key] = value
+                extra = a.phrasing.get("words", {}).get(p.name, {}).get(value, [])
+                return rnd.choice([value, value, *p.words.get(value, ()), *extra])
+            said, step[p.key] = self._coordinates(p)
+            return said
+
+        text = SLOT.sub(say, text)
+        return " ".join(text.split()).replace(" ,", ",")
+
+    def _coordinates(self, p: Param) -> tuple[str, str]:
+        """A tuple as a text says it and as the model writes it: "(40.7128, -74.006, 120)"."""
+        rnd = self.rnd
+        n = rnd.choice(p.size)
+        lat = round(rnd.uniform(-60, 60), rnd.choice([2, 3, 4, 4, 5]))
+        lon = round(rnd.uniform(-150, 150), rnd.choice([2, 3, 4, 4, 5]))
+        nums = [lat, lon] + ([float(rnd.choice([10, 20, 30, 50, 60, 80, 100, 120, 150, 200, 300]))] if n == 3 else [])
+        digits = [format_number(x) for x in nums]
+        target = f"({', '.join(digits)})"
+        r = rnd.random()
+        if r < 0.55:
+            said = target if rnd.random() < 0.8 else target.replace(", ", ",")
+        elif r < 0.8:
+            said = f"latitude {digits[0]}, longitude {digits[1]}"
+            if n == 3:
+                said += rnd.choice([f", altitude {digits[2]}", f" at an altitude of {digits[2]} meters",
+                                    f", altitude {digits[2]} meters"])
+        else:
+            said = ", ".join(digits[:2]) + (f" at {digits[2]} meters" if n == 3 else "")
+        return said, target
 
     def _verb_clause(self, a: Action, step: dict) -> tuple[str, dict]:
         ph, rnd = a.phrasing, self.rnd
@@ -340,7 +395,8 @@ class Generator:
         for verb in sorted(a.phrasing.get("verbs", []), key=len, reverse=True):
             if text.startswith(verb + " "):
                 return text[len(verb) + 1 :]
-        for tpl in a.phrasing.get("say", []):
+        places = any(p.type == "place" for p in a.params)
+        for tpl in a.phrasing.get("say", []) if places else []:  # "... then the office"
             head = tpl.split("{", 1)[0]
             if head and text.startswith(head) and len(text) > len(head):
                 return self.rnd.choice(["", "to "]) + text[len(head) :]

@@ -178,6 +178,10 @@ def test_new_robot_brings_its_own_phrasing(tmp_path):
     ({"quantity": {"distance": {"typical": [1, 5], "say": ["far"]}}}, "must contain {q}"),
     ({"quantity": {"is_forward": {"typical": [1, 5], "say": ["{q}"]}}}, "not a quantity parameter"),
     ({"idioms": [{"say": ["zoom"], "set": {"warp": 9}}]}, "not a parameter"),
+    ({"say": ["go {speed}"]}, "slot {speed} names no parameter"),
+    ({"say": ["go {is_forward:maybe}"]}, "takes \\['true', 'false'\\]"),
+    ({"say": ["go [far"]}, "unbalanced or nested"),
+    ({"words": {"distance": {"true": ["far"]}}}, "not a bool or enum parameter"),
 ])
 def test_bad_phrasing_is_refused_with_its_place(tmp_path, phrasing, match):
     import yaml
@@ -209,3 +213,65 @@ def test_heldout_needs_the_evaluation_folder(monkeypatch, tmp_path):
     with pytest.raises(InputError, match="set ROSGPT_EVAL_DIR"):
         heldout_texts()
     assert heldout_texts(require_eval=False)   # the dev set's own rows are still there
+
+
+# -- robots with enum and tuple parameters (ROSGPT's UAV and arm) -------------------------------
+@pytest.fixture(scope="module", params=["uav", "robotic_arm"])
+def robot(request, heldout):
+    o = load_ontology(request.param)
+    return o, generate(o, 1500, 0, heldout)
+
+
+def test_every_action_and_enum_value_of_the_other_robots_is_taught(robot):
+    onto, samples = robot
+    steps = [st for s in samples for st in s.steps]
+    assert {st["action"] for st in steps} == set(onto.action_names)
+    for a in onto.actions:
+        for p in a.params:
+            if p.type == "enum":  # every value, as its canonical word
+                seen = {st[p.key] for st in steps if st["action"] == a.name}
+                assert set(p.values) <= seen, (a.name, p.name, set(p.values) - seen)
+            if p.type != "const":  # said; left null (its default) only where it may be
+                vals = [st[p.key] for st in steps if st["action"] == a.name]
+                may_skip = p.optional or p.default is not None
+                assert any(v is not None for v in vals), (a.name, p.name)
+                assert any(v is None for v in vals) == may_skip, (a.name, p.name)
+    assert sum(not s.steps for s in samples) > 50   # outside-only and nothing texts: []
+
+
+def test_silent_slots_set_what_the_words_imply():
+    o = load_ontology("uav")
+    ups = [s.steps[0] for s in generate(o, 1500, 1) if len(s.steps) == 1 and s.steps[0]["action"] == "fly"
+           and re.search(r"\b(ascend|climb)\b", s.text.lower())]
+    assert len(ups) > 10 and all(st["direction"] == "up" for st in ups)
+
+
+def test_coordinates_are_copied_as_the_text_gives_them():
+    o = load_ontology("uav")
+    samples = generate(o, 800, 2)
+    seen = {2: 0, 3: 0}
+    for s in samples:
+        for st in s.steps:
+            value = st.get("coordinates") or st.get("location")
+            if value:
+                nums = value.strip("()").split(", ")
+                seen[len(nums)] += 1
+                for n in nums:  # the number the text says, in the tuple the model writes
+                    assert re.search(rf"(?<![\d.]){re.escape(n)}(?![\d])", s.text), (s.text, value)
+    assert seen[2] > 20 and seen[3] > 20
+    for st in (st for s in samples for st in s.steps):  # and ROSGPT's wire form comes out
+        if st["action"] == "navigate_to_point":
+            wire = to_wire(o, [st])[0][0]["params"]["coordinates"]
+            assert wire["type"] == "tuple" and wire["value"].startswith("(")
+
+
+def test_wire_unit_is_the_typical_range_and_the_unit_said_most():
+    """The arm extends in centimeters: its typical range and its most common unit are cm."""
+    o = load_ontology("robotic_arm")
+    lengths = [st["length"] for s in generate(o, 800, 3) for st in s.steps
+               if st["action"] == "extend_arm" and st["length"]]
+    cm = [v for v in lengths if v.split()[1].startswith("centimeter") or v.endswith(" cm")]
+    assert len(cm) > 0.4 * len(lengths)
+    wire = [to_wire(o, [{"action": "extend_arm", "length": v, "speed": None}])[0][0]
+            ["params"]["extension_length"]["value"] for v in lengths]
+    assert max(wire) <= 100 and min(wire) > 0
