@@ -341,18 +341,20 @@ def load_dev(path: Path = DEV_PATH, eval_lines: list[str] | None = None) -> list
     and checked against their hash; without that file they are left out (``text`` None is never
     returned) and the caller is told how many through the ``missing`` attribute of the list."""
     out, missing = [], 0
-    if eval_lines is None:
-        f = eval_dir() / EVAL_FILE
-        eval_lines = f.read_text(encoding="utf-8").splitlines() if f.exists() else None
+    files: dict[str, list[str] | None] = {EVAL_FILE: eval_lines} if eval_lines is not None else {}
     for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
         r = json.loads(line)
         if "line" in r:
-            if eval_lines is None:
+            name = r.get("file", EVAL_FILE)  # the other robots' rows name their evaluation file
+            if name not in files:
+                f = eval_dir() / name
+                files[name] = f.read_text(encoding="utf-8").splitlines() if f.exists() else None
+            if files[name] is None:
                 missing += 1
                 continue
-            text = EvalText(r["line"], r.get("after")).text(eval_lines)
+            text = EvalText(r["line"], r.get("after")).text(files[name])
             if _sha(text) != r["text_sha256"]:
-                raise ValueError(f"{path}:{n}: line {r['line']} of {EVAL_FILE} does not match its hash; "
+                raise ValueError(f"{path}:{n}: line {r['line']} of {name} does not match its hash; "
                                  "is ROSGPT_EVAL_DIR the unchanged ROSGPT evaluation folder?")
             r["text"] = text
         out.append(r)
@@ -365,16 +367,17 @@ class _Rows(list):
     missing = 0
 
 
-def check(all_rows: list[dict]) -> list[str]:
-    """Problems with the dev set: invalid gold lists; rows of which the text, or one clause as the
-    translator splits it, is a few-shot example (compared by ``leak_key``: case, punctuation and
-    number words folded, so "Roll forward two point five meters" is the example "Roll forward 2.5 meters")."""
+def check(all_rows: list[dict], robot: str | None = None) -> list[str]:
+    """Problems with the dev set of ``robot`` (default: the ground robot): invalid gold lists; rows
+    of which the text, or one clause as the translator splits it, is a few-shot example (compared by
+    ``leak_key``: case, punctuation and number words folded, so "Roll forward two point five
+    meters" is the example "Roll forward 2.5 meters")."""
     sys.path.insert(0, str(ROOT))
     from rosgpt_local import load_ontology
     from rosgpt_local.compiler import compile_ontology
     from rosgpt_local.training.heldout import clause_keys
 
-    onto = load_ontology(None)
+    onto = load_ontology(robot)
     compiled = compile_ontology(onto)
     examples = {k: e.text for e in onto.examples for k in clause_keys(e.text)}
     problems = []

@@ -1,7 +1,7 @@
 """Scoring: how a predicted command list compares with the gold one, and what the summary rows hold.
 
 Tolerances (REPORT.md repeats them): numbers match within 1 % or 0.01 absolute, whichever is
-larger; place names match case-insensitively after alias resolution ("Living Room", "home");
+larger; coordinate tuples "(lat, lon, alt)" match when their numbers are equal ("30" = "30.0"); place names match case-insensitively after alias resolution ("Living Room", "home");
 ``unit`` is not compared (it is a constant of the action, and a missing unit does not change what
 the robot does); a parameter the gold list does not have must be absent or null in the prediction.
 """
@@ -17,6 +17,9 @@ import statistics
 __all__ = ["same_value", "exact_match", "field_scores", "summarise", "parse_gpt_line", "percentile"]
 
 
+_TUPLE = re.compile(r"\(\s*(-?[0-9.]+(?:\s*,\s*-?[0-9.]+)*)\s*\)")
+
+
 def same_value(pred, gold) -> bool:
     if isinstance(gold, bool) or isinstance(pred, bool):
         return pred is gold
@@ -26,6 +29,10 @@ def same_value(pred, gold) -> bool:
         return (gold.keys() == pred.keys()
                 and all(same_value(pred[k], gold[k]) for k in gold))
     if isinstance(gold, str) and isinstance(pred, str):
+        g, p = _TUPLE.fullmatch(gold.strip()), _TUPLE.fullmatch(pred.strip())
+        if g and p:  # coordinates "(40.7, -74.0, 30)": copied, so the same numbers ("30" = "30.0")
+            gn, pn = (list(map(float, m.group(1).split(","))) for m in (g, p))
+            return gn == pn
         return pred.strip().lower() == gold.strip().lower()
     return pred == gold
 

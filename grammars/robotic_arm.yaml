@@ -128,7 +128,7 @@ actions:
         dimension: force
         wire: typed
         minimum: 0
-        maximum: 100
+        maximum: 300        # ROSGPT's commands grip with up to 25 kgf (245 N)
         default: 5
         description: grip force in newtons
       - name: duration

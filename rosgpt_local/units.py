@@ -145,6 +145,9 @@ DIMENSIONS: dict[str, dict] = {
             "pound-force": 4.4482216152605,
             "pounds of force": 4.4482216152605,
             "lbf": 4.4482216152605,
+            "pounds": 4.4482216152605,  # "10 pounds of pressure": pounds-force, as with kilograms
+            "pound": 4.4482216152605,
+            "lbs": 4.4482216152605,
         },
     },
 }

@@ -20,7 +20,7 @@ __all__ = ["clause_keys", "eval_dir", "eval_row_text", "heldout_texts", "leak_ke
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 EVAL_COMMAND_FILES = ("ground_robot_commands.txt", "uav_commands.txt", "robotic_arm_commands.txt")
-DEV_EVAL_FILE = EVAL_COMMAND_FILES[0]  # the file the dev set's rows point into (benchmarks/devset.py)
+DEV_EVAL_FILE = EVAL_COMMAND_FILES[0]  # the ground dev set's file; other rows name theirs ("file")
 
 
 def leak_key(text: str) -> str:
@@ -81,15 +81,15 @@ def heldout_texts(root: Path = REPO_ROOT, require_eval: bool = True) -> list[str
             f"no ROSGPT evaluation commands in {d}: training must know them to keep them out "
             "of its data; set ROSGPT_EVAL_DIR to the evaluation folder"
         )
-    ground_lines = lines.get(DEV_EVAL_FILE)
     for f in sorted((root / "benchmarks" / "data").glob("*.jsonl")):
         for line in f.read_text(encoding="utf-8").splitlines():
             if line.strip():
                 row = json.loads(line)
+                file_lines = lines.get(row.get("file", DEV_EVAL_FILE))  # each robot's own file
                 if row.get("text"):
                     texts.append(row["text"])
-                elif "line" in row and ground_lines is not None:
-                    texts.append(eval_row_text(ground_lines, row["line"], row.get("after")))
+                elif "line" in row and file_lines is not None:
+                    texts.append(eval_row_text(file_lines, row["line"], row.get("after")))
     for file_lines in lines.values():
         texts += [ln.strip() for ln in file_lines if ln.strip()]
     return texts
