@@ -26,7 +26,7 @@ import re
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 import yaml
 
@@ -207,7 +207,7 @@ class Ontology:
         raise KeyError(name)
 
 
-def _fail(src: str, where: str, msg: str):
+def _fail(src: str, where: str, msg: str) -> NoReturn:
     raise OntologyError(f"{src}: {where}: {msg}")
 
 
@@ -400,7 +400,7 @@ def _check_slots(src, where, tpl: str, by_name: dict) -> None:
     for m in re.finditer(r"\{[^}]*\}", tpl):
         slot = SLOT.fullmatch(m.group(0))
         p = by_name.get(slot.group(1)) if slot else None
-        if p is None or p.type == "const":
+        if slot is None or p is None or p.type == "const":
             known = sorted(n for n, q in by_name.items() if q.type != "const")
             _fail(src, where, f"slot {m.group(0)} names no parameter; known: {known}")
         values = (slot.group(2) or slot.group(3) or "").split("|")
@@ -470,8 +470,8 @@ def _parse_action_phrasing(src: str, where: str, d: Any, ps: tuple[Param, ...]) 
             if name not in by_name:
                 _fail(src, f"{w}.set.{name}", "not a parameter of this action")
         parsed = {"say": _strings(src, f"{w}.say", idiom["say"]), "set": dict(idiom["set"])}
-        for k, tpl in enumerate(parsed["say"]):  # "{n}" is the idiom's count; other slots as in say
-            _check_slots(src, f"{w}.say[{k}]", tpl.replace("{n}", ""), by_name)
+        for j, tpl in enumerate(parsed["say"]):  # "{n}" is the idiom's count; other slots as in say
+            _check_slots(src, f"{w}.say[{j}]", tpl.replace("{n}", ""), by_name)
         then = idiom.get("then")
         if then is not None:  # words the *next* step may use ("turn around and go the other way")
             if not isinstance(then, dict) or not all(isinstance(v, dict) for v in then.values()):

@@ -314,8 +314,13 @@ class Generator:
         elif r < 0.8:
             said = f"latitude {digits[0]}, longitude {digits[1]}"
             if n == 3:
-                said += rnd.choice([f", altitude {digits[2]}", f" at an altitude of {digits[2]} meters",
-                                    f", altitude {digits[2]} meters"])
+                said += rnd.choice(
+                    [
+                        f", altitude {digits[2]}",
+                        f" at an altitude of {digits[2]} meters",
+                        f", altitude {digits[2]} meters",
+                    ]
+                )
         else:
             said = ", ".join(digits[:2]) + (f" at {digits[2]} meters" if n == 3 else "")
         return said, target
