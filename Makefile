@@ -17,7 +17,7 @@ ROS_PY := /usr/bin/python3
 ROS_VENV := .venv-ros
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: check constraints setup system-deps ros-setup demo test test-fast test-llamacpp bench bench-full bench-engines train clean
+.PHONY: check constraints setup system-deps ros-setup demo test test-fast test-llamacpp bench bench-full bench-engines train train-robots clean
 
 $(BIN)/rosgpt-local: pyproject.toml constraints.txt
 	$(PY) -m venv $(VENV)
@@ -91,6 +91,12 @@ bench-engines: setup
 TUNED ?= smollm2-135m-rosgpt
 train: setup
 	$(BIN)/rosgpt-local train --out out/train-$(TUNED) --resume --install $(TUNED)
+
+# the UAV's and the arm's models: 2000 samples each from their ontology files (~34 min each here)
+train-robots: setup
+	$(BIN)/rosgpt-local train --out out/train-uav --resume --ontology uav --samples 2000 --install smollm2-135m-rosgpt-uav
+	$(BIN)/rosgpt-local train --out out/train-arm --resume --ontology robotic_arm --samples 2000 \
+	  --install smollm2-135m-rosgpt-arm
 
 clean:
 	rm -rf $(VENV) $(ROS_VENV) out .pytest_cache .hypothesis

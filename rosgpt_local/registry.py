@@ -127,9 +127,12 @@ def trained_for(name: str) -> str | None:
 
 
 def default_model(ontology_name: str) -> str:
-    """The model to use when none is named: the specialised default for the ontology it was
-    trained on, the general base model (few-shot, full prompt) for any other robot."""
-    return DEFAULT_MODEL if trained_for(DEFAULT_MODEL) in (None, ontology_name) else BASE_MODEL
+    """The model to use when none is named: the default if it was trained on this ontology, else
+    the first registry model specialised to it (``smollm2-135m-rosgpt-uav`` for ``uav``), else
+    the general base model (few-shot, full prompt), for a robot nothing was trained on."""
+    if trained_for(DEFAULT_MODEL) in (None, ontology_name):
+        return DEFAULT_MODEL
+    return next((n for n in sorted(_registry()) if trained_for(n) == ontology_name), BASE_MODEL)
 
 
 def resolve_model(name: str | None = None) -> ModelSpec:

@@ -105,11 +105,16 @@ def test_lenient_takes_rosgpts_typed_and_bare_values_strict_only_the_schema():
         validate_command(1, bare, WORLD, arm, strict=True)
 
 
-def test_a_robot_the_model_was_not_trained_for_gets_the_base_model():
-    from rosgpt_local.registry import BASE_MODEL, DEFAULT_MODEL, default_model
+def test_each_robot_gets_the_model_trained_for_it_and_a_new_one_the_base_model():
+    from rosgpt_local.registry import BASE_MODEL, DEFAULT_MODEL, default_model, resolve_model, trained_for
 
     assert default_model("ground_robot") == DEFAULT_MODEL
-    assert default_model("uav") == default_model("robotic_arm") == BASE_MODEL
+    for robot, name in (("uav", "smollm2-135m-rosgpt-uav"), ("robotic_arm", "smollm2-135m-rosgpt-arm")):
+        assert default_model(robot) == name and trained_for(name) == robot
+        spec = resolve_model(name)
+        assert spec.adapter and spec.translator == {"prompt": "short", "few_shot": False,
+                                                    "segment": False, "ground": False}
+    assert default_model("survey_drone") == BASE_MODEL   # nothing was trained for it
 
 
 @pytest.mark.parametrize("name", ["uav", "robotic_arm"])

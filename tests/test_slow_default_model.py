@@ -73,3 +73,36 @@ def test_free_mode_status_agrees_with_the_grammar(real, paper):
             except (ValueError, ValidationError):
                 grammatical = False
         assert (r.status == "valid") == grammatical, (text, r.raw, r.status)
+
+
+@pytest.fixture(scope="module", params=["uav", "robotic_arm"])
+def robot_model(request):
+    from rosgpt_local import Translator
+
+    return Translator(request.param)
+
+
+@pytest.mark.slow
+def test_each_robot_runs_its_own_tuned_model_and_every_reply_is_its_commands(robot_model):
+    """The UAV and the arm default to their own adapters; on the dev set's own rows (ours, so
+    their texts are in the repository) every constrained reply is valid and its simulator runs it."""
+    sys.path.insert(0, str(REPO / "benchmarks"))
+    import robot_devsets
+    from metrics import exact_match
+
+    from rosgpt_local.sim.simulate import simulate
+
+    tr = robot_model
+    name = tr.ontology.name
+    assert tr.backend.spec.name == f"smollm2-135m-rosgpt-{'uav' if name == 'uav' else 'arm'}"
+    assert tr.backend.spec.adapter and tr.prompt == "short" and not tr.few_shot
+    own = [(t, g) for t, g, _ in robot_devsets.ROBOTS[name][2]]
+    exact = 0
+    for text, gold in own:
+        r = tr.translate(text)
+        assert r.valid, (text, r.raw)
+        tr.compiled.validate_wire(r.commands)
+        report = simulate(r.commands, tr.ontology)
+        assert len(report.steps) == len(r.commands) or any(s.status != "done" for s in report.steps)
+        exact += exact_match(r.commands, {"gold": gold})
+    assert exact >= len(own) // 2, f"{exact}/{len(own)} exact"   # a measurement floor, not the target

@@ -301,6 +301,7 @@ def install(run: Path, name: str) -> list[Path]:
         | {
             "settings": recipe,
             "command": "rosgpt-local train --out RUN "
+            + (f"--ontology {recipe['ontology']} " if recipe.get("ontology") else "")
             + " ".join(
                 f"--{k} {v}"
                 for k, v in recipe.items()

@@ -97,6 +97,22 @@ def test_shipped_adapter_was_trained_on_exactly_this_data(shipped):
     assert hashlib.sha256(data_jsonl(shipped).encode("utf-8")).hexdigest() == want
 
 
+def test_every_shipped_adapter_regenerates_from_its_recipe(heldout):
+    """Each robot's model too: its ontology file, sample count and seed give exactly its data."""
+    import hashlib
+
+    from rosgpt_local.registry import _registry
+    from rosgpt_local.training.train import data_jsonl
+
+    tuned = {n: d["recipe"] for n, d in _registry().items() if d.get("recipe")}
+    assert {"smollm2-135m-rosgpt", "smollm2-135m-rosgpt-uav", "smollm2-135m-rosgpt-arm"} <= set(tuned)
+    for name, rec in tuned.items():
+        st = rec["settings"]
+        data = generate(load_ontology(st["ontology"]), st["samples"], st["seed"], heldout)
+        assert hashlib.sha256(data_jsonl(data).encode("utf-8")).hexdigest() == rec["data_sha256"], name
+        assert (f"--ontology {st['ontology']} " in rec["command"]) == bool(st["ontology"]), name
+
+
 def test_same_seed_same_data_other_seed_other_data(onto):
     a, b, c = generate(onto, 300, 5), generate(onto, 300, 5), generate(onto, 300, 6)
     assert a == b and a != c
