@@ -348,10 +348,12 @@ def _robots(outdir: Path) -> list[str]:
     if e is None:
         return []
     L = ["## The UAV and the robotic arm: every evaluation command under its robot's grammar", "",
-         f"{source}; model `{e['model']}` (the tuned model knows the ground robot only), few-shot with each "
-         "ontology file's own examples, constrained; the two robots interleaved line by line. Unlabelled, so no "
-         "accuracy yet; *empty* counts replies with no step (the command asked for nothing the ontology has, or "
-         "the model said so).", "",
+         f"{source}; " + (f"model `{e['model']}` (the tuned model knew the ground robot only), few-shot with each "
+                          "ontology file's own examples" if "model" in e else "each robot on its default model: " +
+                          ", ".join(f"{r} `{m}` ({e['prompts'][r]} prompt)" for r, m in e["models"].items())) +
+         "; constrained; the two robots interleaved line by line. Every line, so no accuracy (the next section "
+         "has it, on the labelled rows); *empty* counts replies with no step (the command asked for nothing "
+         "the ontology has, or the model said so).", "",
          "| robot | lines | valid | actions outside the ontology | errors | empty | steps/command | p50 ms | p95 ms |",
          "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for name, r in e["robots"].items():
@@ -359,6 +361,57 @@ def _robots(outdir: Path) -> list[str]:
         L.append(f"| {name} | {lines} of {r['lines_in_file']} | {r['valid']} | {r['outside_ontology']} | "
                  f"{r['errors']} | {r['empty']} | {r['steps_mean']} | {r['p50_ms']:.0f} | {r['p95_ms']:.0f} |")
     return L + [""]
+
+
+def _robot_accuracy(outdir: Path) -> list[str]:
+    """Dev-set accuracy of the UAV and the arm (benchmarks/robots_accuracy.py)."""
+    e, source = _source(outdir, "robots_accuracy")
+    if e is None:
+        return []
+    from metrics import summarise
+    from robot_devsets import load_robot_dev
+
+    L = ["## The UAV and the robotic arm: dev-set accuracy", "",
+         f"{source}; the labelled rows of `benchmarks/data/uav_dev.jsonl` and `robotic_arm_dev.jsonl` "
+         "(`benchmarks/robot_devsets.py`: which evaluation lines, our own rows, the labelling rules), scored as the "
+         "ground set is. *Tuned* is the robot's own registry model (LoRA adapter trained on data generated from "
+         "its ontology file, one-line prompt); *base* is the base model with the ontology's few-shot examples. "
+         f"Free decoding on every {e.get('free_every', 4)}th row only; the second table gives every "
+         "configuration on exactly those rows. Executable: the robot's own simulator accepts the whole plan "
+         "(a `fly` with neither a duration nor an altitude is rejected, for one).", ""]
+    for robot, r in e["robots"].items():
+        order, configs = r["order"], r["configs"]
+        rows = {x["id"]: x for x in load_robot_dev(robot)}
+        m = e["models"][robot]
+        who = f"tuned model `{m['tuned']}`" if m["tuned"] != m["base"] else "no tuned model: the base is the default"
+        L += [f"### {robot} ({e['dev_rows'][robot]} rows; {who})", ""]
+        L += _table([(n, configs[n]["summary"]) for n in order])
+        free = next((n for n in order if "free" in n), None)
+        if free:
+            ids = {x["id"] for x in configs[free]["records"]}
+            L += ["", "On the rows free decoding ran:", ""]
+            L += _table([(n, summarise([x for x in configs[n]["records"] if x["id"] in ids])) for n in order])
+        default = order[0]
+        for x in configs[default]["records"]:
+            x["_gold"] = rows.get(x["id"], {}).get("gold")
+        tags: dict[str, list[int]] = {}
+        for x in configs[default]["records"]:
+            for t in rows.get(x["id"], {}).get("tags") or ["(untagged)"]:
+                c = tags.setdefault(t, [0, 0])
+                c[0] += bool(x.get("exact"))
+                c[1] += 1
+        L += ["", f"{default}, exact by tag: " + ", ".join(
+            f"{t} {c[0]}/{c[1]}" for t, c in sorted(tags.items(), key=lambda kv: -kv[1][1])) + ".",
+              "", "Its misses by kind: " + ", ".join(f"{k} {v}" for k, v in _failure_classes(
+                  configs[default]["records"]).items()) + ".", ""]
+        miss = [x["id"] for x in configs[default]["records"] if not x.get("exact")]
+        if miss:
+            L += ["Missed rows: " + ", ".join(miss) + ".", ""]
+        sc = e["rosgpt_scores"][robot]
+        L += ["ROSGPT's own numbers for this robot (`summary_results.txt`) are mean scores out of 5 on its "
+              "whole file, not exact accuracies: " + "; ".join(f"{k} {v}" for k, v in sc.items()) + ". The "
+              "evaluation data has no GPT outputs for this robot to score on our rows.", ""]
+    return L
 
 
 def write_report(results: dict, path: Path | None = None) -> Path:
@@ -414,7 +467,7 @@ def write_report(results: dict, path: Path | None = None) -> Path:
               "number words (`heldout.leak_key`; `tests/training/test_data.py`).", ""]
     if results.get("llamacpp_skipped"):
         L += [f"llama.cpp peer not run: {results['llamacpp_skipped']}", ""]
-    L += _engines(outdir) + _remote(outdir) + _reliability(outdir) + _robots(outdir)
+    L += _engines(outdir) + _remote(outdir) + _reliability(outdir) + _robots(outdir) + _robot_accuracy(outdir)
     L += ["## Dev set, all configurations side by side", "",
           f"{results['dev_rows_scored']} of the {results['dev_rows_total']} labelled commands "
           f"(`benchmarks/data/ground_robot_dev.jsonl`" + (f", rows 1, {1 + results['every']}, {1 + 2 * results['every']}, ..." if results["every"] > 1 else "") + ").", ""]

@@ -33,7 +33,7 @@ UAV
    climb, "stay at that height" also accepts the hover with that altitude.
 5. ``rotate``: "left" is counterclockwise; no direction is clockwise (the ontology default);
    no angle is 90 degrees. A barrel roll is not a yaw: outside the ontology.
-6. "land at the designated landing zone" is ``land`` with no location (where the drone is).
+6. Landing at a named landing zone or area is ``land`` with no location (where the drone is).
 7. Circles, figure-eights, zigzags, rolls, loops, photographs, videos, payloads: outside, dropped.
 
 Arm

@@ -3,9 +3,9 @@ translated constrained by each robot's own ontology file.
 
     python benchmarks/robots_stress.py [--every 1] [--threads 2]
 
-Unlabelled (no dev sets for these robots yet), so no accuracy: validity, actions outside the
-ontology, errors, latency. One process, the two robots interleaved line by line, each on the
-model ``--robot`` picks by default (the base model: the tuned one knows the ground robot only).
+Every line of both files, so no accuracy (that is robots_accuracy.py, on the labelled rows):
+validity, actions outside the ontology, errors, latency. One process, the two robots interleaved
+line by line, each on the model ``--robot`` picks by default (its own tuned model).
 Writes results/robots_stress.json (partial results every 50 lines, so a cut-off run keeps
 them); REPORT.md shows it.
 """
@@ -57,13 +57,12 @@ def main(argv=None) -> int:
     torch.set_num_threads(a.threads)
     lines = {r: [x for x in (eval_dir() / f).read_text(encoding="utf-8").splitlines() if x.strip()]
              for r, f in FILES.items()}
-    first = Translator(next(iter(FILES)), threads=a.threads)
-    shared = first.backend  # one model in memory for both robots
-    trs = {r: Translator(r, backend=shared) for r in FILES}
+    trs = {r: Translator(r, threads=a.threads) for r in FILES}  # each on the model --robot picks
     for tr in trs.values():
         tr.translate("stop")                                   # warm-up off the clock
     recs: dict[str, list[dict]] = {r: [] for r in FILES}
-    res = {"machine": machine(), "model": shared.spec.name}
+    res = {"machine": machine(), "models": {r: tr.backend.spec.name for r, tr in trs.items()},
+           "prompts": {r: "short, trained" if not tr.few_shot else "few-shot" for r, tr in trs.items()}}
     t0 = time.perf_counter()
     n = max(len(v) for v in lines.values())
     for i in range(0, n, a.every):

@@ -61,10 +61,11 @@ def machine() -> dict:
 class Executability:
     """Runs each distinct plan once in the simulator (the same plan recurs a lot)."""
 
-    def __init__(self, world):
-        from rosgpt_local.sim.executor import execute_plan
+    def __init__(self, world, ontology=None):
+        from rosgpt_local.sim.simulate import simulate
 
-        self.world, self.execute, self.memo = world, execute_plan, {}
+        self.world, self.memo = world, {}
+        self.execute = lambda cmds, w: simulate(cmds, ontology, w)  # the simulator the ontology names
 
     def __call__(self, commands) -> tuple[bool, str | None]:
         if not isinstance(commands, list):
