@@ -223,7 +223,7 @@ actions:
     phrasing:
       say: ["land", "land now", "touch down", "set down", "land at the landing zone", "land at {location}",
             "touch down at {location}", "land at the point {location}", "come down and land", "land safely",
-            "land at the designated landing zone", "make a landing", "land at coordinates {location}",
+            "land on the landing pad", "make a landing", "land at coordinates {location}",
             "return to the ground", "perform a landing"]
 
 # Sentence-level phrasing for the training-data generator (README "Ontology files").
