@@ -480,6 +480,12 @@ def _parse_action_phrasing(src: str, where: str, d: Any, ps: tuple[Param, ...]) 
         idioms.append(parsed)
     if idioms:
         out["idioms"] = idioms
+    says = [(f"{where}.say[{i}]", t) for i, t in enumerate(out.get("say", []))]
+    says += [(f"{where}.idioms[{i}].say[{j}]", t) for i, d in enumerate(idioms) for j, t in enumerate(d["say"])]
+    for w, tpl in says:  # a said quantity needs the range to say it in
+        for m in SLOT.finditer(tpl.replace("{n}", "")):
+            if by_name[m.group(1)].type == "quantity" and not m.group(3) and m.group(1) not in quantity:
+                _fail(src, w, f"slot {m.group(0)} needs quantity.{m.group(1)}.typical")
     return out
 
 

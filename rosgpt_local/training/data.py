@@ -148,16 +148,6 @@ class Generator:
                 "at least one (README 'Ontology files')"
             )
         for a in self.actions:
-            for tpl in a.phrasing.get("say", []) + [t for i in a.phrasing.get("idioms", []) for t in i["say"]]:
-                for m in SLOT.finditer(tpl):  # a said quantity needs its typical range
-                    if m.group(1) == "n":  # an idiom's count
-                        continue
-                    q = a.param(m.group(1))
-                    if q.type == "quantity" and not m.group(3) and q.name not in a.phrasing.get("quantity", {}):
-                        raise OntologyError(
-                            f"{onto.source}: action {a.name}: slot {m.group(0)} needs "
-                            f"phrasing.quantity.{q.name}.typical"
-                        )
             if "verbs" not in a.phrasing and "say" not in a.phrasing and "idioms" not in a.phrasing:
                 raise OntologyError(f"{onto.source}: action {a.name}: phrasing needs verbs, say or idioms")
             missing = [n for n in a.one_of if n not in a.phrasing.get("quantity", {})] if "verbs" in a.phrasing else []

@@ -197,6 +197,7 @@ def test_new_robot_brings_its_own_phrasing(tmp_path):
     ({"say": ["go {speed}"]}, "slot {speed} names no parameter"),
     ({"say": ["go {is_forward:maybe}"]}, "takes \\['true', 'false'\\]"),
     ({"say": ["go [far"]}, "unbalanced or nested"),
+    ({"say": ["go {distance}"]}, r"slot \{distance\} needs quantity.distance.typical"),
     ({"words": {"distance": {"true": ["far"]}}}, "not a bool or enum parameter"),
 ])
 def test_bad_phrasing_is_refused_with_its_place(tmp_path, phrasing, match):
