@@ -17,7 +17,7 @@ import statistics
 __all__ = ["same_value", "exact_match", "field_scores", "summarise", "parse_gpt_line", "percentile"]
 
 
-_TUPLE = re.compile(r"\(\s*(-?[0-9.]+(?:\s*,\s*-?[0-9.]+)*)\s*\)")
+_TUPLE = re.compile(r"\(\s*(-?\d+(?:\.\d+)?(?:\s*,\s*-?\d+(?:\.\d+)?)*)\s*\)")
 
 
 def same_value(pred, gold) -> bool:

@@ -83,6 +83,7 @@ def test_coordinates_compare_by_their_numbers():
     assert same_value("(40.6892, -74.0445, 30)", "(40.6892, -74.0445, 30.0)")
     assert not same_value("(40.6892, -74.0445)", "(40.6892, -74.0445, 30)")
     assert not same_value("(40.6893, -74.0445)", "(40.6892, -74.0445)")   # a copied digit is exact
+    assert not same_value("(1.2.3, 4)", "(1.2, 4)")   # not numbers: compared as text, no crash
     row = {"gold": [rd.NAV("(1.5, 2, 30)")]}
     assert exact_match([rd.NAV("(1.5, 2.0, 30)")], row)
     assert not exact_match([rd.NAV("(1.5, 2.1, 30)")], row)
