@@ -7,8 +7,10 @@ or evaluation text is used, since the margin is chosen from these numbers):
 
 1. **Logit error**, teacher-forced on the fp32 model's own replies: mean |int8 - fp32| logit and
    how often the argmax agrees, for torch's ``DynamicQuantizedLinear`` (7-bit activations) with
-   its own prefix cache (the engine before), the same with the fp32 prefix cache, and our
-   ``Int8Linear`` (8-bit activations) with the fp32 prefix cache (the engine now).
+   its own prefix cache (the engine before), the same with the fp32 prefix cache, our int8 copy
+   with 8-bit activations forced, and our int8 copy as the engine runs it (8-bit activations
+   where this CPU's kernel sums them without saturating, 7-bit otherwise: ``backends/int8.py``),
+   both from the fp32 prefix cache.
 2. **The gate**: the int8 copy's reply and its smallest margin (top choice minus runner-up, in
    logits, over every choice it made) against the fp32 model's reply, per command; for each
    threshold, how many replies would stand unchecked and how many of those differ from fp32's.
@@ -51,10 +53,15 @@ def logit_error(b, seqs, variants) -> dict:
     import torch
     from transformers import DynamicCache
 
+    from rosgpt_local.backends.lean_llama import KV, LeanLlama
+
     def run(body, prefix_body, pre, suf, rep):
         cache = DynamicCache()
         prefix_body(input_ids=torch.tensor([pre]), cache=cache, use_cache=True)
-        h = body(input_ids=torch.tensor([suf + rep]), cache=cache, use_cache=True).last_hidden_state[0]
+        if isinstance(body, LeanLlama):
+            h = body(suf + rep, KV.from_dynamic(cache))
+        else:
+            h = body(input_ids=torch.tensor([suf + rep]), cache=cache, use_cache=True).last_hidden_state[0]
         return h[len(suf) - 1 : -1] @ b._head.t()
 
     out = {}
@@ -120,11 +127,22 @@ def main(argv=None) -> int:
     for text, r in zip(texts[:40], rows, strict=False):
         pre, suf = b.split_prompt(build_messages(onto, text, tr.few_shot, tr.prompt))
         seqs.append((pre, suf, b.tokenizer(r["raw32"][0], add_special_tokens=False)["input_ids"]))
+    from rosgpt_local.backends.int8 import activation_bits, full_range
+    from rosgpt_local.backends.lean_llama import LeanLlama
+
     old = _old_int8(b._body)
+    forced8 = LeanLlama(b.model, int8=True)
+    for _, _, mats in forced8.layers:
+        for m in mats:
+            m._reduce = False  # 8-bit activations whatever this CPU's kernel does with them
+    bits = activation_bits()
+    res["activation_bits"], res["full_range_kernel"] = bits, full_range()
     res["logit_error"] = logit_error(b, seqs, {
         "torch DynamicQuantizedLinear (7-bit activations), its own prefix cache (before)": (old, old),
         "torch DynamicQuantizedLinear (7-bit activations), fp32 prefix cache": (old, b._body),
-        "Int8Linear (8-bit activations), fp32 prefix cache (now)": (b._draft_body, b._body)})
+        "our int8 copy, 8-bit activations forced, fp32 prefix cache": (forced8, b._body),
+        f"our int8 copy as the engine runs it here ({bits}-bit activations), fp32 prefix cache (now)":
+            (b._draft_body, b._body)})
     res["seconds"] = round(time.perf_counter() - t0)
     OUT.parent.mkdir(exist_ok=True)
     OUT.write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")

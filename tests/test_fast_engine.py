@@ -204,7 +204,8 @@ def test_an_unknown_engine_is_refused_before_any_model_loads():
 @pytest.mark.parametrize("engine", ["fast", "fast-exact", "fast-int8"])
 def test_int8_engines_run_and_stay_inside_the_grammar(tiny_model_dir, engine):
     from rosgpt_local.backends import load_backend
-    from rosgpt_local.backends.fast_backend import Int8Linear
+    from rosgpt_local.backends.int8 import Int8Linear, Int8Matrix
+    from rosgpt_local.backends.lean_llama import LeanLlama
     from rosgpt_local.registry import resolve_model
 
     b = load_backend(resolve_model(str(tiny_model_dir)), engine)
@@ -216,11 +217,12 @@ def test_int8_engines_run_and_stay_inside_the_grammar(tiny_model_dir, engine):
         tr.translate("turn right")
         assert b.stats["verifies"] + b.stats["verify_skipped"] == 1
         assert b.last_margin is not None
-    assert any(isinstance(m, Int8Linear) for m in b._draft_body.modules())
-    assert not any(isinstance(m, torch.nn.Linear) for m in b._draft_body.modules())
+    # The tiny model is a plain Llama: the lean decoder with int8 products drafts.
+    assert isinstance(b._draft_body, LeanLlama)
+    assert all(isinstance(m, Int8Matrix) for _, _, mats in b._draft_body.layers for m in mats)
     # The fp32 blocks stay fp32 (they compute the prompt prefix and check); the copy shares the rest.
     assert not any(type(m).__module__.startswith("torch.ao") or isinstance(m, Int8Linear) for m in b._body.modules())
-    assert b._draft_body.embed_tokens.weight is b._body.embed_tokens.weight
+    assert b._draft_body.embed.data_ptr() == b._body.embed_tokens.weight.data_ptr()
     r = tr.translate("rotate 90 degrees to the left")
     assert r.valid and r.status == "valid"
 
@@ -237,9 +239,9 @@ def test_the_int8_copy_starts_from_the_fp32_prefix_cache(tiny_model_dir):
     prefix, _ = b.split_prompt(build_messages(tr.ontology, "x", tr.few_shot, tr.prompt))
     fp32, int8 = b._prefix_caches[tuple(prefix)], b._draft_caches[tuple(prefix)]
     assert fp32.get_seq_length() == int8.get_seq_length() == len(prefix)
-    for a, c in zip(fp32.layers, int8.layers, strict=True):
-        assert torch.equal(a.keys, c.keys) and torch.equal(a.values, c.values)
-        assert a.keys.data_ptr() != c.keys.data_ptr()
+    for a, k, v in zip(fp32.layers, int8.k, int8.v, strict=True):
+        assert torch.equal(a.keys[0], k[:, : len(prefix)]) and torch.equal(a.values[0], v[:, : len(prefix)])
+        assert a.keys.data_ptr() != k.data_ptr()
 
 
 @pytest.mark.parametrize("text", PROBES)

@@ -106,3 +106,32 @@ def test_each_robot_runs_its_own_tuned_model_and_every_reply_is_its_commands(rob
         assert len(report.steps) == len(r.commands) or any(s.status != "done" for s in report.steps)
         exact += exact_match(r.commands, {"gold": gold})
     assert exact >= len(own) // 2, f"{exact}/{len(own)} exact"   # a measurement floor, not the target
+
+
+@pytest.mark.slow
+def test_the_lean_int8_decoder_equals_transformers_int8_blocks(real):
+    """On SmolLM2 the fast engine's int8 drafter (backends/lean_llama.py: fused products, its own
+    cache and attention) gives the hidden states of transformers' blocks with Int8Linear layers:
+    bit for bit in multi-token passes, to ~1e-6 in one-token ones (the attention kernel sums in
+    another order), far inside the int8 error the margin gate allows for."""
+    import torch
+    from transformers import DynamicCache
+
+    from rosgpt_local.backends.int8 import int8_copy
+    from rosgpt_local.backends.lean_llama import KV, LeanLlama
+    from rosgpt_local.prompt import build_messages
+
+    b = real.backend
+    prefix, suffix = b.split_prompt(build_messages(real.ontology, "Move forward for 1 meter.", real.few_shot, real.prompt))
+    reply = b.tokenizer('[{"action":"move","direction":"forward","distance":"1 meter"', add_special_tokens=False)["input_ids"]
+    with torch.inference_mode():
+        cache = DynamicCache()
+        b._body(input_ids=torch.tensor([prefix]), cache=cache, use_cache=True)
+        kv = KV.from_dynamic(cache)
+        hf, lean = int8_copy(b._body), LeanLlama(b.model, int8=True)
+        want = [hf(input_ids=torch.tensor([ids]), cache=cache, use_cache=True).last_hidden_state[0]
+                for ids in (suffix, reply[:5], reply[5:6], reply[6:])]
+        got = [lean(ids, kv) for ids in (suffix, reply[:5], reply[5:6], reply[6:])]
+    for w, g in zip(want, got, strict=True):
+        torch.testing.assert_close(g, w, rtol=0, atol=1e-4)
+        assert torch.equal((g @ b._head.t()).argmax(1), (w @ b._head.t()).argmax(1))

@@ -7,13 +7,19 @@ forced by the grammar. This engine (numbers: benchmarks/engine_latency.py, REPOR
 1. **jumps forward** over forced text (``grammar_walk.Walk``): tokens the grammar forces are
    appended without asking the model and fed to it in the next pass, with the token before them
    (a 16-token pass costs ~1.6x a 1-token one, not 16x);
-2. **drafts and verifies**: the model's last choice at each grammar state is proposed, a chain of
-   such drafts and forced tokens is checked in one pass, and kept up to the first token the model
-   would not have chosen there (the model's own choice replaces it): lossless, fewer passes;
+2. **drafts and verifies**: at each choice a guess is proposed (inside a value, the command's
+   own text after the part of it the reply has just copied, "2 meters", "kitchen"; elsewhere the
+   model's last choice at that grammar state), a chain of guesses and forced tokens is checked in
+   one pass, and kept up to the first token the model would not have chosen there (the model's
+   own choice replaces it): lossless, fewer passes. A pass costs ~19 ms and each token fed in it
+   ~1.4 ms (int8), so the chain stops at the guess whose odds of surviving (each kind of draft
+   keeps its record) no longer pay for the tokens it would waste;
 3. keeps **per-state masks** as cached id tensors, asks no logits where the grammar allows one
    token, and computes the LM head **only over the allowed rows** (the head is 49152 x 576);
-4. with ``verify=True``, an **int8 copy** of the blocks (dynamic quantisation per output channel,
-   the activations' full 8-bit range, ~2x cheaper per pass) writes the whole reply, and the fp32
+4. with ``verify=True``, an **int8 copy** of the blocks (``int8.py``: dynamic quantisation per
+   output channel, activations in 8 bits where the CPU's kernel allows it and 7 where it would
+   saturate; run by ``lean_llama.LeanLlama``, fused products and a preallocated cache, ~19 ms a
+   one-token pass against ~34 through transformers' modules) writes the whole reply, and the fp32
    model checks it in one pass, decoding on by itself from the first disagreement: the answer is
    the fp32 model's. Engine "fast-exact" always checks. Engine "fast" (the default) checks only
    a reply in which some choice was close: where every choice the int8 model made beat the
@@ -23,12 +29,14 @@ forced by the grammar. This engine (numbers: benchmarks/engine_latency.py, REPOR
    activations over the whole few-hundred-token prefix at once (one scale for every token, its
    outliers included) was the largest int8 error here (benchmarks/quantisation.py measures it).
 
-Why a margin, and why 3 logits: the int8 copy's logits are off by about 0.9 (mean) from the fp32
-model's, so a choice won by a wide margin is the same choice in both. On 200 generated commands
-(not the dev set; ``benchmarks/quantisation.py``) the int8 reply differed from the fp32 one on 11,
-and each of those had a choice closer than 1.1 logits; at 3, no reply that differs stands, and
-about half of the replies (107 of 200) stand unchecked. The margin is measured, not proven:
-"fast-exact" is there for a user who needs the fp32 model's reply whatever it costs.
+Why a margin, and why 3 logits: the int8 copy's logits are off by about a logit (mean) from the
+fp32 model's, so a choice won by a wide margin is the same choice in both. On 200 generated
+commands (not the dev set; ``benchmarks/quantisation.py``) the int8 reply differed from the fp32
+one on 11 with 8-bit activations (an Intel Xeon with VNNI) and on 33 with 7-bit ones (an AMD EPYC
+with AVX2 alone), and each of those had a choice closer than 1.1 and 1.7 logits respectively; at
+3, no reply that differs stands on either, and half of the replies (107 and 102 of 200) stand
+unchecked. The margin is measured, not proven: "fast-exact" is there for a user who needs the
+fp32 model's reply whatever it costs.
 
 Same interface as ``TransformersBackend`` (split_prompt, compile_constraint, generate), so the
 Translator does not know which engine it holds. ``jump``, ``draft`` and ``verify`` switch the parts
@@ -37,14 +45,14 @@ off one by one; tests/test_fast_engine.py holds each against the loop.
 
 from __future__ import annotations
 
-import copy
 import time
-import warnings
 
 import torch
 
 from ..errors import ModelError
 from .generation import Generation
+from .int8 import int8_copy
+from .lean_llama import KV, LeanLlama
 from .transformers_backend import CONSTRAINED_MAX_TOKENS, TransformersBackend
 
 __all__ = ["FastBackend", "QUANTIZE", "VERIFY_MARGIN"]
@@ -53,6 +61,12 @@ QUANTIZE = ("int8", None)
 DRAFT = 8  # draft guesses per forward pass, at most
 SMALL_HEAD = 4096  # allowed sets up to this size get a head over their rows only
 VERIFY_MARGIN = 3.0  # logits; see the module docstring
+# One int8 pass costs ~19 ms + ~1.4 ms per token fed (SmolLM2-135M, 2 cores): a pass saved is
+# worth ~14 tokens fed for nothing (``_pays``).
+PASS_TOKENS = 14
+COPY_TAIL = 8  # reply tokens whose text is looked up in the command
+COPY_MATCH = 24  # characters of it, at most
+COPY_SPAN = 40  # characters of the command copied as one draft
 
 
 class FastBackend(TransformersBackend):
@@ -67,6 +81,8 @@ class FastBackend(TransformersBackend):
         draft: bool = True,
         verify: bool = False,
         verify_margin: float | None = None,
+        lean: bool = True,
+        copy: bool = True,
     ):
         if quantize not in QUANTIZE:
             raise ModelError(f"unknown quantisation {quantize!r}; allowed: int8, none")
@@ -77,6 +93,9 @@ class FastBackend(TransformersBackend):
         self.jump = jump
         self.draft = draft
         self.draft_max = DRAFT
+        self.lean = lean
+        self.copy = copy
+        self.pass_tokens: float = PASS_TOKENS
         # The head's weight (tied to the embedding in SmolLM2) stays fp32 and is used directly.
         self._head = self.model.get_output_embeddings().weight.detach()
         self._body = self.model.get_decoder()  # fp32: the prompt prefix always, and checks
@@ -85,7 +104,7 @@ class FastBackend(TransformersBackend):
         self._walks: dict[tuple, object] = {}
         self.quantize = quantize
         if quantize == "int8":
-            self._draft_body = _int8_copy(self._body)
+            self._draft_body = self._int8()
         self.verify = verify
         self.verify_margin = verify_margin  # None: check every reply
         self._constrained_calls = 0
@@ -108,6 +127,7 @@ class FastBackend(TransformersBackend):
                 "fed_tokens",
                 "drafted",
                 "draft_kept",
+                "copied",
                 "verifies",
                 "verify_rejected",
                 "verify_skipped",
@@ -155,9 +175,12 @@ class FastBackend(TransformersBackend):
         t = time.perf_counter()
         self.stats["forwards"] += 1
         self.stats["fed_tokens"] += len(ids)
-        out = body(input_ids=torch.tensor([ids], dtype=torch.long), cache=cache, use_cache=True)
+        if isinstance(body, LeanLlama):
+            hs = body(ids, cache)
+        else:
+            hs = body(input_ids=torch.tensor([ids], dtype=torch.long), cache=cache, use_cache=True).last_hidden_state[0]
         self.stats["prefill_s" if first else "forward_s"] += time.perf_counter() - t
-        return out.last_hidden_state[0]
+        return hs
 
     def _logits(self, h: torch.Tensor, rows: torch.Tensor | None) -> torch.Tensor:
         t = time.perf_counter()
@@ -186,14 +209,16 @@ class FastBackend(TransformersBackend):
             elif self.quantize:
                 cache = self._draft_cache_for(prefix)
                 caches.append(cache)
-                out, finished, _, _ = self._decode(self._draft_body, list(suffix), cache, walk, walk.initial, max_new)
+                out, finished, _, _ = self._decode(
+                    self._draft_body, list(suffix), cache, walk, walk.initial, max_new, _source(walk, suffix)
+                )
             elif self.verify and self._drafter() is not None:
                 dcache = self._draft_cache_for(prefix)
                 caches.append(dcache)
                 self._margin = float("inf")
                 try:
                     out, finished, trace, eos_state = self._decode(
-                        self._draft_body, list(suffix), dcache, walk, walk.initial, max_new
+                        self._draft_body, list(suffix), dcache, walk, walk.initial, max_new, _source(walk, suffix)
                     )
                     self.last_margin = self._margin
                     wide = finished and self.verify_margin is not None and self._margin >= self.verify_margin
@@ -208,7 +233,9 @@ class FastBackend(TransformersBackend):
             else:
                 cache = self._cache_for(prefix, self._body)
                 caches.append(cache)
-                out, finished, _, _ = self._decode(self._body, list(suffix), cache, walk, walk.initial, max_new)
+                out, finished, _, _ = self._decode(
+                    self._body, list(suffix), cache, walk, walk.initial, max_new, _source(walk, suffix)
+                )
         except RuntimeError as e:
             raise ModelError(f"model {self.spec.name!r} failed while generating: {e}") from e
         finally:
@@ -229,22 +256,34 @@ class FastBackend(TransformersBackend):
         key = tuple(prefix)
         cache = self._draft_caches.pop(key, None)
         if cache is None:
-            cache = DynamicCache()
-            for i, layer in enumerate(self._cache_for(prefix, self._body).layers):
-                cache.update(layer.keys.clone(), layer.values.clone(), i)
+            fp32 = self._cache_for(prefix, self._body)
+            if isinstance(self._draft_body, LeanLlama):
+                cache = KV.from_dynamic(fp32)
+            else:
+                cache = DynamicCache()
+                for i, layer in enumerate(fp32.layers):
+                    cache.update(layer.keys.clone(), layer.values.clone(), i)
         self._draft_caches[key] = cache  # most recently used last
         while len(self._draft_caches) > PREFIX_CACHES:
             self._draft_caches.pop(next(iter(self._draft_caches)))
         return cache
 
+    def _int8(self):
+        """The int8 copy: ``LeanLlama`` for a plain Llama model (SmolLM2), the numbers of
+        transformers' int8 blocks at ~0.6x the time per pass; transformers' blocks with
+        ``Int8Linear`` layers for any other architecture (or ``lean=False``)."""
+        if self.lean and LeanLlama.supports(self.model):
+            return LeanLlama(self.model, int8=True)
+        return int8_copy(self._body)
+
     def _drafter(self):
         """The int8 copy of the blocks that drafts for the fp32 model, built at the second
-        constrained command: quantising takes ~1.5 s here, which a one-shot process (one
+        constrained command: quantising takes ~2 s here, which a one-shot process (one
         translation, then exit) would spend for nothing; its first command decodes in fp32 alone,
         with the same answer."""
         self._constrained_calls += 1
         if self._draft_body is None and self._constrained_calls >= 2:
-            self._draft_body = _int8_copy(self._body)
+            self._draft_body = self._int8()
         return self._draft_body
 
     def _free(self, suffix: list[int], cache, max_new: int) -> tuple[list[int], bool]:
@@ -259,33 +298,61 @@ class FastBackend(TransformersBackend):
             pending = [tok]
         return out, False
 
-    def _chain(self, walk, state: int, room: int) -> list[tuple[int, int, bool]]:
-        """What follows ``state`` if the model chooses as it did last time at each state:
-        (token, state before it, forced) per token, up to ``room`` tokens and DRAFT guesses."""
-        chain: list[tuple[int, int, bool]] = []
-        guesses = 0
+    def _chain(self, walk, state: int, room: int, tail: str, source: str) -> list[tuple[int, int, bool, bool]]:
+        """What probably follows ``state``: (token, state before it, forced, copied) per token, up
+        to ``room`` tokens and DRAFT guesses. Forced tokens are certain; at a choice the guess is
+        the next token of text copied from the command (``source``) where the reply's ``tail``
+        is found in it, else the model's last choice at that state. A guess and the forced
+        tokens after it are fed only while they pay: while the odds that every guess so far is
+        right, times a pass's cost in fed tokens (PASS_TOKENS), exceed the tokens that would be
+        fed for nothing if one is wrong."""
+        chain: list[tuple[int, int, bool, bool]] = []
+        guesses, odds, seg = 0, 1.0, -1  # seg: where the last guess's segment starts
+        copy: list[int] = []
         while len(chain) < room:
             info = walk.info(state)
             if info.jump:
                 for t in info.jump[: room - len(chain)]:
-                    chain.append((t, state, True))
+                    chain.append((t, state, True, False))
                     state = walk.next_state(state, t)
+                copy = []
                 continue
             if info.only_eos:
                 break
             if len(info.allowed) == 1:
-                tok, forced = int(info.allowed[0]), True
-            else:
-                guess = walk.last_choice.get(state) if self.draft else None
-                if guess is None or guesses >= self.draft_max:
+                tok = int(info.allowed[0])
+                if tok in self.eos_ids:
                     break
-                tok, forced = guess, False
-                guesses += 1
-            if tok in self.eos_ids:
+                chain.append((tok, state, True, False))
+                state = walk.next_state(state, tok)
+                continue
+            if seg >= 0 and not _pays(odds, len(chain) - seg, self.pass_tokens):
+                return chain[:seg]
+            if guesses >= self.draft_max or not self.draft:
                 break
-            chain.append((tok, state, forced))
-            state = walk.next_state(state, tok)
+            text = tail + "".join(walk.text(t) for t, *_ in chain)
+            guess, p, copied = self._guess(walk, state, info, text, source, copy)
+            if guess is None or guess in self.eos_ids:
+                break
+            seg, odds, guesses = len(chain), odds * p, guesses + 1
+            chain.append((guess, state, False, copied))
+            state = walk.next_state(state, guess)
+        if seg >= 0 and not _pays(odds, len(chain) - seg, self.pass_tokens):
+            return chain[:seg]
         return chain
+
+    def _guess(self, walk, state: int, info, text: str, source: str, copy: list[int]):
+        """(token, probability it is right, copied) for a choice at ``state``, or (None, 0, False).
+        ``copy`` holds the rest of the copied text's tokens, consumed as they are guessed."""
+        if self.copy and not copy:
+            copy[:] = _copy_tokens(self.tokenizer, text, source)
+        if copy:
+            tok = copy.pop(0)
+            if walk.allows(state, tok):
+                return tok, walk.odds("copy"), True
+            copy.clear()
+        tok = walk.last_choice.get(state)
+        return (tok, walk.odds(state), False) if tok is not None else (None, 0.0, False)
 
     def _choose(self, walk, state: int, h: torch.Tensor) -> int:
         info = walk.info(state)
@@ -298,36 +365,40 @@ class FastBackend(TransformersBackend):
         self.stats["model_tokens"] += 1
         return tok
 
-    def _decode(self, body, pending: list[int], cache, walk, state: int, max_new: int):
+    def _decode(self, body, pending: list[int], cache, walk, state: int, max_new: int, source: str, written=()):
         """Rounds of: walk the chain (forced tokens, then last time's choices as a draft), feed
         pending + chain in one forward pass, keep the chain up to the first draft token the model
         would not have chosen, and take the model's own choice there (or after the chain).
 
         Returns (tokens, finished, trace, eos_state): ``trace`` holds (state before, forced) per
         token; ``eos_state`` is the state where the model itself chose to end (None when the
-        grammar ended it, or the budget did)."""
+        grammar ended it, or the budget did). ``source`` is the command's text (lower case), which
+        copy drafts come from; ``written``, the reply's tokens before this call."""
         out: list[int] = []
         trace: list[tuple[int, bool]] = []
         first = True
         while True:
-            chain = self._chain(walk, state, max_new - len(out))
-            hs = self._hidden(body, pending + [t for t, _, _ in chain], cache, first=first)[-(len(chain) + 1) :]
+            tail = "".join(walk.text(t) for t in (list(written) + out)[-COPY_TAIL:]).lower()
+            chain = self._chain(walk, state, max_new - len(out), tail, source)
+            hs = self._hidden(body, pending + [t for t, *_ in chain], cache, first=first)[-(len(chain) + 1) :]
             first = False
             kept = 0
             choice = None
-            for i, (t, before, forced) in enumerate(chain):
+            for i, (t, before, forced, copied) in enumerate(chain):
                 if not forced:
                     c = self._choose(walk, before, hs[i])
+                    walk.record("copy" if copied else before, c == t)
                     if c != t:
                         choice = c
                         break
                 kept += 1
-            self.stats["forced_tokens"] += sum(1 for t, _, f in chain[:kept] if f)
-            self.stats["drafted"] += sum(1 for t, _, f in chain if not f)
-            self.stats["draft_kept"] += sum(1 for t, _, f in chain[:kept] if not f)
+            self.stats["forced_tokens"] += sum(1 for t, _, f, _ in chain[:kept] if f)
+            self.stats["drafted"] += sum(1 for t, _, f, _ in chain if not f)
+            self.stats["draft_kept"] += sum(1 for t, _, f, _ in chain[:kept] if not f)
+            self.stats["copied"] += sum(1 for t, _, f, c in chain[:kept] if c)
             if kept < len(chain):
                 cache.crop(-(len(chain) - kept))  # forget the rejected draft tokens
-            for t, before, forced in chain[:kept]:
+            for t, before, forced, _ in chain[:kept]:
                 out.append(t)
                 trace.append((before, forced))
                 state = walk.next_state(state, t)
@@ -385,41 +456,29 @@ class FastBackend(TransformersBackend):
         state = walk.next_state(state, choice)
         if walk.info(state).only_eos or len(kept) >= max_new:
             return kept, walk.info(state).only_eos
-        rest, fin, _, _ = self._decode(self._body, [choice], cache, walk, state, max_new - len(kept))
+        source = _source(walk, suffix)
+        rest, fin, _, _ = self._decode(self._body, [choice], cache, walk, state, max_new - len(kept), source, kept)
         return kept + rest, fin
 
 
-class Int8Linear(torch.nn.Module):
-    """A Linear with int8 weights (one scale per output row) and int8 activations quantised per
-    call (fbgemm/onednn, in the CPU wheel), over the activations' full 8-bit range: torch's
-    ``DynamicQuantizedLinear`` asks for 7 bits (``reduce_range=True``), which here doubled the
-    mean logit error (benchmarks/quantisation.py)."""
-
-    def __init__(self, dynamic):  # a torch.ao.nn.quantized.dynamic.Linear
-        super().__init__()
-        self.in_features, self.out_features = dynamic.in_features, dynamic.out_features
-        self._packed = dynamic._packed_params._packed_params
-
-    def forward(self, x: torch.Tensor) -> torch.Tensor:
-        return torch.ops.quantized.linear_dynamic(x, self._packed, reduce_range=False)
+def _pays(odds: float, tokens: int, pass_tokens: float) -> bool:
+    """Whether feeding ``tokens`` more (a guess and the forced text after it) is worth it when
+    all guesses up to it are right with probability ``odds``: a right guess saves a pass, which
+    costs about ``pass_tokens`` (PASS_TOKENS) fed tokens; a wrong one wastes the tokens."""
+    return odds * pass_tokens >= (1.0 - odds) * tokens
 
 
-def _int8_copy(body: torch.nn.Module) -> torch.nn.Module:
-    """An int8 copy of ``body`` sharing every tensor but the Linear weights with it. torch marks
-    the eager quantisation API deprecated in favour of torchao, which is not a dependency here;
-    the kernels are the same and ship in the CPU wheel."""
-    from torch.ao.nn.quantized.dynamic import Linear as DynamicQuantizedLinear
-    from torch.ao.quantization import per_channel_dynamic_qconfig, quantize_dynamic
+def _source(walk, suffix: list[int]) -> str:
+    """The command's text as the model saw it (the prompt's suffix), in lower case."""
+    return "".join(walk.text(t) for t in suffix).lower()
 
-    shared = {id(t): t for t in body.parameters()}
-    copied = copy.deepcopy(body, memo=shared)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", DeprecationWarning)
-        warnings.simplefilter("ignore", UserWarning)
-        # One scale per output row: per-tensor scales changed 2 of 29 dev answers here.
-        quantize_dynamic(copied, {torch.nn.Linear: per_channel_dynamic_qconfig}, inplace=True)
-    for name, module in list(copied.named_modules()):
-        if isinstance(module, DynamicQuantizedLinear):
-            parent, _, attr = name.rpartition(".")
-            setattr(copied.get_submodule(parent), attr, Int8Linear(module))
-    return copied
+
+def _copy_tokens(tokenizer, tail: str, source: str) -> list[int]:
+    """Tokens of the command's text after the longest end of the reply (``tail``, at most
+    COPY_MATCH characters) found in it: the values a reply copies ("2 meters", "kitchen")."""
+    for n in range(min(COPY_MATCH, len(tail)), 0, -1):
+        at = source.find(tail[-n:])
+        if at >= 0:
+            rest = source[at + n : at + n + COPY_SPAN]
+            return tokenizer(rest, add_special_tokens=False)["input_ids"] if rest else []
+    return []

@@ -87,8 +87,10 @@ class Walk:
         for i, t in enumerate(texts):
             if len(t) == 1 and t not in self._char_token:
                 self._char_token[t] = i
-        # The model's last greedy choice at each state: the draft that the fast engine verifies.
+        # The model's last greedy choice at each state: the draft that the fast engine verifies,
+        # and how often each kind of draft was right (per state, and "copy" for copied text).
         self.last_choice: dict[int, int] = {}
+        self._record: dict[object, list[int]] = {}
 
     def info(self, state: int) -> StateInfo:
         got = self._info.get(state)
@@ -100,6 +102,24 @@ class Walk:
 
     def next_state(self, state: int, token: int) -> int | None:
         return self.index.get_next_state(state, token)
+
+    def allows(self, state: int, token: int) -> bool:
+        return self.index.get_next_state(state, token) is not None
+
+    def text(self, token: int) -> str:
+        return self._texts[token] if 0 <= token < len(self._texts) else ""
+
+    def record(self, key, right: bool) -> None:
+        """Count a draft at ``key`` (a state, or "copy") as right or wrong."""
+        tried_right = self._record.setdefault(key, [0, 0])
+        tried_right[0] += 1
+        tried_right[1] += right
+
+    def odds(self, key) -> float:
+        """The chance a draft at ``key`` is right: its record so far, with one right and one
+        wrong added (Laplace), so that an untried draft counts as an even bet."""
+        tried, right = self._record.get(key, (0, 0))
+        return (right + 1) / (tried + 2)
 
     # -- building one state's facts ------------------------------------------------------------
     def _allowed(self, state: int) -> tuple[list[int], bool]:

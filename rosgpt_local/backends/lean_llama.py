@@ -1,0 +1,186 @@
+"""The Llama decoder's forward pass without transformers' per-layer machinery, for the int8 copy.
+
+SmolLM2-135M is narrow (576 wide, 30 layers, matrices of 0.1-0.9 M weights): a one-token pass
+through transformers' ``LlamaModel`` spent most of its time on per-operation overhead (seven
+Linear modules, mask building and cache bookkeeping per layer), not on arithmetic. This module
+runs the same arithmetic with fewer, larger operations:
+
+- q, k and v share one int8 matrix, gate and up another: four products per layer, not seven.
+  The int8 activations are quantised once per input (one scale per call) and the weights one
+  scale per output row (``int8.py``), so the fused product gives the same numbers as the
+  separate ones; the hidden states are those of transformers' blocks with ``Int8Linear``
+  layers, bit for bit in multi-token passes and to ~1e-6 in one-token ones, where the attention
+  kernel sums in another order (tests/test_lean_llama.py, tests/test_slow_default_model.py);
+- the key/value cache (``KV``) is one preallocated tensor per layer and a length: appending copies
+  into place, cropping sets the length (``DynamicCache`` concatenates every layer every pass);
+- the rotary table is computed once; the query heads that share a key/value head are attended
+  together (grouped-query attention without repeating the keys).
+
+``LeanLlama.supports(model)`` says which models qualify (plain Llama: no biases, SiLU, default
+rotary); the fast engine keeps transformers' decoder for any other.
+
+    >>> lean = LeanLlama(model, int8=True)                         # doctest: +SKIP
+    >>> kv = KV.from_dynamic(fp32_prefix_cache)                    # the prompt prefix, once
+    >>> h = lean([tok1, tok2], kv)  # (2, 576) final-normed hidden states; kv grew by 2
+    >>> kv.crop(-1)                 # forget the last position again
+"""
+
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+
+from .int8 import Int8Matrix
+
+__all__ = ["KV", "LeanLlama"]
+
+
+class KV:
+    """Keys and values of ``n`` positions, per layer ``(kv_heads, capacity, head_dim)``; the
+    part of ``DynamicCache``'s interface the fast engine uses (``get_seq_length``, ``crop``)."""
+
+    def __init__(self, layers: int, kv_heads: int, head_dim: int, capacity: int = 512, dtype=torch.float32):
+        self.k = [torch.empty(kv_heads, capacity, head_dim, dtype=dtype) for _ in range(layers)]
+        self.v = [torch.empty(kv_heads, capacity, head_dim, dtype=dtype) for _ in range(layers)]
+        self.n = 0
+
+    @classmethod
+    def from_dynamic(cls, cache) -> KV:
+        """A copy of a transformers ``DynamicCache`` (batch 1), with room to grow."""
+        layers = cache.layers
+        _, heads, n, dim = layers[0].keys.shape
+        kv = cls(len(layers), heads, dim, capacity=n + 512, dtype=layers[0].keys.dtype)
+        for i, layer in enumerate(layers):
+            kv.k[i][:, :n] = layer.keys[0]
+            kv.v[i][:, :n] = layer.values[0]
+        kv.n = n
+        return kv
+
+    def get_seq_length(self) -> int:
+        return self.n
+
+    def crop(self, m: int) -> None:
+        """As ``DynamicCache.crop``: keep the first ``m`` positions, or drop the last ``-m``."""
+        self.n = m if m >= 0 else max(0, self.n + m)
+
+    def reserve(self, n: int) -> None:
+        """Room for ``n`` positions in all (doubling, so that growth is rare)."""
+        cap = self.k[0].shape[1]
+        if n <= cap:
+            return
+        new = max(n, 2 * cap)
+        for t in (self.k, self.v):
+            for i, old in enumerate(t):
+                grown = torch.empty(old.shape[0], new, old.shape[2], dtype=old.dtype)
+                grown[:, : self.n] = old[:, : self.n]
+                t[i] = grown
+
+
+class LeanLlama:
+    """The decoder blocks of a ``LlamaForCausalLM``, int8 (``int8=True``) or fp32, sharing the
+    embedding and norms with it. ``lean(ids, kv)`` feeds ``ids`` after the ``kv.n`` cached
+    positions and returns their final-normed hidden states (the LM head's input)."""
+
+    @staticmethod
+    def supports(model) -> bool:
+        c = model.config
+        rope = getattr(c, "rope_parameters", None) or getattr(c, "rope_scaling", None) or {}
+        return (
+            c.model_type == "llama"
+            and not getattr(c, "attention_bias", False)
+            and not getattr(c, "mlp_bias", False)
+            and c.hidden_act == "silu"
+            and rope.get("rope_type", "default") == "default"
+            and getattr(c, "pretraining_tp", 1) == 1
+        )
+
+    def __init__(self, model, int8: bool = False):
+        if not self.supports(model):
+            raise ValueError(f"not a plain Llama model: {model.config.model_type}")
+        c = model.config
+        self.heads, self.kv_heads = c.num_attention_heads, c.num_key_value_heads
+        self.head_dim = getattr(c, "head_dim", None) or c.hidden_size // self.heads
+        self.eps = c.rms_norm_eps
+        rope = getattr(c, "rope_parameters", None) or {}
+        self.theta = rope.get("rope_theta", getattr(c, "rope_theta", 10000.0))
+        decoder = model.get_decoder()
+        self.embed = decoder.embed_tokens.weight.detach()
+        self.norm = decoder.norm.weight.detach()
+        self.layers = []
+        for layer in decoder.layers:
+            a, m = layer.self_attn, layer.mlp
+            qkv = torch.cat([a.q_proj.weight, a.k_proj.weight, a.v_proj.weight]).detach()
+            gate_up = torch.cat([m.gate_proj.weight, m.up_proj.weight]).detach()
+            mats = [qkv, a.o_proj.weight.detach(), gate_up, m.down_proj.weight.detach()]
+            self.layers.append(
+                (
+                    layer.input_layernorm.weight.detach(),
+                    layer.post_attention_layernorm.weight.detach(),
+                    [Int8Matrix(w) if int8 else _Fp32(w) for w in mats],
+                )
+            )
+        self.int8 = int8
+        self._cos = self._sin = torch.empty(0, self.head_dim)
+
+    def new_cache(self, capacity: int = 512) -> KV:
+        return KV(len(self.layers), self.kv_heads, self.head_dim, capacity, self.embed.dtype)
+
+    def _rotary(self, start: int, n: int) -> tuple[torch.Tensor, torch.Tensor]:
+        if start + n > len(self._cos):  # as transformers computes it: fp32, cos/sin of pos * freq
+            size = max(start + n, 2 * len(self._cos), 1024)
+            inv = 1.0 / (self.theta ** (torch.arange(0, self.head_dim, 2, dtype=torch.int64).float() / self.head_dim))
+            freqs = torch.outer(torch.arange(size, dtype=torch.float32), inv)
+            emb = torch.cat((freqs, freqs), dim=-1)
+            self._cos, self._sin = emb.cos().to(self.embed.dtype), emb.sin().to(self.embed.dtype)
+        return self._cos[start : start + n], self._sin[start : start + n]
+
+    def __call__(self, ids: list[int], kv: KV) -> torch.Tensor:
+        n, start = len(ids), kv.n
+        end = start + n
+        kv.reserve(end)
+        h = self.embed[torch.tensor(ids, dtype=torch.long)]
+        cos, sin = (t[:, None] for t in self._rotary(start, n))  # broadcast over the heads
+        groups, d, nq = self.heads // self.kv_heads, self.head_dim, self.heads * self.head_dim
+        nk = self.kv_heads * d
+        mask = None
+        if n > 1:  # position start+i sees keys 0..start+i; the grouped rows repeat that per head
+            mask = torch.ones(n, end, dtype=torch.bool).tril(diagonal=start).repeat(groups, 1)
+        for li, (w_in, w_post, (qkv_w, o_w, gu_w, down_w)) in enumerate(self.layers):
+            qkv = qkv_w(_rms(h, w_in, self.eps))
+            # rotary on the query and key heads at once: (n, heads + kv_heads, d)
+            qk = qkv[:, : nq + nk].view(n, self.heads + self.kv_heads, d)
+            qk = qk * cos + _rotate_half(qk) * sin
+            # query head j uses key/value head j // groups (transformers' repeat_kv): attend the
+            # groups of each key/value head together as (groups * n) rows
+            q = qk[:, : self.heads].transpose(0, 1).reshape(1, self.kv_heads, groups * n, d)
+            kv.k[li][:, start:end] = qk[:, self.heads :].transpose(0, 1)
+            kv.v[li][:, start:end] = qkv[:, nq + nk :].view(n, self.kv_heads, d).transpose(0, 1)
+            keys, values = kv.k[li][None, :, :end], kv.v[li][None, :, :end]
+            att = F.scaled_dot_product_attention(q, keys, values, attn_mask=mask)
+            h = h + o_w(att.view(self.heads, n, d).transpose(0, 1).reshape(n, nq))
+            gu = gu_w(_rms(h, w_post, self.eps))
+            half = gu.shape[1] // 2
+            h = h + down_w(F.silu(gu[:, :half]) * gu[:, half:])
+        kv.n = end
+        return _rms(h, self.norm, self.eps)
+
+
+def _rotate_half(x: torch.Tensor) -> torch.Tensor:
+    half = x.shape[-1] // 2
+    return torch.cat((-x[..., half:], x[..., :half]), dim=-1)
+
+
+def _rms(x: torch.Tensor, w: torch.Tensor, eps: float) -> torch.Tensor:
+    """transformers' LlamaRMSNorm: the statistics in fp32 whatever the model's dtype."""
+    if x.dtype == torch.float32:
+        return F.rms_norm(x, x.shape[-1:], w, eps)
+    y = x.float()
+    return w * (y * torch.rsqrt(y.pow(2).mean(-1, keepdim=True) + eps)).to(x.dtype)
+
+
+class _Fp32:
+    def __init__(self, w: torch.Tensor):
+        self.w = w.contiguous()
+
+    def __call__(self, x: torch.Tensor) -> torch.Tensor:
+        return F.linear(x, self.w)
