@@ -11,9 +11,11 @@ or evaluation text is used, since the margin is chosen from these numbers):
    with 8-bit activations forced, and our int8 copy as the engine runs it (8-bit activations
    where this CPU's kernel sums them without saturating, 7-bit otherwise: ``backends/int8.py``),
    both from the fp32 prefix cache.
-2. **The gate**: the int8 copy's reply and its smallest margin (top choice minus runner-up, in
-   logits, over every choice it made) against the fp32 model's reply, per command; for each
-   threshold, how many replies would stand unchecked and how many of those differ from fp32's.
+2. **The gate**: the int8 copy's reply and its margins (top choice minus runner-up, in logits,
+   at every choice it made) against the fp32 model's reply, per command; for each threshold, how
+   many replies would stand unchecked, how many of those differ from fp32's, and how many part
+   from fp32's at a choice the int8 copy won by the threshold or more (the engine checks a reply
+   up to its last close choice, so only those would come out wrong).
 
 Writes results/quantisation.json.
 """
@@ -104,29 +106,52 @@ def main(argv=None) -> int:
     t0 = time.perf_counter()
     rows = []
     for i, text in enumerate(texts):
-        b.verify_margin = 0.0  # every int8 reply stands: the int8 copy's answer, and its margin
-        r8 = tr.translate(text)
-        margin = b.last_margin
+        pre, suf = b.split_prompt(build_messages(onto, text, tr.few_shot, tr.prompt))
+        b.verify_margin = 0.0  # every int8 reply stands: the int8 copy's answer, and its margins
+        g8 = b.generate(pre, suf, tr.constraint)
+        margin, margins = b.last_margin, list(b.last_margins)
         b.verify_margin = None  # every reply is checked: the fp32 model's answer
-        r32 = tr.translate(text)
-        rows.append({"margin": margin, "same": r8.raw == r32.raw, "raw32": r32.raw})
+        g32 = b.generate(pre, suf, tr.constraint)
+        part = next((j for j, (x, y) in enumerate(zip(g8.token_ids, g32.token_ids, strict=False)) if x != y),
+                    min(len(g8.token_ids), len(g32.token_ids)))
+        same = g8.token_ids == g32.token_ids
+        # the int8 copy's margin at the choice where the two replies part (None: forced there)
+        at = None if same or part >= len(margins) else margins[part]
+        rows.append({"margin": margin, "same": same, "ids32": g32.token_ids, "parting_margin": at,
+                     "part": None if same else part,
+                     "margins": [m for m in margins if m is not None], "choice_at": [j for j, m in enumerate(margins) if m is not None]})
         if (i + 1) % 50 == 0:
             print(f"  {i + 1}/{len(texts)} {time.perf_counter() - t0:.0f} s", file=sys.stderr, flush=True)
     differ = sorted(r["margin"] for r in rows if not r["same"])
     res["replies_differ"] = len(differ)
     res["margins_of_differing_replies"] = [round(m, 3) for m in differ]
+    parting = sorted(r["parting_margin"] for r in rows if not r["same"])
+    res["parting_margins"] = [round(m, 3) if m is not None else None for m in parting]
     res["gate"] = {
         str(t): {"stand": sum(r["margin"] >= t for r in rows),
-                 "stand_but_differ": sum(r["margin"] >= t and not r["same"] for r in rows)}
+                 "stand_but_differ": sum(r["margin"] >= t and not r["same"] for r in rows),
+                 # checked only up to its last choice closer than t, a reply would still come out
+                 # wrong where the two replies part at a choice the int8 copy won by t or more
+                 "parted_at_a_wide_choice": sum(not r["same"] and (r["parting_margin"] is None
+                                                                   or r["parting_margin"] >= t) for r in rows),
+                 # ... and after the reply's last close choice, where a check that stopped there
+                 # would not reach
+                 "parted_after_the_last_close_choice": sum(
+                     not r["same"] and r["margin"] < t
+                     and r["part"] > max(j for j, m in zip(r["choice_at"], r["margins"], strict=True) if m < t)
+                     for r in rows)}
         for t in THRESHOLDS}
     print(f"int8 replies that differ from fp32: {len(differ)}/{len(rows)}; their smallest margins: {res['margins_of_differing_replies']}")
+    print(f"  margins at the choice where they part: {res['parting_margins']}")
     for t, g in res["gate"].items():
-        print(f"  gate at {t}: {g['stand']}/{len(rows)} stand unchecked, {g['stand_but_differ']} of them differ")
+        print(f"  gate at {t}: {g['stand']}/{len(rows)} stand unchecked, {g['stand_but_differ']} of them differ; "
+              f"{g['parted_at_a_wide_choice']} part at a wide choice, "
+              f"{g['parted_after_the_last_close_choice']} after the last close one")
     # Teacher-forced logit error on the first 40 commands' fp32 replies.
     seqs = []
     for text, r in zip(texts[:40], rows, strict=False):
         pre, suf = b.split_prompt(build_messages(onto, text, tr.few_shot, tr.prompt))
-        seqs.append((pre, suf, b.tokenizer(r["raw32"][0], add_special_tokens=False)["input_ids"]))
+        seqs.append((pre, suf, r["ids32"]))
     from rosgpt_local.backends.int8 import activation_bits, full_range
     from rosgpt_local.backends.lean_llama import LeanLlama
 

@@ -220,12 +220,23 @@ def _quantisation(outdir: Path) -> list[str]:
          "| int8 blocks | mean abs logit error | argmax agrees |", "|---|---:|---:|"]
     for name, v in q["logit_error"].items():
         L.append(f"| {name} | {v['mean_abs_logit_error']} | {v['argmax_agrees']} of {v['positions']} |")
+    bits = q.get("activation_bits")
+    if bits:
+        L += ["", f"The int8 copy runs with {bits}-bit activations on this CPU: its int8 kernel "
+              + ("sums 8-bit products without saturating." if q.get("full_range_kernel") else
+                 "sums two 8-bit products in a saturating 16-bit lane (AVX2 without VNNI), which the "
+                 "forced 8-bit row above shows.")]
+    parting = q.get("parting_margins")
     L += ["", f"Decoded, the int8 copy's reply differed from the fp32 model's on {q['replies_differ']} of {q['n']}; "
           f"the smallest margin in each of those replies: {', '.join(map(str, q['margins_of_differing_replies']))} "
-          "logits. Replies that would stand unchecked at each gate margin (and how many of those differ):", "",
-          "| margin | stand unchecked | of them differ |", "|---:|---:|---:|"]
+          "logits" + (f"; the int8 copy's margin at the choice where the two replies part: "
+                      f"{', '.join(map(str, parting))}" if parting is not None else "")
+          + ". Replies that would stand unchecked at each gate margin, how many of those differ, and how many "
+          "part at a choice won by the margin or more (the engine checks a reply up to its last close choice, "
+          "so only these would come out wrong):", "",
+          "| margin | stand unchecked | of them differ | part at a wide choice |", "|---:|---:|---:|---:|"]
     for t, g in q["gate"].items():
-        L.append(f"| {t} | {g['stand']} of {q['n']} | {g['stand_but_differ']} |")
+        L.append(f"| {t} | {g['stand']} of {q['n']} | {g['stand_but_differ']} | {g.get('parted_at_a_wide_choice', '–')} |")
     return L + [""]
 
 

@@ -247,7 +247,8 @@ def test_the_int8_copy_starts_from_the_fp32_prefix_cache(tiny_model_dir):
 @pytest.mark.parametrize("text", PROBES)
 def test_the_margin_gate_checks_exactly_the_replies_with_a_close_choice(engines, text):
     """A reply whose smallest margin is m stands at verify_margin = m (the drafter's reply) and is
-    checked just above it (the checking model's reply); None checks always, as fast-exact does."""
+    checked just above it, as above every choice's margin or with None (as fast-exact does): a
+    checked reply is the checking model's."""
     b = engines[0]["verify-far"]
     want, _ = _generate(engines[0]["jump"], text)
     try:
@@ -264,6 +265,11 @@ def test_the_margin_gate_checks_exactly_the_replies_with_a_close_choice(engines,
         checked, _ = _generate(b, text)
         assert (b.stats["verify_skipped"] - before["verify_skipped"], b.stats["verifies"] - before["verifies"]) == (0, 1)
         assert checked.token_ids == want.token_ids
+        b.verify_margin = 1e9
+        before = dict(b.stats)
+        checked, _ = _generate(b, text)
+        assert (b.stats["verify_skipped"] - before["verify_skipped"], b.stats["verifies"] - before["verifies"]) == (0, 1)
+        assert checked.token_ids == want.token_ids
         if stood.token_ids != want.token_ids:
             DRAFT_DIFFERED.append(text)
     finally:
@@ -271,6 +277,29 @@ def test_the_margin_gate_checks_exactly_the_replies_with_a_close_choice(engines,
 
 
 DRAFT_DIFFERED: list[str] = []
+
+
+def test_a_reply_with_a_close_choice_is_checked_whole(tiny_model_dir):
+    """The fp32 model checks all of an int8 reply with any choice (or the choice to end) won by
+    less than the margin, all of it without a margin or when the budget cut it off, and none of
+    it when every choice was wide."""
+    from rosgpt_local.backends.fast_backend import FastBackend
+    from rosgpt_local.registry import resolve_model
+
+    b = FastBackend(resolve_model(str(tiny_model_dir)), verify=True, verify_margin=3.0)
+    out = [10, 11, 12, 13]
+    close = [(0, True, None), (1, False, 5.0), (2, False, 0.5), (3, False, 4.0)]
+    wide = [(0, True, None), (1, False, 5.0), (2, False, 3.0), (3, False, 4.0)]
+    b._eos_margin = None
+    assert b._close_until(out, True, close, None) == 4
+    assert b._close_until(out, True, wide, None) == -1
+    assert b._close_until(out, False, wide, None) == 4  # cut off by the budget
+    b._eos_margin = 1.0
+    assert b._close_until(out, True, wide, 7) == 4  # the choice to end was close
+    b._eos_margin = 9.0
+    assert b._close_until(out, True, wide, 7) == -1
+    b.verify_margin = None
+    assert b._close_until(out, True, wide, 7) == 4
 
 
 def test_the_gate_test_saw_a_draft_the_check_would_overrule():

@@ -32,11 +32,13 @@ forced by the grammar. This engine (numbers: benchmarks/engine_latency.py, REPOR
 Why a margin, and why 3 logits: the int8 copy's logits are off by about a logit (mean) from the
 fp32 model's, so a choice won by a wide margin is the same choice in both. On 200 generated
 commands (not the dev set; ``benchmarks/quantisation.py``) the int8 reply differed from the fp32
-one on 11 with 8-bit activations (an Intel Xeon with VNNI) and on 33 with 7-bit ones (an AMD EPYC
-with AVX2 alone), and each of those had a choice closer than 1.1 and 1.7 logits respectively; at
+one on 11 with 8-bit activations (an Intel Xeon with VNNI) and on 30 with 7-bit ones (an AMD EPYC
+with AVX2 alone), and each of those had a choice closer than 1.1 and 2.2 logits respectively; at
 3, no reply that differs stands on either, and half of the replies (107 and 102 of 200) stand
-unchecked. The margin is measured, not proven: "fast-exact" is there for a user who needs the
-fp32 model's reply whatever it costs.
+unchecked. A reply with a close choice is checked whole, not just up to that choice: where two
+replies part, the int8 copy had won that choice by as much as 4.9 logits (REPORT.md lists them).
+The margin is measured, not proven: "fast-exact" is there for a user who needs the fp32 model's
+reply whatever it costs.
 
 Same interface as ``TransformersBackend`` (split_prompt, compile_constraint, generate), so the
 Translator does not know which engine it holds. ``jump``, ``draft`` and ``verify`` switch the parts
@@ -109,7 +111,11 @@ class FastBackend(TransformersBackend):
         self.verify_margin = verify_margin  # None: check every reply
         self._constrained_calls = 0
         self._margin: float | None = None  # the smallest margin of the current int8 reply
+        self._choice_margin: float | None = None  # ... of the last choice in it
+        self._eos_margin: float | None = None  # ... of its choice to end
         self.last_margin: float | None = None  # ... and of the last one (None: no int8 reply)
+        # per token of the last int8 reply (None where forced), then its choice to end, if it chose
+        self.last_margins: list[float | None] = []
         self.load_seconds = time.perf_counter() - t0
         self.engine = (
             "fast-int8"
@@ -131,6 +137,7 @@ class FastBackend(TransformersBackend):
                 "verifies",
                 "verify_rejected",
                 "verify_skipped",
+                "verified_tokens",
                 "prefill_s",
                 "forward_s",
                 "head_s",
@@ -221,15 +228,16 @@ class FastBackend(TransformersBackend):
                         self._draft_body, list(suffix), dcache, walk, walk.initial, max_new, _source(walk, suffix)
                     )
                     self.last_margin = self._margin
-                    wide = finished and self.verify_margin is not None and self._margin >= self.verify_margin
+                    self.last_margins = [m for _, _, m in trace] + ([self._eos_margin] if eos_state is not None else [])
+                    upto = self._close_until(out, finished, trace, eos_state)
                 finally:
-                    self._margin = None
-                if wide:
+                    self._margin = self._eos_margin = None
+                if upto < 0:
                     self.stats["verify_skipped"] += 1
                 else:
                     cache = self._cache_for(prefix, self._body)
                     caches.append(cache)
-                    out, finished = self._verify(suffix, cache, walk, out, finished, trace, eos_state, max_new)
+                    out, finished = self._verify(suffix, cache, walk, out, finished, trace, eos_state, max_new, upto)
             else:
                 cache = self._cache_for(prefix, self._body)
                 caches.append(cache)
@@ -357,25 +365,28 @@ class FastBackend(TransformersBackend):
     def _choose(self, walk, state: int, h: torch.Tensor) -> int:
         info = walk.info(state)
         logits = self._logits(h, info.allowed)
+        self._choice_margin = None
         if self._margin is not None and len(logits) > 1:  # an int8 reply the gate may let stand
             top = torch.topk(logits, 2).values
-            self._margin = min(self._margin, float(top[0] - top[1]))
+            self._choice_margin = float(top[0] - top[1])
+            self._margin = min(self._margin, self._choice_margin)
         tok = int(info.allowed[int(torch.argmax(logits))])
         walk.last_choice[state] = tok
         self.stats["model_tokens"] += 1
         return tok
 
     def _decode(self, body, pending: list[int], cache, walk, state: int, max_new: int, source: str, written=()):
-        """Rounds of: walk the chain (forced tokens, then last time's choices as a draft), feed
-        pending + chain in one forward pass, keep the chain up to the first draft token the model
-        would not have chosen, and take the model's own choice there (or after the chain).
+        """Rounds of: walk the chain (forced tokens and guesses, ``_chain``), feed pending + chain
+        in one forward pass, keep the chain up to the first guess the model would not have
+        chosen, and take the model's own choice there (or after the chain).
 
-        Returns (tokens, finished, trace, eos_state): ``trace`` holds (state before, forced) per
-        token; ``eos_state`` is the state where the model itself chose to end (None when the
-        grammar ended it, or the budget did). ``source`` is the command's text (lower case), which
-        copy drafts come from; ``written``, the reply's tokens before this call."""
+        Returns (tokens, finished, trace, eos_state): ``trace`` holds (state before, forced,
+        margin) per token, the margin being the int8 copy's lead over its runner-up at a choice
+        (None elsewhere); ``eos_state`` is the state where the model itself chose to end (None
+        when the grammar ended it, or the budget did). ``source`` is the command's text (lower
+        case), which copy drafts come from; ``written``, the reply's tokens before this call."""
         out: list[int] = []
-        trace: list[tuple[int, bool]] = []
+        trace: list[tuple[int, bool, float | None]] = []
         first = True
         while True:
             tail = "".join(walk.text(t) for t in (list(written) + out)[-COPY_TAIL:]).lower()
@@ -384,6 +395,7 @@ class FastBackend(TransformersBackend):
             first = False
             kept = 0
             choice = None
+            margins: list[float | None] = []
             for i, (t, before, forced, copied) in enumerate(chain):
                 if not forced:
                     c = self._choose(walk, before, hs[i])
@@ -391,6 +403,7 @@ class FastBackend(TransformersBackend):
                     if c != t:
                         choice = c
                         break
+                margins.append(None if forced else self._choice_margin)
                 kept += 1
             self.stats["forced_tokens"] += sum(1 for t, _, f, _ in chain[:kept] if f)
             self.stats["drafted"] += sum(1 for t, _, f, _ in chain if not f)
@@ -398,9 +411,9 @@ class FastBackend(TransformersBackend):
             self.stats["copied"] += sum(1 for t, _, f, c in chain[:kept] if c)
             if kept < len(chain):
                 cache.crop(-(len(chain) - kept))  # forget the rejected draft tokens
-            for t, before, forced, _ in chain[:kept]:
+            for (t, before, forced, _), m in zip(chain[:kept], margins, strict=True):
                 out.append(t)
-                trace.append((before, forced))
+                trace.append((before, forced, m))
                 state = walk.next_state(state, t)
             if len(out) >= max_new:
                 return out, False, trace, None
@@ -409,9 +422,10 @@ class FastBackend(TransformersBackend):
                     return out, True, trace, None
                 choice = self._choose(walk, state, hs[len(chain)])
             if choice in self.eos_ids:
+                self._eos_margin = self._choice_margin
                 return out, True, trace, state
             out.append(choice)
-            trace.append((state, False))
+            trace.append((state, False, self._choice_margin))
             nxt = walk.next_state(state, choice)
             if nxt is None:  # cannot happen with a correct mask; guard anyway
                 raise ModelError(f"grammar rejected token {choice} that the mask allowed")
@@ -422,22 +436,41 @@ class FastBackend(TransformersBackend):
             if len(out) >= max_new:
                 return out, False, trace, None
 
-    def _verify(self, suffix, cache, walk, out, finished, trace, eos_state, max_new) -> tuple[list[int], bool]:
-        """The fp32 model checks the int8 model's reply in one forward pass: at every token the
-        int8 model chose (and where it chose to end), the fp32 model's own masked argmax must agree.
-        From the first disagreement on, the fp32 model decodes the rest itself, so the reply is
-        the fp32 model's greedy reply whatever the int8 model wrote."""
+    def _close_until(self, out, finished, trace, eos_state) -> int:
+        """How much of the int8 reply the fp32 model must check: -1 for none (every choice,
+        the choice to end included, won by VERIFY_MARGIN or more), else all of it (``len(out)``),
+        as also without a margin ("fast-exact") or for a reply the budget cut off.
+
+        Not just up to the last close choice: where an int8 reply parts from the fp32 one, the
+        int8 copy's own margin was up to 4.9 logits (benchmarks/quantisation.py), though every
+        such reply also had a close choice somewhere; the reply, not the choice, is what the
+        margin vouches for."""
+        vm = self.verify_margin
+        if vm is None or not finished:
+            return len(out)
+        if eos_state is not None and (self._eos_margin is None or self._eos_margin < vm):
+            return len(out)
+        close = any(not forced and (m is None or m < vm) for _, forced, m in trace)
+        return len(out) if close else -1
+
+    def _verify(self, suffix, cache, walk, out, finished, trace, eos_state, max_new, upto) -> tuple[list[int], bool]:
+        """The fp32 model checks the int8 model's reply up to position ``upto`` (``_close_until``:
+        all of it) in one forward pass: at every token the int8 model chose there (and where it
+        chose to end, when ``upto`` reaches it), the fp32 model's own masked argmax must agree. From the first
+        disagreement on, the fp32 model decodes the rest itself, so the reply is the fp32
+        model's greedy reply whatever the int8 model wrote."""
         t = time.perf_counter()
-        hs = self._hidden(self._body, list(suffix) + out, cache, first=True)[len(suffix) - 1 :]
+        hs = self._hidden(self._body, list(suffix) + out[:upto], cache, first=True)[len(suffix) - 1 :]
         self.stats["verifies"] += 1
+        self.stats["verified_tokens"] += upto
         at, choice = None, None
-        for j, (tok, (before, forced)) in enumerate(zip(out, trace, strict=True)):
+        for j, (tok, (before, forced, _)) in enumerate(zip(out[: upto + 1], trace, strict=False)):
             if not forced:
                 c = self._choose(walk, before, hs[j])
                 if c != tok:
                     at, choice = j, c
                     break
-        if at is None and finished and eos_state is not None:
+        if at is None and upto == len(out) and finished and eos_state is not None:
             c = self._choose(walk, eos_state, hs[len(out)])
             if c not in self.eos_ids:
                 at, choice = len(out), c
@@ -445,8 +478,8 @@ class FastBackend(TransformersBackend):
         if at is None:
             return out, finished
         self.stats["verify_rejected"] += 1
-        if len(out) > at:
-            cache.crop(-(len(out) - at))  # keep suffix + the agreed tokens
+        if upto > at:
+            cache.crop(-(upto - at))  # keep suffix + the agreed tokens
         state = trace[at][0] if at < len(trace) else eos_state
         kept = out[:at]
         assert choice is not None, "a disagreement always has the fp32 model's choice"
