@@ -30,24 +30,26 @@ import torch
 __all__ = ["Int8Linear", "Int8Matrix", "activation_bits", "full_range", "int8_copy"]
 
 
-def _pack(linear: torch.nn.Linear):
-    """The packed int8 weight (one scale per output row) of ``linear``, as quantize_dynamic packs it."""
-    from torch.ao.quantization import per_channel_dynamic_qconfig, quantize_dynamic
+def _pack(w: torch.Tensor):
+    """``w`` (out x in) as a packed int8 weight, one scale per output row: what quantize_dynamic
+    with ``per_channel_dynamic_qconfig`` packs, without building modules (~2x faster)."""
+    from torch.ao.quantization import per_channel_dynamic_qconfig
 
-    holder = torch.nn.Sequential(linear)
     with warnings.catch_warnings():
         # torch marks the eager quantisation API deprecated in favour of torchao, which is not a
         # dependency here; the kernels are the same and ship in the CPU wheel.
         warnings.simplefilter("ignore")
-        quantize_dynamic(holder, {torch.nn.Linear: per_channel_dynamic_qconfig}, inplace=True)
-    return holder[0]._packed_params._packed_params  # type: ignore[union-attr]
+        observer = per_channel_dynamic_qconfig.weight()
+        observer(w)
+        scale, zero = observer.calculate_qparams()
+        q = torch.quantize_per_channel(w, scale.float(), zero.long(), 0, torch.qint8)
+        return torch.ops.quantized.linear_prepack(q, None)
 
 
 @functools.cache
 def full_range() -> bool:
     """Whether this CPU's int8 kernel sums 8-bit activation products without saturating."""
-    w = torch.nn.Linear(64, 8, bias=False)
-    w.weight.data.fill_(1.0)  # quantised to 127 per row
+    w = torch.ones(8, 64)  # quantised to 127 per row
     x = torch.ones(1, 64)  # quantised to 255 (zero point 0: the range always includes 0)
     y = torch.ops.quantized.linear_dynamic(x, _pack(w), reduce_range=False)
     return bool(torch.allclose(y, torch.full_like(y, 64.0), rtol=0.02))
@@ -61,9 +63,7 @@ class Int8Matrix:
     """``x @ w.T`` in int8: the product every int8 layer of the fast engine runs."""
 
     def __init__(self, w: torch.Tensor):
-        lin = torch.nn.Linear(w.shape[1], w.shape[0], bias=False)
-        lin.weight.data = w.detach().float().clone()
-        self._packed = _pack(lin)
+        self._packed = _pack(w.detach().float().contiguous())
         self._reduce = not full_range()
 
     def __call__(self, x: torch.Tensor) -> torch.Tensor:
