@@ -122,8 +122,8 @@ def test_the_lean_int8_decoder_equals_transformers_int8_blocks(real):
     from rosgpt_local.prompt import build_messages
 
     b = real.backend
-    prefix, suffix = b.split_prompt(build_messages(real.ontology, "Move forward for 1 meter.", real.few_shot, real.prompt))
-    reply = b.tokenizer('[{"action":"move","direction":"forward","distance":"1 meter"', add_special_tokens=False)["input_ids"]
+    prefix, suffix = b.split_prompt(build_messages(real.ontology, "Please roll ahead by exactly 3 meters.", real.few_shot, real.prompt))
+    reply = b.tokenizer('[{"action":"move","direction":"forward","distance":"3 meters"', add_special_tokens=False)["input_ids"]
     with torch.inference_mode():
         cache = DynamicCache()
         b._body(input_ids=torch.tensor([prefix]), cache=cache, use_cache=True)

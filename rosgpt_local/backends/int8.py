@@ -56,6 +56,7 @@ def full_range() -> bool:
 
 
 def activation_bits() -> int:
+    """The bits the int8 products give the activations on this CPU: 8, or 7 where 8 saturate."""
     return 8 if full_range() else 7
 
 
