@@ -279,27 +279,26 @@ def test_the_margin_gate_checks_exactly_the_replies_with_a_close_choice(engines,
 DRAFT_DIFFERED: list[str] = []
 
 
-def test_a_reply_with_a_close_choice_is_checked_whole(tiny_model_dir):
-    """The fp32 model checks all of an int8 reply with any choice (or the choice to end) won by
-    less than the margin, all of it without a margin or when the budget cut it off, and none of
-    it when every choice was wide."""
+def test_the_gate_checks_a_reply_with_any_close_choice(tiny_model_dir):
+    """The fp32 model checks an int8 reply with any choice (or the choice to end) won by less
+    than the margin, every reply without a margin or when the budget cut it off, and none whose
+    every choice was wide."""
     from rosgpt_local.backends.fast_backend import FastBackend
     from rosgpt_local.registry import resolve_model
 
     b = FastBackend(resolve_model(str(tiny_model_dir)), verify=True, verify_margin=3.0)
-    out = [10, 11, 12, 13]
     close = [(0, True, None), (1, False, 5.0), (2, False, 0.5), (3, False, 4.0)]
     wide = [(0, True, None), (1, False, 5.0), (2, False, 3.0), (3, False, 4.0)]
     b._eos_margin = None
-    assert b._close_until(out, True, close, None) == 4
-    assert b._close_until(out, True, wide, None) == -1
-    assert b._close_until(out, False, wide, None) == 4  # cut off by the budget
+    assert b._must_check(True, close, None)
+    assert not b._must_check(True, wide, None)
+    assert b._must_check(False, wide, None)  # cut off by the budget
     b._eos_margin = 1.0
-    assert b._close_until(out, True, wide, 7) == 4  # the choice to end was close
+    assert b._must_check(True, wide, 7)  # the choice to end was close
     b._eos_margin = 9.0
-    assert b._close_until(out, True, wide, 7) == -1
+    assert not b._must_check(True, wide, 7)
     b.verify_margin = None
-    assert b._close_until(out, True, wide, 7) == 4
+    assert b._must_check(True, wide, 7)
 
 
 def test_the_gate_test_saw_a_draft_the_check_would_overrule():

@@ -137,7 +137,6 @@ class FastBackend(TransformersBackend):
                 "verifies",
                 "verify_rejected",
                 "verify_skipped",
-                "verified_tokens",
                 "prefill_s",
                 "forward_s",
                 "head_s",
@@ -229,15 +228,15 @@ class FastBackend(TransformersBackend):
                     )
                     self.last_margin = self._margin
                     self.last_margins = [m for _, _, m in trace] + ([self._eos_margin] if eos_state is not None else [])
-                    upto = self._close_until(out, finished, trace, eos_state)
+                    check = self._must_check(finished, trace, eos_state)
                 finally:
                     self._margin = self._eos_margin = None
-                if upto < 0:
-                    self.stats["verify_skipped"] += 1
-                else:
+                if check:
                     cache = self._cache_for(prefix, self._body)
                     caches.append(cache)
-                    out, finished = self._verify(suffix, cache, walk, out, finished, trace, eos_state, max_new, upto)
+                    out, finished = self._verify(suffix, cache, walk, out, finished, trace, eos_state, max_new)
+                else:
+                    self.stats["verify_skipped"] += 1
             else:
                 cache = self._cache_for(prefix, self._body)
                 caches.append(cache)
@@ -436,41 +435,36 @@ class FastBackend(TransformersBackend):
             if len(out) >= max_new:
                 return out, False, trace, None
 
-    def _close_until(self, out, finished, trace, eos_state) -> int:
-        """How much of the int8 reply the fp32 model must check: -1 for none (every choice,
-        the choice to end included, won by VERIFY_MARGIN or more), else all of it (``len(out)``),
-        as also without a margin ("fast-exact") or for a reply the budget cut off.
-
-        Not just up to the last close choice: where an int8 reply parts from the fp32 one, the
-        int8 copy's own margin was up to 4.9 logits (benchmarks/quantisation.py), though every
-        such reply also had a close choice somewhere; the reply, not the choice, is what the
-        margin vouches for."""
+    def _must_check(self, finished: bool, trace, eos_state) -> bool:
+        """Whether the fp32 model checks the int8 reply: unless every choice (the choice to end
+        included) was won by VERIFY_MARGIN or more, always without a margin ("fast-exact"), and
+        for a reply the budget cut off. The check covers the whole reply, not just up to its last
+        close choice: where an int8 reply parts from the fp32 one, the int8 copy's own margin was
+        up to 4.9 logits (benchmarks/quantisation.py), though every such reply also had a close
+        choice somewhere; the reply, not the choice, is what the margin vouches for."""
         vm = self.verify_margin
         if vm is None or not finished:
-            return len(out)
+            return True
         if eos_state is not None and (self._eos_margin is None or self._eos_margin < vm):
-            return len(out)
-        close = any(not forced and (m is None or m < vm) for _, forced, m in trace)
-        return len(out) if close else -1
+            return True
+        return any(not forced and (m is None or m < vm) for _, forced, m in trace)
 
-    def _verify(self, suffix, cache, walk, out, finished, trace, eos_state, max_new, upto) -> tuple[list[int], bool]:
-        """The fp32 model checks the int8 model's reply up to position ``upto`` (``_close_until``:
-        all of it) in one forward pass: at every token the int8 model chose there (and where it
-        chose to end, when ``upto`` reaches it), the fp32 model's own masked argmax must agree. From the first
-        disagreement on, the fp32 model decodes the rest itself, so the reply is the fp32
-        model's greedy reply whatever the int8 model wrote."""
+    def _verify(self, suffix, cache, walk, out, finished, trace, eos_state, max_new) -> tuple[list[int], bool]:
+        """The fp32 model checks the int8 model's reply in one forward pass: at every token the
+        int8 model chose (and where it chose to end), the fp32 model's own masked argmax must agree.
+        From the first disagreement on, the fp32 model decodes the rest itself, so the reply is
+        the fp32 model's greedy reply whatever the int8 model wrote."""
         t = time.perf_counter()
-        hs = self._hidden(self._body, list(suffix) + out[:upto], cache, first=True)[len(suffix) - 1 :]
+        hs = self._hidden(self._body, list(suffix) + out, cache, first=True)[len(suffix) - 1 :]
         self.stats["verifies"] += 1
-        self.stats["verified_tokens"] += upto
         at, choice = None, None
-        for j, (tok, (before, forced, _)) in enumerate(zip(out[: upto + 1], trace, strict=False)):
+        for j, (tok, (before, forced, _)) in enumerate(zip(out, trace, strict=True)):
             if not forced:
                 c = self._choose(walk, before, hs[j])
                 if c != tok:
                     at, choice = j, c
                     break
-        if at is None and upto == len(out) and finished and eos_state is not None:
+        if at is None and finished and eos_state is not None:
             c = self._choose(walk, eos_state, hs[len(out)])
             if c not in self.eos_ids:
                 at, choice = len(out), c
@@ -478,8 +472,8 @@ class FastBackend(TransformersBackend):
         if at is None:
             return out, finished
         self.stats["verify_rejected"] += 1
-        if upto > at:
-            cache.crop(-(upto - at))  # keep suffix + the agreed tokens
+        if len(out) > at:
+            cache.crop(-(len(out) - at))  # keep suffix + the agreed tokens
         state = trace[at][0] if at < len(trace) else eos_state
         kept = out[:at]
         assert choice is not None, "a disagreement always has the fp32 model's choice"

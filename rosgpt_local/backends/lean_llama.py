@@ -122,9 +122,6 @@ class LeanLlama:
         self.int8 = int8
         self._cos = self._sin = torch.empty(0, self.head_dim)
 
-    def new_cache(self, capacity: int = 512) -> KV:
-        return KV(len(self.layers), self.kv_heads, self.head_dim, capacity, self.embed.dtype)
-
     def _rotary(self, start: int, n: int) -> tuple[torch.Tensor, torch.Tensor]:
         if start + n > len(self._cos):  # as transformers computes it: fp32, cos/sin of pos * freq
             size = max(start + n, 2 * len(self._cos), 1024)
