@@ -338,7 +338,7 @@ class FastBackend(TransformersBackend):
             if guesses >= self.draft_max or not self.draft:
                 break
             text = tail + "".join(walk.text(t) for t, *_ in chain)
-            guess, p, copied = self._guess(walk, state, info, text, source, copy)
+            guess, p, copied = self._guess(walk, state, text, source, copy)
             if guess is None or guess in self.eos_ids:
                 break
             seg, odds, guesses = len(chain), odds * p, guesses + 1
@@ -348,7 +348,7 @@ class FastBackend(TransformersBackend):
             return chain[:seg]
         return chain
 
-    def _guess(self, walk, state: int, info, text: str, source: str, copy: list[int]):
+    def _guess(self, walk, state: int, text: str, source: str, copy: list[int]):
         """(token, probability it is right, copied) for a choice at ``state``, or (None, 0, False).
         ``copy`` holds the rest of the copied text's tokens, consumed as they are guessed."""
         if self.copy and not copy:
