@@ -51,7 +51,7 @@ def _old_int8(body):
         return quantize_dynamic(copy.deepcopy(body, memo=shared), {torch.nn.Linear: per_channel_dynamic_qconfig})
 
 
-def logit_error(b, seqs, variants) -> dict:
+def logit_error(b, hf, seqs, variants) -> dict:
     import torch
     from transformers import DynamicCache
 
@@ -68,7 +68,7 @@ def logit_error(b, seqs, variants) -> dict:
 
     out = {}
     with torch.inference_mode():
-        ref = [run(b._body, b._body, *s) for s in seqs]
+        ref = [run(hf, hf, *s) for s in seqs]
         for name, (body, prefix_body) in variants.items():
             err = agree = n = 0.0
             for s, want in zip(seqs, ref, strict=True):
@@ -155,19 +155,20 @@ def main(argv=None) -> int:
     from rosgpt_local.backends.int8 import activation_bits, full_range
     from rosgpt_local.backends.lean_llama import LeanLlama
 
-    old = _old_int8(b._body)
+    hf = b.model.get_decoder()  # transformers' fp32 blocks: the reference, and what torch's int8 wraps
+    old = _old_int8(hf)
     forced8 = LeanLlama(b.model, int8=True)
     for _, _, mats in forced8.layers:
         for m in mats:
             m._reduce = False  # 8-bit activations whatever this CPU's kernel does with them
     bits = activation_bits()
     res["activation_bits"], res["full_range_kernel"] = bits, full_range()
-    res["logit_error"] = logit_error(b, seqs, {
+    res["logit_error"] = logit_error(b, hf, seqs, {
         "torch DynamicQuantizedLinear (7-bit activations), its own prefix cache (before)": (old, old),
-        "torch DynamicQuantizedLinear (7-bit activations), fp32 prefix cache": (old, b._body),
-        "our int8 copy, 8-bit activations forced, fp32 prefix cache": (forced8, b._body),
+        "torch DynamicQuantizedLinear (7-bit activations), fp32 prefix cache": (old, hf),
+        "our int8 copy, 8-bit activations forced, fp32 prefix cache": (forced8, hf),
         f"our int8 copy as the engine runs it here ({bits}-bit activations), fp32 prefix cache (now)":
-            (b._draft_body, b._body)})
+            (b._draft_body, hf)})
     res["seconds"] = round(time.perf_counter() - t0)
     OUT.parent.mkdir(exist_ok=True)
     OUT.write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")

@@ -16,12 +16,28 @@ texts = st.text(alphabet=st.characters(codec="utf-8", categories=("L", "N", "P",
 
 
 def _double(backend):
-    backend.model.double()
-    if hasattr(backend, "_head"):
-        backend._head = backend.model.get_output_embeddings().weight.detach()
-        backend._body = backend.model.get_decoder()
+    """The backend's fp32 model in float64: transformers' model for the loop (and the fast engine
+    with ``lean=False``), the fast engine's own ``LeanLlama`` otherwise (what it runs by default)."""
+    from rosgpt_local.backends.lean_llama import LeanLlama
+
+    if isinstance(getattr(backend, "_body", None), LeanLlama):
+        backend._body = LeanLlama(_with_weights(backend._body, lambda w: w.double()))
+        backend._head = backend._body.head
+    else:
+        backend.model.double()
+        if hasattr(backend, "_head"):
+            backend._head = backend.model.get_output_embeddings().weight.detach()
+            backend._body = backend.model.get_decoder()
     backend._prefix_caches.clear()
     return backend
+
+
+def _with_weights(lean, change):
+    """What ``LeanLlama`` builds from: ``lean``'s config, each of its weights through ``change``."""
+    from types import SimpleNamespace
+
+    weights = {k: change(v) for k, v in lean.state_dict().items()}
+    return SimpleNamespace(config=lean.config, state_dict=lambda: weights)
 
 
 def _talkative(tokenizer, path):
@@ -57,6 +73,7 @@ def engines(smollm2_tokenizer, tmp_path_factory):
         out.append({"loop": loop,
                     "nojump": _double(FastBackend(spec, jump=False)),
                     "jump": _double(FastBackend(spec)),
+                    "jump-transformers": _double(FastBackend(spec, lean=False)),
                     "jump-nodraft": _double(FastBackend(spec, draft=False)),
                     "verify-close": _noisy_drafter(_double(FastBackend(spec)), 0.02),
                     "verify-far": _noisy_drafter(_double(FastBackend(spec)), 0.2)})
@@ -71,14 +88,11 @@ LENGTHS: list[int] = []
 def _noisy_drafter(backend, noise: float):
     """The verify engine with a drafter that often disagrees: a float64 copy of the blocks with
     noise on every weight (the shipped drafter is an int8 copy, whose kernels take float32 only)."""
-    import copy
+    from rosgpt_local.backends.lean_llama import LeanLlama
 
-    draft = copy.deepcopy(backend._body)
     g = torch.Generator().manual_seed(0)
-    with torch.no_grad():
-        for p in draft.parameters():
-            p.add_(noise * p.std() * torch.randn(p.shape, generator=g, dtype=p.dtype))
-    backend._draft_body = draft
+    noisy = lambda p: p + noise * p.std() * torch.randn(p.shape, generator=g, dtype=p.dtype)  # noqa: E731
+    backend._draft_body = LeanLlama(_with_weights(backend._body, noisy))
     backend.verify = True
     backend.verify_margin = None  # check every reply ("fast-exact"); the gate has its own test
     return backend
@@ -126,6 +140,20 @@ def test_both_paths_of_the_check_were_taken(engines):
 def test_the_comparison_saw_long_replies():
     """The loop-equivalence test above compared real replies, not just "[]"."""
     assert LENGTHS and sum(n > 30 for n in LENGTHS) >= len(LENGTHS) / 4, LENGTHS
+
+
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(text=texts, seed=st.integers(0, 1))
+def test_the_engine_answers_alike_on_its_own_decoder_and_on_transformers(engines, text, seed):
+    """By default the fast engine loads the weights itself and runs ``LeanLlama`` (no
+    transformers on the cold start); with ``lean=False``, transformers' model. Same replies."""
+    from rosgpt_local.backends.lean_llama import LeanLlama
+
+    own, theirs = engines[seed]["jump"], engines[seed]["jump-transformers"]
+    assert isinstance(own._body, LeanLlama) and not isinstance(theirs._body, LeanLlama)
+    a, _ = _generate(own, text)
+    b, _ = _generate(theirs, text)
+    assert a.token_ids == b.token_ids and a.finished == b.finished
 
 
 @settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
@@ -221,8 +249,9 @@ def test_int8_engines_run_and_stay_inside_the_grammar(tiny_model_dir, engine):
     assert isinstance(b._draft_body, LeanLlama)
     assert all(isinstance(m, Int8Matrix) for _, _, mats in b._draft_body.layers for m in mats)
     # The fp32 blocks stay fp32 (they compute the prompt prefix and check); the copy shares the rest.
-    assert not any(type(m).__module__.startswith("torch.ao") or isinstance(m, Int8Linear) for m in b._body.modules())
-    assert b._draft_body.embed.data_ptr() == b._body.embed_tokens.weight.data_ptr()
+    assert isinstance(b._body, LeanLlama) and not b._body.int8 and b._body.embed.dtype == torch.float32
+    assert not any(isinstance(m, (Int8Matrix, Int8Linear)) for _, _, mats in b._body.layers for m in mats)
+    assert b._draft_body.embed.data_ptr() == b._body.embed.data_ptr()
     r = tr.translate("rotate 90 degrees to the left")
     assert r.valid and r.status == "valid"
 
@@ -239,9 +268,10 @@ def test_the_int8_copy_starts_from_the_fp32_prefix_cache(tiny_model_dir):
     prefix, _ = b.split_prompt(build_messages(tr.ontology, "x", tr.few_shot, tr.prompt))
     fp32, int8 = b._prefix_caches[tuple(prefix)], b._draft_caches[tuple(prefix)]
     assert fp32.get_seq_length() == int8.get_seq_length() == len(prefix)
-    for a, k, v in zip(fp32.layers, int8.k, int8.v, strict=True):
-        assert torch.equal(a.keys[0], k[:, : len(prefix)]) and torch.equal(a.values[0], v[:, : len(prefix)])
-        assert a.keys.data_ptr() != k.data_ptr()
+    n = len(prefix)
+    for a, b_, k, v in zip(fp32.k, fp32.v, int8.k, int8.v, strict=True):  # both the engine's own KV
+        assert torch.equal(a[:, :n], k[:, :n]) and torch.equal(b_[:, :n], v[:, :n])
+        assert a.data_ptr() != k.data_ptr()
 
 
 @pytest.mark.parametrize("text", PROBES)

@@ -124,11 +124,12 @@ def test_the_lean_int8_decoder_equals_transformers_int8_blocks(real):
     b = real.backend
     prefix, suffix = b.split_prompt(build_messages(real.ontology, "Please roll ahead by exactly 3 meters.", real.few_shot, real.prompt))
     reply = b.tokenizer('[{"action":"move","direction":"forward","distance":"3 meters"', add_special_tokens=False)["input_ids"]
+    body = b.model.get_decoder()  # transformers' blocks (the engine itself runs its own)
     with torch.inference_mode():
         cache = DynamicCache()
-        b._body(input_ids=torch.tensor([prefix]), cache=cache, use_cache=True)
+        body(input_ids=torch.tensor([prefix]), cache=cache, use_cache=True)
         kv = KV.from_dynamic(cache)
-        hf, lean = int8_copy(b._body), LeanLlama(b.model, int8=True)
+        hf, lean = int8_copy(body), LeanLlama(b.model, int8=True)
         want = [hf(input_ids=torch.tensor([ids]), cache=cache, use_cache=True).last_hidden_state[0]
                 for ids in (suffix, reply[:5], reply[5:6], reply[6:])]
         got = [lean(ids, kv) for ids in (suffix, reply[:5], reply[5:6], reply[6:])]

@@ -11,9 +11,10 @@ Every backend offers the same small interface, which is all the Translator uses:
 - optional ``prime(constraint, replies)``: an engine that drafts (fast_backend) seeds its drafts
   from well-formed replies; the Translator passes the ontology's examples once.
 
-``fast_backend``: transformers weights with jump-forward over forced text, draft-and-verify of
+``fast_backend``: the same weights with jump-forward over forced text, draft-and-verify of
 text copied from the command and of the model's own earlier choices, cached per-state masks and
-a head over the allowed rows only (``grammar_walk``). Engine "fast-exact" lets an int8 copy of
+a head over the allowed rows only (``grammar_walk``); for a plain Llama model it runs its own
+decoder (``lean_llama``) over weights and tokenizer loaded without transformers (``lean_load``). Engine "fast-exact" lets an int8 copy of
 the blocks (``int8``, run by ``lean_llama`` for plain Llama models) write the reply and the
 fp32 model check it in one pass, so it answers exactly as "fast-fp32" does; "fast" (the default)
 checks only replies with a close choice (a margin under ``VERIFY_MARGIN`` logits), so it answers

@@ -28,6 +28,10 @@ forced by the grammar. This engine (numbers: benchmarks/engine_latency.py, REPOR
 5. The int8 copy starts from the **fp32 model's key/value cache of the prompt prefix**: quantising
    activations over the whole few-hundred-token prefix at once (one scale for every token, its
    outliers included) was the largest int8 error here (benchmarks/quantisation.py measures it).
+6. It **loads without transformers** where it can (``lean_load``): the fp32 model is a
+   ``LeanLlama`` over the weights of the model's ready copy (the dequantised or merged cache),
+   and the tokenizer ``tokenizers`` itself. transformers' imports and objects took ~4 s of an
+   8.5 s cold start here; ``model`` still gives transformers' model, loaded on first use.
 
 Why a margin, and why 3 logits: the int8 copy's logits are off by about a logit (mean) from the
 fp32 model's, so a choice won by a wide margin is the same choice in both. On 200 generated
@@ -91,16 +95,14 @@ class FastBackend(TransformersBackend):
         if verify and quantize:
             raise ModelError("verify drafts with an int8 copy and checks with the fp32 model: quantize must be None")
         t0 = time.perf_counter()
-        super().__init__(spec, threads=threads)
+        self.lean = lean
+        self._model = None
+        super().__init__(spec, threads=threads)  # sets _head and _body (_load_model)
         self.jump = jump
         self.draft = draft
         self.draft_max = DRAFT
-        self.lean = lean
         self.copy = copy
         self.pass_tokens: float = PASS_TOKENS
-        # The head's weight (tied to the embedding in SmolLM2) stays fp32 and is used directly.
-        self._head = self.model.get_output_embeddings().weight.detach()
-        self._body = self.model.get_decoder()  # fp32: the prompt prefix always, and checks
         self._draft_body = None  # the int8 copy, which drafts (verify) or answers (quantize)
         self._draft_caches: dict[tuple, object] = {}
         self._walks: dict[tuple, object] = {}
@@ -145,6 +147,43 @@ class FastBackend(TransformersBackend):
             ),
             0,
         )
+
+    def _load_model(self) -> None:
+        """The fp32 model: a ``LeanLlama`` read from the model's ready copy without transformers
+        (``lean_load``: ~0.3 s, where transformers' imports and objects took ~4 s of a cold start),
+        or transformers' model where there is no such copy yet (the first run after install
+        makes it) or the model is not a plain Llama. ``_body`` runs the blocks (the prompt
+        prefix, fp32 decoding, checks); ``_head`` is the LM head's weight, used directly."""
+        from .transformers_backend import ready_copy
+
+        got = None
+        if self.lean and (d := ready_copy(self.spec)) is not None:
+            from . import lean_load
+
+            got = lean_load.load(d)
+        if got is None:
+            super()._load_model()
+            self._head = self.model.get_output_embeddings().weight.detach()
+            self._body = self.model.get_decoder()
+        else:
+            self.tokenizer, self._body = got
+            self._head = self._body.head
+        self.vocab_size = self._head.shape[0]
+
+    @property
+    def model(self):
+        """transformers' model (training, the outlines peer, tests). Where the engine runs a
+        ``LeanLlama`` it is loaded on first use (~4 s) and the engine goes on with its own."""
+        if self._model is None:
+            from .transformers_backend import _load, _load_merged
+
+            _, self._model = _load_merged(self.spec) if self.spec.adapter else _load(self.spec)
+            self._model.eval()
+        return self._model
+
+    @model.setter
+    def model(self, value) -> None:
+        self._model = value
 
     def compile_constraint(self, schema_json: str):
         """A ``Walk`` over the outlines-core Index: the Index plus its per-state cache."""
@@ -264,7 +303,9 @@ class FastBackend(TransformersBackend):
         cache = self._draft_caches.pop(key, None)
         if cache is None:
             fp32 = self._cache_for(prefix, self._body)
-            if isinstance(self._draft_body, LeanLlama):
+            if isinstance(fp32, KV):
+                cache = fp32.clone()
+            elif isinstance(self._draft_body, LeanLlama):
                 cache = KV.from_dynamic(fp32)
             else:
                 cache = DynamicCache()
@@ -279,6 +320,8 @@ class FastBackend(TransformersBackend):
         """The int8 copy: ``LeanLlama`` for a plain Llama model (SmolLM2), the numbers of
         transformers' int8 blocks at ~0.6x the time per pass; transformers' blocks with
         ``Int8Linear`` layers for any other architecture (or ``lean=False``)."""
+        if isinstance(self._body, LeanLlama):
+            return LeanLlama(self._body, int8=True)
         if self.lean and LeanLlama.supports(self.model):
             return LeanLlama(self.model, int8=True)
         return int8_copy(self._body)

@@ -44,9 +44,7 @@ def token_texts(tokenizer, vocab_size: int) -> list[str]:
     decoder = getattr(getattr(tokenizer, "backend_tokenizer", None), "decoder", None)
     if not repr(decoder).startswith("ByteLevel("):
         return tokenizer.batch_decode([[i] for i in ids], skip_special_tokens=False, clean_up_tokenization_spaces=False)
-    from transformers.convert_slow_tokenizer import bytes_to_unicode
-
-    byte_of = {c: b for b, c in bytes_to_unicode().items()}
+    byte_of = {c: b for b, c in _bytes_to_unicode().items()}
     special = set(getattr(tokenizer, "all_special_ids", ()))
     out = []
     for i, tok in enumerate(tokenizer.convert_ids_to_tokens(ids)):
@@ -54,6 +52,20 @@ def token_texts(tokenizer, vocab_size: int) -> list[str]:
             out.append(tokenizer.decode([i], skip_special_tokens=False, clean_up_tokenization_spaces=False))
         else:
             out.append(bytes(byte_of[c] for c in tok).decode("utf-8", errors="replace"))
+    return out
+
+
+def _bytes_to_unicode() -> dict[int, str]:
+    """GPT-2's byte-level BPE alphabet: each byte as the printable character its vocabulary
+    writes it with (transformers' ``bytes_to_unicode``; importing that module costs ~1 s)."""
+    printable = [*range(ord("!"), ord("~") + 1), *range(ord("\xa1"), ord("\xac") + 1), *range(ord("\xae"), 256)]
+    out, extra = {}, 0
+    for b in range(256):
+        if b in printable:
+            out[b] = chr(b)
+        else:
+            out[b] = chr(256 + extra)
+            extra += 1
     return out
 
 

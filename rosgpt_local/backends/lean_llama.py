@@ -1,4 +1,4 @@
-"""The Llama decoder's forward pass without transformers' per-layer machinery, for the int8 copy.
+"""The Llama decoder's forward pass without transformers' per-layer machinery: the fast engine's.
 
 SmolLM2-135M is narrow (576 wide, 30 layers, matrices of 0.1-0.9 M weights): a one-token pass
 through transformers' ``LlamaModel`` spent most of its time on per-operation overhead (seven
@@ -18,6 +18,17 @@ runs the same arithmetic with fewer, larger operations:
 
 ``LeanLlama.supports(model)`` says which models qualify (plain Llama: no biases, SiLU, default
 rotary); the fast engine keeps transformers' decoder for any other.
+
+The fp32 ``LeanLlama`` (``int8=False``) is the fast engine's fp32 model wherever the weights can
+be read straight from a safetensors file (``lean_load.py``: no transformers on the cold start).
+It runs the file's own matrices product by product (fusing would hold a second copy of two
+thirds of the weights: a one-shot process peaked at 978 MB so, at 709 MB without). Its multi-token passes, the prompt's included,
+give transformers' numbers bit for bit; a one-token pass differs in the last bits (~1e-5): BLAS
+sums a matrix-vector product in an order that depends on the call and even on the weight's
+alignment in memory (transformers' own numbers change with it). That is the kind of difference
+a multi-token pass and one-token passes already have between them, which the engine's
+loop-equality tests run in float64 to rule out (tests/test_fast_engine.py runs them on this
+decoder, and on transformers' with ``lean=False``).
 
     >>> lean = LeanLlama(model, int8=True)                         # doctest: +SKIP
     >>> kv = KV.from_dynamic(fp32_prefix_cache)                    # the prompt prefix, once
@@ -59,6 +70,15 @@ class KV:
     def get_seq_length(self) -> int:
         return self.n
 
+    def clone(self) -> KV:
+        """A copy of the ``n`` cached positions, with room to grow (as ``from_dynamic``)."""
+        kv = KV(len(self.k), self.k[0].shape[0], self.k[0].shape[2], capacity=self.n + 512, dtype=self.k[0].dtype)
+        for mine, theirs in ((kv.k, self.k), (kv.v, self.v)):
+            for a, b in zip(mine, theirs, strict=True):
+                a[:, : self.n] = b[:, : self.n]
+        kv.n = self.n
+        return kv
+
     def crop(self, m: int) -> None:
         """As ``DynamicCache.crop``: keep the first ``m`` positions, or drop the last ``-m``."""
         self.n = m if m >= 0 else max(0, self.n + m)
@@ -79,7 +99,11 @@ class KV:
 class LeanLlama:
     """The decoder blocks of a ``LlamaForCausalLM``, int8 (``int8=True``) or fp32, sharing the
     embedding and norms with it. ``lean(ids, kv)`` feeds ``ids`` after the ``kv.n`` cached
-    positions and returns their final-normed hidden states (the LM head's input)."""
+    positions and returns their final-normed hidden states (the LM head's input).
+
+    ``model``: anything with transformers' ``config`` and a ``state_dict()`` under its names
+    ("model.layers.0.self_attn.q_proj.weight", ...): a ``LlamaForCausalLM``, a ``lean_load``
+    checkpoint, or another ``LeanLlama`` (which keeps both, so an int8 copy can be made of it)."""
 
     @staticmethod
     def supports(model) -> bool:
@@ -97,30 +121,40 @@ class LeanLlama:
     def __init__(self, model, int8: bool = False):
         if not self.supports(model):
             raise ValueError(f"not a plain Llama model: {model.config.model_type}")
-        c = model.config
+        c = self.config = model.config
+        sd = self._state = {k: v.detach() for k, v in model.state_dict().items()}
         self.heads, self.kv_heads = c.num_attention_heads, c.num_key_value_heads
         self.head_dim = getattr(c, "head_dim", None) or c.hidden_size // self.heads
         self.eps = c.rms_norm_eps
         rope = getattr(c, "rope_parameters", None) or {}
         self.theta = rope.get("rope_theta", getattr(c, "rope_theta", 10000.0))
-        decoder = model.get_decoder()
-        self.embed = decoder.embed_tokens.weight.detach()
-        self.norm = decoder.norm.weight.detach()
+        self.embed = sd["model.embed_tokens.weight"]
+        self.norm = sd["model.norm.weight"]
+        # the LM head: its own matrix, or the embedding where they are tied (and the file omits it)
+        self.head = sd.get("lm_head.weight", self.embed)
         self.layers = []
-        for layer in decoder.layers:
-            a, m = layer.self_attn, layer.mlp
-            qkv = torch.cat([a.q_proj.weight, a.k_proj.weight, a.v_proj.weight]).detach()
-            gate_up = torch.cat([m.gate_proj.weight, m.up_proj.weight]).detach()
-            mats = [qkv, a.o_proj.weight.detach(), gate_up, m.down_proj.weight.detach()]
-            self.layers.append(
-                (
-                    layer.input_layernorm.weight.detach(),
-                    layer.post_attention_layernorm.weight.detach(),
-                    [Int8Matrix(w) if int8 else _Fp32(w) for w in mats],
-                )
-            )
+        for i in range(c.num_hidden_layers):
+            w = lambda name: sd[f"model.layers.{i}.{name}.weight"]  # noqa: B023, E731
+            mats = [
+                [w("self_attn.q_proj"), w("self_attn.k_proj"), w("self_attn.v_proj")],
+                [w("self_attn.o_proj")],
+                [w("mlp.gate_proj"), w("mlp.up_proj")],
+                [w("mlp.down_proj")],
+            ]
+            # int8: one fused matrix per product (quantising makes a copy anyway); fp32: the
+            # weights as they are, product by product, so that no weight is held twice
+            products = [Int8Matrix(torch.cat(m)) if int8 else _Fp32(m) for m in mats]
+            self.layers.append((w("input_layernorm"), w("post_attention_layernorm"), products))
         self.int8 = int8
         self._cos = self._sin = torch.empty(0, self.head_dim)
+
+    def state_dict(self) -> dict[str, torch.Tensor]:
+        """The weights it was built from, under transformers' names (not copies)."""
+        return dict(self._state)
+
+    def new_kv(self, n: int) -> KV:
+        """An empty cache with room for ``n`` positions and more."""
+        return KV(len(self.layers), self.kv_heads, self.head_dim, capacity=n + 512, dtype=self.embed.dtype)
 
     def _rotary(self, start: int, n: int) -> tuple[torch.Tensor, torch.Tensor]:
         if start + n > len(self._cos):  # as transformers computes it: fp32, cos/sin of pos * freq
@@ -176,8 +210,12 @@ def _rms(x: torch.Tensor, w: torch.Tensor, eps: float) -> torch.Tensor:
 
 
 class _Fp32:
-    def __init__(self, w: torch.Tensor):
-        self.w = w.contiguous()
+    """fp32 products with matrices side by side (q, k and v), as one product's output."""
+
+    def __init__(self, parts: list[torch.Tensor]):
+        self.parts = parts
 
     def __call__(self, x: torch.Tensor) -> torch.Tensor:
-        return F.linear(x, self.w)
+        if len(self.parts) == 1:
+            return F.linear(x, self.parts[0])
+        return torch.cat([F.linear(x, w) for w in self.parts], dim=1)

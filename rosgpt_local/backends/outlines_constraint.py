@@ -61,7 +61,10 @@ def build_index(tokenizer, schema_json: str, whitespace_pattern: str = ""):
         from outlines.models.transformers import TransformerTokenizer
         from outlines_core import Index
 
-        tt = TransformerTokenizer(tokenizer)
+        from .lean_load import LeanTokenizer
+
+        # outlines reads transformers' tokenizer; the fast engine's own loads it for this only
+        tt = TransformerTokenizer(tokenizer.hf if isinstance(tokenizer, LeanTokenizer) else tokenizer)
         vocab = OutlinesCoreBackend.create_outlines_core_vocabulary(
             tt.get_vocab(), tt.eos_token_id, tt.eos_token, tt.convert_token_to_string
         )

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 import time
+from pathlib import Path
 
 import torch
 
@@ -33,15 +34,19 @@ class TransformersBackend:
         if threads:
             torch.set_num_threads(threads)
         t0 = time.perf_counter()
-        self.tokenizer, self.model = _load_merged(spec) if spec.adapter else _load(spec)
-        self.model.eval()
+        self._load_model()
         self.load_seconds = time.perf_counter() - t0
         tok = self.tokenizer
         self.eos_ids = {
             i for i in (tok.eos_token_id, tok.convert_tokens_to_ids("<|im_end|>")) if isinstance(i, int) and i >= 0
         }
-        self.vocab_size = self.model.get_output_embeddings().weight.shape[0]
         self._prefix_caches: dict[tuple, object] = {}
+
+    def _load_model(self) -> None:
+        """Sets ``tokenizer``, ``model`` and ``vocab_size`` (the fast engine loads its own way)."""
+        self.tokenizer, self.model = _load_merged(self.spec) if self.spec.adapter else _load(self.spec)
+        self.model.eval()
+        self.vocab_size = self.model.get_output_embeddings().weight.shape[0]
 
     # -- prompt ---------------------------------------------------------------------------
     def split_prompt(self, messages: list[dict]) -> tuple[list[int], list[int]]:
@@ -123,11 +128,17 @@ class TransformersBackend:
         key = tuple(prefix)
         cache = store.pop(key, None)
         if cache is None:
-            from transformers import DynamicCache
+            new_kv = getattr(body, "new_kv", None)  # the fast engine's LeanLlama: its own cache
+            if new_kv is not None:
+                cache = new_kv(len(prefix))
+                with torch.inference_mode():
+                    body(prefix, cache)
+            else:
+                from transformers import DynamicCache
 
-            cache = DynamicCache()
-            with torch.inference_mode():
-                body(input_ids=torch.tensor([prefix], dtype=torch.long), cache=cache, use_cache=True)
+                cache = DynamicCache()
+                with torch.inference_mode():
+                    body(input_ids=torch.tensor([prefix], dtype=torch.long), cache=cache, use_cache=True)
         store[key] = cache  # most recently used last
         while len(store) > PREFIX_CACHES:
             store.pop(next(iter(store)))
@@ -193,18 +204,8 @@ def _load_merged(spec: ModelSpec):
     _prepare(spec)
     adapter = spec.adapter
     assert adapter is not None, "only called for a spec with an adapter"
-    base_dir = _gguf_cache_dir(spec)
-    target = None
-    if base_dir is not None:
-        st = os.stat(adapter["path"])
-        target = base_dir.parent / disk_cache.key(
-            base_dir.name,
-            adapter.get("sha256"),
-            os.path.realpath(adapter["path"]),
-            st.st_size,
-            st.st_mtime_ns,
-            "merged",
-        )
+    target = _merged_cache_dir(spec)
+    if target is not None:
         got = _from_cache(target)
         if got is not None:
             return got
@@ -216,6 +217,32 @@ def _load_merged(spec: ModelSpec):
     return tok, model
 
 
+def _merged_cache_dir(spec: ModelSpec):
+    """Where the adapter-merged copy of ``spec`` lives (None: no GGUF base, or cache off)."""
+    adapter = spec.adapter
+    assert adapter is not None, "only for a spec with an adapter"
+    base_dir = _gguf_cache_dir(spec)
+    if base_dir is None:
+        return None
+    st = os.stat(adapter["path"])
+    return base_dir.parent / disk_cache.key(
+        base_dir.name, adapter.get("sha256"), os.path.realpath(adapter["path"]), st.st_size, st.st_mtime_ns, "merged"
+    )
+
+
+def ready_copy(spec: ModelSpec):
+    """The directory that holds ``spec``'s model as transformers saves one, ready to load as it
+    is (the dequantised or merged copy in the cache, or a local model without an adapter), or
+    None where there is none yet; ``lean_load`` reads it without transformers."""
+    if spec.gguf_file:
+        d = _merged_cache_dir(spec) if spec.adapter else _gguf_cache_dir(spec)
+    elif spec.origin != "hub" and not spec.adapter and os.path.isdir(spec.path):
+        d = Path(spec.path)
+    else:
+        return None
+    return d if d is not None and (d / "config.json").exists() else None
+
+
 def _gguf_cache_dir(spec: ModelSpec):
     """Where the dequantised copy of a GGUF model lives (None: not a GGUF model, or cache off)."""
     if not spec.gguf_file:
@@ -225,10 +252,11 @@ def _gguf_cache_dir(spec: ModelSpec):
         return None
     f = os.path.join(spec.path, spec.gguf_file)
     st = os.stat(f)
-    import transformers
+    # the version from the package metadata: importing transformers takes ~1 s of a cold start
+    from importlib.metadata import version
 
     return d / disk_cache.key(
-        os.path.realpath(f), st.st_size, st.st_mtime_ns, transformers.__version__, torch.__version__
+        os.path.realpath(f), st.st_size, st.st_mtime_ns, version("transformers"), torch.__version__
     )
 
 
