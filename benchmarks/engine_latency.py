@@ -183,6 +183,7 @@ def main(argv=None) -> int:
         t = time.perf_counter()
         tr.constraint
         tr.translate("move forward 1 meter")   # first-call costs (prefix cache, allocator) off the clock
+        tr.translate("turn left")  # ... and the fast engines' int8 copy, built at the second command
         res["load_seconds"][f"{n}: grammar + warm-up"] = round(time.perf_counter() - t, 2)
     res["peak_rss_mb_all_loaded"] = rss_mb()
     recs: dict[str, list] = {n: [] for n in trs}

@@ -155,6 +155,7 @@ def main(argv=None) -> int:
     from rosgpt_local.backends.int8 import activation_bits, full_range
     from rosgpt_local.backends.lean_llama import LeanLlama
 
+    plain = LeanLlama(b._body, int8=True)  # the engine's int8 copy without smoothing
     hf = b.model.get_decoder()  # transformers' fp32 blocks: the reference, and what torch's int8 wraps
     old = _old_int8(hf)
     forced8 = LeanLlama(b.model, int8=True)
@@ -167,6 +168,7 @@ def main(argv=None) -> int:
         "torch DynamicQuantizedLinear (7-bit activations), its own prefix cache (before)": (old, old),
         "torch DynamicQuantizedLinear (7-bit activations), fp32 prefix cache": (old, hf),
         "our int8 copy, 8-bit activations forced, fp32 prefix cache": (forced8, hf),
+        f"our int8 copy, {bits}-bit activations, not smoothed, fp32 prefix cache": (plain, hf),
         f"our int8 copy as the engine runs it here ({bits}-bit activations), fp32 prefix cache (now)":
             (b._draft_body, hf)})
     res["seconds"] = round(time.perf_counter() - t0)

@@ -173,7 +173,15 @@ class Translator:
             prime = getattr(self.backend, "prime", None)  # optional: engines that draft (fast_backend)
             if prime is not None:
                 prime(self._constraint, [render_steps(ex.steps) for ex in self.ontology.examples])
+            calibrate = getattr(self.backend, "calibrate", None)  # optional: engines with an int8 copy
+            if calibrate is not None:
+                calibrate([self._example_run(ex) for ex in self.ontology.examples])
         return self._constraint
+
+    def _example_run(self, ex) -> tuple[list[int], list[int]]:
+        """An ontology example as the prompt puts it: (prefix, the command and its reply)."""
+        prefix, suffix = self.backend.split_prompt(build_messages(self.ontology, ex.text, self.few_shot, self.prompt))
+        return prefix, suffix + self.backend.tokenizer(render_steps(ex.steps), add_special_tokens=False)["input_ids"]
 
     def translate(self, text: str, mode: str | None = None) -> Translation:
         text = check_text(text)

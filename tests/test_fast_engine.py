@@ -252,8 +252,26 @@ def test_int8_engines_run_and_stay_inside_the_grammar(tiny_model_dir, engine):
     assert isinstance(b._body, LeanLlama) and not b._body.int8 and b._body.embed.dtype == torch.float32
     assert not any(isinstance(m, (Int8Matrix, Int8Linear)) for _, _, mats in b._body.layers for m in mats)
     assert b._draft_body.embed.data_ptr() == b._body.embed.data_ptr()
+    # The Translator calibrated it on the ontology's examples: the int8 copy is smoothed (its
+    # norms' weights took the scales), while the fp32 model's own are as loaded.
+    assert len(b._calibration) == len(tr.ontology.examples)
+    assert not torch.equal(b._draft_body.layers[0][0], b._body.layers[0][0])
+    assert b._body.layers[0][0].data_ptr() == b._body.state_dict()["model.layers.0.input_layernorm.weight"].data_ptr()
     r = tr.translate("rotate 90 degrees to the left")
     assert r.valid and r.status == "valid"
+
+
+def test_without_a_translator_the_int8_copy_is_not_smoothed(tiny_model_dir):
+    """Nothing calibrated it (a backend used on its own): the int8 copy quantises the weights
+    as they are, with the fp32 model's norms."""
+    from rosgpt_local.backends.fast_backend import FastBackend
+    from rosgpt_local.registry import resolve_model
+
+    b = FastBackend(resolve_model(str(tiny_model_dir)), quantize="int8")
+    assert b._calibration == [] and b._smoothed() is b._body
+    assert torch.equal(b._quantized().layers[0][0], b._body.layers[0][0])
+    b.calibrate([([1, 2], [])])  # a run with no tokens after its prefix calibrates nothing
+    assert b._calibration == []
 
 
 def test_the_int8_copy_starts_from_the_fp32_prefix_cache(tiny_model_dir):

@@ -120,9 +120,9 @@ def test_the_fast_engine_falls_back_to_transformers_blocks_for_other_models(tiny
     from rosgpt_local.registry import resolve_model
 
     b = FastBackend(resolve_model(str(tiny_model_dir)), quantize="int8", lean=False)
-    assert any(isinstance(m, Int8Linear) for m in b._draft_body.modules())
+    assert any(isinstance(m, Int8Linear) for m in b._quantized().modules())
     lean = FastBackend(resolve_model(str(tiny_model_dir)), quantize="int8")
-    assert isinstance(lean._draft_body, LeanLlama)
+    assert isinstance(lean._quantized(), LeanLlama)
 
 
 def test_the_int8_product_is_right_where_8_bit_pairs_would_saturate():
@@ -140,3 +140,23 @@ def test_the_int8_product_is_close_to_the_float_one():
     want = x @ w.t()
     got = Int8Matrix(w)(x)
     assert float((got - want).abs().max()) < 0.05 * float(want.abs().max())
+
+
+def test_smoothing_keeps_the_fp32_function_and_moves_the_scales_into_the_weights(tiny):
+    from rosgpt_local.backends.lean_llama import smoothed
+
+    lean = LeanLlama(tiny)
+    kv = lean.new_kv(len(PREFIX))
+    lean(PREFIX, kv)
+    maxima = lean.input_maxima([(list(range(500, 520)), kv.clone()), ([9, 10], kv.clone())])
+    c = tiny.config
+    assert [[len(m) for m in layer] for layer in maxima] == [[c.hidden_size, c.hidden_size,
+                                                              c.intermediate_size]] * c.num_hidden_layers
+    smooth = LeanLlama(smoothed(lean, maxima))
+    torch.testing.assert_close(smooth(CHUNKS[2], kv.clone()), lean(CHUNKS[2], kv.clone()), rtol=1e-4, atol=1e-5)
+    assert not torch.equal(smooth.layers[0][0], lean.layers[0][0])  # the norm's weight took 1/s
+    assert smooth.embed.data_ptr() == lean.embed.data_ptr()  # shared, not copied
+    with pytest.raises(ValueError, match="at least one run"):
+        lean.input_maxima([])
+    assert lean._maxima is None  # recording is off again, after a failure too
+

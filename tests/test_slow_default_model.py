@@ -136,3 +136,33 @@ def test_the_lean_int8_decoder_equals_transformers_int8_blocks(real):
     for w, g in zip(want, got, strict=True):
         torch.testing.assert_close(g, w, rtol=0, atol=1e-4)
         assert torch.equal((g @ b._head.t()).argmax(1), (w @ b._head.t()).argmax(1))
+
+
+@pytest.mark.slow
+def test_the_smoothed_int8_copy_is_closer_to_fp32_than_the_plain_one(real):
+    """The Translator calibrates the engine on its ontology's examples, and the int8 copy it
+    builds (smoothed: lean_llama.smoothed) has a smaller logit error than the same copy without
+    smoothing, teacher-forced on the fp32 model's own reply to our own command."""
+    import torch
+
+    from rosgpt_local.backends.lean_llama import LeanLlama
+    from rosgpt_local.prompt import build_messages
+
+    b = real.backend
+    real.translate("go to the kitchen")
+    real.translate("turn right")  # the second command builds the int8 copy
+    assert len(b._calibration) == len(real.ontology.examples)
+    prefix, suffix = b.split_prompt(build_messages(real.ontology, "Spin left a quarter turn, then head to the garage.",
+                                                   real.few_shot, real.prompt))
+    reply = b.generate(prefix, suffix, real.constraint).token_ids
+    assert len(reply) > 10
+    with torch.inference_mode():
+        kv = b._cache_for(prefix, b._body)
+
+        def logits(body):
+            return body(suffix + reply, kv.clone())[len(suffix) - 1 : -1] @ b._head.t()
+
+        want = logits(b._body)
+        smooth = (logits(b._draft_body) - want).abs().mean()
+        plain = (logits(LeanLlama(b._body, int8=True)) - want).abs().mean()
+    assert smooth < 0.8 * plain, (float(smooth), float(plain))

@@ -9,17 +9,19 @@ Every backend offers the same small interface, which is all the Translator uses:
   once and reused;
 - ``generate(prefix_ids, suffix_ids, constraint_or_None) -> Generation``: greedy decoding;
 - optional ``prime(constraint, replies)``: an engine that drafts (fast_backend) seeds its drafts
-  from well-formed replies; the Translator passes the ontology's examples once.
+  from well-formed replies; the Translator passes the ontology's examples once;
+- optional ``calibrate(runs)``: an engine with an int8 copy (fast_backend) calibrates it on
+  (prefix_ids, ids) pairs; the Translator passes the same examples as the prompt puts them.
 
 ``fast_backend``: the same weights with jump-forward over forced text, draft-and-verify of
 text copied from the command and of the model's own earlier choices, cached per-state masks and
 a head over the allowed rows only (``grammar_walk``); for a plain Llama model it runs its own
-decoder (``lean_llama``) over weights and tokenizer loaded without transformers (``lean_load``). Engine "fast-exact" lets an int8 copy of
-the blocks (``int8``, run by ``lean_llama`` for plain Llama models) write the reply and the
-fp32 model check it in one pass, so it answers exactly as "fast-fp32" does; "fast" (the default)
-checks only replies with a close choice (a margin under ``VERIFY_MARGIN`` logits), so it answers
-as "fast-fp32" does wherever the int8 copy is sure; "fast-int8" answers with the int8 copy alone
-(a few answers differ: benchmarks/REPORT.md). ``transformers_backend``
+decoder (``lean_llama``) over weights and tokenizer loaded without transformers (``lean_load``).
+Engine "fast-exact" lets an int8 copy of the blocks (``int8``, run by ``lean_llama`` for plain
+Llama models) write the reply and the fp32 model check it in one pass, so it answers exactly as
+"fast-fp32" does; "fast" (the default) checks only replies with a close choice (a margin under
+``VERIFY_MARGIN`` logits), so it answers as "fast-fp32" does wherever the int8 copy is sure;
+"fast-int8" answers with the int8 copy alone (a few answers differ: benchmarks/REPORT.md). ``transformers_backend``
 (engine "loop"): the plain one-token-per-pass greedy loop, constrained by an outlines-core Index
 (``outlines_constraint``), kept as the reference the fast engine is tested against.
 ``llamacpp_backend``: llama.cpp through llama-cpp-python on the same GGUF file, constrained by the

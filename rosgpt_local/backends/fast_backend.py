@@ -58,7 +58,7 @@ import torch
 from ..errors import ModelError
 from .generation import Generation
 from .int8 import int8_copy
-from .lean_llama import KV, LeanLlama
+from .lean_llama import KV, LeanLlama, smoothed
 from .transformers_backend import CONSTRAINED_MAX_TOKENS, TransformersBackend
 
 __all__ = ["FastBackend", "QUANTIZE", "VERIFY_MARGIN"]
@@ -103,12 +103,11 @@ class FastBackend(TransformersBackend):
         self.draft_max = DRAFT
         self.copy = copy
         self.pass_tokens: float = PASS_TOKENS
+        self._calibration: list[tuple[list[int], list[int]]] = []
         self._draft_body = None  # the int8 copy, which drafts (verify) or answers (quantize)
         self._draft_caches: dict[tuple, object] = {}
         self._walks: dict[tuple, object] = {}
         self.quantize = quantize
-        if quantize == "int8":
-            self._draft_body = self._int8()
         self.verify = verify
         self.verify_margin = verify_margin  # None: check every reply
         self._constrained_calls = 0
@@ -252,10 +251,11 @@ class FastBackend(TransformersBackend):
                 caches.append(cache)
                 out, finished = self._free(suffix, cache, max_new)
             elif self.quantize:
+                body = self._quantized()
                 cache = self._draft_cache_for(prefix)
                 caches.append(cache)
                 out, finished, _, _ = self._decode(
-                    self._draft_body, list(suffix), cache, walk, walk.initial, max_new, _source(walk, suffix)
+                    body, list(suffix), cache, walk, walk.initial, max_new, _source(walk, suffix)
                 )
             elif self.verify and self._drafter() is not None:
                 dcache = self._draft_cache_for(prefix)
@@ -321,10 +321,32 @@ class FastBackend(TransformersBackend):
         transformers' int8 blocks at ~0.6x the time per pass; transformers' blocks with
         ``Int8Linear`` layers for any other architecture (or ``lean=False``)."""
         if isinstance(self._body, LeanLlama):
-            return LeanLlama(self._body, int8=True)
+            return LeanLlama(self._smoothed(), int8=True)
         if self.lean and LeanLlama.supports(self.model):
             return LeanLlama(self.model, int8=True)
         return int8_copy(self._body)
+
+    def calibrate(self, runs: list[tuple[list[int], list[int]]]) -> None:
+        """(prompt prefix, tokens after it) pairs to calibrate the int8 copy on, before it is
+        built: the Translator passes its ontology's examples, each as the prompt puts a command
+        and its reply. Deterministic: the same ontology and prompt give the same int8 copy."""
+        self._calibration = [(list(p), list(t)) for p, t in runs if t]
+
+    def _smoothed(self):
+        """The fp32 weights, smoothed for quantising (``lean_llama.smoothed``) by the activations
+        of the calibration runs (~0.3 s here); as they are without any (a backend used alone)."""
+        if not self._calibration:
+            return self._body
+        runs = [(t, self._cache_for(p, self._body).clone()) for p, t in self._calibration]
+        with torch.inference_mode():
+            return smoothed(self._body, self._body.input_maxima(runs))
+
+    def _quantized(self):
+        """The int8 copy that answers (engine "fast-int8"), built at its first command: after the
+        Translator has calibrated it (``calibrate``), never before."""
+        if self._draft_body is None:
+            self._draft_body = self._int8()
+        return self._draft_body
 
     def _drafter(self):
         """The int8 copy of the blocks that drafts for the fp32 model, built at the second

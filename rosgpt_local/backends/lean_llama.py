@@ -22,10 +22,11 @@ rotary); the fast engine keeps transformers' decoder for any other.
 The fp32 ``LeanLlama`` (``int8=False``) is the fast engine's fp32 model wherever the weights can
 be read straight from a safetensors file (``lean_load.py``: no transformers on the cold start).
 It runs the file's own matrices product by product (fusing would hold a second copy of two
-thirds of the weights: a one-shot process peaked at 978 MB so, at 709 MB without). Its multi-token passes, the prompt's included,
-give transformers' numbers bit for bit; a one-token pass differs in the last bits (~1e-5): BLAS
-sums a matrix-vector product in an order that depends on the call and even on the weight's
-alignment in memory (transformers' own numbers change with it). That is the kind of difference
+thirds of the weights: a one-shot process peaked at 978 MB so, at 709 MB without). Its
+multi-token passes, the prompt's included, give transformers' numbers bit for bit; a one-token
+pass differs in the last bits (~1e-5): BLAS sums a matrix-vector product in an order that
+depends on the call and even on the weight's alignment in memory (transformers' own numbers
+change with it). That is the kind of difference
 a multi-token pass and one-token passes already have between them, which the engine's
 loop-equality tests run in float64 to rule out (tests/test_fast_engine.py runs them on this
 decoder, and on transformers' with ``lean=False``).
@@ -43,7 +44,7 @@ import torch.nn.functional as F
 
 from .int8 import Int8Matrix
 
-__all__ = ["KV", "LeanLlama"]
+__all__ = ["KV", "LeanLlama", "SMOOTH_ALPHA", "smoothed"]
 
 
 class KV:
@@ -147,6 +148,7 @@ class LeanLlama:
             self.layers.append((w("input_layernorm"), w("post_attention_layernorm"), products))
         self.int8 = int8
         self._cos = self._sin = torch.empty(0, self.head_dim)
+        self._maxima: list[list[torch.Tensor | None]] | None = None  # see input_maxima
 
     def state_dict(self) -> dict[str, torch.Tensor]:
         """The weights it was built from, under transformers' names (not copies)."""
@@ -155,6 +157,25 @@ class LeanLlama:
     def new_kv(self, n: int) -> KV:
         """An empty cache with room for ``n`` positions and more."""
         return KV(len(self.layers), self.kv_heads, self.head_dim, capacity=n + 512, dtype=self.embed.dtype)
+
+    def input_maxima(self, runs) -> list[list[torch.Tensor]]:
+        """Per layer, the largest |input| per channel of its q/k/v, gate/up and down products over
+        ``runs``: (ids, kv) pairs, fed as ``self(ids, kv)`` (``smoothed`` scales by them)."""
+        self._maxima = [[None, None, None] for _ in self.layers]
+        try:
+            for ids, kv in runs:
+                self(ids, kv)
+            maxima = self._maxima
+        finally:
+            self._maxima = None
+        if any(m is None for layer in maxima for m in layer):
+            raise ValueError("input_maxima needs at least one run")
+        return maxima  # type: ignore[return-value]
+
+    def _note(self, li: int, slot: int, x: torch.Tensor) -> None:
+        assert self._maxima is not None
+        a, old = x.abs().amax(0), self._maxima[li][slot]
+        self._maxima[li][slot] = a if old is None else torch.maximum(old, a)
 
     def _rotary(self, start: int, n: int) -> tuple[torch.Tensor, torch.Tensor]:
         if start + n > len(self._cos):  # as transformers computes it: fp32, cos/sin of pos * freq
@@ -176,8 +197,12 @@ class LeanLlama:
         mask = None
         if n > 1:  # position start+i sees keys 0..start+i; the grouped rows repeat that per head
             mask = torch.ones(n, end, dtype=torch.bool).tril(diagonal=start).repeat(groups, 1)
+        record = self._maxima is not None
         for li, (w_in, w_post, (qkv_w, o_w, gu_w, down_w)) in enumerate(self.layers):
-            qkv = qkv_w(_rms(h, w_in, self.eps))
+            x = _rms(h, w_in, self.eps)
+            if record:
+                self._note(li, 0, x)
+            qkv = qkv_w(x)
             # rotary on the query and key heads at once: (n, heads + kv_heads, d)
             qk = qkv[:, : nq + nk].view(n, self.heads + self.kv_heads, d)
             qk = qk * cos + _rotate_half(qk) * sin
@@ -189,11 +214,65 @@ class LeanLlama:
             keys, values = kv.k[li][None, :, :end], kv.v[li][None, :, :end]
             att = F.scaled_dot_product_attention(q, keys, values, attn_mask=mask)
             h = h + o_w(att.view(self.heads, n, d).transpose(0, 1).reshape(n, nq))
-            gu = gu_w(_rms(h, w_post, self.eps))
+            x = _rms(h, w_post, self.eps)
+            if record:
+                self._note(li, 1, x)
+            gu = gu_w(x)
             half = gu.shape[1] // 2
-            h = h + down_w(F.silu(gu[:, :half]) * gu[:, half:])
+            x = F.silu(gu[:, :half]) * gu[:, half:]
+            if record:
+                self._note(li, 2, x)
+            h = h + down_w(x)
         kv.n = end
         return _rms(h, self.norm, self.eps)
+
+
+SMOOTH_ALPHA = 0.6  # benchmarks/quantisation.py; 0.7 measured alike, 0.3 and 0.85 worse
+
+
+class _Weights:
+    def __init__(self, config, tensors: dict[str, torch.Tensor]):
+        self.config, self._tensors = config, tensors
+
+    def state_dict(self) -> dict[str, torch.Tensor]:
+        return self._tensors
+
+
+def smoothed(lean: LeanLlama, maxima, alpha: float = SMOOTH_ALPHA) -> _Weights:
+    """``lean``'s weights with the activations' outlier channels moved into the weights
+    (SmoothQuant, Xiao et al. 2023), for an int8 copy: in fp32 the same function.
+
+    Per input channel j of a product, s_j = max|x_j| ** alpha / max|W[:, j]| ** (1 - alpha); the
+    product's weight columns are multiplied by s and its input divided by s, where that costs
+    nothing: in the RMS norm's weight before q/k/v and gate/up, in up's rows before down (whose
+    input is silu(gate) * up). Per-tensor 7-bit activations (AVX2 without VNNI, ``int8.py``)
+    then spend their levels on every channel, not on a few outliers. Calibrated on the
+    ontology's own ten examples (benchmarks/quantisation.py, 200 generated commands, AMD EPYC
+    without VNNI): the mean logit error fell from 1.81 to 0.97, argmax agreement rose from 1682
+    to 1691 of 1699 reply tokens, and the int8 reply differs from the fp32 one on 20 commands,
+    not 30. Smoothing o's input too (in v's rows) gained nothing measurable and would have to
+    rescale the fp32 prompt cache's values: left out. ``maxima``: from ``input_maxima``."""
+    sd = dict(lean.state_dict())
+
+    def scale(amax, weights):
+        w = torch.cat(weights).abs().amax(0)
+        return (amax.clamp(min=1e-5) ** alpha / w.clamp(min=1e-5) ** (1 - alpha)).clamp(min=1e-4)
+
+    for i, (a_in, a_post, a_down) in enumerate(maxima):
+        p = f"model.layers.{i}."
+
+        for norm, names, amax in (
+            ("input_layernorm", ("self_attn.q_proj", "self_attn.k_proj", "self_attn.v_proj"), a_in),
+            ("post_attention_layernorm", ("mlp.gate_proj", "mlp.up_proj"), a_post),
+        ):
+            s = scale(amax, [sd[p + n + ".weight"] for n in names])
+            sd[p + norm + ".weight"] = sd[p + norm + ".weight"] / s
+            for n in names:
+                sd[p + n + ".weight"] = sd[p + n + ".weight"] * s
+        s = scale(a_down, [sd[p + "mlp.down_proj.weight"]])
+        sd[p + "mlp.up_proj.weight"] = sd[p + "mlp.up_proj.weight"] / s[:, None]
+        sd[p + "mlp.down_proj.weight"] = sd[p + "mlp.down_proj.weight"] * s
+    return _Weights(lean.config, sd)
 
 
 def _rotate_half(x: torch.Tensor) -> torch.Tensor:
