@@ -274,6 +274,30 @@ def test_without_a_translator_the_int8_copy_is_not_smoothed(tiny_model_dir):
     assert b._calibration == []
 
 
+def test_the_calibration_is_measured_once_and_kept_in_the_disk_cache(tiny_model_dir):
+    """The activations' maxima the smoothing needs are cached under the model file and the
+    calibration's tokens; a damaged entry is measured afresh and replaced."""
+    from rosgpt_local.backends import load_backend
+    from rosgpt_local.registry import resolve_model
+
+    b = load_backend(resolve_model(str(tiny_model_dir)), "fast-int8")
+    tr = Translator(backend=b)
+    tr.translate("go to the kitchen")
+    path = b._maxima_path()
+    assert path is not None and path.exists()
+    runs = [(t, b._cache_for(p, b._body).clone()) for p, t in b._calibration]
+    with torch.inference_mode():
+        fresh = b._body.input_maxima(runs)
+    kept = torch.load(path, weights_only=True)
+    assert all(torch.equal(x, y) for a, c in zip(kept, fresh, strict=True) for x, y in zip(a, c, strict=True))
+    path.write_bytes(b"not a tensor file")
+    again = b._smoothed()
+    assert torch.equal(again.state_dict()["model.layers.0.input_layernorm.weight"], b._draft_body.layers[0][0])
+    assert torch.load(path, weights_only=True)[0][0].shape == fresh[0][0].shape  # rewritten
+    b.calibrate([([1, 2], [3, 4])])
+    assert b._maxima_path() != path  # other tokens, another entry
+
+
 def test_the_int8_copy_starts_from_the_fp32_prefix_cache(tiny_model_dir):
     """The int8 copy's cache of the prompt prefix holds the fp32 model's keys and values (a copy:
     decoding appends to each cache on its own)."""

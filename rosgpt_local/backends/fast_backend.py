@@ -36,11 +36,12 @@ forced by the grammar. This engine (numbers: benchmarks/engine_latency.py, REPOR
 Why a margin, and why 3 logits: the int8 copy's logits are off by about a logit (mean) from the
 fp32 model's, so a choice won by a wide margin is the same choice in both. On 200 generated
 commands (not the dev set; ``benchmarks/quantisation.py``) the int8 reply differed from the fp32
-one on 11 with 8-bit activations (an Intel Xeon with VNNI) and on 30 with 7-bit ones (an AMD EPYC
-with AVX2 alone), and each of those had a choice closer than 1.1 and 2.2 logits respectively; at
-3, no reply that differs stands on either, and half of the replies (107 and 102 of 200) stand
-unchecked. A reply with a close choice is checked whole, not just up to that choice: where two
-replies part, the int8 copy had won that choice by as much as 4.9 logits (REPORT.md lists them).
+one on 11 with 8-bit activations (an Intel Xeon with VNNI, before smoothing) and on 30 with 7-bit
+ones (an AMD EPYC with AVX2 alone; 20 once smoothed on the ontology's examples), and each of those
+had a choice closer than 1.1, 2.2 and 2.1 logits respectively; at 3, no reply that differs stands
+on any, and about half of the replies (107, 102 and 104 of 200) stand unchecked. A reply with a
+close choice is checked whole, not just up to that choice: where two replies part, the int8 copy
+had won that choice by as much as 4.9 logits before smoothing, 2.8 after (REPORT.md lists them).
 The margin is measured, not proven: "fast-exact" is there for a user who needs the fp32 model's
 reply whatever it costs.
 
@@ -51,6 +52,7 @@ off one by one; tests/test_fast_engine.py holds each against the loop.
 
 from __future__ import annotations
 
+import os
 import time
 
 import torch
@@ -295,8 +297,6 @@ class FastBackend(TransformersBackend):
 
     def _draft_cache_for(self, prefix: list[int]):
         """The int8 copy's cache of ``prefix``: a copy of the fp32 model's (see the docstring)."""
-        from transformers import DynamicCache
-
         from .transformers_backend import PREFIX_CACHES
 
         key = tuple(prefix)
@@ -308,6 +308,8 @@ class FastBackend(TransformersBackend):
             elif isinstance(self._draft_body, LeanLlama):
                 cache = KV.from_dynamic(fp32)
             else:
+                from transformers import DynamicCache
+
                 cache = DynamicCache()
                 for i, layer in enumerate(fp32.layers):
                     cache.update(layer.keys.clone(), layer.values.clone(), i)
@@ -334,12 +336,42 @@ class FastBackend(TransformersBackend):
 
     def _smoothed(self):
         """The fp32 weights, smoothed for quantising (``lean_llama.smoothed``) by the activations
-        of the calibration runs (~0.3 s here); as they are without any (a backend used alone)."""
+        of the calibration runs; as they are without any (a backend used alone). The activations'
+        maxima take fp32 passes over ~300 tokens (~1.5 s here), so they are kept in the disk
+        cache under the model file's identity and the runs' tokens (~10 ms to read)."""
         if not self._calibration:
             return self._body
-        runs = [(t, self._cache_for(p, self._body).clone()) for p, t in self._calibration]
-        with torch.inference_mode():
-            return smoothed(self._body, self._body.input_maxima(runs))
+        path = self._maxima_path()
+        maxima = None
+        if path is not None and path.exists():
+            try:
+                maxima = torch.load(path, weights_only=True)
+            except Exception:  # noqa: BLE001 - a truncated or foreign entry: measure afresh
+                maxima = None
+        if maxima is None:
+            runs = [(t, self._cache_for(p, self._body).clone()) for p, t in self._calibration]
+            with torch.inference_mode():
+                maxima = self._body.input_maxima(runs)
+            if path is not None:
+                tmp = path.with_suffix(f".tmp{os.getpid()}")
+                try:
+                    torch.save(maxima, tmp)
+                    tmp.replace(path)  # atomic: a concurrent process never reads half a file
+                except OSError:
+                    tmp.unlink(missing_ok=True)
+        return smoothed(self._body, maxima)
+
+    def _maxima_path(self):
+        """Where the calibration's activation maxima are cached (None: cache off, no file)."""
+        from .. import cache
+        from .transformers_backend import ready_copy
+
+        d, model_dir = cache.cache_dir("calibration"), ready_copy(self.spec)
+        if d is None or model_dir is None or not (model_dir / "model.safetensors").exists():
+            return None
+        st = (model_dir / "model.safetensors").stat()
+        k = cache.key(model_dir.resolve(), st.st_size, st.st_mtime_ns, torch.__version__, self._calibration)
+        return d / f"{k}.pt"
 
     def _quantized(self):
         """The int8 copy that answers (engine "fast-int8"), built at its first command: after the
