@@ -8,9 +8,10 @@ or evaluation text is used, since the margin is chosen from these numbers):
 1. **Logit error**, teacher-forced on the fp32 model's own replies: mean |int8 - fp32| logit and
    how often the argmax agrees, for torch's ``DynamicQuantizedLinear`` (7-bit activations) with
    its own prefix cache (the engine before), the same with the fp32 prefix cache, our int8 copy
-   with 8-bit activations forced, and our int8 copy as the engine runs it (8-bit activations
-   where this CPU's kernel sums them without saturating, 7-bit otherwise: ``backends/int8.py``),
-   both from the fp32 prefix cache.
+   with 8-bit activations forced, our int8 copy without smoothing, and our int8 copy as the
+   engine runs it (8-bit activations where this CPU's kernel sums them without saturating, 7-bit
+   otherwise: ``backends/int8.py``; smoothed on the ontology's examples: ``lean_llama.smoothed``),
+   all from the fp32 prefix cache.
 2. **The gate**: the int8 copy's reply and its margins (top choice minus runner-up, in logits,
    at every choice it made) against the fp32 model's reply, per command; for each threshold, how
    many replies would stand unchecked, how many of those differ from fp32's, and how many part
@@ -169,7 +170,8 @@ def main(argv=None) -> int:
         "torch DynamicQuantizedLinear (7-bit activations), fp32 prefix cache": (old, hf),
         "our int8 copy, 8-bit activations forced, fp32 prefix cache": (forced8, hf),
         f"our int8 copy, {bits}-bit activations, not smoothed, fp32 prefix cache": (plain, hf),
-        f"our int8 copy as the engine runs it here ({bits}-bit activations), fp32 prefix cache (now)":
+        f"our int8 copy as the engine runs it here ({bits}-bit activations, smoothed on the ontology's examples), "
+        "fp32 prefix cache (now)":
             (b._draft_body, hf)})
     res["seconds"] = round(time.perf_counter() - t0)
     OUT.parent.mkdir(exist_ok=True)

@@ -7,7 +7,9 @@ tokenizer (~1 s beyond those imports) and model objects. Yet the weights are a s
 which maps into memory in ~10 ms, and the tokenizer a tokenizer.json that ``tokenizers`` reads in
 0.16 s. The fast engine needs neither transformers' modules (``LeanLlama`` runs the decoder) nor
 more of a tokenizer than ``LeanTokenizer`` gives: encode, decode, the vocabulary and the chat
-template (rendered by jinja2 in the sandbox transformers uses, with the same settings).
+template (rendered by jinja2 in the sandbox transformers uses, with the same settings). Loaded
+this way, the same process takes 3.2 s, 1.7 s of it loading, and peaks at 707 MB, not 869
+(benchmarks/engine_latency.py).
 
 ``load(directory)`` reads a model directory as transformers saves one (the dequantised or
 adapter-merged copy in the disk cache, or a local model): config.json, model.safetensors,
