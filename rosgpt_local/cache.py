@@ -5,15 +5,24 @@ every tensor) and compiling the grammar's Index ~6 s; reading the cached fp32 sa
 pickled Index takes a fraction of that. Location: $ROSGPT_LOCAL_CACHE, else ~/.cache/rosgpt_local;
 set ROSGPT_LOCAL_CACHE=off to disable. Keys hash everything the cached value depends on, so a
 stale entry is never used: it is simply not found.
+
+Found, though, is not the same as removed: a model copy's key holds its source file's path, so
+every new checkout or virtual environment adds another ~540 MB copy (a machine that ran CI from
+fresh clones held 15 GB). ``prune`` keeps a folder's ``keep`` most recently used entries
+(``touch`` marks a use) and removes the rest, and temporary entries that a crashed write left.
 """
 
 from __future__ import annotations
 
 import hashlib
 import os
+import shutil
+import time
 from pathlib import Path
 
-__all__ = ["cache_dir", "key"]
+__all__ = ["cache_dir", "key", "prune", "touch"]
+
+STALE_TMP_S = 24 * 3600  # a temporary entry older than this is a crashed write's leftover
 
 
 def cache_dir(kind: str) -> Path | None:
@@ -37,3 +46,43 @@ def key(*parts: object) -> str:
         h.update(str(p).encode("utf-8", "surrogatepass"))
         h.update(b"\0")
     return h.hexdigest()[:24]
+
+
+def touch(entry: Path) -> None:
+    """Mark a cache entry as just used (its mtime), for ``prune``'s least-recently-used order."""
+    try:
+        os.utime(entry)
+    except OSError:
+        pass  # read-only or gone: the order is a hint, never a failure
+
+
+def prune(d: Path, keep: int, protect: Path | None = None) -> list[Path]:
+    """Remove all but the ``keep`` most recently used entries of the cache folder ``d``, never
+    ``protect``, and temporary entries (names starting with ".") older than a day. A symbolic
+    link is unlinked, never followed. Returns what was removed; an entry that cannot be removed
+    (in use elsewhere, read-only) is left, since caching never fails a caller."""
+
+    def used(p: Path) -> float:
+        try:
+            return p.stat().st_mtime
+        except OSError:
+            return 0.0
+
+    removed: list[Path] = []
+    now = time.time()
+    try:
+        entries = list(d.iterdir())
+    except OSError:
+        return removed
+    tmp = [p for p in entries if p.name.startswith(".") and now - used(p) > STALE_TMP_S]
+    live = sorted((p for p in entries if not p.name.startswith(".")), key=used, reverse=True)
+    for p in tmp + [p for p in live[keep:] if protect is None or p != protect]:
+        try:
+            if p.is_symlink() or not p.is_dir():
+                p.unlink()
+            else:
+                shutil.rmtree(p)
+            removed.append(p)
+        except OSError:
+            pass
+    return removed

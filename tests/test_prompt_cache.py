@@ -62,6 +62,56 @@ def test_cache_dir_follows_the_environment(tmp_path, monkeypatch):
     assert cache.cache_dir("index") is None
 
 
+def test_prune_keeps_the_most_recently_used_entries_and_drops_stale_leftovers(tmp_path):
+    import os
+    import time
+
+    d = tmp_path / "models"
+    d.mkdir()
+    now = time.time()
+    for i in range(5):  # entry i last used i hours ago
+        (d / f"m{i}").mkdir()
+        (d / f"m{i}" / "model.safetensors").write_bytes(b"x")
+        os.utime(d / f"m{i}", (now - 3600 * i, now - 3600 * i))
+    (d / "old-file").write_text("x")
+    os.utime(d / "old-file", (now - 9 * 3600, now - 9 * 3600))
+    outside = tmp_path / "elsewhere"
+    outside.mkdir()
+    (d / "link").symlink_to(outside)
+    os.utime(d / "link", (now - 10 * 3600, now - 10 * 3600), follow_symlinks=False)
+    os.utime(outside, (now - 10 * 3600, now - 10 * 3600))
+    for name, age in ((".tmp-crashed", 25 * 3600), (".tmp-writing", 60)):
+        (d / name).mkdir()
+        os.utime(d / name, (now - age, now - age))
+    cache.touch(d / "m4")  # used just now: the most recent
+    removed = cache.prune(d, keep=3, protect=d / "m3")
+    left = sorted(p.name for p in d.iterdir())
+    assert left == [".tmp-writing", "m0", "m1", "m3", "m4"], left  # m3 protected, m4 touched
+    assert sorted(p.name for p in removed) == [".tmp-crashed", "link", "m2", "old-file"]
+    assert outside.is_dir()  # a link is unlinked, never followed
+    assert cache.prune(tmp_path / "no-such-folder", keep=1) == []
+    cache.touch(tmp_path / "gone")  # a use of what is not there is no error
+
+
+def test_saving_a_model_copy_prunes_the_models_cache(tiny_model_dir, tmp_path):
+    import os
+
+    from transformers import AutoModelForCausalLM, AutoTokenizer
+
+    from rosgpt_local.backends.transformers_backend import MODEL_COPIES, _save_atomically
+
+    d = tmp_path / "models"
+    d.mkdir()
+    for i in range(MODEL_COPIES + 2):
+        (d / f"old{i}").mkdir()
+        os.utime(d / f"old{i}", (1e9 + i, 1e9 + i))
+    tok, model = AutoTokenizer.from_pretrained(tiny_model_dir), AutoModelForCausalLM.from_pretrained(tiny_model_dir)
+    _save_atomically(d / "new", tok, model)
+    assert (d / "new" / "model.safetensors").exists()
+    left = {p.name for p in d.iterdir()}
+    assert len(left) == MODEL_COPIES and "new" in left and "old0" not in left and "old1" not in left
+
+
 def test_cache_keys_are_stable_and_distinguish_their_parts():
     assert cache.key("a", 1) == cache.key("a", 1)
     assert cache.key("a", 1) != cache.key("a1") != cache.key("a", "1", None)

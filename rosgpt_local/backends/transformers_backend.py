@@ -22,6 +22,9 @@ __all__ = ["TransformersBackend", "Generation", "CONSTRAINED_MAX_TOKENS"]
 
 CONSTRAINED_MAX_TOKENS = 4096
 PREFIX_CACHES = 4  # prompt prefixes whose KV cache is kept (~18 MB each for SmolLM2-135M)
+# model copies the disk cache keeps (dequantised or merged, ~540 MB each for SmolLM2-135M): the
+# three robots' tuned models and their base, and two more
+MODEL_COPIES = 6
 
 
 class TransformersBackend:
@@ -165,9 +168,11 @@ def _from_cache(d):
     from transformers import AutoModelForCausalLM, AutoTokenizer
 
     try:
-        return AutoTokenizer.from_pretrained(d), AutoModelForCausalLM.from_pretrained(d, dtype=torch.float32)
+        got = AutoTokenizer.from_pretrained(d), AutoModelForCausalLM.from_pretrained(d, dtype=torch.float32)
     except (OSError, ValueError):
         return None
+    disk_cache.touch(d)
+    return got
 
 
 def _load(spec: ModelSpec):
@@ -240,7 +245,11 @@ def ready_copy(spec: ModelSpec):
         d = Path(spec.path)
     else:
         return None
-    return d if d is not None and (d / "config.json").exists() else None
+    if d is None or not (d / "config.json").exists():
+        return None
+    if spec.gguf_file:
+        disk_cache.touch(d)  # a use, for the cache's least-recently-used order
+    return d
 
 
 def _gguf_cache_dir(spec: ModelSpec):
@@ -277,3 +286,5 @@ def _save_atomically(target, tok, model) -> None:
         os.replace(tmp, target)
     except Exception:  # caching is an optimisation: never fail a load because of it
         shutil.rmtree(tmp, ignore_errors=True)
+        return
+    disk_cache.prune(target.parent, MODEL_COPIES, protect=target)
