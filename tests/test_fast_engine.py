@@ -34,10 +34,9 @@ def _double(backend):
 
 def _with_weights(lean, change):
     """What ``LeanLlama`` builds from: ``lean``'s config, each of its weights through ``change``."""
-    from types import SimpleNamespace
+    from rosgpt_local.backends.lean_llama import Weights
 
-    weights = {k: change(v) for k, v in lean.state_dict().items()}
-    return SimpleNamespace(config=lean.config, state_dict=lambda: weights)
+    return Weights(lean.config, {k: change(v) for k, v in lean.state_dict().items()})
 
 
 def _talkative(tokenizer, path):
@@ -268,10 +267,30 @@ def test_without_a_translator_the_int8_copy_is_not_smoothed(tiny_model_dir):
     from rosgpt_local.registry import resolve_model
 
     b = FastBackend(resolve_model(str(tiny_model_dir)), quantize="int8")
-    assert b._calibration == [] and b._smoothed() is b._body
+    assert b._calibration == [] and b._smoothed(b._body) is b._body
     assert torch.equal(b._quantized().layers[0][0], b._body.layers[0][0])
     b.calibrate([([1, 2], [])])  # a run with no tokens after its prefix calibrates nothing
     assert b._calibration == []
+
+
+def test_on_transformers_model_the_int8_copy_is_smoothed_alike(tiny_model_dir, monkeypatch):
+    """The first run ever has no ready copy to read, so the engine runs transformers' model;
+    its int8 copy is calibrated and smoothed all the same, to the copy a later run builds."""
+    from rosgpt_local.backends import lean_load, load_backend
+    from rosgpt_local.backends.lean_llama import LeanLlama
+    from rosgpt_local.registry import resolve_model
+
+    spec = resolve_model(str(tiny_model_dir))
+    own = load_backend(spec, "fast-int8")
+    Translator(backend=own).translate("go to the kitchen")
+    monkeypatch.setattr(lean_load, "load", lambda d: None)
+    theirs = load_backend(spec, "fast-int8")
+    Translator(backend=theirs).translate("go to the kitchen")
+    assert isinstance(own._body, LeanLlama) and not isinstance(theirs._body, LeanLlama)
+    assert not torch.equal(theirs._draft_body.layers[0][0], theirs.model.model.layers[0].input_layernorm.weight)
+    for (a_in, a_post, _), (b_in, b_post, _) in zip(own._draft_body.layers, theirs._draft_body.layers, strict=True):
+        torch.testing.assert_close(b_in, a_in, rtol=1e-5, atol=0)
+        torch.testing.assert_close(b_post, a_post, rtol=1e-5, atol=0)
 
 
 def test_the_calibration_is_measured_once_and_kept_in_the_disk_cache(tiny_model_dir):
@@ -291,7 +310,7 @@ def test_the_calibration_is_measured_once_and_kept_in_the_disk_cache(tiny_model_
     kept = torch.load(path, weights_only=True)
     assert all(torch.equal(x, y) for a, c in zip(kept, fresh, strict=True) for x, y in zip(a, c, strict=True))
     path.write_bytes(b"not a tensor file")
-    again = b._smoothed()
+    again = b._smoothed(b._body)
     assert torch.equal(again.state_dict()["model.layers.0.input_layernorm.weight"], b._draft_body.layers[0][0])
     assert torch.load(path, weights_only=True)[0][0].shape == fresh[0][0].shape  # rewritten
     b.calibrate([([1, 2], [3, 4])])

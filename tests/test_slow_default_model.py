@@ -152,17 +152,21 @@ def test_the_smoothed_int8_copy_is_closer_to_fp32_than_the_plain_one(real):
     real.translate("go to the kitchen")
     real.translate("turn right")  # the second command builds the int8 copy
     assert len(b._calibration) == len(real.ontology.examples)
+    # the engine's fp32 model: its own LeanLlama, or transformers' on the first run ever (the
+    # ready copy not written yet), whose weights an fp32 LeanLlama then runs
+    fp32 = b._body if isinstance(b._body, LeanLlama) else LeanLlama(b.model)
     prefix, suffix = b.split_prompt(build_messages(real.ontology, "Spin left a quarter turn, then head to the garage.",
                                                    real.few_shot, real.prompt))
     reply = b.generate(prefix, suffix, real.constraint).token_ids
     assert len(reply) > 10
     with torch.inference_mode():
-        kv = b._cache_for(prefix, b._body)
+        kv = fp32.new_kv(len(prefix))
+        fp32(prefix, kv)
 
         def logits(body):
             return body(suffix + reply, kv.clone())[len(suffix) - 1 : -1] @ b._head.t()
 
-        want = logits(b._body)
+        want = logits(fp32)
         smooth = (logits(b._draft_body) - want).abs().mean()
-        plain = (logits(LeanLlama(b._body, int8=True)) - want).abs().mean()
+        plain = (logits(LeanLlama(fp32, int8=True)) - want).abs().mean()
     assert smooth < 0.8 * plain, (float(smooth), float(plain))

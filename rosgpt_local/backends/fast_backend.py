@@ -52,11 +52,12 @@ off one by one; tests/test_fast_engine.py holds each against the loop.
 
 from __future__ import annotations
 
-import os
+import io
 import time
 
 import torch
 
+from .. import cache as disk_cache
 from ..errors import ModelError
 from .generation import Generation
 from .int8 import int8_copy
@@ -158,11 +159,13 @@ class FastBackend(TransformersBackend):
         from .transformers_backend import ready_copy
 
         got = None
-        if self.lean and (d := ready_copy(self.spec)) is not None:
+        self._ready = ready_copy(self.spec) if self.lean else None  # where a LeanLlama was read from
+        if self._ready is not None:
             from . import lean_load
 
-            got = lean_load.load(d)
+            got = lean_load.load(self._ready)
         if got is None:
+            self._ready = None
             super()._load_model()
             self._head = self.model.get_output_embeddings().weight.detach()
             self._body = self.model.get_decoder()
@@ -176,10 +179,9 @@ class FastBackend(TransformersBackend):
         """transformers' model (training, the outlines peer, tests). Where the engine runs a
         ``LeanLlama`` it is loaded on first use (~4 s) and the engine goes on with its own."""
         if self._model is None:
-            from .transformers_backend import _load, _load_merged
+            from .transformers_backend import load_transformers
 
-            _, self._model = _load_merged(self.spec) if self.spec.adapter else _load(self.spec)
-            self._model.eval()
+            _, self._model = load_transformers(self.spec)
         return self._model
 
     @model.setter
@@ -323,9 +325,11 @@ class FastBackend(TransformersBackend):
         transformers' int8 blocks at ~0.6x the time per pass; transformers' blocks with
         ``Int8Linear`` layers for any other architecture (or ``lean=False``)."""
         if isinstance(self._body, LeanLlama):
-            return LeanLlama(self._smoothed(), int8=True)
+            return LeanLlama(self._smoothed(self._body), int8=True)
         if self.lean and LeanLlama.supports(self.model):
-            return LeanLlama(self.model, int8=True)
+            # transformers' model (the first run, before the ready copy exists): the same
+            # smoothed copy, calibrated through an fp32 LeanLlama over its weights (no copies)
+            return LeanLlama(self._smoothed(LeanLlama(self.model)), int8=True)
         return int8_copy(self._body)
 
     def calibrate(self, runs: list[tuple[list[int], list[int]]]) -> None:
@@ -334,13 +338,13 @@ class FastBackend(TransformersBackend):
         and its reply. Deterministic: the same ontology and prompt give the same int8 copy."""
         self._calibration = [(list(p), list(t)) for p, t in runs if t]
 
-    def _smoothed(self):
-        """The fp32 weights, smoothed for quantising (``lean_llama.smoothed``) by the activations
+    def _smoothed(self, fp32: LeanLlama):
+        """``fp32``'s weights, smoothed for quantising (``lean_llama.smoothed``) by the activations
         of the calibration runs; as they are without any (a backend used alone). The activations'
         maxima take fp32 passes over ~300 tokens (~1.5 s here), so they are kept in the disk
         cache under the model file's identity and the runs' tokens (~10 ms to read)."""
         if not self._calibration:
-            return self._body
+            return fp32
         path = self._maxima_path()
         maxima = None
         if path is not None and path.exists():
@@ -349,28 +353,24 @@ class FastBackend(TransformersBackend):
             except Exception:  # noqa: BLE001 - a truncated or foreign entry: measure afresh
                 maxima = None
         if maxima is None:
-            runs = [(t, self._cache_for(p, self._body).clone()) for p, t in self._calibration]
+            store: dict | None = None if fp32 is self._body else {}  # the engine's prefix caches, or its own
+            runs = [(t, self._cache_for(p, fp32, store).clone()) for p, t in self._calibration]
             with torch.inference_mode():
-                maxima = self._body.input_maxima(runs)
+                maxima = fp32.input_maxima(runs)
             if path is not None:
-                tmp = path.with_suffix(f".tmp{os.getpid()}")
-                try:
-                    torch.save(maxima, tmp)
-                    tmp.replace(path)  # atomic: a concurrent process never reads half a file
-                except OSError:
-                    tmp.unlink(missing_ok=True)
-        return smoothed(self._body, maxima)
+                data = io.BytesIO()
+                torch.save(maxima, data)
+                disk_cache.write_atomically(path, data.getvalue())
+        return smoothed(fp32, maxima)
 
     def _maxima_path(self):
-        """Where the calibration's activation maxima are cached (None: cache off, no file)."""
-        from .. import cache
-        from .transformers_backend import ready_copy
-
-        d, model_dir = cache.cache_dir("calibration"), ready_copy(self.spec)
-        if d is None or model_dir is None or not (model_dir / "model.safetensors").exists():
+        """Where the calibration's activation maxima are cached (None: cache off, or the model
+        was not read from a file: the smoothing then runs on a LeanLlama only a test built)."""
+        d = disk_cache.cache_dir("calibration")
+        if d is None or self._ready is None:
             return None
-        st = (model_dir / "model.safetensors").stat()
-        k = cache.key(model_dir.resolve(), st.st_size, st.st_mtime_ns, torch.__version__, self._calibration)
+        st = (self._ready / "model.safetensors").stat()
+        k = disk_cache.key(self._ready.resolve(), st.st_size, st.st_mtime_ns, torch.__version__, self._calibration)
         return d / f"{k}.pt"
 
     def _quantized(self):
