@@ -20,7 +20,7 @@ import shutil
 import time
 from pathlib import Path
 
-__all__ = ["cache_dir", "key", "prune", "touch"]
+__all__ = ["cache_dir", "key", "prune", "touch", "write_atomically"]
 
 STALE_TMP_S = 24 * 3600  # a temporary entry older than this is a crashed write's leftover
 
@@ -46,6 +46,17 @@ def key(*parts: object) -> str:
         h.update(str(p).encode("utf-8", "surrogatepass"))
         h.update(b"\0")
     return h.hexdigest()[:24]
+
+
+def write_atomically(path: Path, data: bytes) -> None:
+    """Write a cache file so that a concurrent reader sees it whole or not at all (a temporary
+    file, then a rename); a failure (disk full, read-only) leaves no file and raises nothing."""
+    tmp = path.with_suffix(f".tmp{os.getpid()}")
+    try:
+        tmp.write_bytes(data)
+        tmp.replace(path)
+    except OSError:
+        tmp.unlink(missing_ok=True)
 
 
 def touch(entry: Path) -> None:

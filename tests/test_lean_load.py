@@ -133,3 +133,13 @@ def test_a_fast_engine_process_does_not_import_transformers(tiny_model_dir, tmp_
     runs = [subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True)
             for _ in range(2)]
     assert [r.stdout.split() for r in runs] == [["LeanLlama", "True"], ["LeanLlama", "False"]], runs
+
+
+def test_the_walks_own_byte_alphabet_is_transformers_one():
+    """grammar_walk maps byte-level BPE tokens through its own copy of GPT-2's alphabet (importing
+    transformers' took ~1 s of a cold start); it must be the same table."""
+    from transformers.convert_slow_tokenizer import bytes_to_unicode
+
+    from rosgpt_local.backends.grammar_walk import _bytes_to_unicode
+
+    assert _bytes_to_unicode() == bytes_to_unicode()

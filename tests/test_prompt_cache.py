@@ -112,6 +112,13 @@ def test_saving_a_model_copy_prunes_the_models_cache(tiny_model_dir, tmp_path):
     assert len(left) == MODEL_COPIES and "new" in left and "old0" not in left and "old1" not in left
 
 
+def test_a_cache_file_is_written_whole_or_not_at_all(tmp_path):
+    cache.write_atomically(tmp_path / "a.bin", b"data")
+    assert (tmp_path / "a.bin").read_bytes() == b"data" and [p.name for p in tmp_path.iterdir()] == ["a.bin"]
+    cache.write_atomically(tmp_path / "missing-folder" / "b.bin", b"x")  # cannot be written: no error
+    assert not (tmp_path / "missing-folder").exists()
+
+
 def test_cache_keys_are_stable_and_distinguish_their_parts():
     assert cache.key("a", 1) == cache.key("a", 1)
     assert cache.key("a", 1) != cache.key("a1") != cache.key("a", "1", None)

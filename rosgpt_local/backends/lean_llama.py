@@ -44,7 +44,7 @@ import torch.nn.functional as F
 
 from .int8 import Int8Matrix
 
-__all__ = ["KV", "LeanLlama", "SMOOTH_ALPHA", "smoothed"]
+__all__ = ["KV", "LeanLlama", "SMOOTH_ALPHA", "Weights", "smoothed"]
 
 
 class KV:
@@ -230,7 +230,9 @@ class LeanLlama:
 SMOOTH_ALPHA = 0.6  # benchmarks/quantisation.py; 0.7 measured alike, 0.3 and 0.85 worse
 
 
-class _Weights:
+class Weights:
+    """What ``LeanLlama`` reads from a model: transformers' ``config`` and ``state_dict()``."""
+
     def __init__(self, config, tensors: dict[str, torch.Tensor]):
         self.config, self._tensors = config, tensors
 
@@ -238,7 +240,7 @@ class _Weights:
         return self._tensors
 
 
-def smoothed(lean: LeanLlama, maxima, alpha: float = SMOOTH_ALPHA) -> _Weights:
+def smoothed(lean: LeanLlama, maxima, alpha: float = SMOOTH_ALPHA) -> Weights:
     """``lean``'s weights with the activations' outlier channels moved into the weights
     (SmoothQuant, Xiao et al. 2023), for an int8 copy: in fp32 the same function.
 
@@ -272,7 +274,7 @@ def smoothed(lean: LeanLlama, maxima, alpha: float = SMOOTH_ALPHA) -> _Weights:
         s = scale(a_down, [sd[p + "mlp.down_proj.weight"]])
         sd[p + "mlp.up_proj.weight"] = sd[p + "mlp.up_proj.weight"] / s[:, None]
         sd[p + "mlp.down_proj.weight"] = sd[p + "mlp.down_proj.weight"] * s
-    return _Weights(lean.config, sd)
+    return Weights(lean.config, sd)
 
 
 def _rotate_half(x: torch.Tensor) -> torch.Tensor:

@@ -33,7 +33,7 @@ from pathlib import Path
 
 import torch
 
-from .lean_llama import LeanLlama
+from .lean_llama import LeanLlama, Weights
 
 __all__ = ["LeanTokenizer", "load"]
 
@@ -139,17 +139,6 @@ def _raise(message):
     raise jinja2.TemplateError(message)
 
 
-class _Checkpoint:
-    """What ``LeanLlama`` reads from a model: ``config`` and ``state_dict()``."""
-
-    def __init__(self, config, tensors: dict[str, torch.Tensor]):
-        self.config = config
-        self._tensors = tensors
-
-    def state_dict(self) -> dict[str, torch.Tensor]:
-        return self._tensors
-
-
 def load(directory: str | Path) -> tuple[LeanTokenizer, LeanLlama] | None:
     """(tokenizer, fp32 ``LeanLlama``) from a saved model directory, or None when it is not one
     this module reproduces exactly (see the module docstring): the caller loads it otherwise."""
@@ -158,7 +147,7 @@ def load(directory: str | Path) -> tuple[LeanTokenizer, LeanLlama] | None:
         return None
     try:
         config = types.SimpleNamespace(**json.loads((d / "config.json").read_text(encoding="utf-8")))
-        if not hasattr(config, "num_hidden_layers") or not LeanLlama.supports(types.SimpleNamespace(config=config)):
+        if not hasattr(config, "num_hidden_layers") or not LeanLlama.supports(Weights(config, {})):
             return None
         from safetensors import SafetensorError
         from safetensors.torch import load_file
@@ -170,6 +159,6 @@ def load(directory: str | Path) -> tuple[LeanTokenizer, LeanLlama] | None:
         if any(t.dtype != torch.float32 for t in tensors.values()):
             return None
         tok = LeanTokenizer(d)
-        return tok, LeanLlama(_Checkpoint(config, tensors))
+        return tok, LeanLlama(Weights(config, tensors))
     except (OSError, ValueError, KeyError, TypeError, AttributeError):
         return None

@@ -8,7 +8,6 @@ for the ground-robot grammar over SmolLM2's 49k tokens), so an Index is built on
 from __future__ import annotations
 
 import hashlib
-import os
 import pickle
 import threading
 
@@ -70,11 +69,6 @@ def build_index(tokenizer, schema_json: str, whitespace_pattern: str = ""):
         )
         index = Index(grammar_regex(schema_json, whitespace_pattern), vocab)
         if path is not None:
-            tmp = path.with_suffix(f".tmp{os.getpid()}")
-            try:
-                tmp.write_bytes(pickle.dumps(index))
-                tmp.replace(path)  # atomic: concurrent processes never read half a file
-            except OSError:
-                pass
+            cache.write_atomically(path, pickle.dumps(index))
         _MEMO[memo_key] = index
         return index

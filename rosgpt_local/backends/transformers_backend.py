@@ -47,8 +47,7 @@ class TransformersBackend:
 
     def _load_model(self) -> None:
         """Sets ``tokenizer``, ``model`` and ``vocab_size`` (the fast engine loads its own way)."""
-        self.tokenizer, self.model = _load_merged(self.spec) if self.spec.adapter else _load(self.spec)
-        self.model.eval()
+        self.tokenizer, self.model = load_transformers(self.spec)
         self.vocab_size = self.model.get_output_embeddings().weight.shape[0]
 
     # -- prompt ---------------------------------------------------------------------------
@@ -173,6 +172,14 @@ def _from_cache(d):
         return None
     disk_cache.touch(d)
     return got
+
+
+def load_transformers(spec: ModelSpec):
+    """(tokenizer, model in eval mode) through transformers: the base model, or the base with
+    the spec's adapter merged in; from the disk cache where it holds them."""
+    tok, model = _load_merged(spec) if spec.adapter else _load(spec)
+    model.eval()
+    return tok, model
 
 
 def _load(spec: ModelSpec):
