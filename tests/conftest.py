@@ -62,6 +62,37 @@ def tiny_model_dir(smollm2_tokenizer, tmp_path_factory):
 
 
 @pytest.fixture(scope="session")
+def lean_attention():
+    """``give(body)``: transformers' decoder ``body`` (a copy: it is changed) attending with the
+    fast engine's own function (``lean_llama.attend``) instead of its sdpa call.
+
+    The two sum the attention in another order, and int8 blocks turn such a last-bit difference
+    into a whole activation level now and then, which later layers amplify (``int8.py``). A test
+    that holds the lean int8 decoder equal to transformers' int8 blocks gives both the same
+    attention, and the float64 tests hold that attention to transformers' own. The mask is
+    causal and built from the shapes (one sequence, no padding: what these tests feed)."""
+    from transformers import AttentionInterface
+    from transformers.masking_utils import AttentionMaskInterface, sdpa_mask
+
+    from rosgpt_local.backends.lean_llama import attend, causal_mask
+
+    def lean(module, query, key, value, attention_mask, **kwargs):
+        assert query.shape[0] == 1, "one sequence at a time"
+        n, end, heads, d = query.shape[2], key.shape[2], query.shape[1], query.shape[3]
+        out = attend(query[0], key[0], value[0], causal_mask(n, end, heads // key.shape[1]))
+        return out.view(1, n, heads, d), None
+
+    AttentionInterface.register("rosgpt_lean", lean)
+    AttentionMaskInterface.register("rosgpt_lean", sdpa_mask)
+
+    def give(body):
+        body.config._attn_implementation = "rosgpt_lean"
+        return body
+
+    return give
+
+
+@pytest.fixture(scope="session")
 def tiny_translator(tiny_model_dir):
     from rosgpt_local import Translator
 

@@ -3,7 +3,7 @@
 import pytest
 import torch
 
-from rosgpt_local.backends.int8 import Int8Matrix, activation_bits, full_range, int8_copy
+from rosgpt_local.backends.int8 import BITS, Int8Matrix, activation_bits, full_range, int8_copy, rounding_bound
 from rosgpt_local.backends.lean_llama import KV, LeanLlama
 
 PREFIX = list(range(300, 340))
@@ -17,12 +17,14 @@ def tiny(tiny_model_dir):
     return LlamaForCausalLM.from_pretrained(tiny_model_dir).eval()
 
 
-def _hf_run(body, chunks, prefix=PREFIX, crop_after: int | None = None):
+def _hf_run(body, chunks, prefix=PREFIX, crop_after: int | None = None, prefix_body=None):
+    """``body``'s hidden states over ``chunks`` after ``prefix``, fed by ``prefix_body`` (default
+    ``body``; the fp32 blocks for an int8 one, as the engine and ``_lean_run`` do)."""
     from transformers import DynamicCache
 
     cache, outs = DynamicCache(), []
     with torch.inference_mode():
-        body(input_ids=torch.tensor([prefix]), cache=cache, use_cache=True)
+        (prefix_body or body)(input_ids=torch.tensor([prefix]), cache=cache, use_cache=True)
         for i, ids in enumerate(chunks):
             outs.append(body(input_ids=torch.tensor([ids]), cache=cache, use_cache=True).last_hidden_state[0])
             if i == crop_after:
@@ -45,17 +47,19 @@ def _lean_run(lean, body, chunks, crop_after: int | None = None):
     return torch.cat(outs), kv
 
 
+@pytest.mark.parametrize("bits", BITS)
 @pytest.mark.parametrize("crop_after", [None, 1, 2])
-def test_the_int8_lean_decoder_computes_what_transformers_int8_blocks_do(tiny, crop_after):
+def test_the_int8_lean_decoder_computes_what_transformers_int8_blocks_do(tiny, lean_attention, crop_after, bits):
     """Fused q/k/v and gate/up products, the preallocated cache and grouped attention give the
-    numbers of transformers' blocks with Int8Linear layers, after every pass and every crop. On
-    this 16-wide model transformers' attention rounds differently in the last bits (~1e-9), which
-    an 8-bit activation scale can turn into one quantisation step; on SmolLM2 the two agree to
-    ~1e-6 (test_slow_default_model.py)."""
+    numbers of transformers' blocks with Int8Linear layers, bit for bit after every pass and every
+    crop, at either activation width (8 bits saturates on AVX2 without VNNI, alike on both
+    sides), once both attend with the same function (conftest.lean_attention: with transformers'
+    own, a last-bit difference can become a quantisation step; the float64 tests below hold the
+    attention to transformers')."""
     body = tiny.get_decoder()
-    want = _hf_run(int8_copy(body), CHUNKS, crop_after=crop_after)
-    got, kv = _lean_run(LeanLlama(tiny, int8=True), body, CHUNKS, crop_after=crop_after)
-    torch.testing.assert_close(got, want, rtol=0, atol=2e-3)
+    want = _hf_run(lean_attention(int8_copy(body, bits)), CHUNKS, crop_after=crop_after, prefix_body=body)
+    got, kv = _lean_run(LeanLlama(tiny, int8=True, bits=bits), body, CHUNKS, crop_after=crop_after)
+    assert torch.equal(got, want), float((got - want).abs().max())
     dropped = len(CHUNKS[crop_after]) - 1 if crop_after is not None else 0
     assert kv.get_seq_length() == len(PREFIX) + sum(map(len, CHUNKS)) - dropped
 
@@ -134,12 +138,36 @@ def test_the_int8_product_is_right_where_8_bit_pairs_would_saturate():
     assert activation_bits() == (8 if full_range() else 7)
 
 
-def test_the_int8_product_is_close_to_the_float_one():
+def _product_inputs():
+    """A layer-like product (outlier channels, a common offset) and one whose 8-bit codes sit
+    near 255 against weights near +-127, where adjacent pairs overflow a 16-bit lane."""
     g = torch.Generator().manual_seed(0)
-    w, x = torch.randn(96, 64, generator=g), torch.randn(5, 64, generator=g)
-    want = x @ w.t()
-    got = Int8Matrix(w)(x)
-    assert float((got - want).abs().max()) < 0.05 * float(want.abs().max())
+    w, x = torch.randn(96, 64, generator=g) * 0.1, torch.randn(5, 64, generator=g) + 2.0
+    x[:, 3] *= 8
+    sign = torch.sign(torch.randn(96, 64, generator=g))
+    yield "layer-like", w, x
+    yield "near full range", sign * (0.5 + 0.5 * torch.rand(96, 64, generator=g)), 1 + 0.1 * torch.rand(5, 64, generator=g)
+
+
+@pytest.mark.parametrize("bits", BITS)
+def test_the_int8_product_stays_inside_the_rounding_bound_of_its_activation_width(bits):
+    """Where the width does not saturate, the kernel's only error is the rounding of its two
+    factors: inside ``rounding_bound``, under a tenth of the largest output. Where it does
+    (8 bits on AVX2 without VNNI), pairs clipped in 16 bits land far outside it, which is why
+    ``activation_bits`` picks 7 there."""
+    exact = bits == 7 or full_range()
+    for name, w, x in _product_inputs():
+        want, bound = x @ w.t(), rounding_bound(w, x, bits)
+        err = (Int8Matrix(w, bits)(x) - want).abs()
+        assert float(bound.max()) < 0.1 * float(want.abs().max()), name  # a bound worth holding it to
+        if exact or name == "near full range":
+            assert bool((err <= bound).all()) == exact, (name, float((err - bound).max()))
+
+
+def test_the_activation_width_is_checked():
+    with pytest.raises(ValueError, match="activation bits must be one of"):
+        Int8Matrix(torch.ones(2, 2), bits=6)
+    assert Int8Matrix(torch.ones(2, 2)).bits == activation_bits()
 
 
 def test_smoothing_keeps_the_fp32_function_and_moves_the_scales_into_the_weights(tiny):

@@ -109,11 +109,14 @@ def test_each_robot_runs_its_own_tuned_model_and_every_reply_is_its_commands(rob
 
 
 @pytest.mark.slow
-def test_the_lean_int8_decoder_equals_transformers_int8_blocks(real):
+def test_the_lean_int8_decoder_equals_transformers_int8_blocks(real, lean_attention):
     """On SmolLM2 the fast engine's int8 drafter (backends/lean_llama.py: fused products, its own
-    cache and attention) gives the hidden states of transformers' blocks with Int8Linear layers:
-    bit for bit in multi-token passes, to ~1e-6 in one-token ones (the attention kernel sums in
-    another order), far inside the int8 error the margin gate allows for."""
+    cache and attention) gives the hidden states of transformers' blocks with Int8Linear layers
+    bit for bit, in multi-token and one-token passes, at this CPU's activation width, once both
+    attend with the same function. With transformers' own attention a last-bit difference
+    becomes an activation level now and then, and the two part by the int8 error itself (on an
+    Intel Xeon with VNNI: 0.58 in a one-token pass, which failed this test's old 1e-4 bound;
+    int8.py): the float64 test below holds the attention to transformers'."""
     import torch
     from transformers import DynamicCache
 
@@ -122,20 +125,76 @@ def test_the_lean_int8_decoder_equals_transformers_int8_blocks(real):
     from rosgpt_local.prompt import build_messages
 
     b = real.backend
-    prefix, suffix = b.split_prompt(build_messages(real.ontology, "Please roll ahead by exactly 3 meters.", real.few_shot, real.prompt))
-    reply = b.tokenizer('[{"action":"move","direction":"forward","distance":"3 meters"', add_special_tokens=False)["input_ids"]
     body = b.model.get_decoder()  # transformers' blocks (the engine itself runs its own)
+    hf, lean = lean_attention(int8_copy(body)), LeanLlama(b.model, int8=True)
+    for text in ("Please roll ahead by exactly 3 meters.", "go 1 meter ahead", "Spin left a quarter turn, then head to the garage."):
+        prefix, suffix = b.split_prompt(build_messages(real.ontology, text, real.few_shot, real.prompt))
+        reply = b.generate(prefix, suffix, real.constraint).token_ids
+        chunks = [suffix, reply[:5], reply[5:6], reply[6:7], reply[7:]]
+        with torch.inference_mode():
+            cache = DynamicCache()
+            body(input_ids=torch.tensor([prefix]), cache=cache, use_cache=True)  # the fp32 prefix, as the engine
+            kv = KV.from_dynamic(cache)
+            for ids in chunks:
+                w = hf(input_ids=torch.tensor([ids]), cache=cache, use_cache=True).last_hidden_state[0]
+                g = lean(ids, kv)
+                assert torch.equal(g, w), (text, len(ids), float((g - w).abs().max()))
+
+
+@pytest.mark.slow
+def test_the_lean_attention_is_transformers_attention_in_float64(real):
+    """The attention the int8 test shares (``lean_llama.attend``) against transformers' sdpa
+    call: in float64, where the order of the sums shows only at ~1e-16 relative, the lean decoder
+    and transformers' blocks agree in every pass, one-token ones included."""
+    import copy
+
+    import torch
+    from transformers import DynamicCache
+
+    from rosgpt_local.backends.lean_llama import KV, LeanLlama
+    from rosgpt_local.prompt import build_messages
+
+    b = real.backend
+    model = copy.deepcopy(b.model).double()
+    body, lean = model.get_decoder(), LeanLlama(model)
+    prefix, suffix = b.split_prompt(build_messages(real.ontology, "turn right, then go 2 meters forward", real.few_shot, real.prompt))
+    reply = b.generate(prefix, suffix, real.constraint).token_ids
     with torch.inference_mode():
         cache = DynamicCache()
         body(input_ids=torch.tensor([prefix]), cache=cache, use_cache=True)
         kv = KV.from_dynamic(cache)
-        hf, lean = int8_copy(body), LeanLlama(b.model, int8=True)
-        want = [hf(input_ids=torch.tensor([ids]), cache=cache, use_cache=True).last_hidden_state[0]
-                for ids in (suffix, reply[:5], reply[5:6], reply[6:])]
-        got = [lean(ids, kv) for ids in (suffix, reply[:5], reply[5:6], reply[6:])]
-    for w, g in zip(want, got, strict=True):
-        torch.testing.assert_close(g, w, rtol=0, atol=1e-4)
-        assert torch.equal((g @ b._head.t()).argmax(1), (w @ b._head.t()).argmax(1))
+        for ids in (suffix, reply[:4], reply[4:5], reply[5:6], reply[6:]):
+            w = body(input_ids=torch.tensor([ids]), cache=cache, use_cache=True).last_hidden_state[0]
+            g = lean(ids, kv)
+            assert g.dtype == torch.float64
+            torch.testing.assert_close(g, w, rtol=0, atol=1e-9 * float(w.abs().max()))
+
+
+@pytest.mark.slow
+def test_the_int8_products_stay_inside_the_rounding_bound_on_the_models_own_activations(real):
+    """The int8 copy's fused q/k/v products on the normed hidden states the model feeds them for
+    a real command, at this CPU's activation width (the one ``activation_bits`` picked): inside
+    ``int8.rounding_bound``, so nothing saturates on real weights either."""
+    import torch
+
+    from rosgpt_local.backends.int8 import activation_bits, rounding_bound
+    from rosgpt_local.backends.lean_llama import LeanLlama
+    from rosgpt_local.prompt import build_messages
+
+    b = real.backend
+    lean = LeanLlama(b.model, int8=True)
+    prefix, suffix = b.split_prompt(build_messages(real.ontology, "reverse 3 meters and rotate 90 degrees", real.few_shot, real.prompt))
+    with torch.inference_mode():
+        out = b.model.get_decoder()(input_ids=torch.tensor([prefix + suffix]), output_hidden_states=True)
+        for li in (0, 14, 29):
+            layer = b.model.get_decoder().layers[li]
+            x = layer.input_layernorm(out.hidden_states[li][0, -len(suffix):])
+            a = layer.self_attn
+            w = torch.cat([a.q_proj.weight, a.k_proj.weight, a.v_proj.weight])
+            qkv = lean.layers[li][2][0]
+            assert qkv.bits == activation_bits()
+            err, bound = (qkv(x) - x @ w.t()).abs(), rounding_bound(w, x, qkv.bits)
+            assert bool((err <= bound).all()), (li, float((err - bound).max()))
 
 
 @pytest.mark.slow

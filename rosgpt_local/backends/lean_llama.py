@@ -9,8 +9,11 @@ runs the same arithmetic with fewer, larger operations:
   The int8 activations are quantised once per input (one scale per call) and the weights one
   scale per output row (``int8.py``), so the fused product gives the same numbers as the
   separate ones; the hidden states are those of transformers' blocks with ``Int8Linear``
-  layers, bit for bit in multi-token passes and to ~1e-6 in one-token ones, where the attention
-  kernel sums in another order (tests/test_lean_llama.py, tests/test_slow_default_model.py);
+  layers given this module's attention (``attend``), bit for bit in every pass, on every CPU
+  and activation width (tests/test_lean_llama.py, tests/test_slow_default_model.py). With
+  transformers' own attention, which sums in another order, they part: a last-bit difference
+  takes an int8 activation to the next level now and then, and the layers after it amplify
+  that to the size of the int8 error itself (``int8.py``);
 - the key/value cache (``KV``) is one preallocated tensor per layer and a length: appending copies
   into place, cropping sets the length (``DynamicCache`` concatenates every layer every pass);
 - the rotary table is computed once; the query heads that share a key/value head are attended
@@ -44,7 +47,7 @@ import torch.nn.functional as F
 
 from .int8 import Int8Matrix
 
-__all__ = ["KV", "LeanLlama", "SMOOTH_ALPHA", "Weights", "smoothed"]
+__all__ = ["KV", "LeanLlama", "SMOOTH_ALPHA", "Weights", "attend", "causal_mask", "smoothed"]
 
 
 class KV:
@@ -119,7 +122,7 @@ class LeanLlama:
             and getattr(c, "pretraining_tp", 1) == 1
         )
 
-    def __init__(self, model, int8: bool = False):
+    def __init__(self, model, int8: bool = False, bits: int | None = None):
         if not self.supports(model):
             raise ValueError(f"not a plain Llama model: {model.config.model_type}")
         c = self.config = model.config
@@ -144,7 +147,7 @@ class LeanLlama:
             ]
             # int8: one fused matrix per product (quantising makes a copy anyway); fp32: the
             # weights as they are, product by product, so that no weight is held twice
-            products = [Int8Matrix(torch.cat(m)) if int8 else _Fp32(m) for m in mats]
+            products = [Int8Matrix(torch.cat(m), bits) if int8 else _Fp32(m) for m in mats]
             self.layers.append((w("input_layernorm"), w("post_attention_layernorm"), products))
         self.int8 = int8
         self._cos = self._sin = torch.empty(0, self.head_dim)
@@ -192,11 +195,9 @@ class LeanLlama:
         kv.reserve(end)
         h = self.embed[torch.tensor(ids, dtype=torch.long)]
         cos, sin = (t[:, None] for t in self._rotary(start, n))  # broadcast over the heads
-        groups, d, nq = self.heads // self.kv_heads, self.head_dim, self.heads * self.head_dim
-        nk = self.kv_heads * d
-        mask = None
-        if n > 1:  # position start+i sees keys 0..start+i; the grouped rows repeat that per head
-            mask = torch.ones(n, end, dtype=torch.bool).tril(diagonal=start).repeat(groups, 1)
+        d, nq, nk = self.head_dim, self.heads * self.head_dim, self.kv_heads * self.head_dim
+        groups = self.heads // self.kv_heads
+        mask = causal_mask(n, end, groups)
         record = self._maxima is not None
         for li, (w_in, w_post, (qkv_w, o_w, gu_w, down_w)) in enumerate(self.layers):
             x = _rms(h, w_in, self.eps)
@@ -206,14 +207,10 @@ class LeanLlama:
             # rotary on the query and key heads at once: (n, heads + kv_heads, d)
             qk = qkv[:, : nq + nk].view(n, self.heads + self.kv_heads, d)
             qk = qk * cos + _rotate_half(qk) * sin
-            # query head j uses key/value head j // groups (transformers' repeat_kv): attend the
-            # groups of each key/value head together as (groups * n) rows
-            q = qk[:, : self.heads].transpose(0, 1).reshape(1, self.kv_heads, groups * n, d)
             kv.k[li][:, start:end] = qk[:, self.heads :].transpose(0, 1)
             kv.v[li][:, start:end] = qkv[:, nq + nk :].view(n, self.kv_heads, d).transpose(0, 1)
-            keys, values = kv.k[li][None, :, :end], kv.v[li][None, :, :end]
-            att = F.scaled_dot_product_attention(q, keys, values, attn_mask=mask)
-            h = h + o_w(att.view(self.heads, n, d).transpose(0, 1).reshape(n, nq))
+            att = attend(qk[:, : self.heads].transpose(0, 1), kv.k[li][:, :end], kv.v[li][:, :end], mask)
+            h = h + o_w(att)
             x = _rms(h, w_post, self.eps)
             if record:
                 self._note(li, 1, x)
@@ -275,6 +272,31 @@ def smoothed(lean: LeanLlama, maxima, alpha: float = SMOOTH_ALPHA) -> Weights:
         sd[p + "mlp.up_proj.weight"] = sd[p + "mlp.up_proj.weight"] / s[:, None]
         sd[p + "mlp.down_proj.weight"] = sd[p + "mlp.down_proj.weight"] * s
     return Weights(lean.config, sd)
+
+
+def causal_mask(n: int, end: int, groups: int) -> torch.Tensor | None:
+    """``attend``'s mask for ``n`` new positions of ``end``: position ``end - n + i`` sees keys
+    ``0 .. end - n + i``, one row per (group, position). None for one position, which sees all."""
+    if n == 1:
+        return None
+    return torch.ones(n, end, dtype=torch.bool).tril(diagonal=end - n).repeat(groups, 1)
+
+
+def attend(q: torch.Tensor, keys: torch.Tensor, values: torch.Tensor, mask: torch.Tensor | None) -> torch.Tensor:
+    """Causal grouped-query attention of the last ``n`` positions: ``q`` (heads, n, d), ``keys``
+    and ``values`` (kv_heads, end, d), views allowed; returns (n, heads * d), o's input.
+
+    Query head j uses key/value head j // groups (transformers' ``repeat_kv``): the groups of
+    each key/value head are attended together as (groups * n) rows, without repeating the keys.
+    The kernel sums in an order that depends on these shapes, so transformers' own call (one with
+    ``enable_gqa`` for one position, repeated keys for more) differs in the last bits;
+    an int8 copy turns such a bit into a whole quantisation step now and then, which is why the
+    tests give transformers' int8 blocks this function when they hold the two equal."""
+    heads, n, d = q.shape
+    kv_heads = keys.shape[0]
+    rows = q.reshape(1, kv_heads, heads // kv_heads * n, d)
+    att = F.scaled_dot_product_attention(rows, keys[None], values[None], attn_mask=mask)
+    return att.view(heads, n, d).transpose(0, 1).reshape(n, heads * d)
 
 
 def _rotate_half(x: torch.Tensor) -> torch.Tensor:
