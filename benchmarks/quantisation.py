@@ -18,7 +18,9 @@ or evaluation text is used, since the margin is chosen from these numbers):
    from fp32's at a choice the int8 copy won by the threshold or more (the engine checks a reply
    up to its last close choice, so only those would come out wrong).
 
-Writes results/quantisation.json.
+Writes results/quantisation_KIND.json, KIND being this CPU's int8 kernel ("vnni": 8-bit activations
+summed without saturating; "avx2": 7-bit ones), so that a run on one kind of CPU keeps the other's:
+the error and the margin differ between them, and REPORT.md shows each kind beside the other.
 """
 
 from __future__ import annotations
@@ -34,8 +36,26 @@ sys.path.insert(0, str(HERE))
 
 from run_benchmarks import machine  # noqa: E402
 
-OUT = HERE / "results" / "quantisation.json"
+RESULTS = HERE / "results"
 THRESHOLDS = (0.5, 1, 1.5, 2, 2.5, 3, 4, 5, 6)
+
+
+def kind() -> str:
+    """This CPU's kind of int8 kernel, as the results file names it."""
+    from rosgpt_local.backends.int8 import full_range
+
+    return "vnni" if full_range() else "avx2"
+
+
+def margin_needed(gate: dict) -> float | None:
+    """The smallest threshold from which on no reply that differs from fp32's would stand
+    unchecked (None: not even the largest)."""
+    ok = None
+    for t in sorted(gate, key=float, reverse=True):
+        if gate[t]["stand_but_differ"]:
+            break
+        ok = float(t)
+    return ok
 
 
 def _old_int8(body):
@@ -159,12 +179,14 @@ def main(argv=None) -> int:
     plain = LeanLlama(b._body, int8=True)  # the engine's int8 copy without smoothing
     hf = b.model.get_decoder()  # transformers' fp32 blocks: the reference, and what torch's int8 wraps
     old = _old_int8(hf)
-    forced8 = LeanLlama(b.model, int8=True)
-    for _, _, mats in forced8.layers:
-        for m in mats:
-            m._reduce = False  # 8-bit activations whatever this CPU's kernel does with them
+    forced8 = LeanLlama(b.model, int8=True, bits=8)  # whatever this CPU's kernel does with them
     bits = activation_bits()
-    res["activation_bits"], res["full_range_kernel"] = bits, full_range()
+    res["activation_bits"], res["full_range_kernel"], res["kind"] = bits, full_range(), kind()
+    from rosgpt_local.backends.fast_backend import verify_margin
+
+    res["engine_margin"], res["margin_needed"] = verify_margin(bits), margin_needed(res["gate"])
+    print(f"the engine's margin for {bits}-bit activations: {res['engine_margin']}; "
+          f"no differing reply stands from {res['margin_needed']} on")
     res["logit_error"] = logit_error(b, hf, seqs, {
         "torch DynamicQuantizedLinear (7-bit activations), its own prefix cache (before)": (old, old),
         "torch DynamicQuantizedLinear (7-bit activations), fp32 prefix cache": (old, hf),
@@ -174,8 +196,10 @@ def main(argv=None) -> int:
         "fp32 prefix cache (now)":
             (b._draft_body, hf)})
     res["seconds"] = round(time.perf_counter() - t0)
-    OUT.parent.mkdir(exist_ok=True)
-    OUT.write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")
+    out = RESULTS / f"quantisation_{kind()}.json"
+    out.parent.mkdir(exist_ok=True)
+    out.write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")
+    print(f"wrote {out}")
     return 0
 
 

@@ -53,6 +53,11 @@ def machine() -> dict:
         vers["llama-cpp-python"] = version("llama-cpp-python")
     except Exception:  # noqa: BLE001 - optional extra
         pass
+    flags = next((ln.split(":", 1)[1].split() for ln in Path("/proc/cpuinfo").read_text().splitlines()
+                  if ln.startswith("flags")), []) if Path("/proc/cpuinfo").exists() else []
+    # the int8 kernel's kind (backends/int8.py): VNNI sums 8-bit products, AVX2 alone saturates
+    cpu += "" if not cpu else (" with AVX-512 VNNI" if "avx512_vnni" in flags else
+                               " with AVX-VNNI" if "avx_vnni" in flags else ", AVX2, no VNNI" if "avx2" in flags else "")
     return {"cpus": os.cpu_count(), "cpu": cpu, "machine": platform.machine(), "python": platform.python_version(),
             "torch_threads": torch.get_num_threads(), "versions": vers,
             "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())}

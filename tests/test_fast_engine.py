@@ -458,3 +458,17 @@ def test_priming_seeds_drafts_from_the_examples_and_changes_no_answer(engines):
     assert engines[1]["jump"].prime(fresh, ["not json"]) == 0     # refused at once, seeds nothing
     for text in PROBES:
         assert _generate(engines[1]["jump"], text)[0].token_ids == _generate(b, text)[0].token_ids
+
+
+def test_the_default_engine_gates_on_this_cpus_margin(tiny_model_dir):
+    """The "fast" engine's margin is the one measured for the activation width this CPU's int8
+    kernel gives (int8.activation_bits): every width has one, and "fast-exact" has none."""
+    from rosgpt_local.backends import load_backend
+    from rosgpt_local.backends.fast_backend import VERIFY_MARGINS, verify_margin
+    from rosgpt_local.backends.int8 import BITS, activation_bits
+    from rosgpt_local.registry import resolve_model
+
+    assert set(VERIFY_MARGINS) == set(BITS)
+    spec = resolve_model(str(tiny_model_dir))
+    assert load_backend(spec, "fast").verify_margin == verify_margin() == VERIFY_MARGINS[activation_bits()]
+    assert load_backend(spec, "fast-exact").verify_margin is None

@@ -20,7 +20,8 @@ decoder (``lean_llama``) over weights and tokenizer loaded without transformers 
 Engine "fast-exact" lets an int8 copy of the blocks (``int8``, run by ``lean_llama`` for plain
 Llama models) write the reply and the fp32 model check it in one pass, so it answers exactly as
 "fast-fp32" does; "fast" (the default) checks only replies with a close choice (a margin under
-``VERIFY_MARGIN`` logits), so it answers as "fast-fp32" does wherever the int8 copy is sure;
+``fast_backend.verify_margin()`` logits, one per CPU kind), so it answers as "fast-fp32" does
+wherever the int8 copy is sure;
 "fast-int8" answers with the int8 copy alone (a few answers differ: benchmarks/REPORT.md). ``transformers_backend``
 (engine "loop"): the plain one-token-per-pass greedy loop, constrained by an outlines-core Index
 (``outlines_constraint``), kept as the reference the fast engine is tested against.
@@ -54,9 +55,9 @@ def load_backend(spec, engine: str | None = None, threads: int | None = None):
         from .transformers_backend import TransformersBackend
 
         return TransformersBackend(spec, threads=threads)
-    from .fast_backend import VERIFY_MARGIN, FastBackend
+    from .fast_backend import FastBackend, verify_margin
 
     if engine in ("fast", "fast-exact"):
-        margin = VERIFY_MARGIN if engine == "fast" else None
+        margin = verify_margin() if engine == "fast" else None
         return FastBackend(spec, threads=threads, verify=True, verify_margin=margin)
     return FastBackend(spec, threads=threads, quantize="int8" if engine == "fast-int8" else None)

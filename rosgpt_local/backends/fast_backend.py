@@ -23,7 +23,7 @@ forced by the grammar. This engine (numbers: benchmarks/engine_latency.py, REPOR
    model checks it in one pass, decoding on by itself from the first disagreement: the answer is
    the fp32 model's. Engine "fast-exact" always checks. Engine "fast" (the default) checks only
    a reply in which some choice was close: where every choice the int8 model made beat the
-   runner-up by ``VERIFY_MARGIN`` logits or more, its reply stands. ``quantize="int8"`` (engine
+   runner-up by ``verify_margin()`` logits or more, its reply stands. ``quantize="int8"`` (engine
    "fast-int8") answers with the int8 blocks alone.
 5. The int8 copy starts from the **fp32 model's key/value cache of the prompt prefix**: quantising
    activations over the whole few-hundred-token prefix at once (one scale for every token, its
@@ -34,12 +34,15 @@ forced by the grammar. This engine (numbers: benchmarks/engine_latency.py, REPOR
    8.5 s cold start here; ``model`` still gives transformers' model, loaded on first use.
 
 Why a margin, and why 3 logits: the int8 copy's logits are off by about a logit (mean) from the
-fp32 model's, so a choice won by a wide margin is the same choice in both. On 200 generated
-commands (not the dev set; ``benchmarks/quantisation.py``) the int8 reply differed from the fp32
-one on 11 with 8-bit activations (an Intel Xeon with VNNI, before smoothing) and on 30 with 7-bit
-ones (an AMD EPYC with AVX2 alone; 20 once smoothed on the ontology's examples), and each of those
-had a choice closer than 1.1, 2.2 and 2.1 logits respectively; at 3, no reply that differs stands
-on any, and about half of the replies (107, 102 and 104 of 200) stand unchecked. A reply with a
+fp32 model's, so a choice won by a wide margin is the same choice in both. How far off depends
+on the CPU, through the activation width its int8 kernel allows (``int8.activation_bits``), so
+the margin is one per width (``VERIFY_MARGINS``), each measured by ``benchmarks/quantisation.py``
+on a CPU of that kind. On 200 generated commands (not the dev set) the int8 reply differed from
+the fp32 one on 11 with 8-bit activations (an Intel Xeon with VNNI, before smoothing) and on 30
+with 7-bit ones (an AMD EPYC with AVX2 alone; 20 once smoothed on the ontology's examples), and
+each of those had a choice closer than 1.1, 2.2 and 2.1 logits respectively; at 3, no reply that
+differs stands on any, and about half of the replies (107, 102 and 104 of 200) stand unchecked.
+REPORT.md has the current measurement of each kind. A reply with a
 close choice is checked whole, not just up to that choice: where two replies part, the int8 copy
 had won that choice by as much as 4.9 logits before smoothing, 2.8 after (REPORT.md lists them).
 The margin is measured, not proven: "fast-exact" is there for a user who needs the fp32 model's
@@ -60,22 +63,31 @@ import torch
 from .. import cache as disk_cache
 from ..errors import ModelError
 from .generation import Generation
-from .int8 import int8_copy
+from .int8 import activation_bits, int8_copy
 from .lean_llama import KV, LeanLlama, smoothed
 from .transformers_backend import CONSTRAINED_MAX_TOKENS, TransformersBackend
 
-__all__ = ["FastBackend", "QUANTIZE", "VERIFY_MARGIN"]
+__all__ = ["FastBackend", "QUANTIZE", "VERIFY_MARGINS", "verify_margin"]
 
 QUANTIZE = ("int8", None)
 DRAFT = 8  # draft guesses per forward pass, at most
 SMALL_HEAD = 4096  # allowed sets up to this size get a head over their rows only
-VERIFY_MARGIN = 3.0  # logits; see the module docstring
+# The gate's margin in logits per activation width of the int8 copy (see the module docstring):
+# 7 bits measured smoothed on an AMD EPYC (AVX2, no VNNI), 8 bits unsmoothed on an Intel Xeon with
+# VNNI, where every differing reply had a choice closer than 1.1; kept at 3 until a smoothed
+# measurement on such a CPU says how far it may come down (benchmarks/quantisation.py).
+VERIFY_MARGINS = {7: 3.0, 8: 3.0}
 # One int8 pass costs ~19 ms + ~1.4 ms per token fed (SmolLM2-135M, 2 cores): a pass saved is
 # worth ~14 tokens fed for nothing (``_pays``).
 PASS_TOKENS = 14
 COPY_TAIL = 8  # reply tokens whose text is looked up in the command
 COPY_MATCH = 24  # characters of it, at most
 COPY_SPAN = 40  # characters of the command copied as one draft
+
+
+def verify_margin(bits: int | None = None) -> float:
+    """The gate's margin for ``bits``-bit activations (default: this CPU's)."""
+    return VERIFY_MARGINS[bits or activation_bits()]
 
 
 class FastBackend(TransformersBackend):
@@ -534,8 +546,8 @@ class FastBackend(TransformersBackend):
 
     def _must_check(self, finished: bool, trace, eos_state) -> bool:
         """Whether the fp32 model checks the int8 reply: unless every choice (the choice to end
-        included) was won by VERIFY_MARGIN or more, always without a margin ("fast-exact"), and
-        for a reply the budget cut off. The check covers the whole reply, not just up to its last
+        included) was won by ``self.verify_margin`` or more, always without a margin
+        ("fast-exact"), and for a reply the budget cut off. The check covers the whole reply, not just up to its last
         close choice: where an int8 reply parts from the fp32 one, the int8 copy's own margin was
         up to 4.9 logits (benchmarks/quantisation.py), though every such reply also had a close
         choice somewhere; the reply, not the choice, is what the margin vouches for."""
