@@ -1,0 +1,67 @@
+"""The blind sets (benchmarks/data/BLIND.md): frozen by hash, valid golds, every class covered, no
+text that is a dev-set, evaluation or few-shot text, and kept out of the training data."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import sys
+from collections import Counter
+
+import pytest
+
+from tests.conftest import REPO
+
+sys.path.insert(0, str(REPO / "benchmarks"))
+import devset  # noqa: E402
+
+DATA = REPO / "benchmarks" / "data"
+SIZE = {"ground_robot": 80, "uav": 50, "robotic_arm": 50}  # the issue's minimum rows per robot
+# every class of the issue, per robot (BLIND.md): at least this many rows each
+CLASSES = ("plain", "repetition", "long_sequence", "correction", "mixed", "nothing", "ordering", "speech")
+OWN = {"ground_robot": ("return",), "uav": ("distance", "return"), "robotic_arm": ("position", "retract")}
+
+
+def _rows(robot: str) -> list[dict]:
+    return [json.loads(x) for x in (DATA / f"{robot}_blind.jsonl").read_text(encoding="utf-8").splitlines()]
+
+
+def test_the_blind_sets_are_the_frozen_ones():
+    """Any edit to a blind set shows here: they were frozen before the generator changed."""
+    frozen = dict(reversed(line.split()) for line in (DATA / "blind.sha256").read_text(encoding="utf-8").splitlines())
+    assert sorted(frozen) == sorted(f"{r}_blind.jsonl" for r in SIZE)
+    for name, sha in frozen.items():
+        assert hashlib.sha256((DATA / name).read_bytes()).hexdigest() == sha, f"{name} changed after it was frozen"
+
+
+@pytest.mark.parametrize("robot", sorted(SIZE))
+def test_each_blind_set_is_big_enough_valid_and_covers_every_class(robot):
+    rows = _rows(robot)
+    assert len(rows) >= SIZE[robot]
+    assert len({r["id"] for r in rows}) == len(rows) and {r["source"] for r in rows} == {"blind"}
+    assert devset.check(rows, robot) == []  # wire-valid golds, no few-shot example scored
+    tags = Counter(t for r in rows for t in r["tags"])
+    for c in CLASSES + OWN[robot]:
+        assert tags[c] >= 3, (c, tags[c])
+    assert all(r["gold"] == [] for r in rows if "nothing" in r["tags"])
+    assert all(len(r["gold"]) >= 4 for r in rows if "long_sequence" in r["tags"])
+
+
+def test_no_blind_text_is_a_dev_evaluation_or_example_text():
+    """Compared by ``leak_key`` (case, punctuation, number words folded), against every dev-set
+    text, every ROSGPT evaluation command where the data is here, and the few-shot examples."""
+    from rosgpt_local import load_ontology
+    from rosgpt_local.training.heldout import heldout_texts, leak_key
+
+    blind = {r["text"] for robot in SIZE for r in _rows(robot)}
+    others = {leak_key(t) for t in heldout_texts(require_eval=False) if t not in blind}
+    others |= {leak_key(e.text) for robot in SIZE for e in load_ontology(robot).examples}
+    assert len(others) > 500  # the dev sets at least
+    assert sorted(t for t in blind if leak_key(t) in others) == []
+
+
+def test_the_training_data_keeps_the_blind_texts_out():
+    from rosgpt_local.training.heldout import heldout_texts
+
+    held = set(heldout_texts(require_eval=False))
+    assert all(r["text"] in held for robot in SIZE for r in _rows(robot))
