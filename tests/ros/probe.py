@@ -55,8 +55,9 @@ def on_status(m):
 
 
 rospy.Subscriber("/voice_cmd", String, on_voice)
-rospy.Subscriber("/cmd_vel", Twist, on_twist)
-rospy.Subscriber("/rosgpt_status", String, on_status)
+# The executor publishes its twists and its one status report whatever listens: they are lost to
+# a subscriber still connecting, so the probe waits for both connections before it publishes.
+listening = [rospy.Subscriber("/cmd_vel", Twist, on_twist), rospy.Subscriber("/rosgpt_status", String, on_status)]
 rospy.Subscriber("/pose", Pose2D, lambda m: out.__setitem__("pose", [m.x, m.y, m.theta]))
 
 if a.rest_port:  # the translator's model is ready when its REST /healthz says so
@@ -72,9 +73,13 @@ if a.rest_port:  # the translator's model is ready when its REST /healthz says s
 topic = "/text_cmd" if a.topic == "text" else "/voice_cmd"
 pub = rospy.Publisher(topic, String, queue_size=1)
 deadline = time.monotonic() + 30
-while pub.get_num_connections() == 0 and time.monotonic() < deadline:
+# /voice_cmd has our own subscriber besides the executor: a connection count of one may be ours, and
+# a plan published before the executor's connection is lost (queue_size 1, not latched)
+need = 2 if topic == "/voice_cmd" else 1
+while (pub.get_num_connections() < need or any(sub.get_num_connections() == 0 for sub in listening)) \
+        and time.monotonic() < deadline:
     time.sleep(0.05)
-time.sleep(0.5)  # let every subscriber of ours connect too
+time.sleep(0.5)  # let the other subscribers of ours connect too
 t0 = time.monotonic()
 pub.publish(String(data=a.payload))
 killed = False
