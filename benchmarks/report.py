@@ -456,6 +456,38 @@ def _robot_accuracy(outdir: Path) -> list[str]:
     return L
 
 
+def _speech_style(outdir: Path) -> list[str]:
+    """Every dev set clean and as a speech recogniser writes it (benchmarks/speech_style.py)."""
+    e, source = _source(outdir, "speech_style")
+    if e is None:
+        return []
+    L = ["## Speech-style copies of the dev sets", "",
+         f"{source}. Each dev row as a speech recogniser writes it, made by code from the row "
+         "(`speech_style.speech_style`: lowercase, no punctuation, numbers and unit symbols as words), "
+         "beside the row itself, interleaved, on each robot's default model and engine, constrained. No "
+         "latency here: each copy ran right after its clean row, whose reply the engine's drafts remember.", "",
+         "| robot | model | rows | clean exact % | speech-style exact % | difference (points) | "
+         "speech-style valid % |",
+         "|---|---|---:|---:|---:|---:|---:|"]
+    for robot, by in e["robots"].items():
+        c, sp = by["clean"]["summary"], by["speech"]["summary"]
+        diff = 100 * (sp["exact_accuracy"] - c["exact_accuracy"])
+        L.append(f"| {robot} | `{e['models'][robot]}` | {c['n']} | {_pct(c['exact_accuracy'])} | "
+                 f"{_pct(sp['exact_accuracy'])} | {diff:+.1f} | {_pct(sp['schema_valid_rate'])} |")
+    L.append("")
+    for robot, by in e["robots"].items():
+        lost: dict[str, list[int]] = {}
+        for c, sp in zip(by["clean"]["records"], by["speech"]["records"], strict=True):
+            for t in c.get("tags") or ["(untagged)"]:
+                n = lost.setdefault(t, [0, 0])
+                n[0] += bool(c.get("exact")) and not sp.get("exact")
+                n[1] += bool(sp.get("exact")) and not c.get("exact")
+        worst = sorted(((t, n) for t, n in lost.items() if n[0] or n[1]), key=lambda kv: -kv[1][0])
+        L += [f"{robot}: rows right clean but wrong speech-style (and the reverse), by tag: "
+              + (", ".join(f"{t} {a} ({b})" for t, (a, b) in worst) or "none") + ".", ""]
+    return L
+
+
 def write_report(results: dict, path: Path | None = None) -> Path:
     """Write REPORT.md (default benchmarks/REPORT.md) and its plots (in results/ beside it)."""
     path = path or HERE / "REPORT.md"
@@ -510,6 +542,7 @@ def write_report(results: dict, path: Path | None = None) -> Path:
     if results.get("llamacpp_skipped"):
         L += [f"llama.cpp peer not run: {results['llamacpp_skipped']}", ""]
     L += _engines(outdir) + _remote(outdir) + _reliability(outdir) + _robots(outdir) + _robot_accuracy(outdir)
+    L += _speech_style(outdir)
     L += ["## Dev set, all configurations side by side", "",
           f"{results['dev_rows_scored']} of the {results['dev_rows_total']} labelled commands "
           f"(`benchmarks/data/ground_robot_dev.jsonl`" + (f", rows 1, {1 + results['every']}, {1 + 2 * results['every']}, ..." if results["every"] > 1 else "") + ").", ""]
