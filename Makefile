@@ -52,11 +52,13 @@ ros-setup: setup system-deps
 	echo "import site; site.addsitedir('$$main')" > $$site/rosgpt_local_main_venv.pth
 	$(ROS_VENV)/bin/python -c 'import rospy, torch, rosgpt_local; print("ROS python ready:", rospy.__file__)'
 
-# Lint, format and types: ruff on the code, tests and benchmarks, mypy on the package.
+# Lint, format, types and layers: ruff on the code, tests and benchmarks, mypy on the package,
+# import-linter's layer contract (pyproject.toml [tool.importlinter]).
 check: setup
 	$(BIN)/ruff check rosgpt_local tests benchmarks
 	$(BIN)/ruff format --check rosgpt_local
 	$(BIN)/mypy
+	$(BIN)/lint-imports
 
 test: setup system-deps ros-setup check
 	ROSGPT_REQUIRE_BROWSER=1 ROSGPT_REQUIRE_ROS=1 ROSGPT_REQUIRE_EVAL=1 $(BIN)/python -m pytest -q

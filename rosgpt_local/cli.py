@@ -397,7 +397,7 @@ def _execute_and_report(commands, args, mcap=None, text=None) -> int:
 
 
 def _cmd_execute(args) -> int:
-    from .sim.plan import load_plan
+    from .plans import load_plan
 
     plan = load_plan(args.plan)
     return _execute_and_report(plan, args, _open_mcap(args))

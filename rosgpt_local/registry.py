@@ -24,7 +24,7 @@ from .package_data import data_path
 __all__ = [
     "ModelSpec",
     "resolve_model",
-    "registry_names",
+    "registry_entry",
     "MODELS_DIR",
     "DEFAULT_MODEL",
     "BASE_MODEL",
@@ -61,9 +61,9 @@ def _registry() -> dict[str, dict]:
     return out
 
 
-def registry_names() -> list[str]:
-    """The names of the models in the packaged registry (models/*.yaml)."""
-    return list(_registry())
+def registry_entry(name: str) -> dict | None:
+    """Registry model ``name``'s entry as its models/NAME.yaml has it (None if there is none)."""
+    return _registry().get(name)
 
 
 def registry_translator(name: str) -> dict | None:

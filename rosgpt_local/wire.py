@@ -15,7 +15,7 @@ sequence: every such parser reads it without an error and nothing moves. ``text`
 from the returned commands only (``describe``), so a consumer that searches the whole message
 for a place name, as ROSGPT's TurtleBot3 parser does, never finds a step we did not return.
 
-The reverse direction (any of these forms back to a command list) is ``sim.plan.as_plan``.
+The reverse direction (any of these forms back to a command list) is ``plans.as_plan``.
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ import json
 
 from .errors import WorldError
 from .ontology import Ontology
-from .sim.plan import SEQUENCE
+from .plans import SEQUENCE
 
 __all__ = ["SEQUENCE", "rosgpt_object", "rosgpt_json", "envelope", "describe", "NOTHING"]
 

@@ -5,7 +5,7 @@ from rosgpt_local.registry import resolve_model
 
 
 def test_default_model_resolves_to_installed_gguf_and_shipped_adapter():
-    from rosgpt_local.training.lora import sha256_file
+    from rosgpt_local.backends.adapters import sha256_file
 
     spec = resolve_model()
     assert spec.gguf_file == "SmolLM2-135M-Instruct.Q4_1.gguf" and spec.origin == "registry"

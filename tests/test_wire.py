@@ -1,4 +1,4 @@
-"""ROSGPT's message forms (wire.py out, sim.plan.as_plan back in) and place ids (world.py)."""
+"""ROSGPT's message forms (wire.py out, plans.as_plan back in) and place ids (world.py)."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ from rosgpt_local.compiler import compile_ontology
 from rosgpt_local.convert import to_wire
 from rosgpt_local.errors import PlanError, WorldError
 from rosgpt_local.sim.executor import execute_plan
-from rosgpt_local.sim.plan import as_plan
+from rosgpt_local.plans import as_plan
 from rosgpt_local.wire import NOTHING, describe, envelope, rosgpt_object
 from rosgpt_local.world import DEFAULT_WORLD_PATH
 

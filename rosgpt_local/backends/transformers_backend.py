@@ -211,7 +211,7 @@ def _load_merged(spec: ModelSpec):
     beside the dequantised one (merging pages in and rewrites every adapted weight: ~1 s of each
     cold start); its key holds the adapter's expected sha256 and the file's size and mtime, so an
     altered file is merged afresh, which checks its sha256 and refuses it."""
-    from ..training.lora import merge_adapter
+    from .adapters import merge_adapter
 
     _prepare(spec)
     adapter = spec.adapter

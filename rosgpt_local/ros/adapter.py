@@ -11,39 +11,16 @@ Everything ROS-specific (rospy or rclpy, message classes, parameters, spinning) 
     turtle    Odom(...)                            turtlesim/Pose (where turtlesim is installed)
 
 So the ROS 1 and ROS 2 implementations (ros1.py, ros2.py) are a page each, and the nodes' logic
-is tested once, against a real ROS 1 graph.
+is tested once, against a real ROS 1 graph. The kinds and their message fields are in kinds.py,
+``Odom`` and the quaternion helpers in ``rosgpt_local.geometry`` (the simulator uses them too).
 """
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
 from typing import Any, Protocol
 from collections.abc import Callable
 
-__all__ = [
-    "Odom",
-    "RosAdapter",
-    "make_adapter",
-    "yaw_from_quaternion",
-    "quaternion_from_yaw",
-    "fill_odometry",
-    "odom_from_msg",
-    "KINDS",
-]
-
-KINDS = ("string", "twist", "odom", "pose2d", "turtle")
-CONTROL_KINDS = ("twist", "odom", "pose2d", "turtle")  # subscribed keep-newest-only, no Nagle delay
-
-
-@dataclass(frozen=True)
-class Odom:
-    x: float
-    y: float
-    yaw: float
-    v: float = 0.0
-    w: float = 0.0
-    stamp: float = 0.0
+__all__ = ["RosAdapter", "make_adapter"]
 
 
 class RosAdapter(Protocol):
@@ -59,34 +36,6 @@ class RosAdapter(Protocol):
     def on_shutdown(self, fn: Callable[[], None]) -> None: ...
     def log(self, msg: str) -> None: ...
     def shutdown(self) -> None: ...
-
-
-def yaw_from_quaternion(x: float, y: float, z: float, w: float) -> float:
-    """The yaw (radians) of a quaternion, as REP 103 measures it."""
-    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
-
-
-def quaternion_from_yaw(yaw: float) -> tuple[float, float, float, float]:
-    """The quaternion (x, y, z, w) of a rotation by ``yaw`` about z."""
-    return (0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))
-
-
-def fill_odometry(m, value: Odom) -> None:
-    """Write ``value`` into a nav_msgs/Odometry (ROS 1 and ROS 2 messages have the same fields);
-    the caller sets the header stamp, which differs between the two."""
-    m.header.frame_id, m.child_frame_id = "odom", "base_link"
-    m.pose.pose.position.x, m.pose.pose.position.y = value.x, value.y
-    o = m.pose.pose.orientation
-    o.x, o.y, o.z, o.w = quaternion_from_yaw(value.yaw)
-    m.twist.twist.linear.x, m.twist.twist.angular.z = value.v, value.w
-
-
-def odom_from_msg(m, stamp: float) -> Odom:
-    """An Odom from a nav_msgs/Odometry message stamped ``stamp`` seconds."""
-    p, o = m.pose.pose.position, m.pose.pose.orientation
-    return Odom(
-        p.x, p.y, yaw_from_quaternion(o.x, o.y, o.z, o.w), m.twist.twist.linear.x, m.twist.twist.angular.z, stamp
-    )
 
 
 def make_adapter(node_name: str, version: int | None = None, argv: list[str] | None = None) -> RosAdapter:

@@ -27,11 +27,12 @@ import time
 
 from ..errors import Blocked, PlanError
 from ..sim.executor import RunBase, execute_on
-from ..sim.plan import as_plan
+from ..plans import as_plan
 from ..sim.report import ExecutionReport
 from ..sim.robot import RobotSpec
 from ..world import World, load_world
-from .adapter import Odom, RosAdapter
+from ..geometry import Odom
+from .adapter import RosAdapter
 
 __all__ = ["ExecutorNode", "RosBase", "RosRun", "parse_voice_cmd"]
 
@@ -41,7 +42,7 @@ ODOM_STALE_S = 0.5  # no odometry for this long during a step: stop (the base ma
 def parse_voice_cmd(data: str) -> list:
     """The /voice_cmd payload -> the command list: ROSGPT's {"text", "json"} envelope (what its
     server and our translator node publish), its sequence form, one command or a bare list
-    (sim.plan.as_plan). Raises ValueError naming what was wrong."""
+    (plans.as_plan). Raises ValueError naming what was wrong."""
     try:
         v = json.loads(data)
     except json.JSONDecodeError as e:

@@ -19,7 +19,8 @@ from geometry_msgs.msg import Pose2D, Twist
 from nav_msgs.msg import Odometry
 from std_msgs.msg import String
 
-from .adapter import KINDS, Odom, fill_odometry, odom_from_msg
+from ..geometry import Odom
+from .kinds import KINDS, fill_odometry, odom_from_msg
 
 __all__ = ["PUBLISH_KINDS", "msg_class", "to_msg", "from_msg"]
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import rospy
 
-from .adapter import CONTROL_KINDS
+from .kinds import CONTROL_KINDS
 from .messages import from_msg, msg_class, to_msg
 
 __all__ = ["Ros1Adapter"]

@@ -11,7 +11,7 @@ import rclpy
 from rclpy.qos import DurabilityPolicy, QoSProfile
 from rclpy.time import Time
 
-from .adapter import CONTROL_KINDS
+from .kinds import CONTROL_KINDS
 from .messages import from_msg, msg_class, to_msg
 
 __all__ = ["Ros2Adapter"]

@@ -15,7 +15,8 @@ import time
 
 from ..sim.robot import RobotSpec, SimRobot
 from ..world import load_world
-from .adapter import Odom, RosAdapter
+from ..geometry import Odom
+from .adapter import RosAdapter
 
 __all__ = ["SimRobotNode"]
 

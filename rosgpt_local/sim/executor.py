@@ -38,7 +38,8 @@ from ..compiler import compile_ontology, tuple_regex
 from ..errors import Blocked, CommandRejected, NoPathError, StepTimeout, WorldError
 from ..ontology import WIRE_TYPE, Ontology, Param, default_ontology
 from ..world import World, load_world
-from .planner import GridPlanner, _segment_distance
+from ..geometry import wrap_angle
+from .planner import GridPlanner, segment_distance
 from .report import ExecutionReport, StepResult
 from .steps import check_plan, clamp, run_steps
 from .robot import RobotSpec, SimRobot
@@ -60,10 +61,6 @@ GOAL_SPEED = 0.5  # m/s cruise speed of go_to_goal
 _SAMPLE_EVERY = 5  # physics steps per trajectory sample (20 Hz)
 PLAN_BUDGET_S = 1800.0  # simulated seconds one plan may take, all its steps together
 _AMOUNTS = ("length", "angle", "time")  # dimensions that say how much a step does
-
-
-def _wrap(a: float) -> float:
-    return (a + math.pi) % (2 * math.pi) - math.pi
 
 
 def _ontology(onto: Ontology | None) -> Ontology:
@@ -235,7 +232,7 @@ class RunBase:
         self.twists.append((self.robot.time, *self.twist))
         if len(self._walls):
             w = self._walls
-            d = _segment_distance(x, y, w[:, 0], w[:, 1], w[:, 2], w[:, 3]) - self.world.wall_thickness / 2
+            d = segment_distance(x, y, w[:, 0], w[:, 1], w[:, 2], w[:, 3]) - self.world.wall_thickness / 2
             self.min_clearance = min(self.min_clearance, float(d.min()) - self.spec.radius)
 
 
@@ -286,7 +283,7 @@ class _Watch:
         elif r.time - self.window_start >= 1.0:
             x0, y0, a0 = self.window_pose
             x, y, a = r.pose
-            if math.hypot(x - x0, y - y0) < 0.005 and abs(_wrap(a - a0)) < math.radians(0.5):
+            if math.hypot(x - x0, y - y0) < 0.005 and abs(wrap_angle(a - a0)) < math.radians(0.5):
                 raise Blocked(f"no progress for 1 s at ({x:.2f}, {y:.2f})")
             self.window_start, self.window_pose = r.time, r.pose
 
@@ -320,11 +317,13 @@ def _do_move(run: Run, p: dict, warnings: list[str], label: str) -> None:
             if rem <= 0.002:
                 break
             vc = max(0.03, min(v, math.sqrt(2 * s.max_accel * 0.9 * rem)))
-            run.tick(sign * vc, max(-s.max_angular, min(s.max_angular, 2.0 * _wrap(yaw0 - yaw))))
+            run.tick(sign * vc, max(-s.max_angular, min(s.max_angular, 2.0 * wrap_angle(yaw0 - yaw))))
             watch.check(True)
     else:  # for a duration, holding the heading
         _for_duration(
-            run, t, lambda: (sign * v, max(-s.max_angular, min(s.max_angular, 2.0 * _wrap(yaw0 - run.robot.pose[2]))))
+            run,
+            t,
+            lambda: (sign * v, max(-s.max_angular, min(s.max_angular, 2.0 * wrap_angle(yaw0 - run.robot.pose[2])))),
         )
 
 
@@ -345,7 +344,7 @@ def _do_rotate(run: Run, p: dict, warnings: list[str], label: str) -> None:
         watch = _Watch(run, target / w * 1.5 + 5.0)
         while True:
             yaw = run.robot.pose[2]
-            turned += sign * _wrap(yaw - prev)
+            turned += sign * wrap_angle(yaw - prev)
             prev = yaw
             rem = target - turned
             if rem <= math.radians(0.1):
@@ -373,7 +372,7 @@ def _do_goal(run: Run, p: dict, warnings: list[str], label: str) -> None:
         while True:
             x, y, yaw = run.robot.pose
             dist = math.hypot(wx - x, wy - y)
-            err = _wrap(math.atan2(wy - y, wx - x) - yaw)
+            err = wrap_angle(math.atan2(wy - y, wx - x) - yaw)
             if (not last and dist < 0.15) or (last and (dist < 0.03 or (dist < 0.15 and abs(err) > math.pi / 2))):
                 break
             w = max(-s.max_angular, min(s.max_angular, k_turn * err))
@@ -465,7 +464,7 @@ def execute_on(
         seg = run.trajectory[traj0 - 1 if traj0 else 0 :]
         s.distance = sum(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in pairwise(seg))
         for pt in seg[1:]:
-            turned += _wrap(pt[3] - yaw_prev)
+            turned += wrap_angle(pt[3] - yaw_prev)
             yaw_prev = pt[3]
         s.rotation_deg = math.degrees(turned)
 

@@ -26,7 +26,7 @@ import json
 from typing import IO
 
 from ..extras import require
-from ..ros.adapter import quaternion_from_yaw
+from ..geometry import quaternion_from_yaw
 from ..world import World
 from .report import ExecutionReport
 

@@ -18,10 +18,11 @@ from matplotlib.path import Path as MplPath
 from ..errors import NoPathError
 from ..world import World
 
-__all__ = ["GridPlanner", "NoPathError"]
+__all__ = ["GridPlanner", "NoPathError", "segment_distance"]
 
 
-def _segment_distance(px, py, x1, y1, x2, y2):
+def segment_distance(px, py, x1, y1, x2, y2):
+    """Distance from the points (px, py) to the segments (x1, y1)-(x2, y2), elementwise (numpy)."""
     dx, dy = x2 - x1, y2 - y1
     L2 = dx * dx + dy * dy
     t = np.clip(((px - x1) * dx + (py - y1) * dy) / np.maximum(L2, 1e-12), 0, 1)
@@ -42,11 +43,11 @@ class GridPlanner:
         half = world.wall_thickness / 2
         dist = np.full(X.shape, np.inf)
         for w in world.walls:
-            dist = np.minimum(dist, _segment_distance(X, Y, *w) - half)
+            dist = np.minimum(dist, segment_distance(X, Y, *w) - half)
         pts = np.stack([X.ravel(), Y.ravel()], axis=1)
         for _name, poly in world.obstacles:
             for a, b in pairwise(poly + poly[:1]):
-                dist = np.minimum(dist, _segment_distance(X, Y, a[0], a[1], b[0], b[1]))
+                dist = np.minimum(dist, segment_distance(X, Y, a[0], a[1], b[0], b[1]))
             inside = MplPath(poly).contains_points(pts).reshape(X.shape)
             dist[inside] = 0.0
         self.clearance = dist  # metres from the cell centre to the nearest wall

@@ -15,7 +15,7 @@ from collections.abc import Callable
 from typing import Any
 
 from ..errors import CommandRejected
-from .plan import check_finite
+from ..plans import check_finite
 from .report import StepResult
 
 __all__ = ["check_plan", "run_steps", "clamp"]
@@ -24,7 +24,7 @@ __all__ = ["check_plan", "run_steps", "clamp"]
 def check_plan(commands, check: Callable[[int, Any], dict]) -> tuple[list[StepResult], list[dict | None]]:
     """One StepResult per command ("pending", or "rejected" with ``check``'s message), and the
     checked params (None where rejected). With any rejection, the pending ones are skipped.
-    ``commands`` may be one command; a non-finite number anywhere is a PlanError (plan.py)."""
+    ``commands`` may be one command; a non-finite number anywhere is a PlanError (plans.py)."""
     if not isinstance(commands, list):
         commands = [commands]
     check_finite(commands)  # every entry point (CLI, server, ROS) and every robot passes here

@@ -39,7 +39,8 @@ from .. import cancel
 from ..errors import Blocked, CommandRejected, StepTimeout
 from ..ontology import Ontology, load_ontology
 from ..world import World
-from .executor import PLAN_BUDGET_S, _wrap, validate_command
+from ..geometry import wrap_angle
+from .executor import PLAN_BUDGET_S, validate_command
 from .report import ExecutionReport, StepResult
 from .steps import check_plan, clamp, run_steps
 
@@ -319,7 +320,7 @@ def _do_rotate(f: _Flight, p: dict, warnings: list[str], label: str) -> None:
     target, turned, prev = math.radians(float(p["angle"])), 0.0, f.uav.pose[2]
     while True:
         yaw = f.uav.pose[2]
-        turned += sign * _wrap(yaw - prev)
+        turned += sign * wrap_angle(yaw - prev)
         prev = yaw
         rem = target - turned
         if rem <= math.radians(0.1):
@@ -387,7 +388,7 @@ def execute_uav_plan(
         s.sim_time = f.uav.time - t0
         seg = f.trajectory[max(0, n0 - 1) :]
         s.distance = sum(math.dist(a[1:3], b[1:3]) for a, b in pairwise(seg))
-        s.rotation_deg = math.degrees(sum(_wrap(b[3] - a[3]) for a, b in pairwise(seg)))
+        s.rotation_deg = math.degrees(sum(wrap_angle(b[3] - a[3]) for a, b in pairwise(seg)))
 
     start = f.uav.pose
     steps, checked = check_plan(commands, check)

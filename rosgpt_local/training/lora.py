@@ -2,19 +2,19 @@
 
 Training wraps the layers (:func:`add_lora`), so only A and B learn; the result is saved as
 safetensors with peft's key names (``base_model.model.<module>.lora_A.weight``). Serving merges
-the update into the weights once at start-up (:func:`merge_adapter`), so a tuned model costs
-exactly what the base model costs per token.
+the update into the weights once at start-up (``backends/adapters.py``, which owns the file format),
+so a tuned model costs exactly what the base model costs per token.
 """
 
 from __future__ import annotations
 
-import hashlib
 import math
 from pathlib import Path
 
 import torch
 from torch import nn
 
+from ..backends.adapters import ADAPTER_PREFIX, sha256_file
 from ..errors import ModelError
 
 __all__ = [
@@ -22,13 +22,10 @@ __all__ = [
     "add_lora",
     "adapter_tensors",
     "save_adapter",
-    "merge_adapter",
-    "sha256_file",
     "DEFAULT_TARGETS",
 ]
 
 DEFAULT_TARGETS = ("q_proj", "k_proj", "v_proj", "o_proj", "gate_proj", "up_proj", "down_proj")
-_PREFIX = "base_model.model."
 
 
 class LoRALinear(nn.Module):
@@ -65,8 +62,8 @@ def adapter_tensors(wrapped: dict[str, LoRALinear], dtype=torch.float16) -> dict
     """The LoRA factors of ``wrapped`` as named tensors (peft's key names), ready for safetensors."""
     out = {}
     for name, m in wrapped.items():
-        out[f"{_PREFIX}{name}.lora_A.weight"] = m.lora_A.detach().to(dtype).contiguous()
-        out[f"{_PREFIX}{name}.lora_B.weight"] = m.lora_B.detach().to(dtype).contiguous()
+        out[f"{ADAPTER_PREFIX}{name}.lora_A.weight"] = m.lora_A.detach().to(dtype).contiguous()
+        out[f"{ADAPTER_PREFIX}{name}.lora_B.weight"] = m.lora_B.detach().to(dtype).contiguous()
     return out
 
 
@@ -79,47 +76,3 @@ def save_adapter(wrapped: dict[str, LoRALinear], path: Path, r: int, alpha: floa
         adapter_tensors(wrapped), str(path), metadata={"r": str(r), "lora_alpha": str(alpha), "format": "peft-lora"}
     )
     return sha256_file(path)
-
-
-def sha256_file(path: Path) -> str:
-    """The sha256 of a file, read in 1 MiB blocks."""
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
-
-
-@torch.no_grad()
-def merge_adapter(model: nn.Module, path: Path, sha256: str | None = None) -> int:
-    """Add ``scale * B @ A`` into each adapted weight of ``model``; returns how many layers.
-    ModelError names the file when it is missing, altered (sha256) or does not fit the model."""
-    from safetensors import safe_open
-
-    path = Path(path)
-    if not path.is_file():
-        raise ModelError(f"adapter file {path} is missing")
-    if sha256 and sha256_file(path) != sha256:
-        raise ModelError(
-            f"adapter file {path} does not match its sha256 {sha256[:12]}...: it was altered "
-            "or truncated; restore it from the repository"
-        )
-    with safe_open(str(path), framework="pt") as f:
-        meta = f.metadata() or {}
-        try:
-            scale = float(meta["lora_alpha"]) / float(meta["r"])
-        except (KeyError, ValueError):
-            raise ModelError(f"adapter file {path} has no r / lora_alpha in its header") from None
-        names = sorted({k[len(_PREFIX) :].rsplit(".lora_", 1)[0] for k in f.keys()})
-        for name in names:
-            try:
-                layer = model.get_submodule(name)
-            except AttributeError:
-                raise ModelError(f"adapter {path.name} adapts {name!r}, which this model does not have") from None
-            a = f.get_tensor(f"{_PREFIX}{name}.lora_A.weight").float()
-            b = f.get_tensor(f"{_PREFIX}{name}.lora_B.weight").float()
-            shape = tuple(layer.get_parameter("weight").shape)
-            if (b.shape[0], a.shape[1]) != shape:
-                raise ModelError(f"adapter {path.name}: {name} is {b.shape[0]}x{a.shape[1]}, the model's is {shape}")
-            layer.weight += scale * (b @ a)
-    return len(names)

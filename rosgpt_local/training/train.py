@@ -253,13 +253,13 @@ def install(run: Path, name: str) -> list[Path]:
     import yaml
 
     from .. import registry
-    from ..registry import _registry
-    from .lora import sha256_file
+    from ..registry import registry_entry
+    from ..backends.adapters import sha256_file
 
     run = Path(run)
     log = json.loads((run / "train_log.json").read_text(encoding="utf-8"))
     recipe = log["recipe"]
-    base = _registry().get(recipe["base"])
+    base = registry_entry(recipe["base"])
     if base is None:  # a local transformers directory
         if not (Path(recipe["base"]) / "config.json").is_file():
             raise InputError(f"base model {recipe['base']!r} is neither a registry model nor a model directory")

@@ -11,7 +11,8 @@ import sys
 import pytest
 
 from rosgpt_local.errors import InputError
-from rosgpt_local.ros.adapter import Odom, make_adapter, quaternion_from_yaw, yaw_from_quaternion
+from rosgpt_local.geometry import Odom, quaternion_from_yaw, yaw_from_quaternion
+from rosgpt_local.ros.adapter import make_adapter
 from rosgpt_local.ros.executor_node import RosBase, _compose, parse_voice_cmd
 
 GO = {"action": "go_to_goal", "params": {"location": {"type": "str", "value": "kitchen"}}}

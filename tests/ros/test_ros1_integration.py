@@ -223,7 +223,7 @@ def test_ros2_adapter_is_covered_where_rclpy_exists():
 
 MESSAGES_PROBE = r"""
 import json, rospy
-from rosgpt_local.ros.adapter import Odom
+from rosgpt_local.geometry import Odom
 from rosgpt_local.ros.messages import PUBLISH_KINDS, from_msg, msg_class, to_msg
 stamp = lambda s: rospy.Time.from_sec(s or 7.25)
 secs = lambda st: st.to_sec()

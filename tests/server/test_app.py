@@ -11,7 +11,7 @@ import requests
 
 from rosgpt_local.errors import ModelError
 from rosgpt_local.server import MAX_BODY_BYTES, ServerConfig, create_app
-from rosgpt_local.sim.plan import as_plan
+from rosgpt_local.plans import as_plan
 from rosgpt_local.translator import MAX_TEXT_CHARS
 from tests.server.live import LiveServer
 

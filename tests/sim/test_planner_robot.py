@@ -6,7 +6,7 @@ import pytest
 
 from rosgpt_local import load_world
 from rosgpt_local.errors import NoPathError
-from rosgpt_local.sim.planner import GridPlanner, _segment_distance
+from rosgpt_local.sim.planner import GridPlanner, segment_distance
 from rosgpt_local.sim.robot import RobotSpec, SimRobot
 
 WORLD = load_world()
@@ -18,7 +18,7 @@ def _clearance(x, y):
     import numpy as np
 
     a = np.array(w, dtype=float)
-    return float((_segment_distance(x, y, a[:, 0], a[:, 1], a[:, 2], a[:, 3]) - WORLD.wall_thickness / 2).min())
+    return float((segment_distance(x, y, a[:, 0], a[:, 1], a[:, 2], a[:, 3]) - WORLD.wall_thickness / 2).min())
 
 
 @pytest.mark.parametrize("goal", ["kitchen", "office", "bedroom", "bathroom"])

@@ -74,7 +74,8 @@ def test_merge_equals_the_wrapped_model(run, tiny_model_dir):
 
     from rosgpt_local.backends.transformers_backend import TransformersBackend
     from rosgpt_local.registry import resolve_model
-    from rosgpt_local.training.lora import add_lora, merge_adapter
+    from rosgpt_local.backends.adapters import merge_adapter
+    from rosgpt_local.training.lora import add_lora
 
     wrapped_b = TransformersBackend(resolve_model(str(tiny_model_dir)))
     layers = add_lora(wrapped_b.model, 4, 8)
@@ -90,7 +91,7 @@ def test_merge_equals_the_wrapped_model(run, tiny_model_dir):
 
 
 def test_adapter_for_another_model_is_refused(run, tmp_path):
-    from rosgpt_local.training.lora import merge_adapter
+    from rosgpt_local.backends.adapters import merge_adapter
 
     with pytest.raises(ModelError, match="which this model does not have"):
         merge_adapter(torch.nn.Sequential(torch.nn.Linear(2, 2)), run[0] / "adapter.safetensors")

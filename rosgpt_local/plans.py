@@ -12,11 +12,11 @@ import json
 import math
 from pathlib import Path
 
-from ..errors import PlanError
+from .errors import PlanError
 
-__all__ = ["load_plan", "check_finite", "as_plan"]
+__all__ = ["SEQUENCE", "load_plan", "check_finite", "as_plan"]
 
-SEQUENCE = "sequence"  # ROSGPT's action name for a list of steps (wire.py writes it)
+SEQUENCE = "sequence"  # ROSGPT's action name for a list of steps (wire.py writes it, as_plan reads it)
 
 
 def check_finite(commands) -> None:
