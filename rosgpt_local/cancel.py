@@ -1,6 +1,6 @@
 """Stopping work that nobody waits for any more, at safe points.
 
-The server's model thread runs one job at a time (server/worker.py). When a request times out or
+The server's model thread runs one job at a time (service/worker.py). When a request times out or
 its client disconnects, the worker sets that job's event; the job stops at its next safe point:
 
     with cancel.scope(event):     # the worker, around each job

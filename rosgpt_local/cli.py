@@ -500,8 +500,12 @@ def _cmd_ros(args) -> int:
         ExecutorNode(ad)
     else:
         from .ros.translator_node import TranslatorNode
+        from .server import ServerConfig, create_app
 
-        TranslatorNode(ad)
+        def rest_app(service, worker, on_rosgpt):  # the node's REST API: the server's app over its service
+            return create_app(ServerConfig.of(service, on_rosgpt=on_rosgpt), worker=worker)
+
+        TranslatorNode(ad, rest_app)
     ad.spin()
     return 0
 

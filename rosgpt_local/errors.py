@@ -110,7 +110,7 @@ class NoPathError(StepError):
 
 
 class ServiceError(RosgptLocalError):
-    """The model service (server/worker.py) could not take or finish a request."""
+    """The model service (service/worker.py) could not take or finish a request."""
 
 
 class NotReady(ServiceError):

@@ -3,19 +3,20 @@
 Subscribes ``/text_cmd`` (std_msgs/String) and publishes each translation on ``/voice_cmd``
 (std_msgs/String) as ROSGPT's server published its replies: the ``{"text", "json"}`` envelope
 whose ``json`` is the JSON text of one object (wire.py), so ROSGPT's own parser nodes read it. It also
-serves the REST API and web page (server/app.py) on ``_host``/``_port`` (default 127.0.0.1:5000;
-``_serve:=false`` turns it off); a ``POST /rosgpt`` is published on ``/voice_cmd`` too. Topic and
-REST requests share one model and one bounded queue (server/worker.py).
+serves the REST API and web page on ``_host``/``_port`` (default 127.0.0.1:5000; ``_serve:=false``
+turns it off), through the app ``rest_app`` builds (the CLI passes the server's: ros/ does not import
+server/); a ``POST /rosgpt`` is published on ``/voice_cmd`` too. Topic and REST requests share one
+model and one bounded queue (the model service, ``rosgpt_local.service``).
 """
 
 from __future__ import annotations
 
 import json
 import threading
+from collections.abc import Callable
 from typing import Any
 
-from ..server.app import ServerConfig, create_app, make_loader
-from ..server.worker import ModelWorker
+from ..service import ModelWorker, ServiceConfig, make_loader
 from ..wire import envelope
 from .adapter import RosAdapter
 
@@ -29,9 +30,11 @@ def _bool(v) -> bool:
 class TranslatorNode:
     """Translates texts on a topic (and the REST API) and publishes ROSGPT's envelope on /voice_cmd."""
 
-    def __init__(self, ad: RosAdapter):
-        self.ad = ad
-        self.cfg = ServerConfig(
+    def __init__(self, ad: RosAdapter, rest_app: Callable[[ServiceConfig, ModelWorker, Callable], Any] | None = None):
+        """``rest_app(service, worker, on_rosgpt)``: the ASGI app of the REST API over this node's
+        model service (``on_rosgpt`` is called with each ``/rosgpt`` translation); None: no REST."""
+        self.ad, self.rest_app = ad, rest_app
+        self.cfg = ServiceConfig(
             model=ad.param("model", "") or None,
             ontology=ad.param("ontology", "") or None,
             mode=ad.param("mode", "constrained"),
@@ -42,7 +45,6 @@ class TranslatorNode:
             api_model=ad.param("api_model", "") or None,
             max_pending=int(ad.param("max_pending", 8)),
             timeout_s=float(ad.param("timeout", 60.0)),
-            on_rosgpt=self.publish_translation,
         )
         self._voice = ad.publisher(ad.param("voice_topic", "/voice_cmd"), "string")
         self._status = ad.publisher(ad.param("translation_topic", "rosgpt_translation"), "string")
@@ -51,7 +53,10 @@ class TranslatorNode:
         ad.on_shutdown(self.stop)
         load = self.worker.start()
         if _bool(ad.param("serve", True)):
-            self._serve(ad.param("host", "127.0.0.1"), int(ad.param("port", 5000)))
+            if rest_app is None:
+                ad.log("translator: no REST API (this node was built without an app for it)")
+            else:
+                self._serve(ad.param("host", "127.0.0.1"), int(ad.param("port", 5000)))
         ad.subscribe(ad.param("text_topic", "/text_cmd"), "string", self.on_text)
         load.add_done_callback(
             lambda _f: ad.log(
@@ -62,7 +67,8 @@ class TranslatorNode:
     def _serve(self, host: str, port: int) -> None:
         import uvicorn
 
-        app = create_app(self.cfg, worker=self.worker)
+        assert self.rest_app is not None
+        app = self.rest_app(self.cfg, self.worker, self.publish_translation)
         self.server = uvicorn.Server(uvicorn.Config(app, host=host, port=port, log_level="warning"))
         threading.Thread(target=self.server.run, name="rosgpt-rest", daemon=True).start()
         self.ad.log(f"translator: REST API and web page on http://{host}:{port}/")

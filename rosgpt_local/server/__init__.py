@@ -2,6 +2,6 @@
 (fastapi, uvicorn, python-multipart); the rest of the package does not."""
 
 from .app import MAX_BODY_BYTES, MAX_PLAN_COMMANDS, ServerConfig, create_app
-from .worker import ModelWorker
+from ..service import ModelWorker
 
 __all__ = ["create_app", "ServerConfig", "ModelWorker", "MAX_BODY_BYTES", "MAX_PLAN_COMMANDS"]

@@ -30,7 +30,7 @@ import json
 import logging
 import re
 from contextlib import asynccontextmanager
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
@@ -44,14 +44,14 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from .. import __version__
 from ..ontology import load_ontology, packaged_robots
+from ..service import ModelWorker, ServiceConfig, make_loader
 from ..errors import Busy, Cancelled, ClientGone, InputError, ModelError, NotReady, RosgptLocalError, TimedOut
 from ..translator import MAX_TEXT_CHARS, MODES, NONBLANK_PATTERN, check_text
 from ..wire import envelope
 from .http import HTTPError, error_body, error_responses, status_of
 from .openai_api import add_openai_routes
-from .worker import ModelWorker
 
-__all__ = ["create_app", "make_loader", "check_origin", "ServerConfig", "MAX_BODY_BYTES", "MAX_PLAN_COMMANDS"]
+__all__ = ["create_app", "check_origin", "ServerConfig", "MAX_BODY_BYTES", "MAX_PLAN_COMMANDS"]
 
 log = logging.getLogger("rosgpt_local.server")
 
@@ -61,21 +61,16 @@ STATIC = Path(__file__).resolve().parent / "static"
 
 
 @dataclass
-class ServerConfig:
-    model: str | None = None  # registry name, directory, .gguf or hub id (None: default)
-    ontology: str | None = None
-    mode: str = "constrained"
-    threads: int | None = None
-    engine: str | None = None  # backends.ENGINES (None: the default, "fast")
-    backend: str = "local"  # or "openai": a remote server decodes (backends/openai_backend.py)
-    base_url: str | None = None  # with backend "openai": the server's /v1 URL
-    api_model: str | None = None
-    api_key: str | None = None
-    max_pending: int = 8  # requests queued for the model before 503
-    timeout_s: float = 60.0  # per request, queueing included
-    translator_factory: Any = None  # tests inject a Translator built on a tiny model
+class ServerConfig(ServiceConfig):
+    """The service's settings and the REST server's own."""
+
     on_rosgpt: Any = None  # called with each /rosgpt Translation (the ROS node publishes it)
     cors_origins: tuple[str, ...] = ()  # origins whose pages may call the API (ROSGPT's page); none by default
+
+    @classmethod
+    def of(cls, service: ServiceConfig, **server) -> ServerConfig:
+        """``service``'s settings with the server's own ``server`` ones."""
+        return cls(**{f.name: getattr(service, f.name) for f in fields(service)}, **server)
 
 
 _errors = error_responses  # OpenAPI responses for error statuses, in ErrorBody's shape (http.py)
@@ -206,36 +201,6 @@ class _BodyLimit:
             return await receive()
 
         await self.app(scope, replay, send)
-
-
-def make_loader(cfg: ServerConfig):
-    """The function the model thread runs once: build the Translator, compile, warm up."""
-
-    def load():
-        if cfg.translator_factory is not None:
-            tr = cfg.translator_factory()
-        elif cfg.backend == "openai":
-            from ..backends.openai_backend import OpenAIBackend
-            from ..translator import Translator
-
-            tr = Translator(
-                cfg.ontology,
-                backend=OpenAIBackend(cfg.base_url or "", cfg.api_model, api_key=cfg.api_key),
-                mode=cfg.mode,
-            )
-        else:
-            from ..translator import Translator
-
-            tr = Translator(cfg.ontology, cfg.model, mode=cfg.mode, threads=cfg.threads, engine=cfg.engine)
-        tr.constraint  # noqa: B018 - compile (or load) the grammar now, not on the first request
-        # Two warm-up commands: the first fills the prompt cache, the second lets an engine build
-        # what it builds only once a process translates more than once (the fast engine's int8
-        # drafter), so that no client request pays for either.
-        tr.translate("move forward 1 meter")
-        tr.translate("turn left")
-        return tr
-
-    return load
 
 
 def check_origin(origin: str) -> str:

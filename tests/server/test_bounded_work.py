@@ -12,7 +12,8 @@ import pytest
 import requests
 
 from rosgpt_local.server import ServerConfig, create_app
-from rosgpt_local.server.worker import Busy, ModelWorker
+from rosgpt_local.errors import Busy
+from rosgpt_local.service import ModelWorker
 from rosgpt_local.sim.executor import PLAN_BUDGET_S, execute_plan
 from tests.server.live import LiveServer
 

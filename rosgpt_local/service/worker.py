@@ -26,9 +26,7 @@ from typing import Any
 from .. import cancel
 from ..errors import Busy, Cancelled, ClientGone, NotReady, TimedOut
 
-__all__ = ["ModelWorker", "NotReady", "Busy", "TimedOut", "ClientGone", "STATES"]
-
-STATES = ("loading", "ready", "failed")
+__all__ = ["ModelWorker"]
 
 
 class ModelWorker:

@@ -1,0 +1,65 @@
+"""The model service every surface shares: settings (``ServiceConfig``), the loader that builds
+and warms the Translator (``make_loader``), and the one worker thread that owns it
+(``worker.ModelWorker``). The REST server (``server/``) and the ROS translator node (``ros/``) both
+run one, so a node that serves both its topic and the REST API has one model and one queue.
+
+    >>> w = ModelWorker(make_loader(ServiceConfig(model="smollm2-135m-rosgpt")))   # doctest: +SKIP
+    >>> w.start().result()                                # loads in the worker's thread  # doctest: +SKIP
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from .worker import ModelWorker
+
+__all__ = ["ModelWorker", "ServiceConfig", "make_loader"]
+
+
+@dataclass
+class ServiceConfig:
+    """What the model service loads and how it queues: the surfaces' shared settings."""
+
+    model: str | None = None  # registry name, directory, .gguf or hub id (None: default)
+    ontology: str | None = None
+    mode: str = "constrained"
+    threads: int | None = None
+    engine: str | None = None  # backends.ENGINES (None: the default, "fast")
+    backend: str = "local"  # or "openai": a remote server decodes (backends/openai_backend.py)
+    base_url: str | None = None  # with backend "openai": the server's /v1 URL
+    api_model: str | None = None
+    api_key: str | None = None
+    max_pending: int = 8  # requests queued for the model before 503
+    timeout_s: float = 60.0  # per request, queueing included
+    translator_factory: Any = None  # tests inject a Translator built on a tiny model
+
+
+def make_loader(cfg: ServiceConfig):
+    """The function the model thread runs once: build the Translator, compile, warm up."""
+
+    def load():
+        if cfg.translator_factory is not None:
+            tr = cfg.translator_factory()
+        elif cfg.backend == "openai":
+            from ..backends.openai_backend import OpenAIBackend
+            from ..translator import Translator
+
+            tr = Translator(
+                cfg.ontology,
+                backend=OpenAIBackend(cfg.base_url or "", cfg.api_model, api_key=cfg.api_key),
+                mode=cfg.mode,
+            )
+        else:
+            from ..translator import Translator
+
+            tr = Translator(cfg.ontology, cfg.model, mode=cfg.mode, threads=cfg.threads, engine=cfg.engine)
+        tr.constraint  # noqa: B018 - compile (or load) the grammar now, not on the first request
+        # Two warm-up commands: the first fills the prompt cache, the second lets an engine build
+        # what it builds only once a process translates more than once (the fast engine's int8
+        # drafter), so that no client request pays for either.
+        tr.translate("move forward 1 meter")
+        tr.translate("turn left")
+        return tr
+
+    return load
