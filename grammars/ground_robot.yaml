@@ -299,6 +299,19 @@ phrasing:
     - don't go anywhere
     - do not turn yet
     - please do not move to the kitchen
+  # How people really talk (training/phenomena.py rewrites samples with these).
+  repeat: ["{n} times", "{n} times in a row", "{n} times over", "and do it {n} times", "{n} times please"]
+  again: [", and do that again", ". Do it again", ", then repeat that", ", and once more", ". Repeat it",
+          ", then do the same again", " and then one more time"]
+  correction: ["no wait, ", "actually, ", "I mean ", "sorry, ", "scratch that, ", "no, make that ", "oops, I meant ",
+               "wait, no, ", "correction, ", "sorry, I meant "]
+  fillers: [um, uh, like, okay so, you know, so, hmm, er, well]
+  misheard: ["to|two", "two|to", "for|four", "four|for", "to|too", "right|write", "meters|metres"]
+  return_home: ["go back to where you started", "return to your starting point", "head back to where you began",
+                "go back to the start", "come back to where you set off from", "return to where you were at first",
+                "go back where you came from at the beginning", "back to your starting spot"]
+  leave: ["leave {place} and ", "get out of {place} and ", "once you're out of {place}, ", "exit {place}, then ",
+          "move out of {place} and "]
 
 # Few-shot examples, written in the decoding format (what the model writes). They are validated
 # against the compiled grammar when the ontology loads, and are never scored (benchmarks/README).

@@ -234,6 +234,14 @@ phrasing:
     - nice work
     - how many joints do you have?
     - thanks, that was great
+  # How people really talk (training/phenomena.py rewrites samples with these).
+  repeat: ["{n} times", "{n} times in a row", "{n} times over", "and do it {n} times", "{n} times please"]
+  again: [", and do that again", ". Do it again", ", then repeat that", ", and once more", ". Repeat it",
+          ", then do the same again", " and then one more time"]
+  correction: ["no wait, ", "actually, ", "I mean ", "sorry, ", "scratch that, ", "no, make that ", "oops, I meant ",
+               "wait, no, ", "correction, ", "sorry, I meant "]
+  fillers: [um, uh, like, okay so, you know, so, hmm, er, well]
+  misheard: ["to|two", "two|to", "for|four", "four|for", "to|too", "right|write", "meters|metres"]
 
 examples:
   - text: "Turn the elbow up by 20 degrees at 5 degrees per second"

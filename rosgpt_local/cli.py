@@ -180,6 +180,7 @@ def _parser() -> argparse.ArgumentParser:
         ("rank", int),
         ("alpha", float),
         ("threads", int),
+        ("phenomena", float),
     ):
         tr.add_argument(f"--{name}", type=typ, default=getattr(d, name), help=f"(default {getattr(d, name)})")
     tr.add_argument("--base", default=d.base, help=f"base model (default {d.base})")
@@ -203,6 +204,8 @@ def _cmd_train(args) -> int:
             raise InputError(f"--{name} must be >= 1, got {getattr(args, name)}")
     if not (args.lr > 0 and args.alpha > 0):
         raise InputError("--lr and --alpha must be > 0")
+    if not 0 <= args.phenomena <= 1:
+        raise InputError(f"--phenomena is a share of the samples, from 0 to 1; got {args.phenomena}")
     recipe = Recipe(
         base=args.base,
         ontology=args.ontology,
@@ -214,6 +217,7 @@ def _cmd_train(args) -> int:
         rank=args.rank,
         alpha=args.alpha,
         threads=args.threads,
+        phenomena=args.phenomena,
     )
     log = train(recipe, args.out, exclude=heldout_texts(), resume=args.resume, max_steps=args.max_steps)
     print(

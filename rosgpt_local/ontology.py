@@ -118,6 +118,17 @@ _TOP_PHRASING = {
     "absent_places",
     "nothing",
     "ending",
+    # how people really talk (training/phenomena.py): "{n} times" after the steps it repeats;
+    # "again" phrases repeat once; a correction is said between a step and the one that replaces
+    # it; return_home goes to the world's start place; leave says "{place}" is not a goal;
+    # fillers and misheard "word|as written" pairs for speech-style text
+    "repeat",
+    "again",
+    "correction",
+    "return_home",
+    "leave",
+    "fillers",
+    "misheard",
 }
 
 
@@ -509,7 +520,15 @@ def _parse_top_phrasing(src: str, d: Any) -> dict:
     unknown = set(d) - _TOP_PHRASING
     if unknown:
         _fail(src, "phrasing", f"unknown key(s) {sorted(unknown)}; allowed: {sorted(_TOP_PHRASING)}")
-    return {k: _strings(src, f"phrasing.{k}", v) for k, v in d.items()}
+    out = {k: _strings(src, f"phrasing.{k}", v) for k, v in d.items()}
+    for key, mark in (("repeat", "{n}"), ("leave", "{place}")):
+        for i, s in enumerate(out.get(key, [])):
+            if mark not in s:
+                _fail(src, f"phrasing.{key}[{i}]", f"{s!r} has no {mark}")
+    for i, s in enumerate(out.get("misheard", [])):
+        if s.count("|") != 1 or not all(s.split("|")):
+            _fail(src, f"phrasing.misheard[{i}]", f"{s!r} is not 'word|as written'")
+    return out
 
 
 def ontology_path(ref: str | Path | None = None) -> Path:

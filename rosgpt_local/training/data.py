@@ -523,13 +523,20 @@ def _gerund(verb: str) -> str:
     return v + "ing"
 
 
-def generate(onto: Ontology, n: int, seed: int = 0, exclude=()) -> list[Sample]:
+def generate(onto: Ontology, n: int, seed: int = 0, exclude=(), phenomena: float = 0.0) -> list[Sample]:
     """``n`` distinct samples, each valid in the decode grammar and convertible to the wire
     format; a text equal to one in ``exclude`` (held-out data) after ``heldout.leak_key`` (case,
-    punctuation, number words folded) is never produced."""
+    punctuation, number words folded) is never produced. ``phenomena``: the share of samples
+    rewritten as people really talk (``phenomena.py``: repetition, corrections, speech style ...);
+    0 draws nothing more, so the data is what it was before they existed."""
     from .heldout import leak_key
 
     gen = Generator(onto, seed)
+    rewrite = None
+    if phenomena:
+        from .phenomena import Phenomena
+
+        rewrite = Phenomena(onto, seed)
     banned = {leak_key(t) for t in exclude}
     seen: set[str] = set()
     out: list[Sample] = []
@@ -539,6 +546,8 @@ def generate(onto: Ontology, n: int, seed: int = 0, exclude=()) -> list[Sample]:
         if attempts > 20 * n + 1000:
             raise RuntimeError(f"could only generate {len(out)} distinct samples of {n}; the phrasing is too small")
         s = gen.sample()
+        if rewrite is not None and rewrite.rnd.random() < phenomena:
+            s = rewrite.apply(s)
         key = normalise(s.text)
         if not key or key in seen or len(s.steps) > onto.max_steps or leak_key(s.text) in banned:
             continue

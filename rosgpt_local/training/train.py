@@ -41,11 +41,13 @@ class Recipe:
     alpha: float = 32
     threads: int = 2
     checkpoint_every: int = 20
+    phenomena: float = 0.0  # share of samples rewritten as people talk (data.generate); 0: as before
 
     def key(self) -> str:
         from ..cache import key
 
-        return key(*sorted(asdict(self).items()))
+        # a recipe from before ``phenomena`` existed keeps its key (and so its checkpoints)
+        return key(*sorted((k, v) for k, v in asdict(self).items() if not (k == "phenomena" and v == 0)))
 
 
 def encode(backend, onto, sample: Sample) -> tuple[list[int], int]:
@@ -126,7 +128,7 @@ def train(
     torch.manual_seed(recipe.seed)
     onto = load_ontology(recipe.ontology)
     t0 = time.perf_counter()
-    samples = generate(onto, recipe.samples, recipe.seed, exclude)
+    samples = generate(onto, recipe.samples, recipe.seed, exclude, recipe.phenomena)
     gen_seconds = time.perf_counter() - t0
     data = data_jsonl(samples)
     (out / "data.jsonl").write_text(data, encoding="utf-8")  # what was trained on, for reading

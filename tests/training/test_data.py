@@ -108,7 +108,7 @@ def test_every_shipped_adapter_regenerates_from_its_recipe(heldout):
     assert {"smollm2-135m-rosgpt", "smollm2-135m-rosgpt-uav", "smollm2-135m-rosgpt-arm"} <= set(tuned)
     for name, rec in tuned.items():
         st = rec["settings"]
-        data = generate(load_ontology(st["ontology"]), st["samples"], st["seed"], heldout)
+        data = generate(load_ontology(st["ontology"]), st["samples"], st["seed"], heldout, st.get("phenomena", 0))
         assert hashlib.sha256(data_jsonl(data).encode("utf-8")).hexdigest() == rec["data_sha256"], name
         assert (f"--ontology {st['ontology']} " in rec["command"]) == bool(st["ontology"]), name
 

@@ -1,0 +1,143 @@
+"""The rewrites that teach how people really talk (training/phenomena.py): each keeps the text and
+its steps true to each other, every rewritten sample is valid, and data without them is unchanged."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+from rosgpt_local import load_ontology
+from rosgpt_local.compiler import compile_ontology
+from rosgpt_local.errors import OntologyError
+from rosgpt_local.training.data import generate, normalise
+from rosgpt_local.training.phenomena import KINDS, Phenomena
+
+ROBOTS = ("ground_robot", "uav", "robotic_arm")
+
+
+@pytest.fixture(scope="module", params=ROBOTS)
+def ph(request):
+    return Phenomena(load_ontology(request.param), seed=11)
+
+
+def _unit(steps):
+    """The shortest run of steps whose repetition is ``steps``."""
+    for k in range(1, len(steps) + 1):
+        if len(steps) % k == 0 and steps == steps[:k] * (len(steps) // k):
+            return steps[:k]
+    return steps
+
+
+def test_a_repetition_says_its_steps_once_and_gets_them_n_times(ph):
+    for _ in range(60):
+        s = ph.repeat()
+        unit = _unit(s.steps)
+        assert len(unit) in (1, 2) and 2 <= len(s.steps) // len(unit) <= 4, s
+        assert len(s.steps) <= ph.onto.max_steps
+        said = s.text.lower()
+        assert "times" in said or "twice" in said or any(a.strip(" ,.").lower() in said for a in ph.ph["again"]), s
+
+
+def test_a_correction_leaves_only_the_step_that_replaced_the_first(ph):
+    fixes = [c.strip().lower() for c in ph.ph["correction"]]
+    for _ in range(60):
+        s = ph.correct()
+        assert len(s.steps) == 1
+        assert any(f in s.text.lower() for f in fixes), s
+
+
+def test_going_back_to_the_start_is_the_worlds_start_place():
+    onto = load_ontology("ground_robot")
+    p = Phenomena(onto, seed=3)
+    start = onto.world.resolve(onto.world.start).name
+    for _ in range(40):
+        s = p.return_home(p.gen.sample())
+        assert s.steps[-1]["action"] == "go_to_goal" and s.steps[-1]["place"] == start, s
+
+
+def test_a_place_left_is_no_goal():
+    onto = load_ontology("ground_robot")
+    p = Phenomena(onto, seed=4)
+    n = 0
+    while n < 30:
+        base = p.gen.sample()
+        if len(base.steps) != 1:
+            continue
+        s = p.leave(base)
+        n += 1
+        assert s.steps == base.steps
+        left = re.search(r"(?:leave|out of|exit) the ([\w ]+?)(?: and|,|$)", s.text)
+        assert left, s
+        goal = base.steps[0].get("place")
+        assert goal is None or onto.world.resolve(left.group(1)).name != goal, s
+
+
+def test_another_robots_clause_adds_no_step_and_shares_no_action(ph):
+    mine = {a.name for a in ph.onto.actions}
+    assert ph.others() and all(a.name not in mine for g in ph.others() for a in g.actions)
+    for _ in range(30):
+        base = ph.gen.sample()
+        assert ph.other_robot(base).steps == base.steps
+
+
+def test_speech_style_has_no_capitals_or_punctuation_and_says_most_numbers(ph):
+    digits = words = 0
+    for _ in range(80):
+        base = ph.gen.sample()
+        s = ph.speech(base)
+        assert s.steps == base.steps
+        assert s.text == s.text.lower() and not re.search(r"[.,;:!?()\"]", s.text), s
+        digits += len(re.findall(r"\d+", s.text))
+        words += len(re.findall(r"\d+", base.text))
+    assert digits < 0.5 * words  # most numbers said as words
+
+
+def test_generated_data_with_phenomena_is_valid_distinct_deterministic_and_has_every_kind(ph):
+    onto = ph.onto
+    a = generate(onto, 300, seed=2, phenomena=0.6)
+    assert a == generate(onto, 300, seed=2, phenomena=0.6)
+    assert len({normalise(s.text) for s in a}) == 300
+    compiled = compile_ontology(onto)
+    for s in a:
+        compiled.validate_decoded(list(s.steps))
+    assert a != generate(onto, 300, seed=2)  # ... and they change the data
+    texts = " ".join(s.text.lower() for s in a)
+    for marker in ("times", *(c.strip(" ,").lower() for c in onto.phrasing["correction"][:1])):
+        assert marker in texts
+    assert any(s.text == s.text.lower() and not re.search(r"[.,!?]", s.text) for s in a)  # speech style
+    assert set(KINDS) >= {"repeat", "correct", "long", "other_robot"}
+
+
+def test_no_phenomena_draws_nothing_from_them(monkeypatch):
+    """Data made with phenomena=0 (every shipped recipe) never builds a rewriter."""
+    import rosgpt_local.training.phenomena as mod
+
+    monkeypatch.setattr(mod.Phenomena, "__init__", lambda *a, **k: pytest.fail("built"))
+    assert len(generate(load_ontology(), 50, seed=1)) == 50
+
+
+@pytest.mark.parametrize("key, value, message", [
+    ("misheard", ["to two"], "is not 'word|as written'"),
+    ("repeat", ["again and again"], "has no {n}"),
+    ("leave", ["leave now and "], "has no {place}"),
+])
+def test_phrasing_for_phenomena_is_checked_with_its_field_path(tmp_path, key, value, message):
+    import yaml
+
+    src = Path(load_ontology("ground_robot").source)
+    d = yaml.safe_load(src.read_text(encoding="utf-8"))
+    d["phrasing"][key] = value
+    d["world"] = str((src.parent / d["world"]).resolve()) if d["world"] not in ("default",) else "default"
+    bad = tmp_path / "robot.yaml"
+    bad.write_text(yaml.safe_dump(d), encoding="utf-8")
+    with pytest.raises(OntologyError, match=re.escape(f"phrasing.{key}[0]") + ".*" + re.escape(message)):
+        load_ontology(bad)
+
+
+def test_cli_train_refuses_a_share_outside_0_to_1(capsys):
+    from rosgpt_local.cli import main
+
+    assert main(["train", "--out", "/tmp/x", "--phenomena", "1.5"]) == 2
+    assert "--phenomena" in capsys.readouterr().err
