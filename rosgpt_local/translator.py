@@ -19,6 +19,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from . import cancel
+from .backends.base import Backend, Calibrates, Primes
 from .clauses import is_grounded, split_clauses, text_quantities
 from .compiler import compile_ontology
 from .convert import to_wire
@@ -152,7 +153,7 @@ class Translator:
             engine = check_engine(engine)  # before resolving the model: a typo costs no load
             # a model specialised to another robot is no default for this one (registry.default_model)
             backend = load_backend(resolve_model(model or default_model(self.ontology.name)), engine, threads=threads)
-        self.backend = backend
+        self.backend: Backend = backend
         spec = getattr(backend, "spec", None)
         tuned = dict(getattr(spec, "translator", None) or {})
         pick = lambda name, given, default: given if given is not None else tuned.get(name, default)  # noqa: E731
@@ -170,18 +171,16 @@ class Translator:
         a GBNF grammar for llama.cpp), built from the decode schema on first use, then reused."""
         if self._constraint is None:
             self._constraint = self.backend.compile_constraint(self.compiled.decode_schema_json())
-            prime = getattr(self.backend, "prime", None)  # optional: engines that draft (fast_backend)
-            if prime is not None:
-                prime(self._constraint, [render_steps(ex.steps) for ex in self.ontology.examples])
-            calibrate = getattr(self.backend, "calibrate", None)  # optional: engines with an int8 copy
-            if calibrate is not None:
-                calibrate([self._example_run(ex) for ex in self.ontology.examples])
+            if isinstance(self.backend, Primes):  # optional (backends/base.py): engines that draft
+                self.backend.prime(self._constraint, [render_steps(ex.steps) for ex in self.ontology.examples])
+            if isinstance(self.backend, Calibrates):  # optional: engines with an int8 copy
+                self.backend.calibrate([self._example_run(self.backend, ex) for ex in self.ontology.examples])
         return self._constraint
 
-    def _example_run(self, ex) -> tuple[list[int], list[int]]:
+    def _example_run(self, backend: Calibrates, ex) -> tuple[list[int], list[int]]:
         """An ontology example as the prompt puts it: (prefix, the command and its reply)."""
         prefix, suffix = self.backend.split_prompt(build_messages(self.ontology, ex.text, self.few_shot, self.prompt))
-        return prefix, suffix + self.backend.tokenizer(render_steps(ex.steps), add_special_tokens=False)["input_ids"]
+        return prefix, suffix + backend.tokenizer(render_steps(ex.steps), add_special_tokens=False)["input_ids"]
 
     def translate(self, text: str, mode: str | None = None) -> Translation:
         text = check_text(text)

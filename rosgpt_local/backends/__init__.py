@@ -32,6 +32,8 @@ benchmarks as the peer a user would pick.
 
 from __future__ import annotations
 
+from .base import Backend
+
 __all__ = ["ENGINES", "DEFAULT_ENGINE", "check_engine", "load_backend"]
 
 ENGINES = ("fast", "fast-exact", "fast-fp32", "fast-int8", "loop")
@@ -48,7 +50,7 @@ def check_engine(engine: str | None) -> str:
     return engine
 
 
-def load_backend(spec, engine: str | None = None, threads: int | None = None):
+def load_backend(spec, engine: str | None = None, threads: int | None = None) -> Backend:
     """The backend for ``engine`` (see ENGINES) over the resolved model ``spec``."""
     engine = check_engine(engine)
     if engine == "loop":

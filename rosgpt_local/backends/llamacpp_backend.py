@@ -12,6 +12,8 @@ on these CPUs).
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import os
 import time
 
@@ -101,3 +103,9 @@ class LlamaCppBackend:
             raise ModelError(f"llama.cpp failed while generating with {self.spec.name!r}: {e}") from e
         text = self.llm.detokenize(out).decode("utf-8", errors="replace")
         return Generation(text, out, len(prefix) + len(suffix), finished)
+
+
+if TYPE_CHECKING:  # mypy holds it to the engine contract (backends/base.py)
+    from .base import Backend
+
+    _contract: type[Backend] = LlamaCppBackend

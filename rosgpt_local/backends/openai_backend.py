@@ -24,6 +24,8 @@ more dependency is not worth a keep-alive connection for a ~100-byte reply.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import json
 import time
 import urllib.error
@@ -77,7 +79,7 @@ class OpenAIBackend:
         self.spec = RemoteSpec(model, self.base_url, settings, max_new_tokens)
         self.load_seconds = time.perf_counter() - t0
 
-    # -- the backend interface (backends/__init__.py) -------------------------------------------
+    # -- the backend interface (backends/base.py) -------------------------------------------
     def split_prompt(self, messages: list[dict]) -> tuple[list[dict], list]:
         return messages, []  # no token ids here: the server renders its own chat template
 
@@ -87,7 +89,7 @@ class OpenAIBackend:
             "json_schema": {"name": "rosgpt_steps", "strict": True, "schema": json.loads(schema_json)},
         }
 
-    def generate(self, prefix: list[dict], suffix: list, constraint: dict | None) -> Generation:
+    def generate(self, prefix: list[dict], suffix: list, constraint: dict | None = None) -> Generation:
         body = {
             "model": self.spec.name,
             "messages": prefix + list(suffix),
@@ -224,3 +226,9 @@ def _retry_after(e: urllib.error.HTTPError, default: float) -> float:
         return max(0.0, float(e.headers.get("Retry-After", default)))
     except (TypeError, ValueError):
         return default
+
+
+if TYPE_CHECKING:  # mypy holds it to the engine contract (backends/base.py)
+    from .base import Backend
+
+    _contract: type[Backend] = OpenAIBackend
