@@ -86,7 +86,7 @@ bench-full: setup
 bench-engines: setup
 	$(BIN)/python benchmarks/engine_latency.py
 
-# The shipped model's recipe (README "The specialised model"): generated data, LoRA on the CPU,
+# The shipped model's recipe (docs/training.md): generated data, LoRA on the CPU,
 # ~45 min on 2 cores, resumable (run it again after an interruption); then installs
 # models/adapters/$(TUNED).safetensors and models/$(TUNED).yaml. Needs ../shared (ROSGPT_EVAL_DIR):
 # the evaluation commands are kept out of the training data.

@@ -22,7 +22,7 @@ is generated from them. Three sources:
 - ``own``: our cases for units, numbers in words, multi-step sequences, aliases, parts outside the
   ontology and text with nothing to do.
 
-Labelling rules (README "Wire format" and benchmarks/REPORT.md repeat them):
+Labelling rules (docs/wire.md and benchmarks/REPORT.md repeat them):
 
 1. Units are converted to the wire units: meters, degrees, m/s, degrees/s (cm, feet, inches,
    yards, km/h, mph, radians, "quarter turn" = 90, "half turn"/"U-turn"/"turn around" = 180,

@@ -632,7 +632,7 @@ def write_report(results: dict, path: Path | None = None) -> Path:
               "text (short commands such as \"turn left\": the task's vocabulary; only the split-on rows see "
               "clauses)." + verified]
     L += ["", "## How the dev set is labelled", "", "See the docstring of `benchmarks/devset.py` (rules 1-8) and "
-          "the README's wire-format section. Rows from the ROSGPT evaluation file store a line number and a hash, "
+          "docs/wire.md. Rows from the ROSGPT evaluation file store a line number and a hash, "
           "not the text (the file has no licence); the suite reads the text from `ROSGPT_EVAL_DIR`. No few-shot "
           "example is a dev row, and no clause of a dev row (split as the translator splits) is a few-shot "
           "example, compared after folding case, punctuation and number words (checked by "

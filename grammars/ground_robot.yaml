@@ -1,6 +1,6 @@
 # ROSGPT's ground-robot ontology (Koubaa 2023), as data. `rosgpt-local compile grammars/ground_robot.yaml`
 # regenerates ground_robot.schema.json (the wire format) and ground_robot.decode.schema.json (the
-# grammar the model is constrained to). See README "Ontology files" for every key.
+# grammar the model is constrained to). See docs/ontology.md for every key.
 name: ground_robot
 description: a wheeled ground robot that moves, rotates and drives to named places
 world: default            # "default" = the house shipped with the package, or a path relative to this file

@@ -202,7 +202,7 @@ actions:
           downward: [pointing down, straight down]
           inverted: [upside-down]
 
-# Sentence-level phrasing for the training-data generator (README "Ontology files").
+# Sentence-level phrasing for the training-data generator (docs/ontology.md).
 phrasing:
   prefix: ["please ", "arm, ", "robot, ", "could you ", "I want you to ", "now ", "okay, ", "kindly "]
   suffix: [" please", " now", ", thanks", " carefully"]

@@ -226,7 +226,7 @@ actions:
             "land on the landing pad", "make a landing", "land at coordinates {location}",
             "return to the ground", "perform a landing"]
 
-# Sentence-level phrasing for the training-data generator (README "Ontology files").
+# Sentence-level phrasing for the training-data generator (docs/ontology.md).
 phrasing:
   prefix: ["please ", "drone, ", "hey drone, ", "could you ", "I want you to ", "now ", "okay, ", "kindly "]
   suffix: [" please", " now", ", thanks", " right away"]

@@ -157,7 +157,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     model_opts(s)
 
-    ros = sub.add_parser("ros", help="run a ROS node (needs rospy or rclpy; README 'ROS')")
+    ros = sub.add_parser("ros", help="run a ROS node (needs rospy or rclpy; docs/ros.md)")
     ros.add_argument("node", choices=["translator", "executor", "sim-robot"])
     ros.add_argument("--ros", type=int, choices=[1, 2], default=None, help="ROS version (default: what is importable)")
     ros.add_argument(
@@ -322,7 +322,7 @@ def _cmd_translate(args) -> int:
             except OSError:
                 pass
     print(f"{len(lines)} lines, {len(lines) - n_bad} valid, {n_bad} not", file=sys.stderr)
-    return 1 if n_bad else 0  # README "Exit codes": a line that did not translate is a failure
+    return 1 if n_bad else 0  # docs/cli.md, exit codes: a line that did not translate is a failure
 
 
 def _open_output(path: Path):
@@ -515,7 +515,7 @@ def _cmd_ros(args) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """The ``rosgpt-local`` command line; returns the exit code (README "Exit codes")."""
+    """The ``rosgpt-local`` command line; returns the exit code (docs/cli.md, "Exit codes")."""
     args = _parser().parse_args(argv)
     if getattr(args, "robot", None):
         if args.ontology:

@@ -38,7 +38,7 @@ def test_batch_survives_bad_lines(tiny_model_dir, tmp_path):
     src.write_bytes(b"go to the kitchen\n\xff\xfe broken bytes\n   \nturn left\n" + b"y" * 1200 + b"\nrotate 90 degrees\n")
     out = tmp_path / "out.jsonl"
     r = cli("translate", "--batch", str(src), "--output", str(out), "--model", str(tiny_model_dir))
-    assert r.returncode == 1, r.stderr    # three lines failed: the batch says so (README "Exit codes")
+    assert r.returncode == 1, r.stderr    # three lines failed: the batch says so (docs/cli.md, "Exit codes")
     assert "6 lines, 3 valid, 3 not" in r.stderr
     recs = [json.loads(line) for line in out.read_text().splitlines()]
     assert [x["line"] for x in recs] == [1, 2, 3, 4, 5, 6]

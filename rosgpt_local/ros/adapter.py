@@ -49,7 +49,7 @@ def make_adapter(node_name: str, version: int | None = None, argv: list[str] | N
             import rospy  # noqa: F401
         except ImportError as e:
             if version == 1:
-                raise InputError(f"ROS 1 (rospy) is not importable from this Python ({e}); see README 'ROS'") from e
+                raise InputError(f"ROS 1 (rospy) is not importable from this Python ({e}); see docs/ros.md") from e
         else:
             from .ros1 import Ros1Adapter
 
@@ -59,7 +59,7 @@ def make_adapter(node_name: str, version: int | None = None, argv: list[str] | N
     except ImportError as e:
         raise InputError(
             f"neither rospy (ROS 1) nor rclpy (ROS 2) is importable from this Python ({e}); "
-            "see README 'ROS' for the .venv-ros setup"
+            "see docs/ros.md for the .venv-ros setup"
         ) from e
     from .ros2 import Ros2Adapter
 

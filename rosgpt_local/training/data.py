@@ -144,8 +144,7 @@ class Generator:
         self._said_then: dict = {}
         if not self.actions:
             raise OntologyError(
-                f"{onto.source}: no action has a phrasing section; the generator needs "
-                "at least one (README 'Ontology files')"
+                f"{onto.source}: no action has a phrasing section; the generator needs at least one (docs/ontology.md)"
             )
         for a in self.actions:
             if "verbs" not in a.phrasing and "say" not in a.phrasing and "idioms" not in a.phrasing:

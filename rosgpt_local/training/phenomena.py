@@ -6,7 +6,7 @@ misheard words, typos).
 Each is a rewrite of a ``Sample`` that keeps it true: the text and its steps change together
 ("turn left, twice" gets the rotation twice, "go to the kitchen, no wait, the office" only the
 office). The words come from the ontology's ``phrasing`` section (``repeat``, ``again``,
-``correction``, ``return_home``, ``leave``, ``fillers``, ``misheard``; README "Ontology files"), the
+``correction``, ``return_home``, ``leave``, ``fillers``, ``misheard``; docs/ontology.md), the
 start place from its world and the outside parts from the other packaged robots' phrasing, so a new
 robot or language brings its own words and this code does not change. ``Phenomena`` draws from its
 own random stream and its own ``Generator``: data made without it (``generate(...,
