@@ -456,6 +456,31 @@ def _robot_accuracy(outdir: Path) -> list[str]:
     return L
 
 
+def _blind(outdir: Path) -> list[str]:
+    """The blind sets (benchmarks/data/BLIND.md): scored once by benchmarks/blind_sets.py, or, until
+    then, what is frozen and when."""
+    from blind_sets import ROBOTS, frozen_at
+
+    e, source = _source(outdir, "blind_sets")
+    sizes = {r: len((HERE / "data" / f"{r}_blind.jsonl").read_text(encoding="utf-8").splitlines()) for r in ROBOTS}
+    L = ["## Blind sets: wording nobody on the project wrote, scored once", ""]
+    if e is None:
+        return L + [f"Frozen in commit {frozen_at()} (`benchmarks/data/BLIND.md`): "
+                    + ", ".join(f"{r} {n} rows" for r, n in sizes.items())
+                    + ". Not scored yet: `benchmarks/blind_sets.py --final` scores them once, with the models "
+                    "trained to generalise; until then the dev-set numbers above are the only accuracy, and they "
+                    "were measured on rows seen during development.", ""]
+    L += [f"{source}; frozen in commit {e['frozen_at']}, scored once, each robot's default model and engine, "
+          "constrained.", "", "| robot | model | rows | exact % | valid % | invented % |", "|---|---|---:|---:|---:|---:|"]
+    for r, v in e["robots"].items():
+        s = v["summary"]
+        L.append(f"| {r} | `{e['models'][r]}` | {s['n']} | {_pct(s['exact_accuracy'])} | {_pct(s['schema_valid_rate'])} "
+                 f"| {_pct(s.get('invented_action_rate'))} |")
+    for r, v in e["robots"].items():
+        L += ["", f"{r}, exact by tag: " + ", ".join(f"{t} {a}/{n}" for t, (a, n) in v["by_tag"].items()) + "."]
+    return L + [""]
+
+
 def _speech_style(outdir: Path) -> list[str]:
     """Every dev set clean and as a speech recogniser writes it (benchmarks/speech_style.py)."""
     e, source = _source(outdir, "speech_style")
@@ -542,7 +567,7 @@ def write_report(results: dict, path: Path | None = None) -> Path:
     if results.get("llamacpp_skipped"):
         L += [f"llama.cpp peer not run: {results['llamacpp_skipped']}", ""]
     L += _engines(outdir) + _remote(outdir) + _reliability(outdir) + _robots(outdir) + _robot_accuracy(outdir)
-    L += _speech_style(outdir)
+    L += _speech_style(outdir) + _blind(outdir)
     L += ["## Dev set, all configurations side by side", "",
           f"{results['dev_rows_scored']} of the {results['dev_rows_total']} labelled commands "
           f"(`benchmarks/data/ground_robot_dev.jsonl`" + (f", rows 1, {1 + results['every']}, {1 + 2 * results['every']}, ..." if results["every"] > 1 else "") + ").", ""]

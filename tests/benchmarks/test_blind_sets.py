@@ -65,3 +65,25 @@ def test_the_training_data_keeps_the_blind_texts_out():
 
     held = set(heldout_texts(require_eval=False))
     assert all(r["text"] in held for robot in SIZE for r in _rows(robot))
+
+
+def test_the_scoring_script_runs_once_and_only_on_the_frozen_sets(tmp_path, monkeypatch, capsys):
+    """blind_sets.py reads the misses a single time: it needs --final, refuses once its results
+    exist, and refuses sets that differ from the frozen ones (checked before any model loads)."""
+    import shutil
+
+    import blind_sets as bs
+
+    assert bs.main([]) == 2 and "--final" in capsys.readouterr().err
+    done = tmp_path / "blind_sets.json"
+    done.write_text("{}")
+    monkeypatch.setattr(bs, "OUT", done)
+    assert bs.main(["--final"]) == 2 and "scored already" in capsys.readouterr().err
+    assert bs.frozen_at() == "d83b9e4" and set(bs.frozen()) == {f"{r}_blind.jsonl" for r in SIZE}
+    copy = tmp_path / "data"
+    shutil.copytree(DATA, copy)
+    with (copy / "uav_blind.jsonl").open("a", encoding="utf-8") as f:
+        f.write("\n")
+    monkeypatch.setattr(bs, "DATA", copy)
+    with pytest.raises(ValueError, match="uav_blind.jsonl is not the frozen blind set"):
+        bs.frozen()
