@@ -103,7 +103,7 @@ class Phenomena:
         """ "..., then go back to where you started": the world's start place, by its name."""
         a, p = self.place  # type: ignore[misc]
         step = {"action": a.name, **{q.key: None for q in a.params if q.type != "const"}}
-        step[p.key] = self.onto.world.resolve(self.onto.world.start).name
+        step[p.key] = self.onto.world.start_place.name
         back = self.rnd.choice(self.ph["return_home"])
         if not s.steps or self.rnd.random() < 0.3:
             return Sample(back[:1].upper() + back[1:], (step,))

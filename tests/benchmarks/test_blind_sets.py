@@ -3,7 +3,6 @@ text that is a dev-set, evaluation or few-shot text, and kept out of the trainin
 
 from __future__ import annotations
 
-import hashlib
 import json
 import sys
 from collections import Counter
@@ -27,11 +26,11 @@ def _rows(robot: str) -> list[dict]:
 
 
 def test_the_blind_sets_are_the_frozen_ones():
-    """Any edit to a blind set shows here: they were frozen before the generator changed."""
-    frozen = dict(reversed(line.split()) for line in (DATA / "blind.sha256").read_text(encoding="utf-8").splitlines())
-    assert sorted(frozen) == sorted(f"{r}_blind.jsonl" for r in SIZE)
-    for name, sha in frozen.items():
-        assert hashlib.sha256((DATA / name).read_bytes()).hexdigest() == sha, f"{name} changed after it was frozen"
+    """Any edit to a blind set shows here: they were frozen before the generator changed
+    (blind_sets.frozen checks each file against blind.sha256, and raises naming the one that changed)."""
+    import blind_sets
+
+    assert sorted(blind_sets.frozen()) == sorted(f"{r}_blind.jsonl" for r in SIZE)
 
 
 @pytest.mark.parametrize("robot", sorted(SIZE))

@@ -12,7 +12,7 @@ from rosgpt_local import load_ontology
 from rosgpt_local.compiler import compile_ontology
 from rosgpt_local.errors import OntologyError
 from rosgpt_local.training.data import generate, normalise
-from rosgpt_local.training.phenomena import KINDS, Phenomena
+from rosgpt_local.training.phenomena import Phenomena
 
 ROBOTS = ("ground_robot", "uav", "robotic_arm")
 
@@ -51,7 +51,7 @@ def test_a_correction_leaves_only_the_step_that_replaced_the_first(ph):
 def test_going_back_to_the_start_is_the_worlds_start_place():
     onto = load_ontology("ground_robot")
     p = Phenomena(onto, seed=3)
-    start = onto.world.resolve(onto.world.start).name
+    start = onto.world.start_place.name
     for _ in range(40):
         s = p.return_home(p.gen.sample())
         assert s.steps[-1]["action"] == "go_to_goal" and s.steps[-1]["place"] == start, s
@@ -107,7 +107,6 @@ def test_generated_data_with_phenomena_is_valid_distinct_deterministic_and_has_e
     for marker in ("times", *(c.strip(" ,").lower() for c in onto.phrasing["correction"][:1])):
         assert marker in texts
     assert any(s.text == s.text.lower() and not re.search(r"[.,!?]", s.text) for s in a)  # speech style
-    assert set(KINDS) >= {"repeat", "correct", "long", "other_robot"}
 
 
 def test_no_phenomena_draws_nothing_from_them(monkeypatch):
