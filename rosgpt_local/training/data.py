@@ -39,7 +39,7 @@ from ..errors import OntologyError
 from ..ontology import SLOT, Action, Ontology, Param
 from ..units import DIMENSIONS
 
-__all__ = ["Sample", "Generator", "generate", "normalise", "number_words", "format_number"]
+__all__ = ["ONES", "Sample", "Generator", "generate", "int_words", "normalise", "number_words", "format_number"]
 
 
 @dataclass(frozen=True)
@@ -55,25 +55,27 @@ def normalise(text: str) -> str:
 
 
 # -- numbers ---------------------------------------------------------------------------------
-_ONES = (
+ONES = (
     "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen "
     "fifteen sixteen seventeen eighteen nineteen"
 ).split()
 _TENS = "_ _ twenty thirty forty fifty sixty seventy eighty ninety".split()
 
 
-def _int_words(n: int, rnd: random.Random) -> str:
+def int_words(n: int, rnd: random.Random) -> str:
+    """``n`` (0 <= n < 10**6) in English words, choosing between the usual variants ("forty-five" /
+    "forty five", "a hundred" / "one hundred and ...") with ``rnd``."""
     if n < 20:
-        return _ONES[n]
+        return ONES[n]
     if n < 100:
         t, o = divmod(n, 10)
-        return _TENS[t] + (rnd.choice(["-", " "]) + _ONES[o] if o else "")
+        return _TENS[t] + (rnd.choice(["-", " "]) + ONES[o] if o else "")
     if n < 1000:
         h, r = divmod(n, 100)
-        head = rnd.choice(["a hundred", "one hundred"]) if h == 1 else f"{_ONES[h]} hundred"
-        return head + (rnd.choice([" and ", " "]) + _int_words(r, rnd) if r else "")
+        head = rnd.choice(["a hundred", "one hundred"]) if h == 1 else f"{ONES[h]} hundred"
+        return head + (rnd.choice([" and ", " "]) + int_words(r, rnd) if r else "")
     th, r = divmod(n, 1000)
-    return f"{_int_words(th, rnd)} thousand" + (" " + _int_words(r, rnd) if r else "")
+    return f"{int_words(th, rnd)} thousand" + (" " + int_words(r, rnd) if r else "")
 
 
 def number_words(value: float, rnd: random.Random) -> tuple[str, bool] | None:
@@ -83,16 +85,16 @@ def number_words(value: float, rnd: random.Random) -> tuple[str, bool] | None:
         n = int(value)
         if n == 1:
             return rnd.choice(["one", "a"]), True
-        return _int_words(n, rnd), False
+        return int_words(n, rnd), False
     whole, frac = int(value), round(value - int(value), 4)
     if frac == 0.5:
         if whole == 0:
             return rnd.choice(["half a", "a half"]), True
-        return f"{_int_words(whole, rnd)} and a half", False
+        return f"{int_words(whole, rnd)} and a half", False
     if frac == 0.25 and whole == 0:
         return "a quarter", True
     if value < 100 and round(value * 10) == value * 10:  # "two point four"
-        return f"{_int_words(whole, rnd)} point {_ONES[int(round(frac * 10))]}", False
+        return f"{int_words(whole, rnd)} point {ONES[int(round(frac * 10))]}", False
     return None
 
 
@@ -226,7 +228,7 @@ class Generator:
         rnd = self.rnd
         text = rnd.choice(idiom["say"])
         n = rnd.randint(2, 5)
-        said = str(n) if rnd.random() < 0.3 else _ONES[n]
+        said = str(n) if rnd.random() < 0.3 else ONES[n]
         if n == 2 and "{n} times" in text and rnd.random() < 0.5:
             text, said = text.replace("{n} times", "twice"), ""
         for name, v in idiom["set"].items():
@@ -415,10 +417,10 @@ class Generator:
         rnd, ph = self.rnd, self.ph
         r = rnd.random()
         if r < 0.07 and ph.get("nothing"):
-            return Sample(self._decorate(rnd.choice(ph["nothing"])), ())
+            return Sample(self.decorate(rnd.choice(ph["nothing"])), ())
         if r < 0.11 and ph.get("outside"):
             n_out = rnd.choice([1, 1, 2])
-            return Sample(self._decorate(self._join([(self.outside_clause(), None) for _ in range(n_out)])), ())
+            return Sample(self.decorate(self._join([(self.outside_clause(), None) for _ in range(n_out)])), ())
         n = rnd.choices([1, 2, 3, 4, 5], weights=[34, 30, 20, 10, 6])[0]
         actions = self.actions
         weights = [1.0 if "say" not in a.phrasing else 0.75 for a in actions]
@@ -464,7 +466,7 @@ class Generator:
         else:
             text = self._join(clauses)
         steps = tuple(c[1] for c in clauses if c[1] is not None)
-        return Sample(self._decorate(text), steps)
+        return Sample(self.decorate(text), steps)
 
     def _ordered(self, clauses) -> str:
         """ "after you A, B" / "B before ..." : two steps whose order the words give."""
@@ -494,7 +496,8 @@ class Generator:
             out += joiner + text
         return out
 
-    def _decorate(self, text: str) -> str:
+    def decorate(self, text: str) -> str:
+        """``text`` with the ontology's politeness around it now and then, a capital, an ending."""
         rnd, ph = self.rnd, self.ph
         question = False
         if ph.get("prefix") and rnd.random() < 0.25:

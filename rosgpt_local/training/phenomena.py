@@ -26,7 +26,7 @@ import random
 import re
 
 from ..ontology import Ontology
-from .data import _ONES, Generator, Sample, _int_words
+from .data import ONES, Generator, Sample, int_words
 
 __all__ = ["KINDS", "Phenomena"]
 
@@ -81,10 +81,10 @@ class Phenomena:
             said, n = rnd.choice(ph["again"]), 2
         else:
             n = n or rnd.randint(2, min(4, self.onto.max_steps))
-            count = "twice" if n == 2 and rnd.random() < 0.5 else f"{_ONES[n] if rnd.random() < 0.7 else n} times"
-            said = rnd.choice(ph["repeat"]).replace("{n} times", count).replace("{n}", _ONES[n])
+            count = "twice" if n == 2 and rnd.random() < 0.5 else f"{ONES[n] if rnd.random() < 0.7 else n} times"
+            said = rnd.choice(ph["repeat"]).replace("{n} times", count).replace("{n}", ONES[n])
         joint = "" if said[:1] in ",." else rnd.choice([", ", " "])
-        return Sample(gen._decorate(f"{text}{joint}{said}"), steps * n)
+        return Sample(gen.decorate(f"{text}{joint}{said}"), steps * n)
 
     def correct(self, s: Sample | None = None) -> Sample:
         """ "A, no wait, B": a new sample of two clauses of one action whose only step is B's (the
@@ -96,8 +96,8 @@ class Phenomena:
             fixed, other = gen.step_clause(a)
             if other != step:
                 fix = self.rnd.choice(self.ph["correction"])
-                return Sample(gen._decorate(f"{said}, {fix}{fixed}"), (other,))
-        return Sample(gen._decorate(said), (step,))
+                return Sample(gen.decorate(f"{said}, {fix}{fixed}"), (other,))
+        return Sample(gen.decorate(said), (step,))
 
     def return_home(self, s: Sample) -> Sample:
         """ "..., then go back to where you started": the world's start place, by its name."""
@@ -181,8 +181,8 @@ class Phenomena:
         whole, _, frac = digits.partition(".")
         if self.rnd.random() < 0.15 or int(whole) >= 10000 or len(frac) > 4:
             return digits
-        said = _int_words(int(whole), self.rnd)
-        return f"{said} point {' '.join(_ONES[int(d)] for d in frac)}" if frac else said
+        said = int_words(int(whole), self.rnd)
+        return f"{said} point {' '.join(ONES[int(d)] for d in frac)}" if frac else said
 
 
 # Verbs too general to tell one robot's actions from another's ("make a turn", "set the
