@@ -536,7 +536,7 @@ def generate(onto: Ontology, n: int, seed: int = 0, exclude=(), phenomena: float
     gen = Generator(onto, seed)
     rewrite = None
     if phenomena:
-        from .phenomena import Phenomena
+        from .phenomena import SPEECH, Phenomena
 
         rewrite = Phenomena(onto, seed)
     banned = {leak_key(t) for t in exclude}
@@ -548,8 +548,14 @@ def generate(onto: Ontology, n: int, seed: int = 0, exclude=(), phenomena: float
         if attempts > 20 * n + 1000:
             raise RuntimeError(f"could only generate {len(out)} distinct samples of {n}; the phrasing is too small")
         s = gen.sample()
-        if rewrite is not None and rewrite.rnd.random() < phenomena:
-            s = rewrite.apply(s)
+        if rewrite is not None:
+            # Only samples with steps are rewritten, and speech style alone for the others: a
+            # rewrite that replaced an empty sample ("good morning", an outside request) cut the
+            # share of `[]` answers by a third and halved them on the arm's dev set (measured).
+            if s.steps and rewrite.rnd.random() < phenomena:
+                s = rewrite.apply(s)
+            elif not s.steps and rewrite.rnd.random() < phenomena * SPEECH:
+                s = rewrite.speech(s)
         key = normalise(s.text)
         if not key or key in seen or len(s.steps) > onto.max_steps or leak_key(s.text) in banned:
             continue
