@@ -86,7 +86,7 @@ def _decode_step_model(action: Action, onto: Ontology) -> type[BaseModel]:
 
 def _wire_models(action: Action, onto: Ontology) -> type[BaseModel]:
     fields: dict[str, Any] = {}
-    for p in action.params:
+    for p in action.wire_params:
         desc = p.description or None
         if p.type == "quantity":
             num: Any = Annotated[float, Field(ge=p.minimum, le=p.maximum)]

@@ -11,7 +11,7 @@ from __future__ import annotations
 from typing import Any
 
 from .compiler import compile_ontology
-from .ontology import WIRE_TYPE, Ontology
+from .ontology import WIRE_TYPE, Action, Ontology
 from .units import parse_quantity
 
 __all__ = ["to_wire"]
@@ -26,6 +26,25 @@ def _tuple_text(text: str) -> str:
     """``"(40.71280, -74.0060,100)"`` -> ``"(40.7128, -74.006, 100)"``: ROSGPT's tuple string."""
     nums = [float(x) for x in text.strip("() ").split(",")]
     return "(" + ", ".join(str(_round(x)) for x in nums) + ")"  # digits only, as the wire pattern wants
+
+
+def _apply_rate(action: Action, vals: dict[str, Any]) -> None:
+    """``target = numerator / denominator`` when the text gave the numerator but not the target:
+    "2 m in 4 s" is 0.5 m/s. A denominator the text did not give takes its default ("fly 1 km"
+    at the default 5 m/s is 200 s), so a decode-only numerator (``wire: none``: the wire has no
+    distance) always reaches the wire; when the target was given too, it sets the denominator
+    instead ("fly 500 m for 100 s" is 5 m/s for 100 s)."""
+    rate = action.rate or {}
+    t, n, d = rate["target"], rate["numerator"], rate["denominator"]
+    if vals[n] is None:
+        return
+    den = action.param(d)
+    if vals[t] is None:
+        by = vals[d] if vals[d] is not None else den.default
+        if by:
+            vals[t] = vals[n] / by
+    elif vals[d] is None and action.param(n).wire == "none" and vals[t]:
+        vals[d] = vals[n] / vals[t]
 
 
 def to_wire(onto: Ontology, steps: list[dict]) -> tuple[list[dict], list[str]]:
@@ -54,9 +73,7 @@ def to_wire(onto: Ontology, steps: list[dict]) -> tuple[list[dict], list[str]]:
                 text = step.get(p.key)
                 vals[p.name] = None if text is None else parse_quantity(text, p.dimension) / p.unit_factor
         if action.rate:
-            t, n, d = action.rate["target"], action.rate["numerator"], action.rate["denominator"]
-            if vals[t] is None and vals[n] is not None and vals[d]:
-                vals[t] = vals[n] / vals[d]
+            _apply_rate(action, vals)
         for p in action.params:
             if p.type != "quantity" or vals[p.name] is not None or p.default is None:
                 continue
@@ -64,7 +81,7 @@ def to_wire(onto: Ontology, steps: list[dict]) -> tuple[list[dict], list[str]]:
                 continue
             vals[p.name] = p.default
         params: dict[str, object] = {}
-        for p in action.params:
+        for p in action.wire_params:
             v = vals[p.name]
             if p.type == "quantity" and v is not None:
                 lo, hi = p.minimum, p.maximum

@@ -16,7 +16,10 @@ A quantity's ``unit`` (one of its dimension's units) is the unit of its wire val
 when that is not the base unit (ROSGPT's arm extends in centimeters).
 ``wire: typed`` (quantity, enum, tuple) writes the value as ROSGPT's UAV and arm structures do,
 ``{"type": "float" | "str" | "tuple", "value": ...}``; ``wire: plain`` (the default for quantity
-and enum) writes the bare value, as the ground robot's structure does.
+and enum) writes the bare value, as the ground robot's structure does. ``wire: none`` (quantity
+only) is decode-only: the model copies it from the text ("fly 1 mile at 40 mph"), the action's
+``rate`` turns it into a wire value (duration = distance / speed) and the wire never carries it,
+so ROSGPT's structure stays as it is.
 """
 
 from __future__ import annotations
@@ -53,7 +56,7 @@ GRAMMARS_DIR = data_path("grammars")  # packaged ontologies (package_data.py)
 DEFAULT_ONTOLOGY_PATH = GRAMMARS_DIR / "ground_robot.yaml"
 
 PARAM_TYPES = ("quantity", "bool", "const", "place", "enum", "tuple")
-WIRE_FORMS = ("plain", "typed")
+WIRE_FORMS = ("plain", "typed", "none")
 WIRE_TYPE = {"quantity": "float", "enum": "str", "tuple": "tuple"}  # the "type" of a typed wire value
 _PARAM_KEYS = {
     "quantity": {
@@ -147,7 +150,7 @@ class Param:
     extract_as: str | None = None  # key in the decoding grammar (default: name)
     values: tuple[str, ...] = ()  # enum only: the wire values
     size: tuple[int, ...] = ()  # tuple only: how many numbers it may have
-    wire: str = "plain"  # "typed": {"type": WIRE_TYPE[type], "value": v} on the wire
+    wire: str = "plain"  # "typed": {"type": WIRE_TYPE[type], "value": v} on the wire; "none": decode only
     unit: str = ""  # quantity only: the unit of its wire value and range ("" = the dimension's base)
 
     @property
@@ -186,6 +189,11 @@ class Action:
 
     def param(self, name: str) -> Param:
         return next(p for p in self.params if p.name == name)
+
+    @property
+    def wire_params(self) -> tuple[Param, ...]:
+        """The parameters a wire command carries: all but the decode-only ones (``wire: none``)."""
+        return tuple(p for p in self.params if p.wire != "none")
 
 
 @dataclass(frozen=True)
@@ -317,6 +325,8 @@ def _parse_param(src: str, where: str, d: Any) -> Param:
         wire = d.get("wire", "typed" if typ == "tuple" else "plain")
         if wire not in WIRE_FORMS:
             _fail(src, f"{where}.wire", f"{wire!r} is not allowed; allowed: {', '.join(WIRE_FORMS)}")
+        if wire == "none" and (typ != "quantity" or "default" in d):
+            _fail(src, f"{where}.wire", "decode-only ('none') is for a quantity without a default")
         optional = d.get("optional", False)
         if not isinstance(optional, bool):
             _fail(src, f"{where}.optional", f"expected true or false, got {optional!r}")
@@ -358,6 +368,13 @@ def _parse_action(src: str, i: int, d: Any) -> Action:
         for k, n in rate.items():
             if n not in names:
                 _fail(src, f"{where}.rate.{k}", f"{n!r} is not a parameter; parameters: {names}")
+            if next(p for p in ps if p.name == n).type != "quantity":
+                _fail(src, f"{where}.rate.{k}", f"{n!r} is not a quantity")
+        if next(p for p in ps if p.name == rate["target"]).wire == "none":
+            _fail(src, f"{where}.rate.target", f"{rate['target']!r} is decode-only (wire: none): the wire lacks it")
+    for p in ps:  # a decode-only value must reach the wire through the rate, or it is lost silently
+        if p.wire == "none" and p.name not in (rate or {}).values():
+            _fail(src, f"{where}.params", f"{p.name!r} is decode-only (wire: none) but no rate uses it")
     phrasing = _parse_action_phrasing(src, f"{where}.phrasing", d.get("phrasing") or {}, ps)
     return Action(name, str(d.get("description", "")), ps, one_of, rate, phrasing)
 

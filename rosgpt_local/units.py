@@ -46,6 +46,8 @@ DIMENSIONS: dict[str, dict] = {
             "in": 0.0254,
             "yards": 0.9144,
             "yard": 0.9144,
+            "miles": 1609.344,  # a drone's "fly 1 mile at 40 mph"
+            "mile": 1609.344,
             "steps": 0.5,
             "step": 0.5,  # documented convention: one robot step = 0.5 m
         },

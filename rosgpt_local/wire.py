@@ -73,7 +73,7 @@ def _step(onto: Ontology, cmd: dict) -> str:
     except (KeyError, TypeError):
         return json.dumps(cmd, allow_nan=False)  # not one of this ontology's commands: shown as it is
     head, rest = [action.name.replace("_", " ")], []
-    for p in action.params:
+    for p in action.wire_params:
         v = params.get(p.name)
         label = p.key.replace("_", " ")
         if v is None or p.type == "const":

@@ -53,6 +53,46 @@ def test_uav_wire_forms_are_rosgpts():
     assert land == {"action": "land", "params": {}}
 
 
+def _fly(**said):
+    step = {"action": "fly", "speed": None, "altitude": None, "direction": None, "distance": None, "duration": None}
+    (fly,) = _wire("uav", [{**step, **said}])
+    return fly["params"]
+
+
+def test_a_uav_distance_is_flown_as_a_duration_at_the_speed_and_never_sent():
+    """ROSGPT's fly has no distance: the model copies it (decode-only) and the rate rule divides."""
+    fly = _fly(direction="forward", distance="1 mile", speed="40 mph")
+    assert fly["duration"] == 90 and fly["speed"] == 17.8816 and "distance" not in fly
+    assert _fly(distance="500 meters")["duration"] == 100  # no speed said: the default 5 m/s
+    both = _fly(distance="500 m", duration="100 s")  # a distance and a time: the speed follows
+    assert both["speed"] == 5 and both["duration"] == 100
+    assert _fly(distance="3 km", speed="80 km/h", duration="1 minute")["duration"] == 60  # the time said wins
+    assert "duration" not in _fly(speed="10 m/s")  # no distance: nothing derived
+    with pytest.raises(CommandRejected, match="unknown param"):  # and the wire never takes one
+        validate_command(1, {"action": "fly", "params": {"distance": 100}}, WORLD, load_ontology("uav"))
+    schema = json.dumps(compile_ontology(load_ontology("uav")).wire_schema())
+    assert '"distance"' not in schema
+
+
+@pytest.mark.parametrize("change,msg", [
+    (lambda fly: fly.pop("rate"), "'distance' is decode-only .* but no rate uses it"),
+    (lambda fly: fly["rate"].update(target="distance", numerator="duration"), "rate.target: 'distance' is decode-only"),
+    (lambda fly: fly["params"][3].update(default=1), "decode-only .* without a default"),
+    (lambda fly: fly["rate"].update(denominator="direction"), "'direction' is not a quantity"),
+])
+def test_a_decode_only_parameter_must_reach_the_wire_through_a_rate(tmp_path, change, msg):
+    import yaml
+
+    d = yaml.safe_load((GRAMMARS_DIR / "uav.yaml").read_text())
+    fly = next(a for a in d["actions"] if a["name"] == "fly")
+    assert fly["params"][3]["name"] == "distance"
+    change(fly)
+    f = tmp_path / "uav_bad.yaml"
+    f.write_text(yaml.safe_dump(d))
+    with pytest.raises(OntologyError, match=msg):
+        load_ontology(f)
+
+
 def test_arm_wire_forms_are_rosgpts():
     ext, grip = _wire("robotic_arm", [{"action": "extend_arm", "length": "0.2 meters", "speed": "1 cm/s"},
                                       {"action": "grip_object", "force": "1 kgf", "duration": None}])

@@ -115,11 +115,11 @@ def validate_command(i: int, cmd, world: World, ontology: Ontology | None = None
     params = cmd.get("params")
     if not isinstance(params, dict):
         raise CommandRejected(f"{where}: 'params' must be an object, got {params!r}")
-    names = [p.name for p in act.params]
+    names = [p.name for p in act.wire_params]
     unknown = set(params) - set(names)
     if unknown:
         raise CommandRejected(f"{where}: unknown param(s) {sorted(unknown)}; allowed: {sorted(names)}")
-    for p in act.params:
+    for p in act.wire_params:
         required = (
             p.type in ("bool", "place")
             or p.type in ("enum", "tuple")
@@ -133,7 +133,7 @@ def validate_command(i: int, cmd, world: World, ontology: Ontology | None = None
             raise CommandRejected(f"{where}: missing param {p.name!r}")
     out = dict(params)
     defaulted = []
-    for p in act.params:
+    for p in act.wire_params:
         v = params.get(p.name)
         if p.type in WIRE_TYPE and isinstance(v, dict):  # ROSGPT's typed form: {"type", "value"}
             if set(v) - {"type", "value"} or v.get("type", WIRE_TYPE[p.type]) != WIRE_TYPE[p.type]:
