@@ -160,6 +160,12 @@ actions:
         - "squeeze the object with {force}"
         - "take hold of the part with a force of {force}"
         - "grab it"
+        - "raise the object with {force}"
+        - "exert {force} to lift the object"
+        - "use {force} to raise the object"
+        - "apply {force} to pick the object up"
+        - "shut the gripper"
+        - "close the gripper all the way"
       quantity:
         force: {typical: [1, 50]}
         duration: {typical: [1, 30]}
@@ -226,6 +232,30 @@ phrasing:
     - return to the starting position
     - take a picture of the part
     - measure the temperature
+    - move to X 12, Y 8, Z 20
+    - go to coordinates x=30, y=15, z=5
+    - position the end effector at X:60, Y:-10, Z:25
+    - move the gripper to (20, 35, 12)
+    - move to position X:5, Y:45, Z:18 at 4 cm/s
+    - lift the object to a height of 50 centimeters
+    - raise the part to a height of 2 feet
+    - elevate the object to 30 cm above the table
+    - lift it up to one meter
+    - retract the arm by 10 centimeters
+    - pull the arm back in by 5 cm
+    - shorten the arm by 15 centimeters
+    - withdraw the arm fully
+    - pull it back by 8 cm
+    - go back to the standby position
+    - return to home position
+    - swim
+    - play the piano
+  ending:
+    - keep it in that position for ten seconds
+    - hold that position for 5 seconds
+    - maintain the position for 3 seconds
+    - stay like that for a few seconds
+    - hold it there for twenty seconds
   nothing:
     - what are you holding?
     - how strong is your grip?

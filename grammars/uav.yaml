@@ -25,7 +25,11 @@ actions:
             "set course for {coordinates}", "fly over to the point at {coordinates}"]
 
   - name: fly
-    description: fly in a direction at a speed, at an altitude, for a time
+    description: fly in a direction at a speed, at an altitude, for a time or a distance
+    # ROSGPT's fly has no distance: "fly 1 mile at 40 mph" is 40 mph for 90 s. The model copies the
+    # distance (decode-only, wire: none) and convert.py divides: duration = distance / speed, at
+    # the default speed when none is said.
+    rate: {target: duration, numerator: distance, denominator: speed}
     params:
       - name: speed
         type: quantity
@@ -52,6 +56,12 @@ actions:
           backward: [back, backwards]
         default: forward
         description: the direction to fly in
+      - name: distance
+        type: quantity
+        dimension: length
+        minimum: 0
+        wire: none
+        description: how far to fly, in meters (becomes the duration at the speed)
       - name: duration
         type: quantity
         dimension: time
@@ -103,6 +113,21 @@ actions:
         - "go down for {duration}{direction=down}"
         - "fly {direction:up|down} for {duration}[ at {speed}]"
         - "fly {direction:up|down} to {altitude}"
+        - "ascend at {speed} until you reach {altitude}{direction=up}"
+        - "climb at {speed} until reaching an altitude of {altitude}{direction=up}"
+        - "fly {direction:north|south|east|west|forward|backward|left|right} {distance}[ at {speed}]"
+        - "fly {direction:north|south|east|west|forward|backward|left|right} for {distance}[ at {speed}]"
+        - "fly {direction:north|south|east|west|forward|backward} for a distance of {distance}[ at {speed}]"
+        - "fly {distance} {direction:north|south|east|west|forward|backward|left|right}[ at {speed}]"
+        - "travel {direction:north|south|east|west|forward} for {distance}[ at a speed of {speed}]"
+        - "cover {distance} {direction:north|south|east|west|forward}[ at {speed}]"
+        - "cover a distance of {distance} flying {direction:north|south|east|west|forward}[ at {speed}]"
+        - "go {direction:north|south|east|west|forward|backward|left|right} {distance}"
+        - "move {direction:forward|backward|left|right} {distance}[ at {speed}]"
+        - "head {direction:north|south|east|west} for {distance}[ at {speed}]"
+        - "fly[ at {speed}] for {distance}"
+        - "fly {direction:forward} at {speed} for a distance of {distance}"
+        - "proceed {direction:forward} for {distance}[, maintaining a speed of {speed}]"
       words:
         direction:
           forward: [straight ahead, forwards]
@@ -119,6 +144,7 @@ actions:
         speed: {typical: [1, 25]}
         altitude: {typical: [5, 500]}
         duration: {typical: [2, 900]}
+        distance: {typical: [20, 5000]}
 
   - name: hover
     description: stay in place for a time, at an altitude
@@ -159,6 +185,14 @@ actions:
         - "keep hovering at {altitude} for {duration}"
         - "stay suspended in one spot for {duration}"
         - "wait in the air for {duration}"
+        - "stay in that position for {duration}"
+        - "hold that position for {duration}"
+        - "remain at that level for {duration}"
+        - "stay there for {duration}"
+        - "maintain position for {duration}"
+        - "remain in place for {duration}"
+        - "keep that height for {duration}"
+        - "stay suspended"
       quantity:
         duration: {typical: [2, 1800]}
         altitude: {typical: [5, 400]}
@@ -253,6 +287,16 @@ phrasing:
     - start recording
     - search for survivors
     - map the area
+    - perform a series of rolls and loops for five minutes
+    - do barrel rolls for two minutes
+    - fly in circles for ten minutes
+    - fly a figure eight for 30 seconds
+    - do aerobatic maneuvers for a minute
+    - fly in a zigzag for three minutes
+    - circle the building twice
+    - orbit the tower at 50 meters
+    - take a photo every 10 seconds
+    - record video for 5 minutes
   nothing:
     - how high can you fly?
     - what is your battery level?
@@ -274,10 +318,10 @@ phrasing:
 examples:
   - text: "Rise to 40 meters"
     steps:
-      - {action: fly, speed: null, altitude: "40 meters", direction: up, duration: null}
+      - {action: fly, speed: null, altitude: "40 meters", direction: up, distance: null, duration: null}
   - text: "Climb upward at 3 m/s for 8 seconds"
     steps:
-      - {action: fly, speed: "3 m/s", altitude: null, direction: up, duration: "8 seconds"}
+      - {action: fly, speed: "3 m/s", altitude: null, direction: up, distance: null, duration: "8 seconds"}
   - text: "Stay still for half a minute"
     steps:
       - {action: hover, duration: "half a minute", altitude: null}
