@@ -97,7 +97,9 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("text", nargs="?", help="the command text")
     t.add_argument("--batch", type=Path, help="file with one command per line")
     t.add_argument("--output", type=Path, help="JSONL output for --batch (default: stdout)")
-    t.add_argument("--details", action="store_true", help="print the full translation record (raw reply, warnings)")
+    t.add_argument(
+        "--details", action="store_true", help="print the full translation record (raw reply, warnings, dropped parts)"
+    )
     model_opts(t)
 
     c = sub.add_parser("compile", help="ontology -> checked-in JSON schemas")
@@ -266,6 +268,14 @@ def _translator(args):
     return Translator(args.ontology, args.model, mode=args.mode, threads=args.threads, engine=args.engine)
 
 
+def _notes(r) -> None:
+    """A translation's warnings and the parts of its text that became no step, on stderr."""
+    for w in r.warnings:
+        print(f"warning: {w}", file=sys.stderr)
+    for d in r.dropped:
+        print(f"not done: {d['text']} ({d['reason']})", file=sys.stderr)
+
+
 def _cmd_translate(args) -> int:
     from .translator import check_text
 
@@ -275,8 +285,7 @@ def _cmd_translate(args) -> int:
         check_text(args.text)  # fail fast, before loading the model
         r = _translator(args).translate(args.text)
         print(json.dumps(r.to_dict() if args.details else r.commands, ensure_ascii=False))
-        for w in r.warnings:
-            print(f"warning: {w}", file=sys.stderr)
+        _notes(r)
         return 0 if r.valid else 1
     if not args.batch.is_file():
         raise InputError(f"batch file {str(args.batch)!r} does not exist")
@@ -418,8 +427,7 @@ def _cmd_run(args) -> int:
         _drop(mcap, args)
         raise
     print(f"text: {r.text}\ncommands ({r.latency_ms:.0f} ms): {json.dumps(r.commands)}", file=sys.stderr)
-    for w in r.warnings:
-        print(f"warning: {w}", file=sys.stderr)
+    _notes(r)
     if not r.valid:
         print(f"rosgpt-local: translation failed: {r.status}: {r.error}", file=sys.stderr)
         _drop(mcap, args)

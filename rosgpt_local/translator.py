@@ -23,6 +23,7 @@ from .backends.base import Backend, Calibrates, Primes
 from .clauses import is_grounded, split_clauses, text_quantities
 from .compiler import compile_ontology
 from .convert import to_wire
+from .dropped import dropped_parts
 from .errors import InputError, ModelError, TextTooLong
 from .ontology import Ontology, load_ontology
 from .parsing import STATUSES, parse_reply
@@ -54,6 +55,7 @@ REPLY_FIELDS = (
     "output_tokens",
     "raw",
     "warnings",
+    "dropped",
 )
 BATCH_FIELDS = ("text", "commands", "valid", "error", "latency_ms")
 
@@ -75,6 +77,9 @@ class Translation:
     warnings: list[str] = field(default_factory=list)
     clause_statuses: list[str] = field(default_factory=list)  # one per reply in ``raw``
     prompt_tokens: int = 0  # prompt tokens, all clauses together
+    # the parts of the text no step came from, and why: [{"text": "vacuum under the bed",
+    # "reason": "no such action"}] (dropped.py); empty when every part became a step
+    dropped: list[dict] = field(default_factory=list)
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -231,6 +236,7 @@ class Translator:
                 f"{skipped} of {n_clauses} clauses not translated: the ontology allows {self.ontology.max_steps} steps"
             )
         commands = None
+        dropped: list[dict] = []
         if worst == "valid":
             if self.ground:
                 steps = self._ground(text, steps, warnings)
@@ -240,6 +246,7 @@ class Translator:
                 steps = steps[: self.ontology.max_steps]
             commands, conv_warnings = to_wire(self.ontology, steps)
             warnings += conv_warnings
+            dropped = [d.to_dict() for d in dropped_parts(self.ontology, text, steps)]
         latency = (time.perf_counter() - t0) * 1000
         return Translation(
             text,
@@ -255,6 +262,7 @@ class Translator:
             warnings,
             statuses,
             prompt_tokens,
+            dropped,
         )
 
     def _ground(self, text: str, steps: list[dict], warnings: list[str]) -> list[dict]:

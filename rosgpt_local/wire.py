@@ -26,7 +26,7 @@ from .errors import WorldError
 from .ontology import Ontology
 from .plans import SEQUENCE
 
-__all__ = ["SEQUENCE", "rosgpt_object", "rosgpt_json", "envelope", "describe", "NOTHING"]
+__all__ = ["SEQUENCE", "rosgpt_object", "rosgpt_json", "envelope", "describe", "not_done", "NOTHING"]
 
 NOTHING = "Nothing to do: no command in the text is an action this robot can perform."
 
@@ -44,14 +44,37 @@ def rosgpt_json(commands: list | None) -> str:
     return json.dumps(rosgpt_object(commands), allow_nan=False)
 
 
-def envelope(onto: Ontology, commands: list | None, error: str | None = None) -> dict:
+def envelope(onto: Ontology, commands: list | None, error: str | None = None, dropped=()) -> dict:
     """What ROSGPT's server answered and published: {"text", "json"}. A failed translation
-    (``commands`` None) says why in ``text`` and carries the empty sequence."""
+    (``commands`` None) says why in ``text`` and carries the empty sequence; the parts of the
+    text that became no step (``Translation.dropped``) follow the commands (``not_done``)."""
     if commands is None:
         text = f"No command: {error or 'the translation failed'}"
     else:
         text = describe(onto, commands)
+        if dropped:
+            text += "\n" + not_done(onto, dropped)
     return {"text": text, "json": rosgpt_json(commands)}
+
+
+def not_done(onto: Ontology, dropped) -> str:
+    """One line per part of the text that became no step, for a person:
+
+    Not done: vacuum under the bed (no such action)
+
+    A part that names one of the world's places is written by its reason alone ("Not done: a
+    part taken back by a correction"): ROSGPT's TurtleBot3 parser searches the whole text for a
+    place name, and must never find one that is not a returned step."""
+    world, lines = onto.world, []
+    words = [w.lower() for w in world.all_place_words()]
+    for d in dropped:
+        part, reason = d["text"], d["reason"]
+        low = f" {part.lower()} "
+        if any(f" {w} " in low for w in words):
+            lines.append(f"Not done: a part ({reason})")
+        else:
+            lines.append(f"Not done: {part} ({reason})")
+    return "\n".join(lines)
 
 
 def describe(onto: Ontology, commands: list) -> str:

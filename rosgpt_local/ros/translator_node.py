@@ -74,8 +74,8 @@ class TranslatorNode:
         self.ad.log(f"translator: REST API and web page on http://{host}:{port}/")
 
     def publish_translation(self, t) -> None:
-        self._voice(json.dumps(envelope(self.worker.obj.ontology, t.commands, t.error), allow_nan=False))
-        self._status(json.dumps(t.reply(("text", "commands", "latency_ms", "warnings")), allow_nan=False))
+        self._voice(json.dumps(envelope(self.worker.obj.ontology, t.commands, t.error, t.dropped), allow_nan=False))
+        self._status(json.dumps(t.reply(("text", "commands", "latency_ms", "warnings", "dropped")), allow_nan=False))
 
     def on_text(self, text: str) -> None:
         try:

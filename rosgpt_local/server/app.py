@@ -8,7 +8,8 @@ Endpoints (OpenAPI docs at /docs):
                           server did, {"text": reply, "json": JSON text of ONE object: the
                           command, or {"action": "sequence", "params": [...]}; zero steps is the
                           empty sequence} (wire.py), plus our "commands" (the list), "valid",
-                          "status", "error", "latency_ms", "warnings"
+                          "status", "error", "latency_ms", "warnings", "dropped" (the parts
+                          of the text that became no step, and why; also in "text")
     POST /api/translate   {"text", "mode"?} -> the translation record
     POST /api/execute     {"commands"} or {"text", "mode"?}, "robot"? -> the simulator's report +
                           trajectory (commands run for any packaged robot; a text for the one
@@ -76,10 +77,15 @@ class ServerConfig(ServiceConfig):
 _errors = error_responses  # OpenAPI responses for error statuses, in ErrorBody's shape (http.py)
 
 
+class Dropped(BaseModel):
+    text: str = Field(description="the part of the text, as written")
+    reason: str = Field(description="why it became no step: no such action, no such place, ...")
+
+
 class RosgptReply(BaseModel):
     text: str = Field(
-        description="the returned commands as a person reads them, one numbered line each; "
-        "never a step that is not in json"
+        description="the returned commands as a person reads them, one numbered line each, then a "
+        "'Not done:' line per part of the text that became no step; never a step that is not in json"
     )
     json_: str = Field(
         alias="json",
@@ -93,6 +99,7 @@ class RosgptReply(BaseModel):
     error: str | None = None
     latency_ms: float
     warnings: list[str] = []
+    dropped: list[Dropped] = Field([], description="the parts of the text that became no step, and why")
 
 
 # What translator.check_text accepts, said in the schema (documented, not enforced by pydantic:
@@ -393,8 +400,8 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
         if cfg.on_rosgpt is not None and t.valid:
             cfg.on_rosgpt(t)
         return {
-            **envelope(worker.obj.ontology, t.commands, t.error),
-            **t.reply(("commands", "valid", "status", "error", "latency_ms", "warnings")),
+            **envelope(worker.obj.ontology, t.commands, t.error, t.dropped),
+            **t.reply(("commands", "valid", "status", "error", "latency_ms", "warnings", "dropped")),
         }
 
     @app.post(
@@ -435,7 +442,7 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
                 )
             text = _check_text(req.text, "text")
             t = await on_model(request, _translate, text, mode)
-            translation = t.reply(("text", "commands", "valid", "status", "latency_ms", "warnings"))
+            translation = t.reply(("text", "commands", "valid", "status", "latency_ms", "warnings", "dropped"))
             if not t.valid:
                 return {"translation": translation, "report": None}
             commands = t.commands

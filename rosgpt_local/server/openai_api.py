@@ -235,7 +235,7 @@ def add_openai_routes(app: FastAPI, ready, on_model, check_text) -> None:
             "total_tokens": t.prompt_tokens + t.output_tokens,
         }
         head = {"id": f"chatcmpl-{uuid.uuid4().hex}", "created": int(time.time()), "model": tr.backend.spec.name}
-        extra = {"rosgpt_local": t.reply(("warnings", "latency_ms"))}
+        extra = {"rosgpt_local": t.reply(("warnings", "dropped", "latency_ms"))}
         if not req.stream:
             return {
                 **head,

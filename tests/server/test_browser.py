@@ -1,6 +1,7 @@
 """End to end in a real browser: the real server on the real default model, headless Chromium
 (Debian's chromium + chromium-driver) driven by Selenium. Types a command, submits it, and checks
-that the page shows the commands, the steps are done and the drawn robot reached the kitchen.
+that the page shows the commands and the part it did not do, the steps are done and the drawn
+robot reached the kitchen.
 The screenshot is kept in out/artifacts/ (CI keeps it as the test artifact)."""
 
 from __future__ import annotations
@@ -60,7 +61,7 @@ def test_type_a_command_and_watch_the_robot_drive(real_server, browser):
 
     box = browser.find_element(By.ID, "command")
     box.clear()
-    box.send_keys("Go to the kitchen")
+    box.send_keys("Go to the kitchen and vacuum the floor")  # the second part is no action: said, not done
     browser.find_element(By.ID, "send").click()
     wait.until(lambda d: "go_to_goal" in d.find_element(By.ID, "commands").text)
     wait.until(lambda d: canvas.get_attribute("data-animation") == "done")
@@ -69,6 +70,8 @@ def test_type_a_command_and_watch_the_robot_drive(real_server, browser):
     assert shown == [{"action": "go_to_goal", "params": {"location": {"type": "str", "value": "kitchen"}}}]
     rows = browser.find_elements(By.CSS_SELECTOR, "#steps tbody tr")
     assert [r.get_attribute("data-status") for r in rows] == ["done"]
+    dropped = [li.text for li in browser.find_elements(By.CSS_SELECTOR, "#dropped li")]
+    assert dropped == ["not done: vacuum the floor (no such action)"]
     end = (float(canvas.get_attribute("data-robot-x")), float(canvas.get_attribute("data-robot-y")))
     world = real_server.app.state.worker.obj.ontology.world
     kitchen = world.resolve("kitchen")

@@ -135,6 +135,16 @@ function animate(traj) {
 }
 
 // -- results -----------------------------------------------------------------------------------
+// The parts of the text that became no step, and why ("not done: vacuum under the bed (no such action)").
+function showDropped(parts) {
+  const ul = $("dropped");
+  ul.replaceChildren(...(parts || []).map((d) => {
+    const li = document.createElement("li");
+    li.textContent = `not done: ${d.text} (${d.reason})`;
+    return li;
+  }));
+}
+
 function showSteps(report) {
   const body = $("steps").querySelector("tbody");
   body.innerHTML = "";
@@ -177,9 +187,11 @@ async function send(text) {
     if (!r.ok) {
       setStatus(`error ${r.status}: ${data.detail}`, true);
       $("commands").textContent = "–";
+      showDropped([]);
       return;
     }
     const t = data.translation;
+    showDropped(t ? t.dropped : []);
     if (t) {
       $("commands").textContent = t.commands === null ? `no valid commands (${t.status})` :
         JSON.stringify(t.commands, null, 2);
