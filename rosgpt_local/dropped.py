@@ -37,6 +37,7 @@ REASONS = {
     "corrected": "taken back by a correction",
     "left": "a place to leave, not a goal",
     "place": "no such place",
+    "missed": "not recognised as a command",
 }
 
 # Words that carry no request on their own, in any robot's commands (English). The ontology's
@@ -128,7 +129,9 @@ def _why(onto: Ontology, vocab: _Vocab, text: str, clauses: list[str], i: int) -
         return "question"
     for prefix in vocab.go:
         if low.startswith(prefix) or f" {prefix}" in low:
-            return "place"
+            # a place this world has: the robot could have gone there, the model did not see it
+            named = any(f" {w} " in f" {low} " for ws in vocab.place_words.values() for w in ws)
+            return "missed" if named else "place"
     return "action"
 
 

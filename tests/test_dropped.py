@@ -24,6 +24,7 @@ def parts(text, steps, robot="ground_robot"):
     ("go to the kitchen, no wait, the office", [GO("office")], [("go to the kitchen", "taken back by a correction")]),
     ("leave the kitchen and go to the office", [GO("office")], [("leave the kitchen", "a place to leave, not a goal")]),
     ("what time is it?", [], [("what time is it", "a question, not a command")]),
+    ("go to the kitchen", [], [("go to the kitchen", "not recognised as a command")]),  # the model missed it
     ("turn left, no wait, turn left slowly", [LEFT], [("turn left", "taken back by a correction")]),
 ])
 def test_each_reason(text, steps, want):
