@@ -46,53 +46,66 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _parser() -> argparse.ArgumentParser:
-    from .ontology import packaged_robots  # the names --robot takes
-
     p = _Parser(
         prog="rosgpt-local", description="Offline, ontology-constrained natural language -> ROSGPT robot commands."
     )
     p.add_argument("--debug", action="store_true", help="show the traceback of an unexpected error")
     p.add_argument("--version", action="version", version=f"rosgpt-local {__version__}")
     sub = p.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
+    _add_translate(sub)
+    _add_compile(sub)
+    _add_execute(sub)
+    _add_run(sub)
+    _add_serve(sub)
+    _add_ros(sub)
+    _add_train(sub)
+    return p
 
-    def robot_opt(sp):
-        sp.add_argument("--robot", default=None, choices=packaged_robots(), help="a packaged robot (= --ontology NAME)")
 
-    def model_opts(sp):
-        sp.add_argument(
-            "--model",
-            default=None,
-            help="registry name (default smollm2-135m-rosgpt, the tuned model; smollm2-135m-instruct is "
-            "the base), model dir, .gguf file or hub id",
-        )
-        sp.add_argument("--ontology", default=None, help="ontology file or packaged name (default ground_robot)")
-        robot_opt(sp)
-        sp.add_argument("--mode", default="constrained", help="constrained (default) or free")
-        sp.add_argument("--threads", type=int, default=None, help="torch threads (default: torch's choice)")
-        sp.add_argument(
-            "--engine",
-            default=None,
-            help="decoding engine: fast (default: an int8 copy writes, the fp32 model checks in one "
-            "pass any reply with a close choice), fast-exact (the fp32 model checks every reply; "
-            "answers as fast-fp32 does), fast-fp32, fast-int8 (int8 alone: a few answers differ; "
-            "benchmarks/REPORT.md), loop (the one-token-per-pass reference)",
-        )
-        sp.add_argument(
-            "--backend",
-            choices=["local", "openai"],
-            default="local",
-            help="local (default: the model runs here) or openai: a remote OpenAI-compatible server "
-            "(vLLM, llama.cpp server, Ollama, another rosgpt-local serve) decodes under our schema, "
-            "and parsing, grounding and validation stay here",
-        )
-        sp.add_argument("--base-url", default=None, help="with --backend openai: the server's /v1 URL")
-        sp.add_argument(
-            "--api-model",
-            default=None,
-            help="with --backend openai: the model name (default: the server's first in /v1/models)",
-        )
-        sp.add_argument("--api-key", default=None, help="with --backend openai (default: $OPENAI_API_KEY, if set)")
+def _robot_opt(sp) -> None:
+    from .ontology import packaged_robots  # the names --robot takes
 
+    sp.add_argument("--robot", default=None, choices=packaged_robots(), help="a packaged robot (= --ontology NAME)")
+
+
+def _model_opts(sp) -> None:
+    """The options that choose the model and how it decodes (translate, run, serve)."""
+    sp.add_argument(
+        "--model",
+        default=None,
+        help="registry name (default smollm2-135m-rosgpt, the tuned model; smollm2-135m-instruct is "
+        "the base), model dir, .gguf file or hub id",
+    )
+    sp.add_argument("--ontology", default=None, help="ontology file or packaged name (default ground_robot)")
+    _robot_opt(sp)
+    sp.add_argument("--mode", default="constrained", help="constrained (default) or free")
+    sp.add_argument("--threads", type=int, default=None, help="torch threads (default: torch's choice)")
+    sp.add_argument(
+        "--engine",
+        default=None,
+        help="decoding engine: fast (default: an int8 copy writes, the fp32 model checks in one "
+        "pass any reply with a close choice), fast-exact (the fp32 model checks every reply; "
+        "answers as fast-fp32 does), fast-fp32, fast-int8 (int8 alone: a few answers differ; "
+        "benchmarks/REPORT.md), loop (the one-token-per-pass reference)",
+    )
+    sp.add_argument(
+        "--backend",
+        choices=["local", "openai"],
+        default="local",
+        help="local (default: the model runs here) or openai: a remote OpenAI-compatible server "
+        "(vLLM, llama.cpp server, Ollama, another rosgpt-local serve) decodes under our schema, "
+        "and parsing, grounding and validation stay here",
+    )
+    sp.add_argument("--base-url", default=None, help="with --backend openai: the server's /v1 URL")
+    sp.add_argument(
+        "--api-model",
+        default=None,
+        help="with --backend openai: the model name (default: the server's first in /v1/models)",
+    )
+    sp.add_argument("--api-key", default=None, help="with --backend openai (default: $OPENAI_API_KEY, if set)")
+
+
+def _add_translate(sub) -> None:
     t = sub.add_parser("translate", help="text -> ROSGPT JSON command list")
     t.add_argument("text", nargs="?", help="the command text")
     t.add_argument("--batch", type=Path, help="file with one command per line")
@@ -100,12 +113,16 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument(
         "--details", action="store_true", help="print the full translation record (raw reply, warnings, dropped parts)"
     )
-    model_opts(t)
+    _model_opts(t)
 
+
+def _add_compile(sub) -> None:
     c = sub.add_parser("compile", help="ontology -> checked-in JSON schemas")
     c.add_argument("file", help="ontology file, or the name of a packaged one (ground_robot)")
     c.add_argument("--check", action="store_true", help="only report whether the checked-in schemas are stale (exit 1)")
 
+
+def _add_execute(sub) -> None:
     e = sub.add_parser("execute", help="run a command list on the simulated robot")
     e.add_argument("plan", type=Path, help="JSON array of ROSGPT commands, or a --batch JSONL file")
     e.add_argument("--world", type=Path, default=None)
@@ -119,13 +136,15 @@ def _parser() -> argparse.ArgumentParser:
     )
     e.add_argument("--json", action="store_true", help="print the execution report as JSON")
     e.add_argument("--ontology", default=None, help="ontology the commands are checked against (default ground_robot)")
-    robot_opt(e)
+    _robot_opt(e)
     e.add_argument(
         "--strict",
         action="store_true",
         help="refuse what the wire schema refuses (default: accept null speeds, bare place names)",
     )
 
+
+def _add_run(sub) -> None:
     r = sub.add_parser("run", help="translate TEXT and execute it on the simulated robot")
     r.add_argument("text")
     r.add_argument("--world", type=Path, default=None)
@@ -138,8 +157,10 @@ def _parser() -> argparse.ArgumentParser:
         help="record the run (pose, twists, plan, step results, the house) as MCAP for Foxglove",
     )
     r.add_argument("--json", action="store_true")
-    model_opts(r)
+    _model_opts(r)
 
+
+def _add_serve(sub) -> None:
     s = sub.add_parser("serve", help="REST server (ROSGPT-compatible POST /rosgpt) and the web page")
     s.add_argument(
         "--host",
@@ -157,8 +178,10 @@ def _parser() -> argparse.ArgumentParser:
         help="let pages from ORIGIN (scheme://host[:port], or *) call the API from a browser; "
         "repeatable; off by default",
     )
-    model_opts(s)
+    _model_opts(s)
 
+
+def _add_ros(sub) -> None:
     ros = sub.add_parser("ros", help="run a ROS node (needs rospy or rclpy; docs/ros.md)")
     ros.add_argument("node", choices=["translator", "executor", "sim-robot"])
     ros.add_argument("--ros", type=int, choices=[1, 2], default=None, help="ROS version (default: what is importable)")
@@ -167,6 +190,9 @@ def _parser() -> argparse.ArgumentParser:
         nargs=argparse.REMAINDER,
         help="ROS 1: _param:=value and name:=remap; ROS 2: --ros-args -p param:=value -r name:=remap",
     )
+
+
+def _add_train(sub) -> None:
     tr = sub.add_parser("train", help="fine-tune the model on data generated from the ontology (LoRA, CPU)")
     tr.add_argument("--out", type=Path, required=True, help="run folder: checkpoint, adapter, log, loss curve")
     tr.add_argument("--resume", action="store_true", help="go on from the run folder's checkpoint")
@@ -194,7 +220,6 @@ def _parser() -> argparse.ArgumentParser:
         metavar="NAME",
         help="copy the adapter to models/adapters/NAME.safetensors and write models/NAME.yaml",
     )
-    return p
 
 
 def _cmd_train(args) -> int:
