@@ -18,8 +18,9 @@ import math
 import os
 import random
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import Any
 
 from ..errors import InputError
 from .data import Sample, generate
@@ -115,129 +116,38 @@ def train(
     ``max_steps`` stops early (smoke tests); the log says so."""
     import torch
 
-    from ..backends.transformers_backend import TransformersBackend
     from ..ontology import load_ontology
-    from ..registry import resolve_model
-    from .lora import add_lora, save_adapter
+    from .lora import save_adapter
 
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    ckpt_path = out / "checkpoint.pt"
-    if ckpt_path.exists() and not resume:
-        raise InputError(f"{ckpt_path} exists: pass --resume to go on from it, or choose another --out")
+    ckpt_path = _run_folder(out, resume)
     torch.manual_seed(recipe.seed)
     onto = load_ontology(recipe.ontology)
-    t0 = time.perf_counter()
-    samples = generate(onto, recipe.samples, recipe.seed, exclude, recipe.phenomena)
-    gen_seconds = time.perf_counter() - t0
-    data = data_jsonl(samples)
-    (out / "data.jsonl").write_text(data, encoding="utf-8")  # what was trained on, for reading
-    data_sha = hashlib.sha256(data.encode("utf-8")).hexdigest()
-    backend = TransformersBackend(resolve_model(recipe.base), threads=recipe.threads)
-    torch.set_num_threads(recipe.threads)
-    model = backend.model
-    encoded = [encode(backend, onto, s) for s in samples]
-    lengths = [len(ids) for ids, _ in encoded]
-    batches = _batches(lengths, recipe.batch, recipe.epochs, recipe.seed)
+    samples, gen_seconds, data_sha = _training_data(recipe, onto, out, exclude)
+    backend, encoded, batches, wrapped = _set_up_model(recipe, onto, samples)
     total = len(batches) if max_steps is None else min(max_steps, len(batches))
-    wrapped = add_lora(model, recipe.rank, recipe.alpha)
     params = [p for m in wrapped.values() for p in (m.lora_A, m.lora_B)]
-    opt = torch.optim.AdamW(params, lr=recipe.lr, weight_decay=0.0)
-    warm = max(1, int(recipe.warmup * len(batches)))
-    sched = torch.optim.lr_scheduler.LambdaLR(
-        opt,
-        lambda s: (
-            min(1.0, (s + 1) / warm)
-            * 0.5
-            * (1 + math.cos(math.pi * min(1.0, max(0, s - warm) / max(1, len(batches) - warm))))
-        ),
-    )
-    step, losses, seconds = 0, [], 0.0
+    opt, sched = _optimiser(recipe, params, len(batches))
+    run = _Run(recipe, out, ckpt_path, wrapped, opt, sched)
     if ckpt_path.exists():
-        ck = torch.load(ckpt_path, weights_only=False)
-        if ck["recipe_key"] != recipe.key():
-            raise InputError(f"{ckpt_path} was written by another recipe; choose another --out")
-        for m_name, m in wrapped.items():
-            m.lora_A.data.copy_(ck["lora"][m_name + ".A"])
-            m.lora_B.data.copy_(ck["lora"][m_name + ".B"])
-        opt.load_state_dict(ck["opt"])
-        sched.load_state_dict(ck["sched"])
-        step, losses, seconds = ck["step"], ck["losses"], ck["seconds"]
-
-    def checkpoint():
-        tmp = ckpt_path.with_suffix(".tmp")
-        torch.save(
-            {
-                "recipe_key": recipe.key(),
-                "step": step,
-                "losses": losses,
-                "seconds": seconds,
-                "lora": {
-                    f"{n}.{w}": getattr(m, f"lora_{w}").detach().clone() for n, m in wrapped.items() for w in "AB"
-                },
-                "opt": opt.state_dict(),
-                "sched": sched.state_dict(),
-            },
-            tmp,
-        )
-        os.replace(tmp, ckpt_path)
-        _plot(losses, out / "loss.png")
-
-    pad = backend.tokenizer.pad_token_id
-    pad = pad if pad is not None else 0
-    model.train()
-    from tqdm import tqdm
-
-    bar = tqdm(total=total, initial=step, disable=not progress, unit="step", desc="train")
-    t_run = t_this = time.perf_counter()
-    tokens_run = 0
-    while step < total:
-        ids_b = [encoded[j] for j in batches[step]]
-        width = max(len(ids) for ids, _ in ids_b)
-        ids = torch.full((len(ids_b), width), pad, dtype=torch.long)
-        att = torch.zeros_like(ids)
-        target = torch.full_like(ids, -100)
-        for r, (seq, start) in enumerate(ids_b):
-            ids[r, : len(seq)] = torch.tensor(seq)
-            att[r, : len(seq)] = 1
-            target[r, start : len(seq)] = torch.tensor(seq[start:])
-        # position t predicts token t+1: keep the positions whose next token is an answer token
-        nxt = target[:, 1:]
-        where = nxt != -100
-        hidden = model.model(input_ids=ids, attention_mask=att).last_hidden_state[:, :-1][where]
-        logits = model.lm_head(hidden)
-        loss = torch.nn.functional.cross_entropy(logits.float(), nxt[where])
-        opt.zero_grad(set_to_none=True)
-        loss.backward()
-        torch.nn.utils.clip_grad_norm_(params, 1.0)
-        opt.step()
-        sched.step()
-        step += 1
-        losses.append(round(float(loss.detach()), 5))
-        tokens_run += int(att.sum())
-        bar.update(1)
-        bar.set_postfix(loss=f"{sum(losses[-20:]) / len(losses[-20:]):.4f}")
-        if step % recipe.checkpoint_every == 0 or step == total:
-            seconds += time.perf_counter() - t_run
-            t_run = time.perf_counter()
-            checkpoint()
-    bar.close()
-    model.eval()
+        run.resume()
+    tokens_run, t_this = _train_loop(run, backend, params, encoded, batches, total, progress)
+    backend.model.eval()
     sha = save_adapter(wrapped, out / "adapter.safetensors", recipe.rank, recipe.alpha)
     log = {
         "recipe": asdict(recipe),
         "samples": len(samples),
-        "steps": step,
+        "steps": run.step,
         "planned_steps": len(batches),
-        "stopped_early": step < len(batches),
-        "train_tokens": sum(lengths),
+        "stopped_early": run.step < len(batches),
+        "train_tokens": sum(len(ids) for ids, _ in encoded),
         "answer_tokens": sum(len(ids) - s for ids, s in encoded),
-        "train_seconds": round(seconds, 1),
+        "train_seconds": round(run.seconds, 1),
         "generate_seconds": round(gen_seconds, 2),
         "tokens_per_second_this_run": round(tokens_run / max(time.perf_counter() - t_this, 1e-9), 1),
-        "final_loss_mean20": round(sum(losses[-20:]) / max(1, len(losses[-20:])), 5),
-        "first_loss": losses[0] if losses else None,
-        "losses": losses,
+        "final_loss_mean20": round(sum(run.losses[-20:]) / max(1, len(run.losses[-20:])), 5),
+        "first_loss": run.losses[0] if run.losses else None,
+        "losses": run.losses,
         "data_sha256": data_sha,
         "adapter_sha256": sha,
         "adapter_bytes": (out / "adapter.safetensors").stat().st_size,
@@ -246,6 +156,166 @@ def train(
     }
     (out / "train_log.json").write_text(json.dumps(log, indent=1) + "\n", encoding="utf-8")
     return log
+
+
+def _run_folder(out: Path, resume: bool) -> Path:
+    """Create the run folder; return its checkpoint path, refusing to overwrite one unless resuming."""
+    out.mkdir(parents=True, exist_ok=True)
+    ckpt_path = out / "checkpoint.pt"
+    if ckpt_path.exists() and not resume:
+        raise InputError(f"{ckpt_path} exists: pass --resume to go on from it, or choose another --out")
+    return ckpt_path
+
+
+def _training_data(recipe: Recipe, onto, out: Path, exclude) -> tuple[list[Sample], float, str]:
+    """Generate the samples and write them to out/data.jsonl; return them, the seconds it took and their sha256."""
+    t0 = time.perf_counter()
+    samples = generate(onto, recipe.samples, recipe.seed, exclude, recipe.phenomena)
+    gen_seconds = time.perf_counter() - t0
+    data = data_jsonl(samples)
+    (out / "data.jsonl").write_text(data, encoding="utf-8")  # what was trained on, for reading
+    data_sha = hashlib.sha256(data.encode("utf-8")).hexdigest()
+    return samples, gen_seconds, data_sha
+
+
+def _set_up_model(recipe: Recipe, onto, samples: list[Sample]):
+    """The base model with LoRA added, the encoded samples and their batches.
+
+    ``add_lora`` comes last, as before the split: its initial weights draw from torch's generator,
+    seeded in ``train``, so a recipe gives the same run every time."""
+    import torch
+
+    from ..backends.transformers_backend import TransformersBackend
+    from ..registry import resolve_model
+    from .lora import add_lora
+
+    backend = TransformersBackend(resolve_model(recipe.base), threads=recipe.threads)
+    torch.set_num_threads(recipe.threads)
+    encoded = [encode(backend, onto, s) for s in samples]
+    lengths = [len(ids) for ids, _ in encoded]
+    batches = _batches(lengths, recipe.batch, recipe.epochs, recipe.seed)
+    wrapped = add_lora(backend.model, recipe.rank, recipe.alpha)
+    return backend, encoded, batches, wrapped
+
+
+def _optimiser(recipe: Recipe, params: list, n_batches: int):
+    """AdamW with a linear warm-up, then a cosine decay over all the planned batches."""
+    import torch
+
+    opt = torch.optim.AdamW(params, lr=recipe.lr, weight_decay=0.0)
+    warm = max(1, int(recipe.warmup * n_batches))
+    sched = torch.optim.lr_scheduler.LambdaLR(
+        opt,
+        lambda s: (
+            min(1.0, (s + 1) / warm)
+            * 0.5
+            * (1 + math.cos(math.pi * min(1.0, max(0, s - warm) / max(1, n_batches - warm))))
+        ),
+    )
+    return opt, sched
+
+
+@dataclass
+class _Run:
+    """A training run's state: what a checkpoint saves and a resumed run loads."""
+
+    recipe: Recipe
+    out: Path
+    ckpt_path: Path
+    wrapped: dict
+    opt: Any
+    sched: Any
+    step: int = 0
+    losses: list[float] = field(default_factory=list)
+    seconds: float = 0.0
+
+    def resume(self) -> None:
+        import torch
+
+        ck = torch.load(self.ckpt_path, weights_only=False)
+        if ck["recipe_key"] != self.recipe.key():
+            raise InputError(f"{self.ckpt_path} was written by another recipe; choose another --out")
+        for m_name, m in self.wrapped.items():
+            m.lora_A.data.copy_(ck["lora"][m_name + ".A"])
+            m.lora_B.data.copy_(ck["lora"][m_name + ".B"])
+        self.opt.load_state_dict(ck["opt"])
+        self.sched.load_state_dict(ck["sched"])
+        self.step, self.losses, self.seconds = ck["step"], ck["losses"], ck["seconds"]
+
+    def checkpoint(self) -> None:
+        """Write the checkpoint atomically (a temporary file, then a rename) and redraw the loss curve."""
+        import torch
+
+        tmp = self.ckpt_path.with_suffix(".tmp")
+        torch.save(
+            {
+                "recipe_key": self.recipe.key(),
+                "step": self.step,
+                "losses": self.losses,
+                "seconds": self.seconds,
+                "lora": {
+                    f"{n}.{w}": getattr(m, f"lora_{w}").detach().clone() for n, m in self.wrapped.items() for w in "AB"
+                },
+                "opt": self.opt.state_dict(),
+                "sched": self.sched.state_dict(),
+            },
+            tmp,
+        )
+        os.replace(tmp, self.ckpt_path)
+        _plot(self.losses, self.out / "loss.png")
+
+
+def _train_loop(run: _Run, backend, params: list, encoded, batches, total: int, progress: bool) -> tuple[int, float]:
+    """Train from ``run.step`` to ``total``, checkpointing as the recipe says; return the tokens
+    this run saw and when its loop started."""
+    from tqdm import tqdm
+
+    pad = backend.tokenizer.pad_token_id
+    pad = pad if pad is not None else 0
+    model = backend.model
+    model.train()
+    bar = tqdm(total=total, initial=run.step, disable=not progress, unit="step", desc="train")
+    t_run = t_this = time.perf_counter()
+    tokens_run = 0
+    while run.step < total:
+        loss, tokens = _train_step(model, run, params, [encoded[j] for j in batches[run.step]], pad)
+        run.step += 1
+        run.losses.append(loss)
+        tokens_run += tokens
+        bar.update(1)
+        bar.set_postfix(loss=f"{sum(run.losses[-20:]) / len(run.losses[-20:]):.4f}")
+        if run.step % run.recipe.checkpoint_every == 0 or run.step == total:
+            run.seconds += time.perf_counter() - t_run
+            t_run = time.perf_counter()
+            run.checkpoint()
+    bar.close()
+    return tokens_run, t_this
+
+
+def _train_step(model, run: _Run, params: list, ids_b: list[tuple[list[int], int]], pad: int) -> tuple[float, int]:
+    """One optimiser step on one batch; return its loss (rounded as logged) and its token count."""
+    import torch
+
+    width = max(len(ids) for ids, _ in ids_b)
+    ids = torch.full((len(ids_b), width), pad, dtype=torch.long)
+    att = torch.zeros_like(ids)
+    target = torch.full_like(ids, -100)
+    for r, (seq, start) in enumerate(ids_b):
+        ids[r, : len(seq)] = torch.tensor(seq)
+        att[r, : len(seq)] = 1
+        target[r, start : len(seq)] = torch.tensor(seq[start:])
+    # position t predicts token t+1: keep the positions whose next token is an answer token
+    nxt = target[:, 1:]
+    where = nxt != -100
+    hidden = model.model(input_ids=ids, attention_mask=att).last_hidden_state[:, :-1][where]
+    logits = model.lm_head(hidden)
+    loss = torch.nn.functional.cross_entropy(logits.float(), nxt[where])
+    run.opt.zero_grad(set_to_none=True)
+    loss.backward()
+    torch.nn.utils.clip_grad_norm_(params, 1.0)
+    run.opt.step()
+    run.sched.step()
+    return round(float(loss.detach()), 5), int(att.sum())
 
 
 def install(run: Path, name: str) -> list[Path]:
