@@ -162,82 +162,12 @@ def load_world(path: str | Path | None = None) -> World:
     Errors name file and field."""
     path = world_path(path)
     src = str(path)
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise WorldError(f"{src}: world file not found") from None
-    except (UnicodeDecodeError, json.JSONDecodeError) as e:
-        raise WorldError(f"{src}: not valid UTF-8 JSON ({e})") from None
-    if not isinstance(data, dict):
-        raise WorldError(f"{src}: top level must be an object with keys name, bounds, walls, places, start")
-    required = ["name", "bounds", "walls", "places", "start"]
-    optional = ["description", "units", "wall_thickness", "obstacles", "place_values", "geo_origin"]
-    unknown = set(data) - set(required) - set(optional)
-    if unknown:
-        raise WorldError(f"{src}: unknown key(s) {sorted(unknown)}; allowed: {required} + {', '.join(optional)}")
-    place_values = data.get("place_values", "name")
-    if place_values not in PLACE_VALUES:
-        raise WorldError(f"{src}: place_values: expected one of {list(PLACE_VALUES)}, got {place_values!r}")
-    for key in required:
-        if key not in data:
-            raise WorldError(f"{src}: missing required key {key!r}")
-    if data.get("units", "meter") != "meter":
-        raise WorldError(f"{src}: units: only 'meter' is supported, got {data['units']!r}")
-    b = data["bounds"]
-    if not (isinstance(b, list) and len(b) == 4):
-        raise WorldError(f"{src}: bounds: expected [xmin, ymin, xmax, ymax], got {b!r}")
-    x0, y0, x1, y1 = (_num(v, f"{src}: bounds[{i}]") for i, v in enumerate(b))
-    bounds = (x0, y0, x1, y1)
-    if bounds[2] <= bounds[0] or bounds[3] <= bounds[1]:
-        raise WorldError(f"{src}: bounds: xmax/ymax must exceed xmin/ymin, got {b!r}")
-    walls: list[tuple[float, float, float, float]] = []
-    if not isinstance(data["walls"], list):
-        raise WorldError(f"{src}: walls: expected a list of [x1, y1, x2, y2]")
-    for i, w in enumerate(data["walls"]):
-        if not (isinstance(w, list) and len(w) == 4):
-            raise WorldError(f"{src}: walls[{i}]: expected [x1, y1, x2, y2], got {w!r}")
-        wx0, wy0, wx1, wy1 = (_num(v, f"{src}: walls[{i}][{j}]") for j, v in enumerate(w))
-        walls.append((wx0, wy0, wx1, wy1))
-    obstacles = []
-    for i, o in enumerate(data.get("obstacles", [])):
-        if not (isinstance(o, dict) and isinstance(o.get("polygon"), list) and len(o["polygon"]) >= 3):
-            raise WorldError(f"{src}: obstacles[{i}]: expected {{'name': str, 'polygon': [[x, y], ...≥3 points]}}")
-        pts = []
-        for j, pt in enumerate(o["polygon"]):
-            if not (isinstance(pt, list) and len(pt) == 2):
-                raise WorldError(f"{src}: obstacles[{i}].polygon[{j}]: expected [x, y], got {pt!r}")
-            pts.append(
-                (_num(pt[0], f"{src}: obstacles[{i}].polygon[{j}]"), _num(pt[1], f"{src}: obstacles[{i}].polygon[{j}]"))
-            )
-        obstacles.append((str(o.get("name", f"obstacle {i}")), tuple(pts)))
-    places = []
-    seen: set[str] = set()
-    if not isinstance(data["places"], list) or not data["places"]:
-        raise WorldError(f"{src}: places: expected a non-empty list of {{name, x, y, aliases?}}")
-    for i, p in enumerate(data["places"]):
-        if not isinstance(p, dict) or not isinstance(p.get("name"), str) or not p["name"].strip():
-            raise WorldError(f"{src}: places[{i}]: expected an object with a non-empty string 'name'")
-        aliases = p.get("aliases", [])
-        if not isinstance(aliases, list) or not all(isinstance(a, str) and a.strip() for a in aliases):
-            raise WorldError(f"{src}: places[{i}].aliases: expected a list of non-empty strings")
-        pid = p.get("id", snake_case(p["name"]))
-        if not (isinstance(pid, str) and re.fullmatch(r"[A-Za-z0-9_]+", pid)):
-            raise WorldError(f"{src}: places[{i}].id: expected letters, digits and underscores, got {pid!r}")
-        for key in (p["name"], *aliases):
-            if _norm(key) in seen:
-                raise WorldError(f"{src}: places[{i}]: name or alias {key!r} is used twice")
-            seen.add(_norm(key))
-        if _norm(pid) != _norm(p["name"]):  # "living_room" is "living room" already
-            if _norm(pid) in seen:
-                raise WorldError(f"{src}: places[{i}].id {pid!r} is another place's name, id or alias")
-            seen.add(_norm(pid))
-        x, y = _num(p.get("x"), f"{src}: places[{i}].x"), _num(p.get("y"), f"{src}: places[{i}].y")
-        if not (bounds[0] < x < bounds[2] and bounds[1] < y < bounds[3]):
-            raise WorldError(f"{src}: places[{i}] ({p['name']!r}) at ({x}, {y}) is outside bounds {list(bounds)}")
-        yaw = p.get("yaw")
-        places.append(
-            Place(p["name"], x, y, None if yaw is None else _num(yaw, f"{src}: places[{i}].yaw"), tuple(aliases), pid)
-        )
+    data = _read_world_json(path, src)
+    place_values = _check_keys(data, src)
+    bounds = _bounds(data["bounds"], src)
+    walls = _walls(data["walls"], src)
+    obstacles = _obstacles(data.get("obstacles", []), src)
+    places = _places(data["places"], bounds, src)
     world = World(
         name=str(data["name"]),
         bounds=bounds,
@@ -256,3 +186,106 @@ def load_world(path: str | Path | None = None) -> World:
     except WorldError as e:
         raise WorldError(f"{src}: start: {e}") from None
     return world
+
+
+def _read_world_json(path: Path, src: str) -> dict:
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise WorldError(f"{src}: world file not found") from None
+    except (UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise WorldError(f"{src}: not valid UTF-8 JSON ({e})") from None
+    if not isinstance(data, dict):
+        raise WorldError(f"{src}: top level must be an object with keys name, bounds, walls, places, start")
+    return data
+
+
+def _check_keys(data: dict, src: str) -> str:
+    """Refuse unknown and missing top-level keys and units other than meters; return place_values."""
+    required = ["name", "bounds", "walls", "places", "start"]
+    optional = ["description", "units", "wall_thickness", "obstacles", "place_values", "geo_origin"]
+    unknown = set(data) - set(required) - set(optional)
+    if unknown:
+        raise WorldError(f"{src}: unknown key(s) {sorted(unknown)}; allowed: {required} + {', '.join(optional)}")
+    place_values = data.get("place_values", "name")
+    if place_values not in PLACE_VALUES:
+        raise WorldError(f"{src}: place_values: expected one of {list(PLACE_VALUES)}, got {place_values!r}")
+    for key in required:
+        if key not in data:
+            raise WorldError(f"{src}: missing required key {key!r}")
+    if data.get("units", "meter") != "meter":
+        raise WorldError(f"{src}: units: only 'meter' is supported, got {data['units']!r}")
+    return place_values
+
+
+def _bounds(b, src: str) -> tuple[float, float, float, float]:
+    if not (isinstance(b, list) and len(b) == 4):
+        raise WorldError(f"{src}: bounds: expected [xmin, ymin, xmax, ymax], got {b!r}")
+    x0, y0, x1, y1 = (_num(v, f"{src}: bounds[{i}]") for i, v in enumerate(b))
+    bounds = (x0, y0, x1, y1)
+    if bounds[2] <= bounds[0] or bounds[3] <= bounds[1]:
+        raise WorldError(f"{src}: bounds: xmax/ymax must exceed xmin/ymin, got {b!r}")
+    return bounds
+
+
+def _walls(raw, src: str) -> list[tuple[float, float, float, float]]:
+    walls: list[tuple[float, float, float, float]] = []
+    if not isinstance(raw, list):
+        raise WorldError(f"{src}: walls: expected a list of [x1, y1, x2, y2]")
+    for i, w in enumerate(raw):
+        if not (isinstance(w, list) and len(w) == 4):
+            raise WorldError(f"{src}: walls[{i}]: expected [x1, y1, x2, y2], got {w!r}")
+        wx0, wy0, wx1, wy1 = (_num(v, f"{src}: walls[{i}][{j}]") for j, v in enumerate(w))
+        walls.append((wx0, wy0, wx1, wy1))
+    return walls
+
+
+def _obstacles(raw, src: str) -> list[tuple[str, tuple[tuple[float, float], ...]]]:
+    obstacles = []
+    for i, o in enumerate(raw):
+        if not (isinstance(o, dict) and isinstance(o.get("polygon"), list) and len(o["polygon"]) >= 3):
+            raise WorldError(f"{src}: obstacles[{i}]: expected {{'name': str, 'polygon': [[x, y], ...≥3 points]}}")
+        pts = []
+        for j, pt in enumerate(o["polygon"]):
+            if not (isinstance(pt, list) and len(pt) == 2):
+                raise WorldError(f"{src}: obstacles[{i}].polygon[{j}]: expected [x, y], got {pt!r}")
+            pts.append(
+                (_num(pt[0], f"{src}: obstacles[{i}].polygon[{j}]"), _num(pt[1], f"{src}: obstacles[{i}].polygon[{j}]"))
+            )
+        obstacles.append((str(o.get("name", f"obstacle {i}")), tuple(pts)))
+    return obstacles
+
+
+def _places(raw, bounds: tuple[float, float, float, float], src: str) -> list[Place]:
+    places = []
+    seen: set[str] = set()
+    if not isinstance(raw, list) or not raw:
+        raise WorldError(f"{src}: places: expected a non-empty list of {{name, x, y, aliases?}}")
+    for i, p in enumerate(raw):
+        places.append(_place(i, p, bounds, seen, src))
+    return places
+
+
+def _place(i: int, p, bounds: tuple[float, float, float, float], seen: set[str], src: str) -> Place:
+    """One place, checked; its name, aliases and id go into ``seen`` (no word may name two places)."""
+    if not isinstance(p, dict) or not isinstance(p.get("name"), str) or not p["name"].strip():
+        raise WorldError(f"{src}: places[{i}]: expected an object with a non-empty string 'name'")
+    aliases = p.get("aliases", [])
+    if not isinstance(aliases, list) or not all(isinstance(a, str) and a.strip() for a in aliases):
+        raise WorldError(f"{src}: places[{i}].aliases: expected a list of non-empty strings")
+    pid = p.get("id", snake_case(p["name"]))
+    if not (isinstance(pid, str) and re.fullmatch(r"[A-Za-z0-9_]+", pid)):
+        raise WorldError(f"{src}: places[{i}].id: expected letters, digits and underscores, got {pid!r}")
+    for key in (p["name"], *aliases):
+        if _norm(key) in seen:
+            raise WorldError(f"{src}: places[{i}]: name or alias {key!r} is used twice")
+        seen.add(_norm(key))
+    if _norm(pid) != _norm(p["name"]):  # "living_room" is "living room" already
+        if _norm(pid) in seen:
+            raise WorldError(f"{src}: places[{i}].id {pid!r} is another place's name, id or alias")
+        seen.add(_norm(pid))
+    x, y = _num(p.get("x"), f"{src}: places[{i}].x"), _num(p.get("y"), f"{src}: places[{i}].y")
+    if not (bounds[0] < x < bounds[2] and bounds[1] < y < bounds[3]):
+        raise WorldError(f"{src}: places[{i}] ({p['name']!r}) at ({x}, {y}) is outside bounds {list(bounds)}")
+    yaw = p.get("yaw")
+    return Place(p["name"], x, y, None if yaw is None else _num(yaw, f"{src}: places[{i}].yaw"), tuple(aliases), pid)

@@ -101,6 +101,28 @@ def validate_command(i: int, cmd, world: World, ontology: Ontology | None = None
     clamps it). ``strict``: the command must also be valid in the compiled wire schema.
     """
     onto = _ontology(ontology)
+    action = _check_envelope(i, cmd, onto)
+    act = onto.action(action)
+    where = f"command {i} ({action})"
+    params = cmd.get("params")
+    _check_param_names(where, act, params, strict)
+    out, defaulted = _check_values(where, act, params, world, strict)
+    if act.one_of and all(params.get(k) is None for k in act.one_of):
+        raise CommandRejected(f"{where}: give {' or '.join(act.one_of)}")
+    if strict:
+        try:  # the compiled wire model itself, so strict means exactly the published schema
+            compile_ontology(onto).wire_models[action].model_validate(cmd)
+        except ValidationError as e:
+            err = e.errors()[0]
+            loc = ".".join(str(x) for x in err["loc"])
+            raise CommandRejected(f"{where}: {loc}: {err['msg']}") from None
+    out["_defaulted"] = tuple(defaulted)
+    return out
+
+
+def _check_envelope(i: int, cmd, onto: Ontology) -> str:
+    """The command's outer form: an object with only 'action' and 'params', and an action the
+    ontology has; return the action's name."""
     where = f"command {i}"
     if not isinstance(cmd, dict):
         raise CommandRejected(f"{where}: expected an object with 'action' and 'params', got {type(cmd).__name__}")
@@ -110,9 +132,11 @@ def validate_command(i: int, cmd, world: World, ontology: Ontology | None = None
     action = cmd.get("action")
     if action not in onto.action_names:
         raise CommandRejected(f"{where}: unknown action {action!r}; allowed: {', '.join(onto.action_names)}")
-    act = onto.action(action)
-    where = f"command {i} ({action})"
-    params = cmd.get("params")
+    return action
+
+
+def _check_param_names(where: str, act, params, strict: bool) -> None:
+    """'params' is an object with no param the action lacks and every one it requires."""
     if not isinstance(params, dict):
         raise CommandRejected(f"{where}: 'params' must be an object, got {params!r}")
     names = [p.name for p in act.wire_params]
@@ -131,6 +155,11 @@ def validate_command(i: int, cmd, world: World, ontology: Ontology | None = None
         )
         if required and p.name not in params:
             raise CommandRejected(f"{where}: missing param {p.name!r}")
+
+
+def _check_values(where: str, act, params: dict, world: World, strict: bool) -> tuple[dict, list[str]]:
+    """Each param's value against its type; return the normalised params and the names of the
+    speeds that took the ontology's default."""
     out = dict(params)
     defaulted = []
     for p in act.wire_params:
@@ -165,17 +194,7 @@ def validate_command(i: int, cmd, world: World, ontology: Ontology | None = None
         elif p.name not in act.one_of and p.default is not None and p.dimension not in _AMOUNTS:
             out[p.name] = float(p.default)  # a speed left null or out: the ontology's default
             defaulted.append(p.name)
-    if act.one_of and all(params.get(k) is None for k in act.one_of):
-        raise CommandRejected(f"{where}: give {' or '.join(act.one_of)}")
-    if strict:
-        try:  # the compiled wire model itself, so strict means exactly the published schema
-            compile_ontology(onto).wire_models[action].model_validate(cmd)
-        except ValidationError as e:
-            err = e.errors()[0]
-            loc = ".".join(str(x) for x in err["loc"])
-            raise CommandRejected(f"{where}: {loc}: {err['msg']}") from None
-    out["_defaulted"] = tuple(defaulted)
-    return out
+    return out, defaulted
 
 
 class Run(Protocol):

@@ -23,6 +23,7 @@ would be no use.
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from typing import IO
 
 from ..extras import require
@@ -193,23 +194,7 @@ def write_mcap(
     try:
         w = Writer(f)
         w.start(profile="", library="rosgpt_local")
-        ids = {}
-        for topic, name in TOPICS.items():
-            schema = {"title": name, "type": "object", "properties": SCHEMAS[name]}
-            sid = w.register_schema(name, "jsonschema", json.dumps(schema).encode())
-            ids[topic] = w.register_channel(topic, "json", sid)
-        seq = {t: 0 for t in TOPICS}
-
-        def put(topic: str, t: float, msg: dict) -> None:
-            w.add_message(
-                ids[topic],
-                log_time=_ns(t),
-                publish_time=_ns(t),
-                sequence=seq[topic],
-                data=json.dumps(msg, allow_nan=False).encode(),
-            )
-            seq[topic] += 1
-
+        put = _channels(w)
         t0 = report.trajectory[0][0] if report.trajectory else 0.0
         put("/scene", 0.0, _scene(world))
         put(
@@ -217,59 +202,95 @@ def write_mcap(
             0.0,
             {"text": text, "commands": commands if commands is not None else [s.command for s in report.steps]},
         )
-        for t, x, y, yaw, _step, *alt in report.trajectory:  # a drone's samples carry its altitude
-            z = alt[0] if alt else 0.0
-            put(
-                "/tf",
-                t - t0,
-                {
-                    "timestamp": _stamp(t - t0),
-                    "parent_frame_id": "map",
-                    "child_frame_id": "base_link",
-                    "translation": _point(x, y, z),
-                    "rotation": _quat(yaw),
-                },
-            )
-            put(
-                "/pose",
-                t - t0,
-                {
-                    "timestamp": _stamp(t - t0),
-                    "frame_id": "map",
-                    "pose": {"position": _point(x, y, z), "orientation": _quat(yaw)},
-                },
-            )
+        _put_trajectory(put, report, t0)
         for t, v, om in report.twists:
             put("/cmd_vel", t - t0, {"linear": _point(v, 0.0), "angular": _point(0.0, 0.0, om)})
-        end = 0.0
-        for s in report.steps:
-            end += s.sim_time
-            d = s.to_dict()
-            put(
-                "/step_status",
-                end,
-                {
-                    "index": s.index,
-                    "action": s.action,
-                    "status": s.status,
-                    "message": s.message,
-                    "end_pose": d["end_pose"],
-                    "sim_time": d["sim_time"],
-                },
-            )
-            line = f"step {s.index} ({s.action}): {s.status}" + (f": {s.message}" if s.message else "")
-            put(
-                "/log",
-                end,
-                {
-                    "timestamp": _stamp(end),
-                    "level": _LOG_INFO if s.status == "done" else _LOG_WARNING,
-                    "message": line,
-                    "name": "rosgpt_local.executor",
-                    "file": "",
-                    "line": 0,
-                },
-            )
+        _put_steps(put, report)
         w.finish()
     finally:
         f.close()
+
+
+_Put = Callable[[str, float, dict], None]  # put(topic, t, msg): one message at simulated time t
+
+
+def _channels(w) -> _Put:
+    """Register every topic's schema and channel on writer ``w``; return the function that adds a
+    message to a topic, numbering each topic's messages in order."""
+    ids = {}
+    for topic, name in TOPICS.items():
+        schema = {"title": name, "type": "object", "properties": SCHEMAS[name]}
+        sid = w.register_schema(name, "jsonschema", json.dumps(schema).encode())
+        ids[topic] = w.register_channel(topic, "json", sid)
+    seq = {t: 0 for t in TOPICS}
+
+    def put(topic: str, t: float, msg: dict) -> None:
+        w.add_message(
+            ids[topic],
+            log_time=_ns(t),
+            publish_time=_ns(t),
+            sequence=seq[topic],
+            data=json.dumps(msg, allow_nan=False).encode(),
+        )
+        seq[topic] += 1
+
+    return put
+
+
+def _put_trajectory(put: _Put, report: ExecutionReport, t0: float) -> None:
+    """Each pose sample as a map -> base_link transform and a pose, in time from the first sample."""
+    for t, x, y, yaw, _step, *alt in report.trajectory:  # a drone's samples carry its altitude
+        z = alt[0] if alt else 0.0
+        put(
+            "/tf",
+            t - t0,
+            {
+                "timestamp": _stamp(t - t0),
+                "parent_frame_id": "map",
+                "child_frame_id": "base_link",
+                "translation": _point(x, y, z),
+                "rotation": _quat(yaw),
+            },
+        )
+        put(
+            "/pose",
+            t - t0,
+            {
+                "timestamp": _stamp(t - t0),
+                "frame_id": "map",
+                "pose": {"position": _point(x, y, z), "orientation": _quat(yaw)},
+            },
+        )
+
+
+def _put_steps(put: _Put, report: ExecutionReport) -> None:
+    """Each step's result, as a status message and a log line, at the simulated time it ended."""
+    end = 0.0
+    for s in report.steps:
+        end += s.sim_time
+        d = s.to_dict()
+        put(
+            "/step_status",
+            end,
+            {
+                "index": s.index,
+                "action": s.action,
+                "status": s.status,
+                "message": s.message,
+                "end_pose": d["end_pose"],
+                "sim_time": d["sim_time"],
+            },
+        )
+        line = f"step {s.index} ({s.action}): {s.status}" + (f": {s.message}" if s.message else "")
+        put(
+            "/log",
+            end,
+            {
+                "timestamp": _stamp(end),
+                "level": _LOG_INFO if s.status == "done" else _LOG_WARNING,
+                "message": line,
+                "name": "rosgpt_local.executor",
+                "file": "",
+                "line": 0,
+            },
+        )
