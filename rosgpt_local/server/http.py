@@ -7,7 +7,13 @@ the ``openai`` SDK and its users parse. The status is the same either way.
 
 from __future__ import annotations
 
+import logging
+
+from fastapi import FastAPI
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import JSONResponse
 from pydantic import BaseModel, Field
+from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from ..errors import (
     Busy,
@@ -32,7 +38,10 @@ __all__ = [
     "status_of",
     "ERROR_TEXTS",
     "error_responses",
+    "install_error_handlers",
 ]
+
+log = logging.getLogger("rosgpt_local.server")
 
 OPENAI_PREFIX = "/v1/"
 
@@ -113,3 +122,48 @@ def error_body(path: str, status: int, message: str, param: str | None = None) -
         504: "timeout",
     }.get(status)
     return {"error": {"message": message, "type": kind, "param": param, "code": code}}
+
+
+def install_error_handlers(app: FastAPI) -> None:
+    """Every error as JSON with a message (``error_body``), never a traceback."""
+    app.add_exception_handler(HTTPError, _http_error)  # type: ignore[arg-type]
+    app.add_exception_handler(StarletteHTTPException, _framework_error)  # type: ignore[arg-type]
+    app.add_exception_handler(RequestValidationError, _validation)  # type: ignore[arg-type]
+    app.add_exception_handler(Exception, _unexpected)
+
+
+async def _http_error(request, exc: HTTPError):
+    return JSONResponse(
+        error_body(request.url.path, exc.status, exc.detail, exc.param), status_code=exc.status, headers=exc.headers
+    )
+
+
+async def _framework_error(request, exc: StarletteHTTPException):  # 404, 405, an unparsable body
+    detail = exc.detail if isinstance(exc.detail, str) else str(exc.detail)
+    if exc.status_code == 400 and "parsing the body" in detail:
+        detail = "malformed body: not valid JSON (or form data), or nested too deeply"
+    return JSONResponse(
+        error_body(request.url.path, exc.status_code, detail),
+        status_code=exc.status_code,
+        headers=getattr(exc, "headers", None),
+    )
+
+
+async def _validation(request, exc: RequestValidationError):
+    errs = exc.errors()
+    path = request.url.path
+    if any(e.get("type") == "json_invalid" for e in errs):
+        msg = "malformed JSON body: " + "; ".join(str(e.get("ctx", {}).get("error", e.get("msg"))) for e in errs)
+        return JSONResponse(error_body(path, 400, msg), status_code=400)
+    parts, locs = [], []
+    for e in errs:
+        loc = ".".join(str(x) for x in e.get("loc", ()) if x != "body") or "body"
+        parts.append(f"{loc}: {e.get('msg')}")
+        locs.append(loc)
+    return JSONResponse(error_body(path, 422, "; ".join(parts), locs[0] if locs else None), status_code=422)
+
+
+async def _unexpected(request, exc: Exception):
+    log.exception("unexpected error on %s", request.url.path)
+    msg = f"internal error ({type(exc).__name__}); see the server log"
+    return JSONResponse(error_body(request.url.path, 500, msg), status_code=500)

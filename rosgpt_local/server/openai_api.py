@@ -21,7 +21,7 @@ content parts, and a ``response_format`` other than text, json_object, or json_s
 wire schema (``GET /v1/models`` lists it under ``rosgpt_local.wire_schema``; the content is then
 the command list) or our decode schema (the content is then the steps as the model decoded them,
 grounded: what another rosgpt-local's remote backend, backends/openai_backend.py, asks for). Errors use OpenAI's
-shape, ``{"error": {"message", "type", "param", "code"}}`` (app.py writes them for every /v1 path).
+shape, ``{"error": {"message", "type", "param", "code"}}`` (http.py writes them for every /v1 path).
 With ``"stream": true`` the reply is server-sent events as the SDK reads them: a role chunk, the
 content, a finish chunk, a usage chunk when ``stream_options.include_usage``, then ``[DONE]``; the
 content comes whole, once the translation is done (a few hundred ms).
@@ -35,7 +35,7 @@ import time
 import uuid
 from typing import Any
 
-from fastapi import FastAPI, Request
+from fastapi import APIRouter, Request
 from fastapi.responses import StreamingResponse
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -43,6 +43,7 @@ from ..compiler import compile_ontology
 from ..prompt import render_steps
 from ..registry import TRANSLATOR_KEYS
 from ..wire import rosgpt_json
+from .context import Ctx, check_text_field
 from .http import HTTPError, OpenAIErrorBody, error_responses
 
 
@@ -51,7 +52,7 @@ def _errors(*codes: int) -> dict:
     return error_responses(*codes, model=OpenAIErrorBody)
 
 
-__all__ = ["add_openai_routes", "command_text"]
+__all__ = ["router", "command_text"]
 
 # ROSGPT's server sends its whole prompt; the command is on the last "prompt:" line, after which
 # no "returns:" example follows.
@@ -168,101 +169,103 @@ def _same_schema(a: dict, b: dict) -> bool:
     return canon(a) == canon(b)
 
 
-def add_openai_routes(app: FastAPI, ready, on_model, check_text) -> None:
-    """Mount /v1 on ``app``. ``ready`` (the Translator, or 503), ``on_model`` (the model queue) and
-    ``check_text`` (the text rules) are app.py's own, so these routes queue, time out and refuse
-    exactly as the others do."""
-    started = int(time.time())
+router = APIRouter()
 
-    @app.get("/v1/models", summary="OpenAI-compatible: the served model", responses=_errors(503))
-    async def models():
-        tr = ready()
-        schema = compile_ontology(tr.ontology).wire_schema()
-        settings = {k: getattr(tr, k) for k in sorted(TRANSLATOR_KEYS)}  # so a remote client prompts alike
+
+@router.get("/v1/models", summary="OpenAI-compatible: the served model", responses=_errors(503))
+async def models(ctx: Ctx):
+    tr = ctx.ready()
+    schema = compile_ontology(tr.ontology).wire_schema()
+    settings = {k: getattr(tr, k) for k in sorted(TRANSLATOR_KEYS)}  # so a remote client prompts alike
+    return {
+        "object": "list",
+        "data": [
+            {
+                "id": tr.backend.spec.name,
+                "object": "model",
+                "created": ctx.started,
+                "owned_by": "rosgpt_local",
+                "rosgpt_local": {"wire_schema": schema, "translator": settings},
+            }
+        ],
+    }
+
+
+_CHAT_REPLY = {
+    "description": 'a chat.completion object; with "stream": true, server-sent events of '
+    "chat.completion.chunk objects ending with data: [DONE]",
+    # one server-sent event, as SSE readers (and schemathesis) parse it
+    "content": {
+        "text/event-stream": {
+            "schema": {
+                "type": "object",
+                "required": ["data"],
+                "properties": {
+                    "data": {"type": "string", "description": "a chat.completion.chunk as JSON, or [DONE]"},
+                    "event": {"type": "string"},
+                },
+            }
+        }
+    },
+}
+
+
+@router.post(
+    "/v1/chat/completions",
+    summary="OpenAI-compatible: the last user message -> the command JSON",
+    responses={200: _CHAT_REPLY, **_errors(400, 413, 422, 503, 504)},
+)
+async def chat_completions(req: ChatRequest, request: Request, ctx: Ctx):
+    text, rosgpt_prompt = command_text(req.messages)
+    tr = ctx.ready()
+    form = _check_honourable(req, compile_ontology(tr.ontology))
+    t = await ctx.on_model(request, lambda tr, s: tr.translate(s), check_text_field(text, "messages"))
+    if not t.valid:
+        raise HTTPError(422, f"the model's reply is not a valid command list: {t.error}", param="messages")
+    if form == "decode":
+        content = render_steps(t.decoded or [])
+    elif rosgpt_prompt:
+        content = rosgpt_json(t.commands)
+    else:
+        content = json.dumps(t.commands, allow_nan=False)
+    usage = {
+        "prompt_tokens": t.prompt_tokens,
+        "completion_tokens": t.output_tokens,
+        "total_tokens": t.prompt_tokens + t.output_tokens,
+    }
+    head = {"id": f"chatcmpl-{uuid.uuid4().hex}", "created": int(time.time()), "model": tr.backend.spec.name}
+    extra = {"rosgpt_local": t.reply(("warnings", "dropped", "latency_ms"))}
+    if not req.stream:
         return {
-            "object": "list",
-            "data": [
+            **head,
+            "object": "chat.completion",
+            "choices": [
                 {
-                    "id": tr.backend.spec.name,
-                    "object": "model",
-                    "created": started,
-                    "owned_by": "rosgpt_local",
-                    "rosgpt_local": {"wire_schema": schema, "translator": settings},
+                    "index": 0,
+                    "message": {"role": "assistant", "content": content, "refusal": None},
+                    "finish_reason": "stop",
+                    "logprobs": None,
                 }
             ],
+            "usage": usage,
+            **extra,
         }
+    include_usage = bool((req.stream_options or {}).get("include_usage"))
+    events = _events(head, content, extra, usage if include_usage else None)
+    return StreamingResponse(events, media_type="text/event-stream", headers={"Cache-Control": "no-cache"})
 
-    @app.post(
-        "/v1/chat/completions",
-        summary="OpenAI-compatible: the last user message -> the command JSON",
-        responses={
-            200: {
-                "description": 'a chat.completion object; with "stream": true, server-sent events of '
-                "chat.completion.chunk objects ending with data: [DONE]",
-                # one server-sent event, as SSE readers (and schemathesis) parse it
-                "content": {
-                    "text/event-stream": {
-                        "schema": {
-                            "type": "object",
-                            "required": ["data"],
-                            "properties": {
-                                "data": {"type": "string", "description": "a chat.completion.chunk as JSON, or [DONE]"},
-                                "event": {"type": "string"},
-                            },
-                        }
-                    }
-                },
-            },
-            **_errors(400, 413, 422, 503, 504),
-        },
-    )
-    async def chat_completions(req: ChatRequest, request: Request):
-        text, rosgpt_prompt = command_text(req.messages)
-        tr = ready()
-        form = _check_honourable(req, compile_ontology(tr.ontology))
-        t = await on_model(request, lambda tr, s: tr.translate(s), check_text(text, "messages"))
-        if not t.valid:
-            raise HTTPError(422, f"the model's reply is not a valid command list: {t.error}", param="messages")
-        if form == "decode":
-            content = render_steps(t.decoded or [])
-        elif rosgpt_prompt:
-            content = rosgpt_json(t.commands)
-        else:
-            content = json.dumps(t.commands, allow_nan=False)
-        usage = {
-            "prompt_tokens": t.prompt_tokens,
-            "completion_tokens": t.output_tokens,
-            "total_tokens": t.prompt_tokens + t.output_tokens,
-        }
-        head = {"id": f"chatcmpl-{uuid.uuid4().hex}", "created": int(time.time()), "model": tr.backend.spec.name}
-        extra = {"rosgpt_local": t.reply(("warnings", "dropped", "latency_ms"))}
-        if not req.stream:
-            return {
-                **head,
-                "object": "chat.completion",
-                "choices": [
-                    {
-                        "index": 0,
-                        "message": {"role": "assistant", "content": content, "refusal": None},
-                        "finish_reason": "stop",
-                        "logprobs": None,
-                    }
-                ],
-                "usage": usage,
-                **extra,
-            }
-        include_usage = bool((req.stream_options or {}).get("include_usage"))
 
-        def events():
-            def chunk(choices, **more) -> str:
-                body = {**head, "object": "chat.completion.chunk", "choices": choices, **more}
-                return f"data: {json.dumps(body, allow_nan=False)}\n\n"
+def _events(head: dict, content: str, extra: dict, usage: dict | None):
+    """The streamed reply as the SDK reads it: a role chunk, the content, a finish chunk, the
+    usage chunk when asked for, then [DONE]."""
 
-            yield chunk([{"index": 0, "delta": {"role": "assistant", "content": ""}, "finish_reason": None}])
-            yield chunk([{"index": 0, "delta": {"content": content}, "finish_reason": None}])
-            yield chunk([{"index": 0, "delta": {}, "finish_reason": "stop"}], **extra)
-            if include_usage:
-                yield chunk([], usage=usage)
-            yield "data: [DONE]\n\n"
+    def chunk(choices, **more) -> str:
+        body = {**head, "object": "chat.completion.chunk", "choices": choices, **more}
+        return f"data: {json.dumps(body, allow_nan=False)}\n\n"
 
-        return StreamingResponse(events(), media_type="text/event-stream", headers={"Cache-Control": "no-cache"})
+    yield chunk([{"index": 0, "delta": {"role": "assistant", "content": ""}, "finish_reason": None}])
+    yield chunk([{"index": 0, "delta": {"content": content}, "finish_reason": None}])
+    yield chunk([{"index": 0, "delta": {}, "finish_reason": "stop"}], **extra)
+    if usage is not None:
+        yield chunk([], usage=usage)
+    yield "data: [DONE]\n\n"

@@ -1,0 +1,131 @@
+"""What every route shares: the settings, the model worker, and how work on the model becomes HTTP.
+
+One ``Served`` per app (``app.state.served``); a route asks for it with ``ctx: Ctx``, so the
+routers (routes.py, openai_api.py) are plain module-level functions (``ctx: Ctx``) and queue, time out and
+refuse in one way.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from functools import lru_cache
+from typing import Annotated, Any
+
+from fastapi import Depends, Request
+
+from ..errors import Busy, Cancelled, ClientGone, InputError, ModelError, NotReady, RosgptLocalError, TimedOut
+from ..ontology import load_ontology, packaged_robots
+from ..service import ModelWorker
+from ..translator import MODES, check_text
+from .http import HTTPError, status_of
+from .settings import ServerConfig
+
+__all__ = ["Served", "Ctx", "served", "check_text_field", "check_mode_field", "translate", "simulate"]
+
+log = logging.getLogger("rosgpt_local.server")
+
+
+def check_text_field(text: Any, field: str) -> str:
+    """translator.check_text's rules, as HTTP (TextTooLong is 413, the rest 422: STATUS_OF)."""
+    try:
+        return check_text(text)
+    except InputError as e:
+        raise HTTPError(status_of(e), f"field {field!r}: {e}", param=field) from None
+
+
+def check_mode_field(mode: Any, default: str) -> str:
+    """A request's ``mode``: ``default`` when none is given, 422 when it is not one of MODES."""
+    if mode is None:
+        return default
+    if mode not in MODES:
+        raise HTTPError(422, f"unknown mode {mode!r}; allowed: {', '.join(MODES)}")
+    return mode
+
+
+@lru_cache(maxsize=8)
+def _packaged(name: str):
+    """A packaged robot's ontology, loaded once."""
+    return load_ontology(name)
+
+
+class Served:
+    """The app's settings and model worker, and the three things routes do with them."""
+
+    def __init__(self, cfg: ServerConfig, worker: ModelWorker):
+        self.cfg, self.worker = cfg, worker
+        self.started = int(time.time())  # /v1/models' "created"
+
+    async def on_model(self, request: Request, fn, *args):
+        """Run ``fn(translator, *args)`` in the model thread for ``request``: the job stops if the
+        request times out or the client disconnects (worker.py, cancel.py)."""
+        try:
+            return await self.worker.run(fn, *args, disconnected=request.is_disconnected)
+        except HTTPError:
+            raise
+        except RosgptLocalError as e:
+            raise self._as_http(request, e) from None
+
+    def _as_http(self, request: Request, e: RosgptLocalError) -> HTTPError:
+        """The HTTPError for an exception of the work: its status from STATUS_OF, a message and
+        Retry-After that say what to do."""
+        detail, headers = str(e), {}
+        if isinstance(e, NotReady):
+            detail = self._not_ready()
+            headers = {"Retry-After": "5"}
+        elif isinstance(e, Busy):
+            detail, headers = f"busy: {e}; retry later", {"Retry-After": str(self.worker.retry_after())}
+        elif isinstance(e, TimedOut):
+            detail = f"timed out: {e}; the work was stopped"
+        elif isinstance(e, ClientGone):
+            log.info("client left %s before its result; the work was stopped", request.url.path)
+            detail = "client closed the request"
+        elif isinstance(e, ModelError):
+            detail, headers = f"the model failed on this request: {e}", {"Retry-After": "1"}
+        return HTTPError(status_of(e), detail, headers)
+
+    def _not_ready(self) -> str:
+        w = self.worker
+        return f"the model failed to load: {w.error}" if w.state == "failed" else "the model is still loading"
+
+    def ready(self):
+        """The Translator, or 503 while the model loads (or after it failed to)."""
+        if self.worker.state != "ready":
+            raise HTTPError(503, self._not_ready(), {"Retry-After": "5"})
+        return self.worker.obj
+
+    def robot(self, name: str | None):
+        """A packaged robot's ontology by name (default: the one this server translates for)."""
+        served = self.ready().ontology
+        if name is None or name == served.name:
+            return served
+        if name not in packaged_robots():
+            raise HTTPError(422, f"unknown robot {name!r}; packaged: {', '.join(packaged_robots())}", param="robot")
+        return _packaged(name)
+
+
+async def served(request: Request) -> Served:
+    """The app's ``Served`` (a FastAPI dependency; async, so it needs no worker thread: /healthz
+    must answer while the model loads and holds the interpreter)."""
+    return request.app.state.served
+
+
+# A route's parameter ``ctx: Ctx`` is the app's Served.
+Ctx = Annotated[Served, Depends(served)]
+
+
+def translate(tr, text: str, mode: str):
+    """A translation, in the model thread."""
+    return tr.translate(text, mode=mode)
+
+
+def simulate(tr, commands: list, onto) -> dict:
+    """A simulation, in the model thread (CPU work too: it queues fairly with translations)."""
+    from ..sim.simulate import simulate as run
+
+    try:
+        return run(commands, onto).to_dict()
+    except Cancelled:
+        raise
+    except RosgptLocalError as e:
+        raise InputError(str(e)) from e

@@ -1,0 +1,171 @@
+"""The routes: ROSGPT's ``POST /rosgpt``, the JSON API, readiness and the web page.
+
+Each route is a plain function; what they share (the model queue, readiness, the robots) comes
+from its ``ctx: Ctx`` parameter (context.py). The OpenAI protocol's routes are in openai_api.py.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from fastapi import APIRouter, Query, Request
+from fastapi.responses import FileResponse, JSONResponse
+
+from ..ontology import packaged_robots
+from ..wire import envelope
+from .context import Ctx, check_mode_field, check_text_field, simulate, translate
+from .http import HTTPError, error_responses
+from .types import MAX_PLAN_COMMANDS, ROSGPT_REQUEST_BODY, ExecuteRequest, RosgptReply, TranslateRequest
+
+__all__ = ["router", "STATIC"]
+
+STATIC = Path(__file__).resolve().parent / "static"
+_errors = error_responses  # OpenAPI responses for error statuses, in ErrorBody's shape (http.py)
+_FIELDS = ("text", "commands", "valid", "status", "latency_ms", "warnings", "dropped")  # /api/execute's
+router = APIRouter()
+
+
+@router.get("/healthz", summary="readiness: loading, ready or failed")
+async def healthz(ctx: Ctx):
+    worker = ctx.worker
+    body = {
+        "status": worker.state,
+        "ready": worker.state == "ready",
+        "error": worker.error,
+        "load_seconds": None if worker.load_seconds is None else round(worker.load_seconds, 2),
+        "queued": worker.pending,
+        "max_pending": worker.max_pending,
+        "timeout_s": worker.timeout_s,
+    }
+    if worker.state == "ready":
+        tr = worker.obj
+        body.update(model=tr.backend.spec.name, ontology=tr.ontology.name, mode=ctx.cfg.mode)
+    return JSONResponse(body, status_code=200 if worker.state == "ready" else 503)
+
+
+async def _text_command(request: Request):
+    """``text_command`` from a form (ROSGPT's client) or a JSON object; None when it is missing."""
+    ctype = request.headers.get("content-type", "").split(";")[0].strip().lower()
+    if ctype in ("application/x-www-form-urlencoded", "multipart/form-data"):
+        form = await request.form()
+        return form.get("text_command")
+    if ctype == "application/json":
+        try:
+            body = json.loads(await request.body())
+        except (json.JSONDecodeError, UnicodeDecodeError) as e:
+            raise HTTPError(400, f"malformed JSON body: {e}") from None
+        except RecursionError:
+            raise HTTPError(400, "malformed JSON body: nested too deeply") from None
+        if not isinstance(body, dict):
+            raise HTTPError(422, f"JSON body must be an object with 'text_command', got {type(body).__name__}")
+        return body.get("text_command")
+    if not ctype and not await request.body():
+        return None  # an empty POST: the field is simply missing
+    raise HTTPError(
+        415,
+        f"unsupported content type {ctype or '(none)'!r}; send a form field "
+        'text_command or a JSON body {"text_command": ...}',
+    )
+
+
+@router.post(
+    "/rosgpt",
+    summary="ROSGPT-compatible: form field text_command",
+    responses={
+        200: {"model": RosgptReply, "description": "the translation"},
+        **_errors(400, 413, 415, 422, 503, 504),
+    },
+    openapi_extra=ROSGPT_REQUEST_BODY,
+)
+async def rosgpt(request: Request, ctx: Ctx):
+    text = await _text_command(request)
+    if text is None:
+        raise HTTPError(422, "missing field 'text_command'")
+    text = check_text_field(text, "text_command")
+    t = await ctx.on_model(request, translate, text, ctx.cfg.mode)
+    if ctx.cfg.on_rosgpt is not None and t.valid:
+        ctx.cfg.on_rosgpt(t)
+    return {
+        **envelope(ctx.worker.obj.ontology, t.commands, t.error, t.dropped),
+        **t.reply(("commands", "valid", "status", "error", "latency_ms", "warnings", "dropped")),
+    }
+
+
+@router.post(
+    "/api/translate", summary="text -> command list, validity, latency", responses=_errors(400, 413, 422, 503, 504)
+)
+async def api_translate(req: TranslateRequest, request: Request, ctx: Ctx):
+    text = check_text_field(req.text, "text")
+    mode = check_mode_field(req.mode, ctx.cfg.mode)
+    t = await ctx.on_model(request, translate, text, mode)
+    return t.reply()
+
+
+@router.post(
+    "/api/execute",
+    summary="run commands (or a text, translated first) on the simulated robot",
+    responses=_errors(400, 409, 413, 422, 503, 504),
+)
+async def api_execute(req: ExecuteRequest, request: Request, ctx: Ctx):
+    for name in ("commands", "text"):
+        if name in req.model_fields_set and getattr(req, name) is None:
+            raise HTTPError(
+                422,
+                f"field {name!r} is null; give a {'list' if name == 'commands' else 'string'} or leave it out",
+                param=name,
+            )
+    if (req.commands is None) == (req.text is None):
+        raise HTTPError(422, "give exactly one of 'commands' (a ROSGPT command list) or 'text'")
+    mode = check_mode_field(req.mode, ctx.cfg.mode)  # checked even when unused: the schema says which modes exist
+    onto = ctx.robot(req.robot)
+    translation = None
+    commands = req.commands
+    if req.text is not None:
+        if onto is not ctx.ready().ontology:
+            raise HTTPError(
+                409,
+                f"this server translates for {ctx.ready().ontology.name!r}; start one with --robot "
+                f"{onto.name} to translate for {onto.name!r} (commands run for any packaged robot)",
+                param="robot",
+            )
+        text = check_text_field(req.text, "text")
+        t = await ctx.on_model(request, translate, text, mode)
+        translation = t.reply(_FIELDS)
+        if not t.valid:
+            return {"translation": translation, "report": None}
+        commands = t.commands
+    assert commands is not None  # exactly one of commands/text, and a valid translation has a list
+    if len(commands) > MAX_PLAN_COMMANDS:
+        raise HTTPError(413, f"{len(commands)} commands; the limit is {MAX_PLAN_COMMANDS}")
+    # The simulation is CPU work too: it runs in the model thread, so it queues fairly with
+    # translations and is bounded by the same limits.
+    report = await ctx.on_model(request, simulate, commands, onto)
+    return {"translation": translation, "report": report}
+
+
+@router.get(
+    "/api/world",
+    summary="walls, obstacles and places of a robot's world, which robot and simulator it is, and the robots",
+    responses=_errors(422, 503),
+)
+async def api_world(
+    ctx: Ctx,
+    robot: str | None = Query(
+        None, description="a packaged robot (default: this server's)", json_schema_extra={"enum": packaged_robots()}
+    ),
+):
+    served_onto = ctx.ready().ontology
+    onto = ctx.robot(robot)
+    return {
+        **onto.world.to_dict(),
+        "robot": onto.name,
+        "simulator": onto.simulator,
+        "translates": onto is served_onto,  # a text can be sent for this robot
+        "robots": packaged_robots(),
+    }
+
+
+@router.get("/", include_in_schema=False)
+async def index():
+    return FileResponse(STATIC / "index.html", media_type="text/html")
