@@ -254,84 +254,109 @@ def _parse_param(src: str, where: str, d: Any) -> Param:
     if extract_as is not None and (not isinstance(extract_as, str) or not extract_as.isidentifier()):
         _fail(src, f"{where}.extract_as", f"expected an identifier, got {extract_as!r}")
     kw: dict[str, Any] = dict(name=name, type=typ, description=str(d.get("description", "")), extract_as=extract_as)
-    if typ == "quantity":
-        dim = d.get("dimension")
-        if dim not in DIMENSIONS:
-            _fail(src, f"{where}.dimension", f"{dim!r} is not allowed; allowed: {', '.join(DIMENSIONS)}")
-        lo, hi = _number(src, f"{where}.minimum", d.get("minimum")), _number(src, f"{where}.maximum", d.get("maximum"))
-        if lo is not None and hi is not None and lo > hi:
-            _fail(src, where, f"minimum {lo} exceeds maximum {hi}")
-        default = _number(src, f"{where}.default", d.get("default"))
-        if default is not None and ((lo is not None and default < lo) or (hi is not None and default > hi)):
-            _fail(src, f"{where}.default", f"{default} is outside [{lo}, {hi}]")
-        optional = d.get("optional", False)
-        if not isinstance(optional, bool):
-            _fail(src, f"{where}.optional", f"expected true or false, got {optional!r}")
-        unit = d.get("unit", "")
-        if unit and unit not in DIMENSIONS[dim]["units"]:
-            _fail(
-                src, f"{where}.unit", f"{unit!r} is not a unit of {dim}; allowed: {', '.join(DIMENSIONS[dim]['units'])}"
-            )
-        kw.update(dimension=dim, minimum=lo, maximum=hi, default=default, optional=optional, unit=unit)
-    elif typ == "bool":
-        default = d.get("default")
-        if not isinstance(default, bool):
-            _fail(src, f"{where}.default", f"expected true or false, got {default!r}")
-        words = d.get("words")
-        if not isinstance(words, dict) or {str(k).lower() for k in words} != {"true", "false"}:
-            _fail(src, f"{where}.words", 'expected a mapping with keys "true" and "false", each a list of words')
-        parsed: dict[bool, tuple[str, ...]] = {}
-        for k, ws in words.items():
-            if not isinstance(ws, list) or not ws or not all(isinstance(w, str) and w.strip() for w in ws):
-                _fail(src, f"{where}.words.{k}", f"expected a non-empty list of words, got {ws!r}")
-            parsed[str(k).lower() == "true"] = tuple(ws)
-        clash = set(parsed[True]) & set(parsed[False])
-        if clash:
-            _fail(src, f"{where}.words", f"word(s) {sorted(clash)} mean both true and false")
-        kw.update(default=default, words=parsed)
-    elif typ == "const":
-        if "value" not in d or not isinstance(d["value"], (str, int, float, bool)):
-            _fail(src, f"{where}.value", f"expected a string, number or boolean, got {d.get('value')!r}")
-        kw.update(value=d["value"])
-    elif typ == "enum":
-        values = d.get("values")
-        if not isinstance(values, list) or not values or not all(isinstance(v, str) and v.strip() for v in values):
-            _fail(src, f"{where}.values", f"expected a non-empty list of strings, got {values!r}")
-        if len(set(values)) != len(values):
-            _fail(src, f"{where}.values", f"duplicate value(s) in {values!r}")
-        syn: dict[Any, tuple[str, ...]] = {}
-        for v, ws in (d.get("words") or {}).items():
-            if v not in values:
-                _fail(src, f"{where}.words.{v}", f"not one of the values {values}")
-            if not isinstance(ws, list) or not all(isinstance(w, str) and w.strip() for w in ws):
-                _fail(src, f"{where}.words.{v}", f"expected a list of words, got {ws!r}")
-            syn[v] = tuple(ws)
-        seen: dict[str, str] = {}
-        for v in values:
-            for w in (v, *syn.get(v, ())):
-                if seen.setdefault(w, v) != v:
-                    _fail(src, f"{where}.words", f"word {w!r} means both {seen[w]!r} and {v!r}")
-        default = d.get("default")
-        if default is not None and default not in values:
-            _fail(src, f"{where}.default", f"{default!r} is not one of {values}")
-        kw.update(values=tuple(values), words=syn, default=default)
-    elif typ == "tuple":
-        size = d.get("size", [2, 3])
-        size = [size] if isinstance(size, int) else size
-        if not isinstance(size, list) or not size or not all(isinstance(n, int) and 1 <= n <= 6 for n in size):
-            _fail(src, f"{where}.size", f"expected a count or a list of counts from 1 to 6, got {d.get('size')!r}")
-        kw.update(size=tuple(sorted(set(size))))
+    kw.update(_TYPE_FIELDS[typ](src, where, d))
     if typ in WIRE_TYPE:
-        wire = d.get("wire", "typed" if typ == "tuple" else "plain")
-        if wire not in WIRE_FORMS:
-            _fail(src, f"{where}.wire", f"{wire!r} is not allowed; allowed: {', '.join(WIRE_FORMS)}")
-        if wire == "none" and (typ != "quantity" or "default" in d):
-            _fail(src, f"{where}.wire", "decode-only ('none') is for a quantity without a default")
-        optional = d.get("optional", False)
-        if not isinstance(optional, bool):
-            _fail(src, f"{where}.optional", f"expected true or false, got {optional!r}")
-        kw.update(wire=wire, optional=optional)
+        kw.update(_wire_fields(src, where, d, typ))
     return Param(**kw)
+
+
+def _quantity_fields(src: str, where: str, d: dict) -> dict[str, Any]:
+    dim = d.get("dimension")
+    if dim not in DIMENSIONS:
+        _fail(src, f"{where}.dimension", f"{dim!r} is not allowed; allowed: {', '.join(DIMENSIONS)}")
+    lo, hi = _number(src, f"{where}.minimum", d.get("minimum")), _number(src, f"{where}.maximum", d.get("maximum"))
+    if lo is not None and hi is not None and lo > hi:
+        _fail(src, where, f"minimum {lo} exceeds maximum {hi}")
+    default = _number(src, f"{where}.default", d.get("default"))
+    if default is not None and ((lo is not None and default < lo) or (hi is not None and default > hi)):
+        _fail(src, f"{where}.default", f"{default} is outside [{lo}, {hi}]")
+    optional = d.get("optional", False)
+    if not isinstance(optional, bool):
+        _fail(src, f"{where}.optional", f"expected true or false, got {optional!r}")
+    unit = d.get("unit", "")
+    if unit and unit not in DIMENSIONS[dim]["units"]:
+        _fail(src, f"{where}.unit", f"{unit!r} is not a unit of {dim}; allowed: {', '.join(DIMENSIONS[dim]['units'])}")
+    return dict(dimension=dim, minimum=lo, maximum=hi, default=default, optional=optional, unit=unit)
+
+
+def _bool_fields(src: str, where: str, d: dict) -> dict[str, Any]:
+    default = d.get("default")
+    if not isinstance(default, bool):
+        _fail(src, f"{where}.default", f"expected true or false, got {default!r}")
+    words = d.get("words")
+    if not isinstance(words, dict) or {str(k).lower() for k in words} != {"true", "false"}:
+        _fail(src, f"{where}.words", 'expected a mapping with keys "true" and "false", each a list of words')
+    parsed: dict[bool, tuple[str, ...]] = {}
+    for k, ws in words.items():
+        if not isinstance(ws, list) or not ws or not all(isinstance(w, str) and w.strip() for w in ws):
+            _fail(src, f"{where}.words.{k}", f"expected a non-empty list of words, got {ws!r}")
+        parsed[str(k).lower() == "true"] = tuple(ws)
+    clash = set(parsed[True]) & set(parsed[False])
+    if clash:
+        _fail(src, f"{where}.words", f"word(s) {sorted(clash)} mean both true and false")
+    return dict(default=default, words=parsed)
+
+
+def _const_fields(src: str, where: str, d: dict) -> dict[str, Any]:
+    if "value" not in d or not isinstance(d["value"], (str, int, float, bool)):
+        _fail(src, f"{where}.value", f"expected a string, number or boolean, got {d.get('value')!r}")
+    return dict(value=d["value"])
+
+
+def _enum_fields(src: str, where: str, d: dict) -> dict[str, Any]:
+    values = d.get("values")
+    if not isinstance(values, list) or not values or not all(isinstance(v, str) and v.strip() for v in values):
+        _fail(src, f"{where}.values", f"expected a non-empty list of strings, got {values!r}")
+    if len(set(values)) != len(values):
+        _fail(src, f"{where}.values", f"duplicate value(s) in {values!r}")
+    syn: dict[Any, tuple[str, ...]] = {}
+    for v, ws in (d.get("words") or {}).items():
+        if v not in values:
+            _fail(src, f"{where}.words.{v}", f"not one of the values {values}")
+        if not isinstance(ws, list) or not all(isinstance(w, str) and w.strip() for w in ws):
+            _fail(src, f"{where}.words.{v}", f"expected a list of words, got {ws!r}")
+        syn[v] = tuple(ws)
+    seen: dict[str, str] = {}
+    for v in values:
+        for w in (v, *syn.get(v, ())):
+            if seen.setdefault(w, v) != v:
+                _fail(src, f"{where}.words", f"word {w!r} means both {seen[w]!r} and {v!r}")
+    default = d.get("default")
+    if default is not None and default not in values:
+        _fail(src, f"{where}.default", f"{default!r} is not one of {values}")
+    return dict(values=tuple(values), words=syn, default=default)
+
+
+def _tuple_fields(src: str, where: str, d: dict) -> dict[str, Any]:
+    size = d.get("size", [2, 3])
+    size = [size] if isinstance(size, int) else size
+    if not isinstance(size, list) or not size or not all(isinstance(n, int) and 1 <= n <= 6 for n in size):
+        _fail(src, f"{where}.size", f"expected a count or a list of counts from 1 to 6, got {d.get('size')!r}")
+    return dict(size=tuple(sorted(set(size))))
+
+
+def _wire_fields(src: str, where: str, d: dict, typ: str) -> dict[str, Any]:
+    """``wire`` and ``optional``, for the types a wire value can be typed for (WIRE_TYPE)."""
+    wire = d.get("wire", "typed" if typ == "tuple" else "plain")
+    if wire not in WIRE_FORMS:
+        _fail(src, f"{where}.wire", f"{wire!r} is not allowed; allowed: {', '.join(WIRE_FORMS)}")
+    if wire == "none" and (typ != "quantity" or "default" in d):
+        _fail(src, f"{where}.wire", "decode-only ('none') is for a quantity without a default")
+    optional = d.get("optional", False)
+    if not isinstance(optional, bool):
+        _fail(src, f"{where}.optional", f"expected true or false, got {optional!r}")
+    return dict(wire=wire, optional=optional)
+
+
+# What each parameter type reads from its YAML mapping, besides name, type, description, extract_as.
+_TYPE_FIELDS = {
+    "quantity": _quantity_fields,
+    "bool": _bool_fields,
+    "const": _const_fields,
+    "place": lambda src, where, d: {},
+    "enum": _enum_fields,
+    "tuple": _tuple_fields,
+}
 
 
 def _parse_action(src: str, i: int, d: Any) -> Action:
