@@ -513,6 +513,40 @@ def _speech_style(outdir: Path) -> list[str]:
     return L
 
 
+def _stale(rec: dict | None) -> list[str]:
+    """A warning when the full run measured another ground adapter than the one now shipped (its
+    training data's sha256 differs): the tables from bench_full.json are then about that one."""
+    from rosgpt_local.registry import DEFAULT_MODEL, registry_entry
+
+    now = (registry_entry(DEFAULT_MODEL) or {}).get("recipe") or {}
+    if not rec or rec.get("data_sha256") == now.get("data_sha256"):
+        return []
+    return ["**Stale:** the ground-robot tables from `bench_full.json` below (dev set, ablation, stress run, "
+            f"plots) measured the previous adapter (`{rec.get('command')}`, data {str(rec.get('data_sha256'))[:12]}); "
+            f"the shipped one is `{now.get('command')}` (data {str(now.get('data_sha256'))[:12]}). Its dev-set "
+            "accuracy is the clean column of the speech-style section; the next `make bench-full` replaces "
+            "these tables.", ""]
+
+
+def _dropped(outdir: Path) -> list[str]:
+    """How well the parts that became no step are reported (benchmarks/dropped_parts.py)."""
+    e, source = _source(outdir, "dropped_parts")
+    if e is None:
+        return []
+    L = ["## Parts of a text that became no step", "",
+         f"{source}. `rosgpt_local/dropped.py` given each dev row's gold steps (so this measures the "
+         "pass, not the model): *reported* is the share of rows with a part outside the ontology (tags "
+         "out_of_ontology, nothing) that get at least one part reported; *silent* the share of the other rows "
+         "that get none (a report there is a false alarm).", "",
+         "| robot | rows with a part outside | reported % | other rows | silent % | reasons |",
+         "|---|---:|---:|---:|---:|---|"]
+    for robot, r in e["robots"].items():
+        reasons = ", ".join(f"{k} {v}" for k, v in sorted(r["reasons"].items(), key=lambda kv: -kv[1]))
+        L.append(f"| {robot} | {r['outside_rows']} | {_pct(r['reported'])} | {r['inside_rows']} | "
+                 f"{_pct(r['silent'])} | {reasons} |")
+    return L + [""]
+
+
 def write_report(results: dict, path: Path | None = None) -> Path:
     """Write REPORT.md (default benchmarks/REPORT.md) and its plots (in results/ beside it)."""
     path = path or HERE / "REPORT.md"
@@ -564,10 +598,11 @@ def write_report(results: dict, path: Path | None = None) -> Path:
               f"{(results['models'].get('adapter_bytes') or 0) / 1e6:.1f} MB (fp16 safetensors). No training text "
               "equals a dev-set text or any ROSGPT evaluation command after folding case, punctuation and "
               "number words (`heldout.leak_key`; `tests/training/test_data.py`).", ""]
+    L += _stale(rec)
     if results.get("llamacpp_skipped"):
         L += [f"llama.cpp peer not run: {results['llamacpp_skipped']}", ""]
     L += _engines(outdir) + _remote(outdir) + _reliability(outdir) + _robots(outdir) + _robot_accuracy(outdir)
-    L += _speech_style(outdir) + _blind(outdir)
+    L += _speech_style(outdir) + _blind(outdir) + _dropped(outdir)
     L += ["## Dev set, all configurations side by side", "",
           f"{results['dev_rows_scored']} of the {results['dev_rows_total']} labelled commands "
           f"(`benchmarks/data/ground_robot_dev.jsonl`" + (f", rows 1, {1 + results['every']}, {1 + 2 * results['every']}, ..." if results["every"] > 1 else "") + ").", ""]
