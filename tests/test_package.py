@@ -130,3 +130,17 @@ def test_every_server_facing_error_has_its_status():
     assert status_of(errors.TextTooLong("x")) == 413 and status_of(errors.InputError("x")) == 422
     assert status_of(errors.Busy("x")) == 503 and status_of(errors.TimedOut("x")) == 504
     assert status_of(errors.ModelNotFoundError("x")) == 503 and status_of(errors.PlanError("x")) == 422
+
+
+def test_no_function_in_the_package_is_longer_than_80_lines():
+    """Small units (issue 29): a function that outgrows a screen is split where it is written."""
+    import ast
+
+    long = []
+    for path in sorted((REPO / "rosgpt_local").rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                n = node.end_lineno - node.lineno + 1
+                if n > 80:
+                    long.append(f"{path.relative_to(REPO)}:{node.lineno} {node.name} ({n} lines)")
+    assert long == []
