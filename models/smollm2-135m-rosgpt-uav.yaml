@@ -12,9 +12,9 @@ generation:
   greedy: true
 adapter:
   file: adapters/smollm2-135m-rosgpt-uav.safetensors
-  sha256: 249ef4800b25b13d21c58387e970577620a7002adacdc3dad0148aa7b251d12a
+  sha256: aeb6203cea1c53a10725ddfbe2b0126104647e2426427fe9820b33d4522593ca
   r: 16
-  lora_alpha: 32.0
+  lora_alpha: 32
   merge: once at load
 translator:
   prompt: short
@@ -22,26 +22,27 @@ translator:
   segment: false
   ground: false
 recipe:
-  samples: 2000
-  steps: 250
-  train_tokens: 287061
-  answer_tokens: 98197
-  train_seconds: 1017.5
-  final_loss_mean20: 0.01956
+  samples: 3000
+  steps: 375
+  train_tokens: 445796
+  answer_tokens: 158047
+  train_seconds: 2781.3
+  final_loss_mean20: 0.02523
   torch_threads: 2
-  data_sha256: a7897c740780418662e2fa32a42d7f2501af2afe581aa76c87236f24d8a2c7b0
+  data_sha256: c89712eb1a9fc8d47b493a1753c1864dbba5d2cf1d1550f12fda61f6ee5a6fb8
   settings:
     base: smollm2-135m-instruct
     ontology: uav
-    samples: 2000
+    samples: 3000
     seed: 0
     epochs: 1
     batch: 8
     lr: 0.001
     warmup: 0.05
     rank: 16
-    alpha: 32.0
+    alpha: 32
     threads: 2
     checkpoint_every: 20
-  command: rosgpt-local train --out RUN --ontology uav --samples 2000 --seed 0 --epochs 1 --batch 8 --lr
-    0.001 --rank 16 --alpha 32.0 --threads 2 --install smollm2-135m-rosgpt-uav
+    phenomena: 0.4
+  command: rosgpt-local train --out RUN --ontology uav --samples 3000 --seed 0 --epochs 1 --batch 8 --lr
+    0.001 --rank 16 --alpha 32 --threads 2 --phenomena 0.4 --install smollm2-135m-rosgpt-uav
