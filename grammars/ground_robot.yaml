@@ -53,7 +53,7 @@ actions:
       words:                          # how each value is said, besides the grammar's own words
         is_forward:
           "true": [forward, forward, ahead, straight, straight ahead, forwards, to the front]
-          "false": [backward, backward, back, backwards, in reverse, in the opposite direction, the other way]
+          "false": [backward, backward, back, backwards, in reverse]
       value_verbs:                    # verbs that also say a value ("back up" = backward)
         is_forward:
           "true": [advance, roll ahead, go straight, push forward, drive on, move ahead]
@@ -245,11 +245,6 @@ phrasing:
     - drive in a circle for 10 seconds
     - follow a curved path
     - move in a wavy line for 4 seconds
-    - zig-zag across the room for 8 seconds
-    - drive in a zigzag pattern
-    - do a figure eight for 5 seconds
-    - swerve from side to side for 3 seconds
-    - drive around in circles for a minute
     - float upward 3 feet
     - launch a small drone
     - release the drone on your back

@@ -160,12 +160,12 @@ actions:
         - "squeeze the object with {force}"
         - "take hold of the part with a force of {force}"
         - "grab it"
-        - "raise the object with {force}"
-        - "exert {force} to lift the object"
-        - "use {force} to raise the object"
+        - "pick it up using {force}"
+        - "lift it with {force} of grip"
+        - "hoist the part using {force}"
         - "apply {force} to pick the object up"
-        - "shut the gripper"
-        - "close the gripper all the way"
+        - "clamp the claw shut"
+        - "close the claw fully"
       quantity:
         force: {typical: [1, 50]}
         duration: {typical: [1, 30]}
@@ -233,29 +233,29 @@ phrasing:
     - take a picture of the part
     - measure the temperature
     - move to X 12, Y 8, Z 20
-    - go to coordinates x=30, y=15, z=5
+    - head for x=30 y=15 z=5
     - position the end effector at X:60, Y:-10, Z:25
     - move the gripper to (20, 35, 12)
-    - move to position X:5, Y:45, Z:18 at 4 cm/s
-    - lift the object to a height of 50 centimeters
-    - raise the part to a height of 2 feet
-    - elevate the object to 30 cm above the table
+    - place the tool at X 5 Y 45 Z 18 moving at 4 cm/s
+    - bring the part up until it is 50 cm high
+    - raise the part 2 feet off the table
+    - get the piece up to 30 cm over the bench
     - lift it up to one meter
-    - retract the arm by 10 centimeters
-    - pull the arm back in by 5 cm
-    - shorten the arm by 15 centimeters
-    - withdraw the arm fully
+    - retract 10 cm
+    - draw the arm in 5 cm
+    - make the arm 15 cm shorter
+    - pull the arm all the way in
     - pull it back by 8 cm
-    - go back to the standby position
+    - return to standby
     - return to home position
     - swim
     - play the piano
   ending:
-    - keep it in that position for ten seconds
-    - hold that position for 5 seconds
-    - maintain the position for 3 seconds
+    - leave it there for ten seconds
+    - stay like this for 5 seconds
+    - don't move for 3 seconds
     - stay like that for a few seconds
-    - hold it there for twenty seconds
+    - wait there for twenty seconds
   nothing:
     - what are you holding?
     - how strong is your grip?

@@ -25,7 +25,7 @@ actions:
             "set course for {coordinates}", "fly over to the point at {coordinates}"]
 
   - name: fly
-    description: fly in a direction at a speed, at an altitude, for a time or a distance
+    description: fly in a direction, at a speed and an altitude, for a time or a distance
     # ROSGPT's fly has no distance: "fly 1 mile at 40 mph" is 40 mph for 90 s. The model copies the
     # distance (decode-only, wire: none) and convert.py divides: duration = distance / speed, at
     # the default speed when none is said.
@@ -114,20 +114,20 @@ actions:
         - "fly {direction:up|down} for {duration}[ at {speed}]"
         - "fly {direction:up|down} to {altitude}"
         - "ascend at {speed} until you reach {altitude}{direction=up}"
-        - "climb at {speed} until reaching an altitude of {altitude}{direction=up}"
+        - "keep climbing at {speed} till you get to {altitude}{direction=up}"
         - "fly {direction:north|south|east|west|forward|backward|left|right} {distance}[ at {speed}]"
         - "fly {direction:north|south|east|west|forward|backward|left|right} for {distance}[ at {speed}]"
-        - "fly {direction:north|south|east|west|forward|backward} for a distance of {distance}[ at {speed}]"
+        - "fly {direction:north|south|east|west|forward|backward} a total of {distance}[ at {speed}]"
         - "fly {distance} {direction:north|south|east|west|forward|backward|left|right}[ at {speed}]"
-        - "travel {direction:north|south|east|west|forward} for {distance}[ at a speed of {speed}]"
+        - "travel {direction:north|south|east|west|forward} for {distance}[ going {speed}]"
         - "cover {distance} {direction:north|south|east|west|forward}[ at {speed}]"
-        - "cover a distance of {distance} flying {direction:north|south|east|west|forward}[ at {speed}]"
+        - "cover {distance} heading {direction:north|south|east|west|forward}[ at {speed}]"
         - "go {direction:north|south|east|west|forward|backward|left|right} {distance}"
         - "move {direction:forward|backward|left|right} {distance}[ at {speed}]"
         - "head {direction:north|south|east|west} for {distance}[ at {speed}]"
         - "fly[ at {speed}] for {distance}"
-        - "fly {direction:forward} at {speed} for a distance of {distance}"
-        - "proceed {direction:forward} for {distance}[, maintaining a speed of {speed}]"
+        - "fly {direction:forward} at {speed} until you have covered {distance}"
+        - "proceed {direction:forward} for {distance}[, holding {speed}]"
       words:
         direction:
           forward: [straight ahead, forwards]
@@ -185,14 +185,13 @@ actions:
         - "keep hovering at {altitude} for {duration}"
         - "stay suspended in one spot for {duration}"
         - "wait in the air for {duration}"
-        - "stay in that position for {duration}"
-        - "hold that position for {duration}"
-        - "remain at that level for {duration}"
-        - "stay there for {duration}"
-        - "maintain position for {duration}"
-        - "remain in place for {duration}"
-        - "keep that height for {duration}"
-        - "stay suspended"
+        - "then wait up there for {duration}"
+        - "park there for {duration}"
+        - "stay put for {duration}"
+        - "hang there for {duration}"
+        - "keep still at that height for {duration}"
+        - "don't move for {duration}"
+        - "idle aloft for {duration}"
       quantity:
         duration: {typical: [2, 1800]}
         altitude: {typical: [5, 400]}
@@ -287,12 +286,12 @@ phrasing:
     - start recording
     - search for survivors
     - map the area
-    - perform a series of rolls and loops for five minutes
+    - loop the loop for five minutes
     - do barrel rolls for two minutes
     - fly in circles for ten minutes
-    - fly a figure eight for 30 seconds
-    - do aerobatic maneuvers for a minute
-    - fly in a zigzag for three minutes
+    - trace an 8 shape in the sky for 30 seconds
+    - do aerobatic tricks for a minute
+    - weave left and right for three minutes
     - circle the building twice
     - orbit the tower at 50 meters
     - take a photo every 10 seconds

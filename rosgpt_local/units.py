@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 import re
 
-__all__ = ["DIMENSIONS", "NUMBER_WORDS", "quantity_regex", "parse_quantity", "parse_number", "spoken_to_digits"]
+__all__ = ["DIMENSIONS", "NUMBER_WORDS", "LARGE_UNITS", "quantity_regex", "parse_quantity", "parse_number", "spoken_to_digits"]
 
 # surface form -> factor to the dimension's base unit. Longest forms first in the regex so
 # "meters per second" never stops at "meters".
@@ -155,6 +155,11 @@ DIMENSIONS: dict[str, dict] = {
 }
 
 # Numbers as words that commands actually use; "a"/"an" mean one ("a meter", "an hour").
+# Units too large for most ranges: the training-data generator offers them only to a parameter
+# whose typical range reaches one of them (a drone's distance, not a robot's 12 m), so adding one
+# leaves the data of every other parameter as it was.
+LARGE_UNITS = frozenset({"miles", "mile"})
+
 NUMBER_WORDS: dict[str, float] = {
     "zero": 0,
     "a": 1,

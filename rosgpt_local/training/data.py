@@ -37,7 +37,7 @@ from ..compiler import compile_ontology
 from ..convert import to_wire
 from ..errors import OntologyError
 from ..ontology import SLOT, Action, Ontology, Param
-from ..units import DIMENSIONS
+from ..units import DIMENSIONS, LARGE_UNITS
 
 __all__ = ["ONES", "Sample", "Generator", "generate", "int_words", "normalise", "number_words", "format_number"]
 
@@ -161,13 +161,15 @@ class Generator:
         ``modifier``: said before a noun, unit singular, maybe hyphenated ("a 90-degree turn")."""
         rnd = self.rnd
         units = DIMENSIONS[p.dimension]["units"]
+        own = p.unit_factor  # base units per wire unit: the typical range is in the wire unit
+        lo, hi = typical[0] * own, typical[1] * own
         groups: dict[float, list[str]] = {}
         for form, f in units.items():
+            if form in LARGE_UNITS and hi < f:
+                continue  # nobody says a few metres in miles
             groups.setdefault(f, []).append(form)
         factors = list(groups)
-        own = p.unit_factor  # base units per wire unit: the typical range is in the wire unit
         first = own if p.unit else factors[0]
-        lo, hi = typical[0] * own, typical[1] * own
         for _ in range(50):
             f = first if modifier or rnd.random() < 0.45 else rnd.choice(factors)
             v = _nice(lo / f, hi / f, rnd)
