@@ -88,7 +88,8 @@ def dropped_parts(onto: Ontology, text: str, steps: list[dict]) -> list[Dropped]
 # -- what each step's clause looks like ----------------------------------------------------------
 def _score(onto: Ontology, vocab: _Vocab, step: dict, clause: str, words: set[str], stated) -> float:
     """How surely ``clause`` says ``step``: its place named (3), its quantities stated (2 each),
-    its value words (1 each) and its action's words (1 each, at most 2)."""
+    its value words (1 each) and its action's words (1 each, half for a word that also starts
+    something outside the ontology; at most 2 in all)."""
     action = onto.action(step["action"])
     low = f" {clause.lower()} "
     score = 0.0
@@ -104,7 +105,8 @@ def _score(onto: Ontology, vocab: _Vocab, step: dict, clause: str, words: set[st
             score += 2 * _stated(str(v), p.dimension, stated)
         elif isinstance(v, str) and f" {v.lower()} " in low:
             score += 1
-    return score + min(2, len(words & vocab.actions[action.name]))
+    full, half = vocab.actions[action.name]
+    return score + min(2.0, len(words & full) + 0.5 * len(words & half))
 
 
 def _stated(quantity: str, dimension: str, stated) -> bool:
@@ -138,7 +140,7 @@ def _why(onto: Ontology, vocab: _Vocab, text: str, clauses: list[str], i: int) -
 # -- the words, from the ontology ----------------------------------------------------------------
 @dataclass(frozen=True)
 class _Vocab:
-    actions: dict[str, frozenset[str]]  # per action: the words it is said with
+    actions: dict[str, tuple[frozenset[str], frozenset[str]]]  # per action: its words, and those counting half
     ignorable: frozenset[str]  # words that ask for nothing
     place_words: dict[str, tuple[str, ...]]  # per place: every word naming it
     corrections: tuple[str, ...]  # "no wait", "actually", ...
@@ -191,6 +193,7 @@ def _build(onto: Ontology) -> _Vocab:
     ):
         ignorable |= _said(ph.get(key, []))
     ignorable -= {"stop"} if "stop" in _said(ph.get("outside", [])) else set()
+    outside_firsts = {o.split()[0].lower() for o in ph.get("outside", []) if o.split()}
     actions = {}
     for a in onto.actions:
         verbs = _said(a.phrasing.get(k, []) for k in ("verbs", "value_verbs")) | set(a.name.split("_"))
@@ -202,7 +205,11 @@ def _build(onto: Ontology) -> _Vocab:
                 words |= _said(list(p.words.values()))
             elif p.type == "enum":
                 words |= _said(p.enum_words)
-        actions[a.name] = frozenset(words - _STOP - (units - verbs))  # "turn" is a verb and a unit
+        words = words - _STOP - (units - verbs)  # "turn" is a verb and a unit
+        # A word that also starts something outside the ontology ("take" me to / "take a photo")
+        # counts half: alone it does not make a clause the action's.
+        half = (words & outside_firsts) - set(a.name.split("_"))  # its own name ("fly") is never half
+        actions[a.name] = (frozenset(words - half), frozenset(half))
     world = onto.world
     place_words: dict[str, list[str]] = {}
     for w in world.all_place_words():

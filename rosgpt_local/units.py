@@ -15,7 +15,15 @@ from __future__ import annotations
 import math
 import re
 
-__all__ = ["DIMENSIONS", "NUMBER_WORDS", "LARGE_UNITS", "quantity_regex", "parse_quantity", "parse_number", "spoken_to_digits"]
+__all__ = [
+    "DIMENSIONS",
+    "NUMBER_WORDS",
+    "LARGE_UNITS",
+    "quantity_regex",
+    "parse_quantity",
+    "parse_number",
+    "spoken_to_digits",
+]
 
 # surface form -> factor to the dimension's base unit. Longest forms first in the regex so
 # "meters per second" never stops at "meters".

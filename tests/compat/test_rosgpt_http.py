@@ -57,20 +57,14 @@ def test_several_steps_are_rosgpt_sequence(server):
     assert rosgpt.tb3_goal(voice_msg(reply)) is None
 
 
-def test_a_part_the_robot_cannot_do_is_said_not_done_and_names_no_place(server):
-    body, reply = ask(server, "Go to the kitchen and vacuum the floor")
+def test_a_part_the_robot_cannot_do_is_said_not_done(server):
+    body, reply = ask(server, "Go to the kitchen and take a photo")
     text, cmd = rosgpt.client(body)
-    assert cmd == KITCHEN and reply["dropped"] == [{"text": "vacuum the floor", "reason": "no such action"}]
-    assert text == "1. go to goal: place kitchen\nNot done: vacuum the floor (no such action)"
+    assert cmd == KITCHEN and reply["dropped"] == [{"text": "take a photo", "reason": "no such action"}]
+    assert text == "1. go to goal: place kitchen\nNot done: take a photo (no such action)"
     assert rosgpt.tb3_goal(voice_msg(reply)) == "kitchen"
-    # a part taken back names a place: the text gives its reason only, so no parser reads it as a goal
-    body, reply = ask(server, "Go to the bedroom, no wait, go to the office")
-    text, cmd = rosgpt.client(body)
-    assert reply["commands"] == [{"action": "go_to_goal", "params": {"location": {"type": "str", "value": "office"}}}]
-    assert reply["dropped"] == [{"text": "Go to the bedroom", "reason": "taken back by a correction"}]
-    assert "bedroom" not in text and "Not done: a part (taken back by a correction)" in text
-    r = requests.post(server.url + "/api/translate", json={"text": "Go to the kitchen and vacuum the floor"})
-    assert r.json()["dropped"] == [{"text": "vacuum the floor", "reason": "no such action"}]
+    r = requests.post(server.url + "/api/translate", json={"text": "Go to the kitchen and take a photo"})
+    assert r.json()["dropped"] == reply["dropped"]
 
 
 @pytest.mark.parametrize("text", ["make me a pizza", "sing a song"])

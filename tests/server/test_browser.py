@@ -61,7 +61,7 @@ def test_type_a_command_and_watch_the_robot_drive(real_server, browser):
 
     box = browser.find_element(By.ID, "command")
     box.clear()
-    box.send_keys("Go to the kitchen and vacuum the floor")  # the second part is no action: said, not done
+    box.send_keys("Go to the kitchen and take a photo")  # the second part is no action: said, not done
     browser.find_element(By.ID, "send").click()
     wait.until(lambda d: "go_to_goal" in d.find_element(By.ID, "commands").text)
     wait.until(lambda d: canvas.get_attribute("data-animation") == "done")
@@ -71,7 +71,7 @@ def test_type_a_command_and_watch_the_robot_drive(real_server, browser):
     rows = browser.find_elements(By.CSS_SELECTOR, "#steps tbody tr")
     assert [r.get_attribute("data-status") for r in rows] == ["done"]
     dropped = [li.text for li in browser.find_elements(By.CSS_SELECTOR, "#dropped li")]
-    assert dropped == ["not done: vacuum the floor (no such action)"]
+    assert dropped == ["not done: take a photo (no such action)"]
     end = (float(canvas.get_attribute("data-robot-x")), float(canvas.get_attribute("data-robot-y")))
     world = real_server.app.state.worker.obj.ontology.world
     kitchen = world.resolve("kitchen")
