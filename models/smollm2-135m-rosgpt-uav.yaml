@@ -12,7 +12,7 @@ generation:
   greedy: true
 adapter:
   file: adapters/smollm2-135m-rosgpt-uav.safetensors
-  sha256: aeb6203cea1c53a10725ddfbe2b0126104647e2426427fe9820b33d4522593ca
+  sha256: 398943096b91538614747cf589ad0f3b959a7e44953d47ed300a034c75b8950b
   r: 16
   lora_alpha: 32
   merge: once at load
@@ -24,12 +24,12 @@ translator:
 recipe:
   samples: 3000
   steps: 375
-  train_tokens: 445796
-  answer_tokens: 158047
-  train_seconds: 2781.3
-  final_loss_mean20: 0.02523
+  train_tokens: 441265
+  answer_tokens: 154724
+  train_seconds: 2614.9
+  final_loss_mean20: 0.02525
   torch_threads: 2
-  data_sha256: c89712eb1a9fc8d47b493a1753c1864dbba5d2cf1d1550f12fda61f6ee5a6fb8
+  data_sha256: a72092e72f16a09ea6627e969a19d22c6e041463c65633e0fa2e45788fc13bd5
   settings:
     base: smollm2-135m-instruct
     ontology: uav
