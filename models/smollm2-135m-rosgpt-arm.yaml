@@ -12,9 +12,9 @@ generation:
   greedy: true
 adapter:
   file: adapters/smollm2-135m-rosgpt-arm.safetensors
-  sha256: a4c05bb128939fee3c37f5381bebf3e9889d8a4a1e442fe0e63d33c9a9c3698e
+  sha256: c7feeb6f97b9581bf5b23bb4443cccea2fe1ac79be1b6bd925b14200a217a26e
   r: 16
-  lora_alpha: 32.0
+  lora_alpha: 32
   merge: once at load
 translator:
   prompt: short
@@ -24,12 +24,12 @@ translator:
 recipe:
   samples: 2000
   steps: 250
-  train_tokens: 249511
-  answer_tokens: 79167
-  train_seconds: 975.6
-  final_loss_mean20: 0.01964
+  train_tokens: 256066
+  answer_tokens: 81555
+  train_seconds: 1508.4
+  final_loss_mean20: 0.05158
   torch_threads: 2
-  data_sha256: 328d0a40987b8ff7be9c5c22d63930cfed19ddbabd277dc5ba71648884a07a9a
+  data_sha256: 2ce030f80d22b9576524c8f2701ff6c0b8ab901f3be1ac22f6b19254d88cb107
   settings:
     base: smollm2-135m-instruct
     ontology: robotic_arm
@@ -40,8 +40,9 @@ recipe:
     lr: 0.001
     warmup: 0.05
     rank: 16
-    alpha: 32.0
+    alpha: 32
     threads: 2
     checkpoint_every: 20
+    phenomena: 0.4
   command: rosgpt-local train --out RUN --ontology robotic_arm --samples 2000 --seed 0 --epochs 1 --batch
-    8 --lr 0.001 --rank 16 --alpha 32.0 --threads 2 --install smollm2-135m-rosgpt-arm
+    8 --lr 0.001 --rank 16 --alpha 32 --threads 2 --phenomena 0.4 --install smollm2-135m-rosgpt-arm
