@@ -9,7 +9,7 @@ from rosgpt_local.convert import to_wire
 from rosgpt_local.training.data import Generator, format_number, generate, normalise, number_words
 from rosgpt_local.training.heldout import heldout_texts, leak_key
 from rosgpt_local.training.train import Recipe
-from rosgpt_local.units import DIMENSIONS, parse_number
+from rosgpt_local.units import DIMENSIONS, LARGE_UNITS, parse_number
 
 
 @pytest.fixture(scope="module")
@@ -55,7 +55,8 @@ def test_coverage_of_actions_words_units_places_and_phrasing(onto, shipped):
                 said = [st[p.key] for st in mine if st[p.key] is not None]
                 assert said and any(st[p.key] is None for st in mine)
                 units = {q.split(" ", 1)[1] for q in said}
-                assert units >= set(DIMENSIONS[p.dimension]["units"]), set(DIMENSIONS[p.dimension]["units"]) - units
+                want = set(DIMENSIONS[p.dimension]["units"]) - LARGE_UNITS  # miles: only for ranges that reach one
+                assert units >= want, want - units
             if p.type == "place":
                 assert {st[p.key] for st in mine} == set(onto.world.place_names)
                 for w in onto.world.all_place_words():
@@ -250,7 +251,7 @@ def test_every_action_and_enum_value_of_the_other_robots_is_taught(robot):
                 assert set(p.values) <= seen, (a.name, p.name, set(p.values) - seen)
             if p.type != "const":  # said; left null (its default) only where it may be
                 vals = [st[p.key] for st in steps if st["action"] == a.name]
-                may_skip = p.optional or p.default is not None
+                may_skip = p.optional or p.default is not None or p.wire == "none"  # a distance or a time
                 assert any(v is not None for v in vals), (a.name, p.name)
                 assert any(v is None for v in vals) == may_skip, (a.name, p.name)
     assert sum(not s.steps for s in samples) > 50   # outside-only and nothing texts: []
