@@ -10,6 +10,9 @@ world: arm_cell         # the packaged work cell: the arm's base, the object, a 
 actions:
   - name: move_joint
     description: turn one joint by an angle, in a direction, at a speed
+    # A time said instead of a speed ("90 degrees in 3 seconds") is copied (decode-only, wire: none)
+    # and convert.py divides: speed = angle / duration. ROSGPT's move_joint has no duration.
+    rate: {target: speed, numerator: angle, denominator: duration}
     params:
       - name: joint_name
         type: enum
@@ -46,6 +49,12 @@ actions:
         maximum: 180
         default: 10
         description: joint speed in degrees per second
+      - name: duration
+        type: quantity
+        dimension: time
+        minimum: 0
+        wire: none
+        description: how long the turn takes, in seconds (becomes the speed)
       - {name: unit, type: const, value: degrees}
       - {name: unit_speed, type: const, value: degrees/s}
     phrasing:
@@ -69,6 +78,9 @@ actions:
         - "move the {joint_name} joint {angle} at {speed} {direction}"
         - "rotate the {joint_name} joint by {angle}[ at {speed}]"
         - "move the {joint_name} {angle}"
+        - "turn the {joint_name} {direction:clockwise|counterclockwise} {angle} over {duration}"
+        - "take {duration} to swing the {joint_name:shoulder|base} {angle} {direction:clockwise|counterclockwise}"
+        - "bring the {joint_name:shoulder|elbow|wrist} {direction:up|down} {angle} in {duration}"
       words:
         direction:
           clockwise: [to the right, in a clockwise direction]
@@ -78,9 +90,11 @@ actions:
       quantity:
         angle: {typical: [5, 180]}
         speed: {typical: [2, 60]}
+        duration: {typical: [1, 20]}
 
   - name: extend_arm
     description: extend (or retract) the arm by a length, at a speed
+    rate: {target: speed, numerator: extension_length, denominator: duration}  # "10 cm in 5 s": 2 cm/s
     params:
       - name: extension_length
         type: quantity
@@ -101,6 +115,12 @@ actions:
         maximum: 50
         default: 1
         description: extension speed in centimeters per second
+      - name: duration
+        type: quantity
+        dimension: time
+        minimum: 0
+        wire: none
+        description: how long the extension takes, in seconds (becomes the speed)
       - {name: unit_length, type: const, value: centimeters}
       - {name: unit_speed, type: const, value: cm/s}
     phrasing:
@@ -116,9 +136,12 @@ actions:
         - "extend the arm at {speed}"
         - "reach forward by {extension_length}[ at {speed}]"
         - "slide the forearm out {extension_length}"
+        - "push the arm out {extension_length} over {duration}"
+        - "take {duration} to reach out {extension_length}"
       quantity:
         extension_length: {typical: [1, 60]}
         speed: {typical: [0.5, 20]}
+        duration: {typical: [1, 20]}
 
   - name: grip_object
     description: close the gripper on the object with a force, for a time
@@ -161,8 +184,6 @@ actions:
         - "take hold of the part with a force of {force}"
         - "grab it"
         - "pick it up using {force}"
-        - "lift it with {force} of grip"
-        - "hoist the part using {force}"
         - "apply {force} to pick the object up"
         - "clamp the claw shut"
         - "close the claw fully"
@@ -216,9 +237,7 @@ phrasing:
   first: ["first ", "first, "]
   last: [", finally ", ". Finally, ", " and finally "]
   after: ["after you {a}, {b}", "once you {a}, {b}", "{a} before you {b}", "after {a_ing}, {b}"]
-  outside:
-    - move to position X:40, Y:20, Z:10
-    - go to the point X:10, Y:5, Z:30
+  outside:  # {n}, {length}, {speed}, {time}: drawn anew per sample (training/data.py)
     - wave hello
     - paint the panel
     - weld the seam
@@ -232,30 +251,45 @@ phrasing:
     - return to the starting position
     - take a picture of the part
     - measure the temperature
-    - move to X 12, Y 8, Z 20
-    - head for x=30 y=15 z=5
-    - position the end effector at X:60, Y:-10, Z:25
-    - move the gripper to (20, 35, 12)
-    - place the tool at X 5 Y 45 Z 18 moving at 4 cm/s
-    - bring the part up until it is 50 cm high
-    - raise the part 2 feet off the table
-    - get the piece up to 30 cm over the bench
-    - lift it up to one meter
-    - retract 10 cm
-    - draw the arm in 5 cm
-    - make the arm 15 cm shorter
+    - move to X {n}, Y {n}, Z {n}
+    - go to the point X:{n}, Y:{n}, Z:{n}
+    - head for x={n} y={n} z={n}
+    - position the end effector at X:{n}, Y:{n}, Z:{n}
+    - move the gripper to ({n}, {n}, {n})
+    - place the tool at X {n} Y {n} Z {n} moving at {speed}
+    - put the tip at {n}, {n}, {n}
+    - send the gripper to x {n} y {n} z {n} in {time}
+    - reach the point ({n}, {n}, {n}) at {speed}
+    - shift over to coordinate X={n}, Y={n}, Z={n}
+    - bring the part up until it is {length} high
+    - raise the part {length} off the table
+    - get the piece up to {length} over the bench
+    - lift it up to {length}
+    - carry the object up to {length} above the floor
+    - keep the part {length} above the bench
+    - retract {length}
+    - draw the arm in {length}
+    - make the arm {length} shorter
     - pull the arm all the way in
-    - pull it back by 8 cm
+    - pull it back by {length}
+    - shorten your reach by {length}
+    - bring the arm in {length} at {speed}
+    - glide sideways {length}
+    - travel along a line at {speed}
+    - sweep across the bench at {speed}
+    - shake the part for {time}
     - return to standby
     - return to home position
     - swim
     - play the piano
   ending:
-    - leave it there for ten seconds
-    - stay like this for 5 seconds
-    - don't move for 3 seconds
+    - leave it there for {time}
+    - stay like this for {time}
+    - don't move for {time}
     - stay like that for a few seconds
-    - wait there for twenty seconds
+    - wait there for {time}
+    - keep still for {time}
+    - freeze like that for {time}
   nothing:
     - what are you holding?
     - how strong is your grip?
@@ -276,10 +310,11 @@ phrasing:
 examples:
   - text: "Turn the elbow up by 20 degrees at 5 degrees per second"
     steps:
-      - {action: move_joint, joint_name: elbow, angle: "20 degrees", direction: up, speed: "5 degrees per second"}
+      - {action: move_joint, joint_name: elbow, angle: "20 degrees", direction: up, speed: "5 degrees per second",
+         duration: null}
   - text: "Reach out 12 cm, then close the gripper with 8 newtons"
     steps:
-      - {action: extend_arm, length: "12 cm", speed: null}
+      - {action: extend_arm, length: "12 cm", speed: null, duration: null}
       - {action: grip_object, force: "8 newtons", duration: null}
   - text: "Let go of it and point the tool straight down"
     steps:

@@ -267,7 +267,7 @@ phrasing:
   first: ["first ", "first, "]
   last: [", finally ", ". Finally, ", " and finally "]
   after: ["after you {a}, {b}", "once you {a}, {b}", "{a} before you {b}", "after {a_ing}, {b}"]
-  outside:
+  outside:  # {n}, {length}, {speed}, {time}: drawn anew per sample (training/data.py)
     - take aerial photographs
     - capture a video of the area
     - drop the payload
@@ -286,16 +286,18 @@ phrasing:
     - start recording
     - search for survivors
     - map the area
-    - loop the loop for five minutes
-    - do barrel rolls for two minutes
-    - fly in circles for ten minutes
+    - loop the loop for {time}
+    - do barrel rolls for {time}
+    - fly in circles for {time}
     - trace an 8 shape in the sky for 30 seconds
     - do aerobatic tricks for a minute
-    - weave left and right for three minutes
+    - weave left and right for {time}
     - circle the building twice
-    - orbit the tower at 50 meters
-    - take a photo every 10 seconds
-    - record video for 5 minutes
+    - orbit the tower at {length}
+    - take a photo every {time}
+    - record video for {time}
+    - drop a marker every {length}
+    - film the river for {time} at {speed}
   nothing:
     - how high can you fly?
     - what is your battery level?

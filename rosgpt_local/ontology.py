@@ -97,6 +97,8 @@ SIMULATORS = ("ground_robot", "uav", "robotic_arm", "none")  # sim/simulate.py r
 # values, "{param=a}" says nothing and sets ``a`` (the words imply it: "ascend" is up); "[...]" is
 # said or left out (then its slots stay null).
 SLOT = re.compile(r"\{(\w+)(?::([\w|-]+)|=([\w-]+))?\}")
+# A slot of a phrasing ``outside`` part that the generator fills: {n} or a dimension (_check_outside).
+OUTSIDE_SLOT = re.compile(r"\{(n|" + "|".join(DIMENSIONS) + r")\}")
 _ACTION_PHRASING = {
     "verbs",
     "words",
@@ -556,6 +558,19 @@ def _check_then(src: str, acts: tuple[Action, ...]) -> None:
                 )
 
 
+def _check_outside(src: str, onto: Ontology) -> None:
+    """The slots of an outside part or an ending (parts that leave no step): ``{absent}`` (outside
+    only: a place the world lacks), ``{n}`` (a number) or a dimension this ontology has a phrased
+    quantity of ("retract {length}", "stay like this for {time}"), said as that quantity is."""
+    have = {p.dimension for a in onto.actions if a.phrasing for p in a.params if p.type == "quantity"}
+    for key, extra in (("outside", {"absent"}), ("ending", set())):
+        for i, s in enumerate(onto.phrasing.get(key, [])):
+            bad = set(re.findall(r"\{([^}]*)\}", s)) - {"n", *extra, *have}
+            if bad:
+                allowed = ", ".join([*sorted(extra), "n", *sorted(have)])
+                _fail(src, f"phrasing.{key}[{i}]", f"{s!r}: unknown slot(s) {sorted(bad)}; allowed: {allowed}")
+
+
 def _parse_top_phrasing(src: str, d: Any) -> dict:
     if not isinstance(d, dict):
         _fail(src, "phrasing", f"expected a mapping, got {d!r}")
@@ -667,4 +682,5 @@ def load_ontology(path: str | Path | None = None) -> Ontology:
         simulator,
     )
     _check_then(src, acts)
+    _check_outside(src, onto)
     return onto  # its examples are checked against the grammar when it is compiled (compiler.py)

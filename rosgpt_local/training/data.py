@@ -36,7 +36,7 @@ from dataclasses import dataclass
 from ..compiler import compile_ontology
 from ..convert import to_wire
 from ..errors import OntologyError
-from ..ontology import SLOT, Action, Ontology, Param
+from ..ontology import OUTSIDE_SLOT, SLOT, Action, Ontology, Param
 from ..units import DIMENSIONS, LARGE_UNITS
 
 __all__ = ["ONES", "Sample", "Generator", "generate", "int_words", "normalise", "number_words", "format_number"]
@@ -413,7 +413,18 @@ class Generator:
                     text = text.replace("{" + p.name + "}", "the " + absent)
             if "{" not in text:
                 return text
-        return rnd.choice(self.ph["outside"]).replace("{absent}", absent)
+        text = rnd.choice(self.ph["outside"]).replace("{absent}", absent)
+        return OUTSIDE_SLOT.sub(self._outside_value, text) if "{" in text else text
+
+    def _outside_value(self, m: re.Match) -> str:
+        """A slot of an outside part filled anew each time, so that the words, not one memorised
+        number, say it is outside: ``{n}`` a coordinate or count, ``{length}`` (any dimension) a
+        quantity said as this ontology's first parameter of that dimension is ("retract {length}")."""
+        if m.group(1) == "n":
+            return str(self.rnd.randint(-20, 120) if self.rnd.random() < 0.2 else self.rnd.randint(0, 100))
+        a, p = next((a, p) for a in self.actions for p in a.params if p.dimension == m.group(1))
+        lo, hi = a.phrasing.get("quantity", {}).get(p.name, {}).get("typical", (1, 10))
+        return self.quantity(p, (lo, hi))[0]
 
     def sample(self) -> Sample:
         rnd, ph = self.rnd, self.ph
@@ -457,6 +468,7 @@ class Generator:
             clauses.insert(at, (text, None))  # "go to the office and then to the garden"
         if clauses and clauses[-1][1] and ph.get("ending") and rnd.random() < 0.15:
             end = rnd.choice(ph["ending"])
+            end = OUTSIDE_SLOT.sub(self._outside_value, end) if "{" in end else end
             if rnd.random() < 0.3:  # "... three times before coming to a halt"
                 words = end.split(" ", 1)
                 last_text, last_step = clauses[-1]
