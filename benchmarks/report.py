@@ -456,6 +456,31 @@ def _robot_accuracy(outdir: Path) -> list[str]:
     return L
 
 
+def _no_leak_sentence(lk: dict) -> str:
+    """What the run measured of training texts against dev rows, said only as far as it was
+    measured: a regenerated, verified training set with no dev row among its texts."""
+    n = lk.get("rows_equal_to_a_training_text")
+    if n is None or lk.get("training_data_verified") is not True:
+        return " Training texts against dev rows: not measured in this run."
+    if n:
+        return f" WARNING: {n} dev rows equal a training text (after folding; `heldout.leak_key`)."
+    return (" No training text equals a dev-set text after folding case, punctuation and number words "
+            f"(`heldout.leak_key`, measured in this run over {lk.get('training_texts')} texts); the generator "
+            "also drops any text equal to a ROSGPT evaluation command (`tests/training/test_data.py`).")
+
+
+def _few_shot_sentence(lk: dict) -> str:
+    """The few-shot examples against the dev rows' clauses, as this run measured them."""
+    n = lk.get("rows_with_a_clause_that_is_an_example")
+    if n is None:
+        return " Few-shot examples against dev rows: not measured in this run."
+    if n:
+        return f" WARNING: {n} dev rows have a clause that is a few-shot example."
+    return (" No clause of a dev row (split as the translator splits) is a few-shot example, compared after "
+            "folding case, punctuation and number words (measured in this run; `python benchmarks/devset.py "
+            "--check` and the tests check it too).")
+
+
 def _blind(outdir: Path) -> list[str]:
     """The blind sets (benchmarks/data/BLIND.md): scored once by benchmarks/blind_sets.py, or, until
     then, what is frozen and when."""
@@ -595,9 +620,8 @@ def write_report(results: dict, path: Path | None = None) -> Path:
               f"{rec.get('steps')} steps of batch {st.get('batch')}, lr {st.get('lr')}, {st.get('epochs')} epoch(s), "
               f"{rec.get('train_seconds', 0) / 60:.1f} min on {rec.get('torch_threads')} threads, final loss "
               f"(mean of the last 20 steps) {rec.get('final_loss_mean20')}; adapter "
-              f"{(results['models'].get('adapter_bytes') or 0) / 1e6:.1f} MB (fp16 safetensors). No training text "
-              "equals a dev-set text or any ROSGPT evaluation command after folding case, punctuation and "
-              "number words (`heldout.leak_key`; `tests/training/test_data.py`).", ""]
+              f"{(results['models'].get('adapter_bytes') or 0) / 1e6:.1f} MB (fp16 safetensors)."
+              + _no_leak_sentence(results.get("leakage") or {}), ""]
     L += _stale(rec)
     if results.get("llamacpp_skipped"):
         L += [f"llama.cpp peer not run: {results['llamacpp_skipped']}", ""]
@@ -693,10 +717,8 @@ def write_report(results: dict, path: Path | None = None) -> Path:
               "clauses)." + verified]
     L += ["", "## How the dev set is labelled", "", "See the docstring of `benchmarks/devset.py` (rules 1-8) and "
           "docs/wire.md. Rows from the ROSGPT evaluation file store a line number and a hash, "
-          "not the text (the file has no licence); the suite reads the text from `ROSGPT_EVAL_DIR`. No few-shot "
-          "example is a dev row, and no clause of a dev row (split as the translator splits) is a few-shot "
-          "example, compared after folding case, punctuation and number words (checked by "
-          "`python benchmarks/devset.py --check` and the tests).", ""]
+          "not the text (the file has no licence); the suite reads the text from `ROSGPT_EVAL_DIR`."
+          + _few_shot_sentence(results.get("leakage") or {}), ""]
     for n in names:
         for r in configs[n]["records"]:
             r.pop("_gold", None)

@@ -53,6 +53,16 @@ def test_report_has_every_configuration_machine_and_plots(tmp_path):
     assert "0 dev rows equal a text of the tuned model's 5000 training texts" in text
     assert "13 have a clause that is a whole training text" in text
     assert "WARNING: the regenerated training set did not match" in text   # a stale recipe is said, not hidden
+    # leakage sentences are computed: unverified data claims nothing, a leak is said
+    assert "Training texts against dev rows: not measured in this run." in text
+    assert "No training text equals" not in text
+    assert "No clause of a dev row (split as the translator splits) is a few-shot example" in text
+    results["leakage"].update(training_data_verified=True, rows_equal_to_a_training_text=3,
+                              rows_with_a_clause_that_is_an_example=2)
+    text = write_report(results, tmp_path / "REPORT.md").read_text()
+    assert "WARNING: 3 dev rows equal a training text" in text
+    assert "WARNING: 2 dev rows have a clause that is a few-shot example" in text
+    assert "No clause of a dev row" not in text
     assert "228 labelled commands: 15 paper, 129 rosgpt_eval, 84 own" in text
     assert "4000 generated samples" in text and "43.1 min" in text and "9.8 MB" in text
     assert "torch.get_num_threads()` = 2" in text and "test cpu" in text
