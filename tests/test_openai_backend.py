@@ -63,12 +63,11 @@ def test_remote_translations_equal_the_local_ones(remote, tiny_translator):
         assert got.output_tokens > 0 and got.prompt_tokens > 0
 
 
-def test_the_cli_against_a_second_server(remote):
+def test_the_cli_against_a_second_server(remote, tiny_translator):
     r = subprocess.run([sys.executable, "-m", "rosgpt_local", "translate", "turn left", "--backend", "openai",
                         "--base-url", remote], capture_output=True, text=True, cwd=REPO, timeout=120)
     assert r.returncode == 0, r.stderr
-    commands = json.loads(r.stdout)
-    assert isinstance(commands, list) and all(c["action"] in ("move", "rotate", "go_to_goal") for c in commands)
+    assert json.loads(r.stdout) == tiny_translator.translate("turn left").commands   # the served model's answer
 
 
 class Scripted:

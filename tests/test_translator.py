@@ -37,13 +37,18 @@ def test_constrained_output_always_validates(seeded_backends, text, which, segme
 def test_free_output_from_random_weights_usually_fails(seeded_backends):
     from collections import Counter
 
+    from rosgpt_local.parsing import parse_reply
+
     statuses = Counter()
     for b in seeded_backends:
         tr = Translator(backend=b, mode="free", segment=False)
         for text in ("move forward 2 meters", "turn left", "go to the kitchen", "rotate 90 degrees", "go home"):
-            statuses[tr.translate(text).status] += 1
+            r = tr.translate(text)
+            statuses[r.status] += 1
+            # the status is what the reply's own text is, and a failure says why
+            assert r.status == parse_reply(r.raw, tr.compiled).status, (text, r.raw)
+            assert (r.status == "valid") == (r.error is None) == r.valid, (text, r.status, r.error)
     assert statuses["valid"] < sum(statuses.values()) / 2, statuses
-    assert set(statuses) <= {"valid", "invalid_json", "schema_violation", "invented_action"}
 
 
 def test_greedy_decoding_is_deterministic(tiny_translator):
