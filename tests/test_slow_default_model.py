@@ -103,7 +103,9 @@ def test_each_robot_runs_its_own_tuned_model_and_every_reply_is_its_commands(rob
         assert r.valid, (text, r.raw)
         tr.compiled.validate_wire(r.commands)
         report = simulate(r.commands, tr.ontology)
-        assert len(report.steps) == len(r.commands) or any(s.status != "done" for s in report.steps)
+        # every valid command reaches the simulator, and none is rejected by it
+        assert len(report.steps) == len(r.commands), (text, report.steps)
+        assert not [s for s in report.steps if s.status == "rejected"], (text, report.steps)
         exact += exact_match(r.commands, {"gold": gold})
     assert exact >= len(own) // 2, f"{exact}/{len(own)} exact"   # a measurement floor, not the target
 
@@ -229,3 +231,40 @@ def test_the_smoothed_int8_copy_is_closer_to_fp32_than_the_plain_one(real):
         smooth = (logits(b._draft_body) - want).abs().mean()
         plain = (logits(LeanLlama(fp32, int8=True)) - want).abs().mean()
     assert smooth < 0.8 * plain, (float(smooth), float(plain))
+
+
+@pytest.fixture(scope="module")
+def own_ground_rows() -> list[dict]:
+    """A fixed subset of the ground dev set: its first 24 rows of our own (their text is in the
+    repository, so no evaluation data is needed)."""
+    sys.path.insert(0, str(REPO / "benchmarks"))
+    import devset
+
+    rows = [r for r in devset.load_dev() if r["source"] == "own"][:24]
+    assert len(rows) == 24
+    return rows
+
+
+@pytest.mark.slow
+def test_the_default_engine_answers_as_the_fp32_loop_on_the_shipped_model(real, own_ground_rows):
+    """The default engine (int8 drafts, the margin gate on, fp32 checks) against the plain fp32
+    loop on the real tuned model: the same commands on every row (REPORT.md's claim, in CI)."""
+    from rosgpt_local import Translator
+
+    loop = Translator(engine="loop")
+    differ = [r["text"] for r in own_ground_rows if real.translate(r["text"]).commands != loop.translate(r["text"]).commands]
+    assert not differ, differ
+
+
+# The shipped ground model gets 24 of these 24 rows (results/bench_full.json, AMD EPYC). The floor sits
+# two rows under, so a model or engine change that loses accuracy fails here, not only in REPORT.md.
+GROUND_OWN_FLOOR = 22
+
+
+@pytest.mark.slow
+def test_the_shipped_ground_model_keeps_its_accuracy_on_a_fixed_subset(real, own_ground_rows):
+    sys.path.insert(0, str(REPO / "benchmarks"))
+    from metrics import exact_match
+
+    exact = sum(exact_match(real.translate(r["text"]).commands, r) for r in own_ground_rows)
+    assert exact >= GROUND_OWN_FLOOR, f"{exact}/{len(own_ground_rows)} exact, floor {GROUND_OWN_FLOOR}"
