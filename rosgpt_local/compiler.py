@@ -24,7 +24,6 @@ from pydantic import (
     BaseModel,
     ConfigDict,
     Field,
-    StringConstraints,
     TypeAdapter,
     ValidationError,
     create_model,
@@ -32,8 +31,8 @@ from pydantic import (
 )
 
 from .errors import OntologyError
-from .ontology import WIRE_TYPE, Action, Ontology, load_ontology
-from .units import quantity_regex
+from .ontology import Action, Ontology, load_ontology
+from .params import tuple_regex
 
 __all__ = ["CompiledOntology", "compile_ontology", "compile_file", "schema_paths", "stale_schemas", "tuple_regex"]
 
@@ -42,86 +41,16 @@ def _lit(values):
     return Literal[tuple(values)]
 
 
-_NUMBER = r"-?[0-9]+(?:\.[0-9]+)?"
-
-
-def tuple_regex(size: tuple[int, ...]) -> str:
-    """``(a, b[, c])``: ``size`` numbers in parentheses, as a text writes coordinates."""
-    return "|".join(rf"\({_NUMBER}(?:, {_NUMBER}){{{n - 1}}}\)" for n in size)
-
-
-def _typed(action: Action, p, value_type: Any) -> type[BaseModel]:
-    """ROSGPT's typed wire value: {"type": "float" | "str" | "tuple", "value": ...}."""
-    return create_model(
-        f"Typed_{action.name}_{p.name}",
-        __config__=ConfigDict(extra="forbid"),
-        type=(_lit([WIRE_TYPE[p.type]]), ...),
-        value=(value_type, ...),
-    )
-
-
 def _decode_step_model(action: Action, onto: Ontology) -> type[BaseModel]:
     fields: dict[str, Any] = {"action": (_lit([action.name]), ...)}
     for p in action.params:
-        if p.type == "const":
-            continue
-        if p.type == "quantity":
-            pattern = f"^{quantity_regex(p.dimension)}$"
-            typ: Any = Annotated[str, StringConstraints(pattern=pattern)] | None
-        elif p.type == "bool":
-            typ = _lit([w for ws in (p.words[True], p.words[False]) for w in ws]) | None
-        elif p.type == "enum":
-            typ = _lit(p.enum_words)
-            if p.optional or p.default is not None:
-                typ = typ | None
-        elif p.type == "tuple":
-            typ = Annotated[str, StringConstraints(pattern=f"^(?:{tuple_regex(p.size)})$")]
-            if p.optional:
-                typ = typ | None
-        else:  # place
-            typ = _lit(onto.world.all_place_words())
-        fields[p.key] = (typ, Field(..., description=p.description or None))
+        if p.said:
+            fields[p.key] = (p.decode_type(onto.world), Field(..., description=p.description or None))
     return create_model(f"Decode_{action.name}", __config__=ConfigDict(extra="forbid"), **fields)
 
 
 def _wire_models(action: Action, onto: Ontology) -> type[BaseModel]:
-    fields: dict[str, Any] = {}
-    for p in action.wire_params:
-        desc = p.description or None
-        if p.type == "quantity":
-            num: Any = Annotated[float, Field(ge=p.minimum, le=p.maximum)]
-            if p.wire == "typed":
-                num = _typed(action, p, num)
-            if p.optional:
-                fields[p.name] = (num | None, Field(None, description=desc))
-            elif p.name in action.one_of:
-                fields[p.name] = (num | None, Field(..., description=desc))
-            else:
-                fields[p.name] = (num, Field(..., description=desc))
-        elif p.type == "bool":
-            fields[p.name] = (bool, Field(..., description=desc))
-        elif p.type == "const":
-            fields[p.name] = (_lit([p.value]), Field(..., description=desc))
-        elif p.type in ("enum", "tuple"):
-            val: Any = (
-                _lit(p.values)
-                if p.type == "enum"
-                else Annotated[str, StringConstraints(pattern=f"^(?:{tuple_regex(p.size)})$")]
-            )
-            if p.wire == "typed":
-                val = _typed(action, p, val)
-            if p.optional:
-                fields[p.name] = (val | None, Field(None, description=desc))
-            else:
-                fields[p.name] = (val, Field(..., description=desc))
-        else:
-            place = create_model(
-                f"Place_{action.name}_{p.name}",
-                __config__=ConfigDict(extra="forbid"),
-                type=(_lit(["str"]), ...),
-                value=(_lit(onto.world.wire_values), ...),
-            )
-            fields[p.name] = (place, Field(..., description=desc))
+    fields: dict[str, Any] = {p.name: p.wire_field(action, onto.world) for p in action.wire_params}
     one_of = action.one_of
 
     class _Base(BaseModel):

@@ -201,10 +201,7 @@ def _build(onto: Ontology) -> _Vocab:
         verbs |= {t.split()[0].lower() for t in a.phrasing.get("say", []) if t.split() and "{" not in t.split()[0]}
         words = verbs | _said(a.phrasing.get(k, []) for k in ("say", "nouns"))
         for p in a.params:
-            if p.type == "bool":
-                words |= _said(list(p.words.values()))
-            elif p.type == "enum":
-                words |= _said(p.enum_words)
+            words |= _said(p.value_words)
         words = words - _STOP - (units - verbs)  # "turn" is a verb and a unit
         # A word that also starts something outside the ontology ("take" me to / "take a photo")
         # counts half: alone it does not make a clause the action's.
@@ -216,9 +213,8 @@ def _build(onto: Ontology) -> _Vocab:
         place_words.setdefault(world.resolve(w).name, []).append(w.lower())
     go = []
     for a in onto.actions:
-        for p in a.params:
-            if p.type == "place":
-                go += [t.split("{")[0].strip().lower() for t in a.phrasing.get("say", []) if "{" + p.name + "}" in t]
+        for p in a.place_params:
+            go += [t.split("{")[0].strip().lower() for t in a.phrasing.get("say", []) if "{" + p.name + "}" in t]
     return _Vocab(
         actions,
         frozenset(ignorable),

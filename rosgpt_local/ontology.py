@@ -35,6 +35,7 @@ import yaml
 
 from .errors import OntologyError
 from .package_data import data_path
+from .params import PARAM_CLASSES, WIRE_TYPE, Param, Place
 from .units import DIMENSIONS
 from .world import World, load_world, world_path
 
@@ -55,9 +56,8 @@ __all__ = [
 GRAMMARS_DIR = data_path("grammars")  # packaged ontologies (package_data.py)
 DEFAULT_ONTOLOGY_PATH = GRAMMARS_DIR / "ground_robot.yaml"
 
-PARAM_TYPES = ("quantity", "bool", "const", "place", "enum", "tuple")
+PARAM_TYPES = tuple(PARAM_CLASSES)  # quantity, bool, const, place, enum, tuple (params.py)
 WIRE_FORMS = ("plain", "typed", "none")
-WIRE_TYPE = {"quantity": "float", "enum": "str", "tuple": "tuple"}  # the "type" of a typed wire value
 _PARAM_KEYS = {
     "quantity": {
         "name",
@@ -138,49 +138,6 @@ _TOP_PHRASING = {
 
 
 @dataclass(frozen=True)
-class Param:
-    name: str
-    type: str
-    description: str = ""
-    dimension: str = ""  # a quantity's (units.DIMENSIONS); "" for other types
-    minimum: float | None = None
-    maximum: float | None = None
-    default: Any = None
-    optional: bool = False  # wire key omitted when no value (e.g. duration)
-    value: Any = None  # const only
-    words: dict[Any, tuple[str, ...]] = field(default_factory=dict)  # bool: True/False; enum: value -> synonyms
-    extract_as: str | None = None  # key in the decoding grammar (default: name)
-    values: tuple[str, ...] = ()  # enum only: the wire values
-    size: tuple[int, ...] = ()  # tuple only: how many numbers it may have
-    wire: str = "plain"  # "typed": {"type": WIRE_TYPE[type], "value": v} on the wire; "none": decode only
-    unit: str = ""  # quantity only: the unit of its wire value and range ("" = the dimension's base)
-
-    @property
-    def unit_factor(self) -> float:
-        """Base units per wire unit (100 cm -> 1 m: 0.01); 1 for the base unit."""
-        return float(DIMENSIONS[self.dimension]["units"][self.unit]) if self.unit else 1.0
-
-    @property
-    def unit_symbol(self) -> str:
-        return self.unit or DIMENSIONS[self.dimension]["symbol"]
-
-    def enum_word(self, word: str) -> str:
-        """The enum value a decoded word stands for (a value, or one of its synonyms)."""
-        if word in self.values:
-            return word
-        return next(v for v, ws in self.words.items() if word in ws)
-
-    @property
-    def enum_words(self) -> list[str]:
-        """Every word the grammar lets the model write for this enum: the values, then synonyms."""
-        return [*self.values, *(w for v in self.values for w in self.words.get(v, ()) if w not in self.values)]
-
-    @property
-    def key(self) -> str:
-        return self.extract_as or self.name
-
-
-@dataclass(frozen=True)
 class Action:
     name: str
     description: str
@@ -191,6 +148,11 @@ class Action:
 
     def param(self, name: str) -> Param:
         return next(p for p in self.params if p.name == name)
+
+    @property
+    def place_params(self) -> tuple[Param, ...]:
+        """Its parameters that name a place of the world (a go-to action's goal)."""
+        return tuple(p for p in self.params if isinstance(p, Place))
 
     @property
     def wire_params(self) -> tuple[Param, ...]:
@@ -255,11 +217,11 @@ def _parse_param(src: str, where: str, d: Any) -> Param:
     extract_as = d.get("extract_as")
     if extract_as is not None and (not isinstance(extract_as, str) or not extract_as.isidentifier()):
         _fail(src, f"{where}.extract_as", f"expected an identifier, got {extract_as!r}")
-    kw: dict[str, Any] = dict(name=name, type=typ, description=str(d.get("description", "")), extract_as=extract_as)
+    kw: dict[str, Any] = dict(name=name, description=str(d.get("description", "")), extract_as=extract_as)
     kw.update(_TYPE_FIELDS[typ](src, where, d))
     if typ in WIRE_TYPE:
         kw.update(_wire_fields(src, where, d, typ))
-    return Param(**kw)
+    return PARAM_CLASSES[typ](**kw)
 
 
 def _quantity_fields(src: str, where: str, d: dict) -> dict[str, Any]:
@@ -377,7 +339,7 @@ def _parse_action(src: str, i: int, d: Any) -> Action:
         _fail(src, f"{where}.params", "expected a list of parameters")
     ps = tuple(_parse_param(src, f"{where}.params[{j}]", p) for j, p in enumerate(params))
     names = [p.name for p in ps]
-    keys = [p.key for p in ps if p.type != "const"]
+    keys = [p.key for p in ps if p.said]
     for lst, what in ((names, "name"), (keys, "extract_as/name")):
         dup = {n for n in lst if lst.count(n) > 1}
         if dup:
@@ -455,11 +417,11 @@ def _check_slots(src, where, tpl: str, by_name: dict) -> None:
     for m in re.finditer(r"\{[^}]*\}", tpl):
         slot = SLOT.fullmatch(m.group(0))
         p = by_name.get(slot.group(1)) if slot else None
-        if slot is None or p is None or p.type == "const":
-            known = sorted(n for n, q in by_name.items() if q.type != "const")
+        if slot is None or p is None or not p.said:
+            known = sorted(n for n, q in by_name.items() if q.said)
             _fail(src, where, f"slot {m.group(0)} names no parameter; known: {known}")
         values = (slot.group(2) or slot.group(3) or "").split("|")
-        allowed = p.values if p.type == "enum" else ("true", "false") if p.type == "bool" else ()
+        allowed = p.slot_values
         if values != [""] and not set(values) <= set(allowed):
             _fail(src, where, f"slot {m.group(0)}: {p.name} takes {list(allowed) or 'no listed values'}")
 

@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 
 from .ontology import Ontology
-from .units import DIMENSIONS
 
 __all__ = ["system_prompt", "short_system_prompt", "build_messages", "render_steps", "PROMPT_STYLES"]
 
@@ -17,24 +16,6 @@ def render_steps(steps) -> str:
     return json.dumps(list(steps), separators=(",", ":"), ensure_ascii=False)
 
 
-def _param_line(p, onto: Ontology) -> str:
-    if p.type == "quantity":
-        units = list(DIMENSIONS[p.dimension]["units"])[:3]
-        return f'"{p.key}": a {p.dimension.replace("_", " ")} as the text says it, e.g. "2 {units[0]}", or null'
-    if p.type == "bool":
-        t, f = p.words[True], p.words[False]
-        return f'"{p.key}": one of {", ".join(t + f)}, or null'
-    if p.type == "enum":
-        nullable = ", or null" if p.optional or p.default is not None else ""
-        return f'"{p.key}": one of {", ".join(p.enum_words)}{nullable}'
-    if p.type == "tuple":
-        n = " or ".join(str(k) for k in p.size)
-        return f'"{p.key}": {n} numbers in parentheses as the text says them, e.g. "(40.7, -74.0, 100)"' + (
-            ", or null" if p.optional else ""
-        )
-    return f'"{p.key}": one of {", ".join(onto.world.all_place_words())}'
-
-
 def system_prompt(onto: Ontology) -> str:
     """The system prompt for ontology ``onto``: its actions, parameters and places."""
     lines = [
@@ -42,8 +23,8 @@ def system_prompt(onto: Ontology) -> str:
         "The robot can only do these actions:",
     ]
     for a in onto.actions:
-        keys = [p for p in a.params if p.type != "const"]
-        lines.append(f'- "{a.name}": {a.description}. Keys: ' + "; ".join(_param_line(p, onto) for p in keys) + ".")
+        keys = "; ".join(p.prompt_line(onto.world) for p in a.params if p.said)
+        lines.append(f'- "{a.name}": {a.description}. Keys: {keys}.')
     lines += [
         "Write one step per action, in the order the text says them.",
         "Copy numbers and units exactly as written in the text. Use null for anything the text does not say.",

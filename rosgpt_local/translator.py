@@ -302,7 +302,7 @@ class Translator:
         An action whose only parameters are places is idempotent (driving to where the robot
         already is does nothing), so an identical repeat of it is dropped; the ontology, not a
         hard-coded action name, says which actions those are."""
-        idempotent = {a.name for a in self.ontology.actions if a.params and all(p.type == "place" for p in a.params)}
+        idempotent = {a.name for a in self.ontology.actions if a.params and len(a.place_params) == len(a.params)}
         out: list[dict] = []
         for s in steps:
             if out and s == out[-1] and s["action"] in idempotent:

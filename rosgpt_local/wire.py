@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import json
 
-from .errors import WorldError
 from .ontology import Ontology
 from .plans import SEQUENCE
 
@@ -98,27 +97,9 @@ def _step(onto: Ontology, cmd: dict) -> str:
     head, rest = [action.name.replace("_", " ")], []
     for p in action.wire_params:
         v = params.get(p.name)
-        label = p.key.replace("_", " ")
-        if v is None or p.type == "const":
+        if v is None:
             continue
-        if p.type == "bool" and p.words.get(bool(v)):
-            head.append(p.words[bool(v)][0])
-        elif p.type == "place" and isinstance(v, dict):
-            rest.append(f"{label} {_place(onto, v.get('value'))}")
-        elif p.wire == "typed" and isinstance(v, dict):
-            v = v.get("value")
-            unit = f" {p.unit_symbol}" if p.type == "quantity" else ""
-            rest.append(f"{label} {v:g}{unit}" if isinstance(v, (int, float)) else f"{label} {v}")
-        elif p.type == "quantity":
-            rest.append(f"{label} {v:g} {p.unit_symbol}")
-        else:
-            rest.append(f"{label} {v}")
+        word, said = p.describe(v, p.key.replace("_", " "), onto.world)
+        head += [word] if word else []
+        rest += [said] if said else []
     return " ".join(head) + (": " + ", ".join(rest) if rest else "")
-
-
-def _place(onto: Ontology, value) -> str:
-    """The place's name as people say it ("living room"), whatever id form the wire uses."""
-    try:
-        return onto.world.resolve(value).name
-    except WorldError:
-        return str(value)

@@ -144,3 +144,25 @@ def test_no_function_in_the_package_is_longer_than_80_lines():
                 if n > 80:
                     long.append(f"{path.relative_to(REPO)}:{node.lineno} {node.name} ({n} lines)")
     assert long == []
+
+
+def test_parameter_types_keep_their_rules_in_their_classes():
+    """Parameter types are a union of classes (params.py), each with its schema, conversion,
+    check, prompt line and description; elsewhere few modules ask which type a parameter is, so
+    a new type is a class, not a branch in every module (issue 29: at most 20)."""
+    import doctest
+    import re
+
+    from rosgpt_local import params
+
+    assert doctest.testmod(params).failed == 0
+    asks = re.compile(r"\.type (==|!=|in|not in) |isinstance\([^)]*\b(Quantity|Bool|Enum|Tuple|Place|Const)\)")
+    branches = [f"{path.relative_to(REPO)}:{i}" for path in sorted((REPO / "rosgpt_local").rglob("*.py"))
+                if path.name != "params.py"
+                for i, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1) if asks.search(line)]
+    assert len(branches) <= 20, branches
+    for cls in params.PARAM_CLASSES.values():
+        own = {n for n in ("decode_type", "wire_type", "from_decoded", "prompt_line") if n in vars(cls)}
+        want = {"wire_type", "from_decoded"} if not cls.said else {"decode_type", "wire_type", "from_decoded",
+                                                                   "prompt_line"}
+        assert own == want, (cls.type, own)

@@ -24,7 +24,6 @@ step, so the same plan always gives the same trajectory.
 from __future__ import annotations
 
 import math
-import re
 import time
 from itertools import pairwise
 from collections.abc import Callable
@@ -34,9 +33,9 @@ import numpy as np
 from pydantic import ValidationError
 
 from .. import cancel
-from ..compiler import compile_ontology, tuple_regex
-from ..errors import Blocked, CommandRejected, NoPathError, StepTimeout, WorldError
-from ..ontology import WIRE_TYPE, Ontology, Param, default_ontology
+from ..compiler import compile_ontology
+from ..errors import Blocked, CommandRejected, NoPathError, StepTimeout
+from ..ontology import Ontology, default_ontology
 from ..world import World, load_world
 from ..geometry import wrap_angle
 from .planner import GridPlanner, segment_distance
@@ -60,33 +59,10 @@ __all__ = [
 GOAL_SPEED = 0.5  # m/s cruise speed of go_to_goal
 _SAMPLE_EVERY = 5  # physics steps per trajectory sample (20 Hz)
 PLAN_BUDGET_S = 1800.0  # simulated seconds one plan may take, all its steps together
-_AMOUNTS = ("length", "angle", "time")  # dimensions that say how much a step does
 
 
 def _ontology(onto: Ontology | None) -> Ontology:
     return onto if onto is not None else default_ontology()
-
-
-def _check_place(where: str, loc, world: World, strict: bool):
-    name = loc.get("value") if isinstance(loc, dict) else loc
-    form = isinstance(loc, dict) and not (set(loc) - {"type", "value"}) and loc.get("type", "str") == "str"
-    if isinstance(loc, dict) and not form or strict and not isinstance(loc, dict):
-        raise CommandRejected(f"{where}: location must be {{'type': 'str', 'value': PLACE}}, got {loc!r}")
-    if not isinstance(name, str):
-        raise CommandRejected(f"{where}: location value must be a place name, got {name!r}")
-    try:
-        return world.resolve(name)
-    except WorldError as e:
-        raise CommandRejected(f"{where}: {e}") from None
-
-
-def _check_number(where: str, p: Param, v, strict: bool) -> None:
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
-        raise CommandRejected(f"{where}: {p.name} must be a non-negative number, got {v!r}")
-    if p.maximum is not None and v > p.maximum and (strict or p.dimension in _AMOUNTS):
-        raise CommandRejected(f"{where}: {p.name} {v:g} is above the ontology's maximum {p.maximum:g}")
-    if strict and p.minimum is not None and v < p.minimum:
-        raise CommandRejected(f"{where}: {p.name} {v:g} is below the ontology's minimum {p.minimum:g}")
 
 
 def validate_command(i: int, cmd, world: World, ontology: Ontology | None = None, strict: bool = False) -> dict:
@@ -144,15 +120,7 @@ def _check_param_names(where: str, act, params, strict: bool) -> None:
     if unknown:
         raise CommandRejected(f"{where}: unknown param(s) {sorted(unknown)}; allowed: {sorted(names)}")
     for p in act.wire_params:
-        required = (
-            p.type in ("bool", "place")
-            or p.type in ("enum", "tuple")
-            and not p.optional
-            and p.default is None
-            or strict
-            and not p.optional
-            and p.name not in act.one_of
-        )
+        required = p.required(act, strict)
         if required and p.name not in params:
             raise CommandRejected(f"{where}: missing param {p.name!r}")
 
@@ -163,36 +131,11 @@ def _check_values(where: str, act, params: dict, world: World, strict: bool) -> 
     out = dict(params)
     defaulted = []
     for p in act.wire_params:
-        v = params.get(p.name)
-        if p.type in WIRE_TYPE and isinstance(v, dict):  # ROSGPT's typed form: {"type", "value"}
-            if set(v) - {"type", "value"} or v.get("type", WIRE_TYPE[p.type]) != WIRE_TYPE[p.type]:
-                raise CommandRejected(
-                    f"{where}: {p.name} must be {{'type': {WIRE_TYPE[p.type]!r}, 'value': ...}}, got {v!r}"
-                )
-            v = out[p.name] = v.get("value")
-        if p.type == "enum" and v is not None:
-            if v not in p.values:
-                raise CommandRejected(f"{where}: {p.name} {v!r} is not allowed; allowed: {', '.join(p.values)}")
-        elif p.type == "tuple" and v is not None:
-            if not isinstance(v, str) or not re.fullmatch(tuple_regex(p.size), v):
-                raise CommandRejected(
-                    f"{where}: {p.name} must be {' or '.join(map(str, p.size))} numbers as '(a, b, ...)', got {v!r}"
-                )
-        elif p.type in ("enum", "tuple"):
-            if p.default is not None:
-                out[p.name] = p.default
-        elif p.type == "const":
-            if p.name in params and v != p.value:
-                raise CommandRejected(f"{where}: {p.name} {v!r} is not allowed; allowed: {p.value!r}")
-        elif p.type == "bool":
-            if not isinstance(v, bool):
-                raise CommandRejected(f"{where}: {p.name} must be true or false, got {v!r}")
-        elif p.type == "place":
-            out["place"] = _check_place(where, v, world, strict)
-        elif v is not None:
-            _check_number(where, p, v, strict)
-        elif p.name not in act.one_of and p.default is not None and p.dimension not in _AMOUNTS:
-            out[p.name] = float(p.default)  # a speed left null or out: the ontology's default
+        v, typed = p.unwrap(where, params.get(p.name))
+        if typed:
+            out[p.name] = v
+        out.update(p.check(where, v, p.name in params, act, world, strict))
+        if p.defaulted(v, act):
             defaulted.append(p.name)
     return out, defaulted
 

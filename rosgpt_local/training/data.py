@@ -207,7 +207,7 @@ class Generator:
         """One clause that asks for one step of ``a``, and that step."""
         step: dict = {"action": a.name}
         for p in a.params:
-            if p.type != "const":
+            if p.said:
                 step[p.key] = None
         ph, rnd = a.phrasing, self.rnd
         idioms = ph.get("idioms", [])
@@ -265,32 +265,39 @@ class Generator:
         def say(m: re.Match) -> str:
             p = a.param(m.group(1))
             if m.group(3):  # {p=value}: implied by the words
-                step[p.key] = m.group(3) if p.type == "enum" else self._canonical(p, m.group(3) == "true")
+                step[p.key] = p.slot_word(m.group(3))
                 return ""
             allowed = m.group(2).split("|") if m.group(2) else None
-            if p.type == "place":
-                word = rnd.choice(self.world.all_place_words())
-                bare = word in a.phrasing.get("no_article", [])
-                form = "{name}" if bare else rnd.choice(a.phrasing.get("place", ["the {name}"]))
-                step[p.key] = self.world.resolve(word).name
-                return form.replace("{name}", word)
-            if p.type == "quantity":
-                said, step[p.key] = self.quantity(p, a.phrasing["quantity"][p.name]["typical"])
-                return said
-            if p.type == "bool":
-                value = rnd.choice([v == "true" for v in allowed] if allowed else [True, False])
-                step[p.key] = self._canonical(p, value)
-                return self._say_bool(a, p, value)
-            if p.type == "enum":
-                value = rnd.choice(allowed or list(p.values))
-                step[p.key] = value
-                extra = a.phrasing.get("words", {}).get(p.name, {}).get(value, [])
-                return rnd.choice([value, value, *p.words.get(value, ()), *extra])
-            said, step[p.key] = self._coordinates(p)
-            return said
+            return getattr(self, f"_slot_{p.type}")(a, p, allowed, step)  # one sayer per type, below
 
         text = SLOT.sub(say, text)
         return " ".join(text.split()).replace(" ,", ",")
+
+    def _slot_place(self, a: Action, p: Param, allowed, step: dict) -> str:
+        word = self.rnd.choice(self.world.all_place_words())
+        bare = word in a.phrasing.get("no_article", [])
+        form = "{name}" if bare else self.rnd.choice(a.phrasing.get("place", ["the {name}"]))
+        step[p.key] = self.world.resolve(word).name
+        return form.replace("{name}", word)
+
+    def _slot_quantity(self, a: Action, p: Param, allowed, step: dict) -> str:
+        said, step[p.key] = self.quantity(p, a.phrasing["quantity"][p.name]["typical"])
+        return said
+
+    def _slot_bool(self, a: Action, p: Param, allowed, step: dict) -> str:
+        value = self.rnd.choice([v == "true" for v in allowed] if allowed else [True, False])
+        step[p.key] = self._canonical(p, value)
+        return self._say_bool(a, p, value)
+
+    def _slot_enum(self, a: Action, p: Param, allowed, step: dict) -> str:
+        value = self.rnd.choice(allowed or list(p.values))
+        step[p.key] = value
+        extra = a.phrasing.get("words", {}).get(p.name, {}).get(value, [])
+        return self.rnd.choice([value, value, *p.words.get(value, ()), *extra])
+
+    def _slot_tuple(self, a: Action, p: Param, allowed, step: dict) -> str:
+        said, step[p.key] = self._coordinates(p)
+        return said
 
     def _coordinates(self, p: Param) -> tuple[str, str]:
         """A tuple as a text says it and as the model writes it: "(40.7128, -74.006, 120)"."""
@@ -393,7 +400,7 @@ class Generator:
         for verb in sorted(a.phrasing.get("verbs", []), key=len, reverse=True):
             if text.startswith(verb + " "):
                 return text[len(verb) + 1 :]
-        places = any(p.type == "place" for p in a.params)
+        places = bool(a.place_params)
         for tpl in a.phrasing.get("say", []) if places else []:  # "... then the office"
             head = tpl.split("{", 1)[0]
             if head and text.startswith(head) and len(text) > len(head):
@@ -408,9 +415,8 @@ class Generator:
         if placed and rnd.random() < 0.25:  # any way of saying "go to" a place the world lacks
             a = rnd.choice(placed)
             text = rnd.choice(a.phrasing["say"])
-            for p in a.params:
-                if p.type == "place":
-                    text = text.replace("{" + p.name + "}", "the " + absent)
+            for p in a.place_params:
+                text = text.replace("{" + p.name + "}", "the " + absent)
             if "{" not in text:
                 return text
         text = rnd.choice(self.ph["outside"]).replace("{absent}", absent)
@@ -462,7 +468,7 @@ class Generator:
                 before is not None
                 and "{absent}" in " ".join(ph["outside"])
                 and rnd.random() < 0.3
-                and any(p.type == "place" for p in self.onto.action(before["action"]).params)
+                and self.onto.action(before["action"]).place_params
             ):
                 text = rnd.choice(["to the ", "the "]) + rnd.choice(ph.get("absent_places", ["garage"]))
             clauses.insert(at, (text, None))  # "go to the office and then to the garden"

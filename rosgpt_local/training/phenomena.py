@@ -44,7 +44,7 @@ class Phenomena:
         self.onto, self.ph = onto, onto.phrasing
         self.rnd = random.Random(f"phenomena-{seed}")
         self.gen = Generator(onto, seed + 7919)  # clauses of its own, off the base stream
-        self.place = next(((a, p) for a in onto.actions for p in a.params if p.type == "place"), None)
+        self.place = next(((a, p) for a in onto.actions for p in a.place_params), None)
         self._others: list[Generator] | None = None
 
     # -- the rewrites ------------------------------------------------------------------------------
@@ -90,7 +90,7 @@ class Phenomena:
         """ "A, no wait, B": a new sample of two clauses of one action whose only step is B's (the
         correction right after the step it takes back, so nothing else can be meant)."""
         gen = self.gen
-        a = self.rnd.choice([x for x in gen.actions if any(q.type != "const" for q in x.params)] or gen.actions)
+        a = self.rnd.choice([x for x in gen.actions if any(q.said for q in x.params)] or gen.actions)
         said, step = gen.step_clause(a)
         for _ in range(20):
             fixed, other = gen.step_clause(a)
@@ -102,7 +102,7 @@ class Phenomena:
     def return_home(self, s: Sample) -> Sample:
         """ "..., then go back to where you started": the world's start place, by its name."""
         a, p = self.place  # type: ignore[misc]
-        step = {"action": a.name, **{q.key: None for q in a.params if q.type != "const"}}
+        step = {"action": a.name, **{q.key: None for q in a.params if q.said}}
         step[p.key] = self.onto.world.start_place.name
         back = self.rnd.choice(self.ph["return_home"])
         if not s.steps or self.rnd.random() < 0.3:
