@@ -449,8 +449,8 @@ def _robot_accuracy(outdir: Path) -> list[str]:
         miss = [x["id"] for x in configs[default]["records"] if not x.get("exact")]
         if miss:
             L += ["Missed rows: " + ", ".join(miss) + ".", ""]
-        sc = e["rosgpt_scores"][robot]
-        L += ["ROSGPT's own numbers for this robot (`summary_results.txt`) are mean scores out of 5 on its "
+        sc = e["rosgpt_scores"].get(robot)
+        L += [] if not sc else ["ROSGPT's own numbers for this robot (`summary_results.txt`) are mean scores out of 5 on its "
               "whole file, not exact accuracies: " + "; ".join(f"{k} {v}" for k, v in sc.items()) + ". The "
               "evaluation data has no GPT outputs for this robot to score on our rows.", ""]
     return L

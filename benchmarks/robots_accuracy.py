@@ -27,16 +27,44 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 from metrics import summarise  # noqa: E402
+import devset  # noqa: E402
 from robot_devsets import ROBOTS, load_robot_dev  # noqa: E402
 from run_benchmarks import Executability, machine, run_config  # noqa: E402
 
 OUT = HERE / "results" / "robots_accuracy.json"
 FREE_EVERY = 4  # free decoding runs to its token limit on a bad reply: the slow half of the run
-# ROSGPT's own summary (summary_results.txt in the evaluation data): mean score out of 5.
-ROSGPT_SCORES = {"uav": {"GPT-4, rated by GPT-4": 3.12, "GPT-4, rated by people": 4.1,
-                         "GPT-3.5, rated by GPT-4": 3.20, "GPT-3.5, rated by people": 3.46},
-                 "robotic_arm": {"GPT-4, rated by GPT-4": 2.42, "GPT-4, rated by people": 4.02,
-                                 "GPT-3.5, rated by GPT-4": 2.42, "GPT-3.5, rated by people": 3.53}}
+SUMMARY_FILE = "summary_results.txt"  # in the evaluation data: ROSGPT's mean scores out of 5
+_SUMMARY_MODELS = {"GPT-4": "GPT-4", "GP3.5": "GPT-3.5"}  # the file's section names (sic)
+_SUMMARY_ROBOTS = {"UAV": "uav", "Robotic arm": "robotic_arm"}
+_SUMMARY_RATERS = {"GPT-4": "rated by GPT-4", "GPT4": "rated by GPT-4", "Human": "rated by people"}
+
+
+def rosgpt_scores(text: str) -> dict[str, dict[str, float]]:
+    """ROSGPT's own mean scores (0-5) for the UAV and the arm, read from its summary file:
+    ``{"uav": {"GPT-4, rated by GPT-4": 3.12, ...}, "robotic_arm": {...}}``. Sections are model
+    names ending in a colon, then robot names, then "rater: score" lines; other models (LLaMA) and
+    the ground robot are not quoted here."""
+    out: dict[str, dict[str, float]] = {r: {} for r in _SUMMARY_ROBOTS.values()}
+    model = robot = None
+    for line in text.splitlines():
+        head = line.split("//")[0].strip()
+        if head.endswith(":") and (head[:-1] in _SUMMARY_MODELS or head.startswith("LLaMA")):
+            model, robot = _SUMMARY_MODELS.get(head[:-1]), None
+        elif head.rstrip(":") in _SUMMARY_ROBOTS or head.rstrip(":") == "Ground robot":
+            robot = _SUMMARY_ROBOTS.get(head.rstrip(":"))
+        elif ":" in head and model and robot:
+            rater, score = (x.strip() for x in head.split(":", 1))
+            if rater in _SUMMARY_RATERS:
+                out[robot][f"{model}, {_SUMMARY_RATERS[rater]}"] = float(score)
+    return out
+
+
+def _scores() -> dict:
+    f = devset.eval_dir() / SUMMARY_FILE
+    if not f.exists():
+        print(f"warning: {f} not found: ROSGPT's own scores are left out", file=sys.stderr)
+        return {}
+    return rosgpt_scores(f.read_text(encoding="utf-8"))
 
 
 def main(argv=None) -> int:
@@ -73,7 +101,7 @@ def main(argv=None) -> int:
     execs = {r: Executability(cs[0][1].ontology.world, cs[0][1].ontology) for r, cs in configs.items()}
     recs = {r: {name: [] for name, _, _ in cs} for r, cs in configs.items()}
     res: dict = {"machine": machine(), "models": models, "every": a.every, "free_every": FREE_EVERY,
-                 "rosgpt_scores": ROSGPT_SCORES,
+                 "rosgpt_scores": _scores(),
                  "dev_rows": {r: len(v) for r, v in rows.items()}}
     t0 = time.perf_counter()
     n = max(len(v) for v in rows.values())

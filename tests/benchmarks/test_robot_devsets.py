@@ -87,3 +87,17 @@ def test_coordinates_compare_by_their_numbers():
     row = {"gold": [rd.NAV("(1.5, 2, 30)")]}
     assert exact_match([rd.NAV("(1.5, 2.0, 30)")], row)
     assert not exact_match([rd.NAV("(1.5, 2.1, 30)")], row)
+
+
+def test_rosgpts_own_scores_are_read_from_its_summary_file():
+    """REPORT.md quotes ROSGPT's mean scores for the UAV and the arm from the evaluation data's
+    summary file, not from numbers typed into the benchmark."""
+    need_eval_data()
+    import robots_accuracy
+
+    scores = robots_accuracy.rosgpt_scores((devset.eval_dir() / robots_accuracy.SUMMARY_FILE).read_text())
+    assert set(scores) == {"uav", "robotic_arm"}
+    for robot, s in scores.items():
+        assert set(s) == {f"{m}, rated by {r}" for m in ("GPT-4", "GPT-3.5") for r in ("GPT-4", "people")}, robot
+        assert all(0 <= v <= 5 for v in s.values()), s
+    assert scores["uav"]["GPT-4, rated by people"] != scores["robotic_arm"]["GPT-4, rated by people"]
