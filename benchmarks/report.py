@@ -727,6 +727,74 @@ def write_report(results: dict, path: Path | None = None) -> Path:
     return path
 
 
+README = HERE.parent / "README.md"
+README_BEGIN, README_END = "<!-- numbers: written by benchmarks/report.py -->", "<!-- numbers end -->"
+
+
+def _load(outdir: Path, name: str) -> dict:
+    f = outdir / "results" / f"{name}.json"
+    return json.loads(f.read_text(encoding="utf-8")) if f.exists() else {}
+
+
+def readme_numbers(bench: dict, outdir: Path = HERE) -> list[str]:
+    """README's headline table, from the same results files as REPORT.md (never typed in):
+    the dev sets, the speech-style copies, the stress run and the engine benchmark."""
+    pct = lambda x: "–" if x is None else f"{100 * x:.1f} %"  # noqa: E731
+    dev = bench["configs"][bench["config_order"][0]]["summary"]
+    speech = _load(outdir, "speech_style").get("robots", {})
+    robots = _load(outdir, "robots_accuracy")
+    stress = (_load(outdir, "bench_stress").get("stress") or {}).get("tuned constrained (default)", {}).get("summary", {})
+    eng = _load(outdir, "engine_latency")
+    tuned = {r: next(iter(robots["robots"][r]["configs"].values()))["summary"] for r in ("uav", "robotic_arm")} \
+        if robots else {}
+    runs = {"the ground dev set": bench, "speech style": _load(outdir, "speech_style"), "the UAV and the arm": robots,
+            "the stress run": _load(outdir, "bench_stress"), "the engines": eng}
+    cpus: dict[str, list[str]] = {}
+    for what, run in runs.items():
+        if run:
+            cpus.setdefault(run["machine"]["cpu"], []).append(what)
+    L = [README_BEGIN, f"Measured on {bench['machine']['cpus']} cores, `torch.get_num_threads()` = "
+         f"{bench['machine']['torch_threads']}: " + "; ".join(f"{c} ({', '.join(w)})" for c, w in cpus.items()) + ".",
+         "",
+         "| what | number | where |", "|---|---|---|",
+         f"| ground robot, dev set ({dev['n']} rows, seen during development), tuned, constrained | "
+         f"{pct(dev['exact_accuracy'])} exact, {pct(dev['schema_valid_rate'])} valid, "
+         f"{pct(dev['invented_action_rate'])} invented | REPORT \"Dev set\" |"]
+    if speech.get("ground_robot"):
+        L.append(f"| the same rows as a speech recogniser writes them | "
+                 f"{pct(speech['ground_robot']['speech']['summary']['exact_accuracy'])} exact | "
+                 "REPORT \"Speech-style copies\" |")
+    if tuned:
+        u, a = tuned["uav"], tuned["robotic_arm"]
+        L.append(f"| UAV / robotic arm dev sets ({u['n']} / {a['n']} rows), their own tuned models | "
+                 f"{pct(u['exact_accuracy'])} / {pct(a['exact_accuracy'])} exact, "
+                 f"{pct(min(u['schema_valid_rate'], a['schema_valid_rate']))} valid | "
+                 "REPORT \"The UAV and the robotic arm\" |")
+    if stress:
+        L.append(f"| ROSGPT's {stress['n']} ground-robot evaluation commands, tuned, constrained | "
+                 f"{pct(stress['schema_valid_rate'])} valid, {pct(stress['invented_action_rate'])} invented, "
+                 f"{pct(stress['executable_rate'])} executable | REPORT \"Stress run\" |")
+    if eng:
+        f, r, c = eng["engines"]["fast"], eng["ratios"], eng["cold_start"]["fast"]
+        L += [f"| fast engine (default), p50 / p95 per command | {f['p50_ms']:.0f} ms / {f['p95_ms']:.0f} ms | "
+              "REPORT \"Engines\" |",
+              f"| the same against the loop / naive outlines / llama.cpp (base model) | "
+              f"{r['loop / fast (p50)']:.1f}x / {r['naive outlines / fast (p50)']:.1f}x / "
+              f"{r['base llama.cpp / base fast (p50)']:.1f}x faster | REPORT \"Engines\" |",
+              f"| cold start (new process to the first translation) / peak RSS | {c['total_s']:.1f} s / "
+              f"{c['peak_rss_mb']} MB | REPORT \"Engines\" |"]
+    return L + [README_END]
+
+
+def update_readme(bench: dict, outdir: Path = HERE, readme: Path = README) -> bool:
+    """Replace README's numbers block with :func:`readme_numbers`; True if it changed."""
+    text = readme.read_text(encoding="utf-8")
+    a, b = text.index(README_BEGIN), text.index(README_END) + len(README_END)
+    new = text[:a] + "\n".join(readme_numbers(bench, outdir)) + text[b:]
+    readme.write_text(new, encoding="utf-8")
+    return new != text
+
+
 def summarise_subset(records, prefix):
     from metrics import summarise
 
@@ -738,4 +806,7 @@ if __name__ == "__main__":
     sys.path.insert(0, str(HERE.parent))
     default = RESULTS / "bench_full.json" if (RESULTS / "bench_full.json").exists() else RESULTS / "bench_quick.json"
     f = Path(sys.argv[1]) if len(sys.argv) > 1 else default
-    write_report(json.loads(f.read_text(encoding="utf-8")))
+    results = json.loads(f.read_text(encoding="utf-8"))
+    write_report(results)
+    if f.name == "bench_full.json":  # the committed headline run: README's numbers follow it
+        update_readme(results)

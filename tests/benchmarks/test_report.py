@@ -69,3 +69,19 @@ def test_report_has_every_configuration_machine_and_plots(tmp_path):
     assert "not valid (invented_action): 1" in text and "| own-019 |" in text
     assert (tmp_path / "results" / "latency_test.png").stat().st_size > 1000
     assert (tmp_path / "results" / "accuracy_test.png").stat().st_size > 1000
+
+
+def test_readmes_numbers_are_the_committed_results(tmp_path):
+    """README's headline table is generated from the results files REPORT.md is (report.py
+    rewrites it with the committed run): a number typed by hand, or left behind when a benchmark
+    moved it, fails here."""
+    import json
+
+    import report
+
+    bench = json.loads((REPO / "benchmarks" / "results" / "bench_full.json").read_text(encoding="utf-8"))
+    readme = (REPO / "README.md").read_text(encoding="utf-8")
+    copy = tmp_path / "README.md"
+    copy.write_text(readme, encoding="utf-8")
+    assert not report.update_readme(bench, readme=copy), "README.md's numbers are stale: run benchmarks/report.py"
+    assert "| UAV / robotic arm dev sets" in readme and "| fast engine (default), p50 / p95" in readme
