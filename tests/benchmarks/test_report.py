@@ -85,3 +85,20 @@ def test_readmes_numbers_are_the_committed_results(tmp_path):
     copy.write_text(readme, encoding="utf-8")
     assert not report.update_readme(bench, readme=copy), "README.md's numbers are stale: run benchmarks/report.py"
     assert "| UAV / robotic arm dev sets" in readme and "| fast engine (default), p50 / p95" in readme
+
+
+def test_report_md_rebuilds_from_the_committed_results(tmp_path):
+    """REPORT.md is exactly what report.py writes from the committed results files, so every
+    figure in it comes from a run's JSON."""
+    import json
+    import shutil
+
+    from report import write_report
+
+    results = REPO / "benchmarks" / "results"
+    (tmp_path / "results").mkdir()
+    for f in results.glob("*.json"):
+        shutil.copy(f, tmp_path / "results" / f.name)
+    bench = json.loads((results / "bench_full.json").read_text(encoding="utf-8"))
+    out = write_report(bench, tmp_path / "REPORT.md")
+    assert out.read_text(encoding="utf-8") == (REPO / "benchmarks" / "REPORT.md").read_text(encoding="utf-8")
