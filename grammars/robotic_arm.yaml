@@ -237,6 +237,9 @@ phrasing:
   first: ["first ", "first, "]
   last: [", finally ", ". Finally, ", " and finally "]
   after: ["after you {a}, {b}", "once you {a}, {b}", "{a} before you {b}", "after {a_ing}, {b}"]
+  # An arm is asked for much it cannot do (positions, heights, retractions): 12 % of the samples are
+  # outside parts only (the default is 4 %), besides the outside parts mixed into sequences.
+  outside_share: 0.12
   outside:  # {n}, {length}, {speed}, {time}: drawn anew per sample (training/data.py)
     - wave hello
     - paint the panel
@@ -283,13 +286,11 @@ phrasing:
     - swim
     - play the piano
   ending:
-    - leave it there for {time}
-    - stay like this for {time}
-    - don't move for {time}
+    - leave it there for ten seconds
+    - stay like this for 5 seconds
+    - don't move for 3 seconds
     - stay like that for a few seconds
-    - wait there for {time}
-    - keep still for {time}
-    - freeze like that for {time}
+    - wait there for twenty seconds
   nothing:
     - what are you holding?
     - how strong is your grip?

@@ -120,6 +120,7 @@ _TOP_PHRASING = {
     "arrived",
     "after",
     "outside",
+    "outside_share",  # a number: the share of samples that are outside parts only (default 0.04)
     "absent_places",
     "nothing",
     "ending",
@@ -521,16 +522,16 @@ def _check_then(src: str, acts: tuple[Action, ...]) -> None:
 
 
 def _check_outside(src: str, onto: Ontology) -> None:
-    """The slots of an outside part or an ending (parts that leave no step): ``{absent}`` (outside
-    only: a place the world lacks), ``{n}`` (a number) or a dimension this ontology has a phrased
-    quantity of ("retract {length}", "stay like this for {time}"), said as that quantity is."""
+    """The slots of an outside part: ``{absent}`` (a place the world lacks), ``{n}`` (a number) or
+    a dimension this ontology has a phrased quantity of ("retract {length}"), said as that quantity
+    is. Endings take none: measured on the arm, endings with drawn times ("stay like this for
+    {time}") taught the model to drop a grip's own "for 10 seconds" (force rows 37 -> 30 of 43)."""
     have = {p.dimension for a in onto.actions if a.phrasing for p in a.params if p.type == "quantity"}
-    for key, extra in (("outside", {"absent"}), ("ending", set())):
-        for i, s in enumerate(onto.phrasing.get(key, [])):
-            bad = set(re.findall(r"\{([^}]*)\}", s)) - {"n", *extra, *have}
-            if bad:
-                allowed = ", ".join([*sorted(extra), "n", *sorted(have)])
-                _fail(src, f"phrasing.{key}[{i}]", f"{s!r}: unknown slot(s) {sorted(bad)}; allowed: {allowed}")
+    for i, s in enumerate(onto.phrasing.get("outside", [])):
+        bad = set(re.findall(r"\{([^}]*)\}", s)) - {"absent", "n", *have}
+        if bad:
+            allowed = ", ".join(["absent", "n", *sorted(have)])
+            _fail(src, f"phrasing.outside[{i}]", f"{s!r}: unknown slot(s) {sorted(bad)}; allowed: {allowed}")
 
 
 def _parse_top_phrasing(src: str, d: Any) -> dict:
@@ -539,7 +540,12 @@ def _parse_top_phrasing(src: str, d: Any) -> dict:
     unknown = set(d) - _TOP_PHRASING
     if unknown:
         _fail(src, "phrasing", f"unknown key(s) {sorted(unknown)}; allowed: {sorted(_TOP_PHRASING)}")
-    out = {k: _strings(src, f"phrasing.{k}", v) for k, v in d.items()}
+    out: dict[str, Any] = {k: _strings(src, f"phrasing.{k}", v) for k, v in d.items() if k != "outside_share"}
+    if "outside_share" in d:
+        share = _number(src, "phrasing.outside_share", d["outside_share"], allow_none=False)
+        if not 0 <= share <= 0.5:
+            _fail(src, "phrasing.outside_share", f"expected a share from 0 to 0.5, got {share}")
+        out["outside_share"] = share
     for key, mark in (("repeat", "{n}"), ("leave", "{place}")):
         for i, s in enumerate(out.get(key, [])):
             if mark not in s:

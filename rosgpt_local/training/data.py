@@ -437,7 +437,8 @@ class Generator:
         r = rnd.random()
         if r < 0.07 and ph.get("nothing"):
             return Sample(self.decorate(rnd.choice(ph["nothing"])), ())
-        if r < 0.11 and ph.get("outside"):
+        share = ph.get("outside_share")  # of samples that are outside parts only; 4 % unless the ontology says
+        if r < (0.11 if share is None else 0.07 + share) and ph.get("outside"):
             n_out = rnd.choice([1, 1, 2])
             return Sample(self.decorate(self._join([(self.outside_clause(), None) for _ in range(n_out)])), ())
         n = rnd.choices([1, 2, 3, 4, 5], weights=[34, 30, 20, 10, 6])[0]
@@ -474,7 +475,6 @@ class Generator:
             clauses.insert(at, (text, None))  # "go to the office and then to the garden"
         if clauses and clauses[-1][1] and ph.get("ending") and rnd.random() < 0.15:
             end = rnd.choice(ph["ending"])
-            end = OUTSIDE_SLOT.sub(self._outside_value, end) if "{" in end else end
             if rnd.random() < 0.3:  # "... three times before coming to a halt"
                 words = end.split(" ", 1)
                 last_text, last_step = clauses[-1]
