@@ -572,6 +572,27 @@ def _dropped(outdir: Path) -> list[str]:
     return L + [""]
 
 
+def _near_duplicates(outdir: Path) -> list[str]:
+    """Training texts against the dev and blind rows, past the exact rule (near_duplicates.py)."""
+    e, source = _source(outdir, "near_duplicates")
+    if e is None:
+        return []
+    L = ["## Near-duplicates of training texts", "",
+         f"{source}. Each shipped model's training set regenerated from its recipe, every dev and blind row "
+         "compared with its texts: *exact* after folding case, punctuation and number words (the generator's "
+         "own rule), *fillers* with fillers and politeness left out too, *abstract* with every number as # "
+         "and every place as @ too (a row there shares a training text's whole wording, not its values).", "",
+         "| robot | set | rows | exact | fillers | abstract |", "|---|---|---:|---:|---:|---:|"]
+    for robot, r in e["robots"].items():
+        for name in ("dev", "blind"):
+            x = r[name]
+            L.append(f"| {robot} | {name} | {x['rows']} | {x['exact']} | {x['fillers']} | {x['abstract']} |")
+    stale = [r for r, x in e["robots"].items() if not x["training_data_verified"]]
+    if stale:
+        L += ["", f"WARNING: the regenerated training data of {', '.join(stale)} did not match the recorded sha256."]
+    return L + [""]
+
+
 def write_report(results: dict, path: Path | None = None) -> Path:
     """Write REPORT.md (default benchmarks/REPORT.md) and its plots (in results/ beside it)."""
     path = path or HERE / "REPORT.md"
@@ -626,7 +647,7 @@ def write_report(results: dict, path: Path | None = None) -> Path:
     if results.get("llamacpp_skipped"):
         L += [f"llama.cpp peer not run: {results['llamacpp_skipped']}", ""]
     L += _engines(outdir) + _remote(outdir) + _reliability(outdir) + _robots(outdir) + _robot_accuracy(outdir)
-    L += _speech_style(outdir) + _blind(outdir) + _dropped(outdir)
+    L += _speech_style(outdir) + _blind(outdir) + _dropped(outdir) + _near_duplicates(outdir)
     L += ["## Dev set, all configurations side by side", "",
           f"{results['dev_rows_scored']} of the {results['dev_rows_total']} labelled commands "
           f"(`benchmarks/data/ground_robot_dev.jsonl`" + (f", rows 1, {1 + results['every']}, {1 + 2 * results['every']}, ..." if results["every"] > 1 else "") + ").", ""]
