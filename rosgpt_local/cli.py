@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import stat
 import sys
 from pathlib import Path
 from typing import Any
@@ -110,6 +111,9 @@ def _add_translate(sub) -> None:
     t.add_argument("text", nargs="?", help="the command text")
     t.add_argument("--batch", type=Path, help="file with one command per line")
     t.add_argument("--output", type=Path, help="JSONL output for --batch (default: stdout)")
+    t.add_argument(
+        "--resume", action="store_true", help="with --batch and --output: keep the lines OUT already has, do the rest"
+    )
     t.add_argument(
         "--details", action="store_true", help="print the full translation record (raw reply, warnings, dropped parts)"
     )
@@ -314,60 +318,131 @@ def _cmd_translate(args) -> int:
         return 0 if r.valid else 1
     if not args.batch.is_file():
         raise InputError(f"batch file {str(args.batch)!r} does not exist")
+    if args.resume and not args.output:
+        raise InputError("--resume needs --output: the file whose lines are kept")
     lines = args.batch.read_bytes().split(b"\n")
     if lines and lines[-1] == b"":
         lines.pop()
-    out = _open_output(args.output) if args.output else sys.stdout  # before the model loads
-    tr = _translator(args)
-    from tqdm import tqdm
-
-    n_bad = 0
+    out = BatchOutput.open(args.output, args.batch, lines, args.resume) if args.output else BatchOutput(None)
     try:
+        tr = _translator(args)  # after the output is checked and locked: a bad path costs no load
+        from tqdm import tqdm
+
+        if out.done:
+            print(f"resuming: {len(out.done)} of {len(lines)} lines already in {args.output}", file=sys.stderr)
+        n_bad = out.bad
         for lineno, raw in enumerate(tqdm(lines, desc="translating", unit="cmd", file=sys.stderr), 1):
-            rec: dict[str, Any] = {"line": lineno}
-            try:
-                text = raw.decode("utf-8").rstrip("\r")
-                r = tr.translate(text)
-                rec.update(r.batch_record())
-                if not r.valid:
-                    n_bad += 1
-            except (UnicodeDecodeError, InputError, ModelError) as e:
-                # One bad line gets its own record; the batch goes on (a model failure included).
-                n_bad += 1
-                why = f"not valid UTF-8 ({e.reason} at byte {e.start})" if isinstance(e, UnicodeDecodeError) else str(e)
-                rec.update(
-                    text=raw.decode("utf-8", "replace"),
-                    commands=None,
-                    valid=False,
-                    error=f"line {lineno}: {why}",
-                    latency_ms=0.0,
-                )
-            try:
-                out.write(json.dumps(rec, ensure_ascii=False) + "\n")
-                out.flush()
-            except OSError as e:  # a full disk (/dev/full), a closed pipe: say so, stop
-                raise InputError(
-                    f"cannot write the output after {lineno - 1} of {len(lines)} lines: {e.strerror or e}"
-                ) from None
+            if lineno not in out.done:
+                rec = _batch_record(tr, lineno, raw)
+                n_bad += not rec["valid"]
+                out.write(rec, len(lines))
     finally:
-        if out is not sys.stdout:
-            try:
-                out.close()
-            except OSError:
-                pass
+        out.close()
     print(f"{len(lines)} lines, {len(lines) - n_bad} valid, {n_bad} not", file=sys.stderr)
     return 1 if n_bad else 0  # docs/cli.md, exit codes: a line that did not translate is a failure
 
 
-def _open_output(path: Path):
-    """--output, opened for writing before anything slow happens; a directory, a missing folder
-    or a read-only place is a usage error (exit 2) that names the path."""
-    if path.is_dir():
-        raise InputError(f"--output {str(path)!r} is a directory; give a file path")
+def _batch_record(tr, lineno: int, raw: bytes) -> dict[str, Any]:
+    """One line's record; a line that cannot be translated gets its error (the batch goes on)."""
+    rec: dict[str, Any] = {"line": lineno}
     try:
-        return open(path, "w", encoding="utf-8")
-    except OSError as e:
-        raise InputError(f"cannot write --output {str(path)!r}: {e.strerror or e}") from None
+        r = tr.translate(raw.decode("utf-8").rstrip("\r"))
+        rec.update(r.batch_record())
+    except (UnicodeDecodeError, InputError, ModelError) as e:  # a model failure included
+        why = f"not valid UTF-8 ({e.reason} at byte {e.start})" if isinstance(e, UnicodeDecodeError) else str(e)
+        rec.update(
+            text=_line_text(raw), commands=None, valid=False, error=f"line {lineno}: {why}", warnings=[], latency_ms=0.0
+        )
+    return rec
+
+
+def _line_text(raw: bytes) -> str:
+    return raw.decode("utf-8", "replace").rstrip("\r")
+
+
+class BatchOutput:
+    """Where a batch's records go: stdout, or an ``--output`` file that is checked and locked
+    before the model loads (not the input itself, not a directory, one writer at a time), that
+    never ends in half a record (a failed write is cut back to the last whole one, and the
+    message counts what the file holds), and that ``--resume`` continues."""
+
+    def __init__(self, f, path: Path | None = None):
+        self.f, self.path = f, path
+        self.done: set[int] = set()  # line numbers the file already holds (--resume)
+        self.bad = 0  # of those, the records that are not valid
+        self.size = 0  # bytes of whole records in the file
+        self.regular = False  # a regular file (cut back and resumed); a device is only written
+
+    @classmethod
+    def open(cls, path: Path, src: Path, lines: list[bytes], resume: bool) -> BatchOutput:
+        import fcntl
+
+        if path.is_dir():
+            raise InputError(f"--output {str(path)!r} is a directory; give a file path")
+        if path.exists() and os.path.samefile(path, src):
+            raise InputError(f"--output {str(path)!r} is the --batch input; writing it would destroy the input")
+        try:
+            f = open(path, "r+b" if path.exists() else "w+b", buffering=0)
+        except OSError as e:
+            raise InputError(f"cannot write --output {str(path)!r}: {e.strerror or e}") from None
+        try:
+            fcntl.flock(f.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            f.close()
+            raise InputError(f"--output {str(path)!r} is being written by another batch") from None
+        out = cls(f, path)
+        out.regular = stat.S_ISREG(os.fstat(f.fileno()).st_mode)  # not a device such as /dev/full
+        if resume and out.regular:
+            out._keep(lines)
+        if out.regular:
+            os.ftruncate(f.fileno(), out.size)  # a fresh batch starts empty; a resumed one loses a half record
+            f.seek(out.size)
+        return out
+
+    def _keep(self, lines: list[bytes]) -> None:
+        """Read the whole records already written; refuse a file written from another input."""
+        data = self.f.read()
+        for raw in data.split(b"\n")[:-1]:  # the part after the last newline is half a record
+            try:
+                rec = json.loads(raw)
+                n = rec["line"]
+            except (ValueError, KeyError, TypeError):
+                raise InputError(f"--resume: {str(self.path)!r} has a line that is no batch record") from None
+            said = str(rec.get("text", "")).strip()
+            if not isinstance(n, int) or not 1 <= n <= len(lines) or said != _line_text(lines[n - 1]).strip():
+                where = f"{str(self.path)!r} line {len(self.done) + 1}"
+                raise InputError(f"--resume: {where} is not a record of this input (another --batch file?)")
+            self.done.add(n)
+            self.bad += not rec.get("valid")
+            self.size += len(raw) + 1
+
+    def write(self, rec: dict, total: int) -> None:
+        text = json.dumps(rec, ensure_ascii=False) + "\n"
+        if self.f is None:
+            try:
+                sys.stdout.write(text)
+                sys.stdout.flush()
+            except OSError as e:  # a closed pipe
+                raise InputError(f"cannot write the output after {rec['line'] - 1} of {total} lines: {e}") from None
+            return
+        data, sent = text.encode("utf-8"), 0
+        try:
+            while sent < len(data):  # an unbuffered write may take part of it
+                sent += self.f.write(data[sent:])
+        except OSError as e:  # a full disk, a file size limit: cut back to the last whole record
+            if self.regular:
+                os.ftruncate(self.f.fileno(), self.size)
+            n = len(self.done)
+            raise InputError(f"cannot write the output after {n} of {total} lines: {e.strerror or e}") from None
+        self.size += len(data)
+        self.done.add(rec["line"])
+
+    def close(self) -> None:
+        if self.f is not None:
+            try:
+                self.f.close()  # the lock goes with it
+            except OSError:
+                pass
 
 
 def _cmd_compile(args) -> int:

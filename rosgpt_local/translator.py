@@ -57,7 +57,7 @@ REPLY_FIELDS = (
     "warnings",
     "dropped",
 )
-BATCH_FIELDS = ("text", "commands", "valid", "error", "latency_ms")
+BATCH_FIELDS = ("text", "commands", "valid", "error", "warnings", "latency_ms")
 
 
 @dataclass

@@ -47,7 +47,7 @@ def test_batch_survives_bad_lines(tiny_model_dir, tmp_path):
     assert "text is empty" in recs[2]["error"]
     assert "the limit is 1000" in recs[4]["error"]
     for x in recs:
-        assert set(x) == {"line", "text", "commands", "valid", "error", "latency_ms"}
+        assert set(x) == {"line", "text", "commands", "valid", "error", "warnings", "latency_ms"}
     assert "translating" in r.stderr  # the progress bar
 
 
@@ -202,3 +202,85 @@ def test_an_unexpected_error_is_one_line_unless_debug(tmp_path, monkeypatch, cap
                                         "with --debug for the traceback, and please report it)"]
     with pytest.raises(RuntimeError, match="injected bug"):
         main(["--debug", "execute", str(plan)])
+
+
+def test_batch_refuses_its_own_input_as_output(tiny_model_dir, tmp_path):
+    src = tmp_path / "in.txt"
+    src.write_text("go home\nturn left\n")
+    r = cli("translate", "--batch", str(src), "--output", str(src), "--model", str(tiny_model_dir))
+    assert r.returncode == 2 and "is the --batch input" in r.stderr, r.stderr
+    assert src.read_text() == "go home\nturn left\n"   # nothing lost
+
+
+def _records(path):
+    return [json.loads(line) for line in path.read_text().splitlines()]
+
+
+def test_a_killed_batch_resumes_where_it_stopped(tiny_model_dir, tmp_path):
+    """A batch cut off mid-write (two whole records and half a third) goes on with --resume: the
+    whole records are kept as they are, the half one is redone, every line ends with one record."""
+    src, out = tmp_path / "in.txt", tmp_path / "out.jsonl"
+    src.write_text("go home\nturn left\nmove forward 1 meter\nrotate 90 degrees\n")
+    assert cli("translate", "--batch", str(src), "--output", str(out), "--model", str(tiny_model_dir)).returncode == 0
+    whole = out.read_bytes().split(b"\n")
+    out.write_bytes(b"\n".join(whole[:2]) + b"\n" + whole[2][:20])   # as a kill mid-write leaves it
+    kept = out.read_bytes()[: len(whole[0]) + len(whole[1]) + 2]
+    r = cli("translate", "--batch", str(src), "--output", str(out), "--resume", "--model", str(tiny_model_dir))
+    assert r.returncode == 0, r.stderr
+    assert "resuming: 2 of 4 lines already in" in r.stderr and "4 lines, 4 valid, 0 not" in r.stderr
+    assert out.read_bytes().startswith(kept)
+    assert [x["line"] for x in _records(out)] == [1, 2, 3, 4]
+    other = tmp_path / "other.txt"
+    other.write_text("stop\nturn right\nstop\nstop\n")
+    r = cli("translate", "--batch", str(other), "--output", str(out), "--resume", "--model", str(tiny_model_dir))
+    assert r.returncode == 2 and "is not a record of this input" in r.stderr, r.stderr
+    assert [x["line"] for x in _records(out)] == [1, 2, 3, 4]   # refused before anything was written
+
+
+def test_two_batches_cannot_write_one_output(tiny_model_dir, tmp_path):
+    import fcntl
+
+    src, out = tmp_path / "in.txt", tmp_path / "out.jsonl"
+    src.write_text("go home\n")
+    with open(out, "wb") as held:   # another batch holds the file
+        fcntl.flock(held.fileno(), fcntl.LOCK_EX)
+        r = cli("translate", "--batch", str(src), "--output", str(out), "--model", str(tiny_model_dir))
+    assert r.returncode == 2 and "is being written by another batch" in r.stderr, r.stderr
+
+
+def test_a_write_that_fails_mid_batch_leaves_only_whole_records(tiny_model_dir, tmp_path):
+    """A real write failure (the process's file size limit, as a full disk would) partway through
+    a record: the file is cut back to its whole records and the message counts exactly those."""
+    import re
+    import resource
+    import signal
+
+    src, out = tmp_path / "in.txt", tmp_path / "out.jsonl"
+    src.write_text("go home\nturn left\nmove forward 1 meter\nrotate 90 degrees\ngo to the kitchen\n")
+    cli("translate", "go home", "--model", str(tiny_model_dir))   # the model's caches written, unlimited
+
+    def limit():
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)   # EFBIG instead of a signal
+        resource.setrlimit(resource.RLIMIT_FSIZE, (700, 700))
+
+    r = subprocess.run([sys.executable, "-m", "rosgpt_local", "translate", "--batch", str(src), "--output", str(out),
+                        "--model", str(tiny_model_dir)], capture_output=True, text=True, cwd=REPO, timeout=300,
+                       preexec_fn=limit)
+    assert r.returncode == 2, r.stderr
+    m = re.search(r"cannot write the output after (\d+) of 5 lines", r.stderr)
+    assert m, r.stderr
+    data = out.read_bytes()
+    assert data.endswith(b"\n") or data == b""
+    assert len(_records(out)) == int(m.group(1)) < 5
+
+
+def test_batch_records_carry_the_translations_warnings(tiny_model_dir, tmp_path):
+    from rosgpt_local import Translator
+    from rosgpt_local.cli import main
+
+    texts = ["move forward 90000 meters", "turn left 7000 degrees", "go home"]
+    src, out = tmp_path / "in.txt", tmp_path / "out.jsonl"
+    src.write_text("\n".join(texts) + "\n")
+    main(["translate", "--batch", str(src), "--output", str(out), "--model", str(tiny_model_dir)])
+    tr = Translator(model=str(tiny_model_dir))
+    assert [x["warnings"] for x in _records(out)] == [tr.translate(t).warnings for t in texts]
