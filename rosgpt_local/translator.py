@@ -29,6 +29,7 @@ from .ontology import Ontology, load_ontology
 from .parsing import STATUSES, parse_reply
 from .prompt import PROMPT_STYLES, build_messages, render_steps
 from .registry import default_model, resolve_model
+from .units import plain_numbers
 
 __all__ = ["Translator", "Translation", "MODES", "MAX_TEXT_CHARS", "REPLY_FIELDS", "BATCH_FIELDS", "check_text"]
 
@@ -114,6 +115,7 @@ def check_text(text) -> str:
             f"text has a lone surrogate U+{ord(stripped[at]):04X} at character {at}, which is not "
             "valid Unicode; send the text as UTF-8"
         )
+    plain_numbers(stripped)  # a number that cannot be read right is refused here, before any model
     return stripped
 
 
@@ -189,9 +191,10 @@ class Translator:
 
     def translate(self, text: str, mode: str | None = None) -> Translation:
         text = check_text(text)
+        said = plain_numbers(text)  # "1e3 meters" as the grammar's digits can copy it: "1000 meters"
         mode = check_mode(mode or self.mode)
         t0 = time.perf_counter()
-        clauses = split_clauses(text) if self.segment else [text]
+        clauses = split_clauses(said) if self.segment else [said]
         n_clauses = len(clauses)
         # Bounded work: a clause gives a step or two, so no more clauses are translated than twice
         # the ontology's step bound, and none once that bound is reached (those steps would be cut).
@@ -205,7 +208,7 @@ class Translator:
         tokens = prompt_tokens = 0
         worst = "valid"
         errors: list[str] = []
-        for n, clause in enumerate(clauses or [text]):
+        for n, clause in enumerate(clauses or [said]):
             cancel.check()  # a server job nobody waits for stops here (cancel.py)
             if len(steps) >= self.ontology.max_steps:
                 skipped += len(clauses) - n
@@ -239,14 +242,14 @@ class Translator:
         dropped: list[dict] = []
         if worst == "valid":
             if self.ground:
-                steps = self._ground(text, steps, warnings)
+                steps = self._ground(said, steps, warnings)
             steps = self._collapse_repeats(steps)
             if len(steps) > self.ontology.max_steps:
                 warnings.append(f"{len(steps)} steps; kept the first {self.ontology.max_steps} (max_steps)")
                 steps = steps[: self.ontology.max_steps]
             commands, conv_warnings = to_wire(self.ontology, steps)
             warnings += conv_warnings
-            dropped = [d.to_dict() for d in dropped_parts(self.ontology, text, steps)]
+            dropped = [d.to_dict() for d in dropped_parts(self.ontology, said, steps)]
         latency = (time.perf_counter() - t0) * 1000
         return Translation(
             text,

@@ -23,6 +23,7 @@ __all__ = [
     "parse_quantity",
     "parse_number",
     "spoken_to_digits",
+    "plain_numbers",
 ]
 
 # surface form -> factor to the dimension's base unit. Longest forms first in the regex so
@@ -298,3 +299,50 @@ def spoken_to_digits(text: str) -> str:
         return run if v is None else (str(int(v)) if v == int(v) else str(v))
 
     return _RUN.sub(sub, text)
+
+
+_EXPONENT = re.compile(r"(?<![\w.])([0-9]+(?:[.][0-9]+)?)[eE]([+-]?[0-9]{1,4})(?![\w.])")
+_ALL_UNITS = sorted({u for d in DIMENSIONS.values() for u in d["units"]}, key=len, reverse=True)
+# A minus sign (or the word) right before a number with a unit: "-3 meters", "minus three meters".
+_NEGATIVE = re.compile(
+    rf"(?:(?<![\w.)])-\s?|\bminus\s+|\bnegative\s+)([0-9]+(?:[.][0-9]+)?|[a-z]+(?:[ -][a-z]+)?)\s?"
+    rf"(?<![a-z])({'|'.join(map(re.escape, _ALL_UNITS))})\b",
+    re.IGNORECASE,
+)
+
+
+def plain_numbers(text: str) -> str:
+    """``text`` with numbers in exponent form written out ("1e3 meters" -> "1000 meters",
+    "1.5e-3" -> "0.0015"), which the grammar's digits can copy; InputError for a number that
+    cannot be a command's value, so that nothing is read wrong in silence: an exponent too large
+    or too small for the grammar (at most 4 digits before the point and 5 after: "1e308"), and a
+    negative amount ("-3 meters", "minus three meters": the direction says which way).
+
+        >>> plain_numbers("move 2.5e2 cm, then 1e3 meters")
+        'move 250 cm, then 1000 meters'
+    """
+    from decimal import Decimal
+
+    from .errors import InputError
+
+    neg = _NEGATIVE.search(text)
+    if neg and (
+        neg.group(1)[0].isdigit()
+        or spoken_to_digits(neg.group(1)) != neg.group(1)
+        or neg.group(1).lower() in NUMBER_WORDS
+    ):
+        raise InputError(
+            f"{neg.group(0).strip()!r} is a negative amount; say the direction instead "
+            '("move backward 3 meters", "turn right 90 degrees")'
+        )
+
+    def plain(m: re.Match) -> str:
+        v = Decimal(m.group(1)).scaleb(int(m.group(2)))
+        s = format(v.normalize(), "f") if abs(v.adjusted()) < 12 else ""
+        if not re.fullmatch(_DIGITS, s):
+            raise InputError(
+                f"the number {m.group(0)!r} cannot be a command value: at most 4 digits before the point and 5 after"
+            )
+        return s
+
+    return _EXPONENT.sub(plain, text)

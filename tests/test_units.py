@@ -50,3 +50,33 @@ def test_a_force_is_stated_in_a_text_and_does_not_take_other_quantities():
 
     assert text_quantities("grip with 10 newtons for 2 seconds") == {("force", 10.0), ("time", 2.0)}
     assert ("force", 10.0) not in text_quantities("move 10 meters north")
+
+
+@pytest.mark.parametrize("text,want", [
+    ("move 1e3 meters", "move 1000 meters"),
+    ("move 2.5e2 cm", "move 250 cm"),
+    ("wait 1.5e-3 s", "wait 0.0015 s"),
+    ("fly to (40.7, -74.0, 120)", "fly to (40.7, -74.0, 120)"),      # coordinates keep their sign
+    ("position the tool at X:60, Y:-10, Z:25", "position the tool at X:60, Y:-10, Z:25"),
+    ("go 3-4 meters", "go 3-4 meters"),
+])
+def test_numbers_in_exponent_form_are_written_out(text, want):
+    from rosgpt_local.units import plain_numbers
+
+    assert plain_numbers(text) == want
+
+
+@pytest.mark.parametrize("text,msg", [
+    ("fly forward 1e308 meters", "cannot be a command value"),
+    ("move 1e-9 m", "cannot be a command value"),
+    ("move -3 meters", "'-3 meters' is a negative amount"),
+    ("move minus three meters", "'minus three meters' is a negative amount"),
+    ("rotate -90 degrees", "'-90 degrees' is a negative amount"),
+])
+def test_a_number_that_would_be_read_wrong_is_refused(text, msg):
+    """Before, "1e3 meters" became 1 m, "1e308" 1.308 m and "-3 meters" forward 3 m, silently."""
+    from rosgpt_local.errors import InputError
+    from rosgpt_local.translator import check_text
+
+    with pytest.raises(InputError, match=msg):
+        check_text(text)
