@@ -12,7 +12,7 @@ generation:
   greedy: true
 adapter:
   file: adapters/smollm2-135m-rosgpt-uav.safetensors
-  sha256: 398943096b91538614747cf589ad0f3b959a7e44953d47ed300a034c75b8950b
+  sha256: 85d752cbc15fd13e19c2f2e02b8c2563103f87d214ac22ed5dfe511b6e39a3ef
   r: 16
   lora_alpha: 32
   merge: once at load
@@ -24,12 +24,12 @@ translator:
 recipe:
   samples: 3000
   steps: 375
-  train_tokens: 441265
-  answer_tokens: 154724
-  train_seconds: 2614.9
-  final_loss_mean20: 0.02525
+  train_tokens: 440260
+  answer_tokens: 154307
+  train_seconds: 2603.1
+  final_loss_mean20: 0.03276
   torch_threads: 2
-  data_sha256: a72092e72f16a09ea6627e969a19d22c6e041463c65633e0fa2e45788fc13bd5
+  data_sha256: e34ff5bc2885c996cc0fdca4bfd802b370348fe7f334b0c821d34848e396e63e
   settings:
     base: smollm2-135m-instruct
     ontology: uav
