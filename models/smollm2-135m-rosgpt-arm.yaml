@@ -12,7 +12,7 @@ generation:
   greedy: true
 adapter:
   file: adapters/smollm2-135m-rosgpt-arm.safetensors
-  sha256: c7feeb6f97b9581bf5b23bb4443cccea2fe1ac79be1b6bd925b14200a217a26e
+  sha256: 2f87b84bc8eb1d05ccd07a6bd8953994062a5caeebea5f2aa6207a73161dbeb1
   r: 16
   lora_alpha: 32
   merge: once at load
@@ -24,12 +24,12 @@ translator:
 recipe:
   samples: 2000
   steps: 250
-  train_tokens: 256066
-  answer_tokens: 81555
-  train_seconds: 1508.4
-  final_loss_mean20: 0.05158
+  train_tokens: 254951
+  answer_tokens: 81477
+  train_seconds: 1277.4
+  final_loss_mean20: 0.04997
   torch_threads: 2
-  data_sha256: 2ce030f80d22b9576524c8f2701ff6c0b8ab901f3be1ac22f6b19254d88cb107
+  data_sha256: 90897f810dc34a41e20891c52127d014470a5170cc3e75d9e78b781f13f6bb9b
   settings:
     base: smollm2-135m-instruct
     ontology: robotic_arm
