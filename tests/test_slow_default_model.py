@@ -107,7 +107,14 @@ def test_each_robot_runs_its_own_tuned_model_and_every_reply_is_its_commands(rob
         assert len(report.steps) == len(r.commands), (text, report.steps)
         assert not [s for s in report.steps if s.status == "rejected"], (text, report.steps)
         exact += exact_match(r.commands, {"gold": gold})
-    assert exact >= len(own) // 2, f"{exact}/{len(own)} exact"   # a measurement floor, not the target
+    floor = ROBOT_OWN_FLOOR[name]
+    assert exact >= floor, f"{exact}/{len(own)} exact, floor {floor}"
+
+
+# The shipped models on their dev sets' own rows (results/robots_accuracy.json, AMD EPYC): the UAV 24
+# of 25, the arm 17 of 20. The floors sit two rows under: a model or engine change that loses
+# accuracy fails in CI, not only in REPORT.md.
+ROBOT_OWN_FLOOR = {"uav": 22, "robotic_arm": 15}
 
 
 @pytest.mark.slow
