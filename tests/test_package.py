@@ -121,7 +121,7 @@ def test_translations_are_serialised_in_one_place():
     t = Translation("go", [], True, "ok", latency_ms=12.345, warnings=["w"])
     assert list(t.reply()) == list(REPLY_FIELDS) and t.reply()["latency_ms"] == 12.3
     assert t.batch_record() == t.reply(BATCH_FIELDS) == {"text": "go", "commands": [], "valid": True,
-                                                       "error": None, "latency_ms": 12.3}
+                                                       "error": None, "warnings": ["w"], "latency_ms": 12.3}
 
 
 def test_every_server_facing_error_has_its_status():
