@@ -753,8 +753,8 @@ README_BEGIN, README_END = "<!-- numbers: written by benchmarks/report.py -->", 
 
 
 def _load(outdir: Path, name: str) -> dict:
-    f = outdir / "results" / f"{name}.json"
-    return json.loads(f.read_text(encoding="utf-8")) if f.exists() else {}
+    """results/NAME.json beside REPORT.md (``_source``'s reader), {} if that run has not been made."""
+    return _source(outdir / "results", name)[0] or {}
 
 
 def readme_numbers(bench: dict, outdir: Path = HERE) -> list[str]:
@@ -762,14 +762,14 @@ def readme_numbers(bench: dict, outdir: Path = HERE) -> list[str]:
     the dev sets, the speech-style copies, the stress run and the engine benchmark."""
     pct = lambda x: "–" if x is None else f"{100 * x:.1f} %"  # noqa: E731
     dev = bench["configs"][bench["config_order"][0]]["summary"]
-    speech = _load(outdir, "speech_style").get("robots", {})
-    robots = _load(outdir, "robots_accuracy")
-    stress = (_load(outdir, "bench_stress").get("stress") or {}).get("tuned constrained (default)", {}).get("summary", {})
-    eng = _load(outdir, "engine_latency")
+    speech_run, robots, stress_run, eng = (_load(outdir, n) for n in
+                                           ("speech_style", "robots_accuracy", "bench_stress", "engine_latency"))
+    speech = speech_run.get("robots", {})
+    stress = (stress_run.get("stress") or {}).get("tuned constrained (default)", {}).get("summary", {})
     tuned = {r: next(iter(robots["robots"][r]["configs"].values()))["summary"] for r in ("uav", "robotic_arm")} \
         if robots else {}
-    runs = {"the ground dev set": bench, "speech style": _load(outdir, "speech_style"), "the UAV and the arm": robots,
-            "the stress run": _load(outdir, "bench_stress"), "the engines": eng}
+    runs = {"the ground dev set": bench, "speech style": speech_run, "the UAV and the arm": robots,
+            "the stress run": stress_run, "the engines": eng}
     cpus: dict[str, list[str]] = {}
     for what, run in runs.items():
         if run:
