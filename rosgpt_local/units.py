@@ -325,12 +325,10 @@ def plain_numbers(text: str) -> str:
 
     from .errors import InputError
 
-    neg = _NEGATIVE.search(text)
-    if neg and (
-        neg.group(1)[0].isdigit()
-        or spoken_to_digits(neg.group(1)) != neg.group(1)
-        or neg.group(1).lower() in NUMBER_WORDS
-    ):
+    for neg in _NEGATIVE.finditer(text):  # every one: "minus x meters" must not hide a later "-3 m"
+        said = neg.group(1)
+        if not (said[0].isdigit() or spoken_to_digits(said) != said or said.lower() in NUMBER_WORDS):
+            continue
         raise InputError(
             f"{neg.group(0).strip()!r} is a negative amount; say the direction instead "
             '("move backward 3 meters", "turn right 90 degrees")'

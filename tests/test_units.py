@@ -72,6 +72,7 @@ def test_numbers_in_exponent_form_are_written_out(text, want):
     ("move -3 meters", "'-3 meters' is a negative amount"),
     ("move minus three meters", "'minus three meters' is a negative amount"),
     ("rotate -90 degrees", "'-90 degrees' is a negative amount"),
+    ("stop at minus extra m, then move -3 meters", "'-3 meters' is a negative amount"),  # not only the first
 ])
 def test_a_number_that_would_be_read_wrong_is_refused(text, msg):
     """Before, "1e3 meters" became 1 m, "1e308" 1.308 m and "-3 meters" forward 3 m, silently."""
