@@ -8,7 +8,19 @@ from rosgpt_local import InputError, Translator
 from rosgpt_local.translator import MAX_TEXT_CHARS
 from conftest import make_tiny_model
 
-texts = st.text(alphabet=st.characters(codec="utf-8", categories=("L", "N", "P", "Zs")), min_size=1, max_size=60).filter(lambda s: s.strip())
+def _accepted(text: str) -> bool:
+    """Texts the translator takes: not blank, and no number it refuses ("1E10", "-3 m": test_units)."""
+    from rosgpt_local.errors import InputError
+    from rosgpt_local.translator import check_text
+
+    try:
+        check_text(text)
+    except InputError:
+        return False
+    return True
+
+
+texts = st.text(alphabet=st.characters(codec="utf-8", categories=("L", "N", "P", "Zs")), min_size=1, max_size=60).filter(_accepted)
 
 
 @pytest.fixture(scope="module")
