@@ -7,8 +7,13 @@ for minutes, and each request has a timeout. The model loads in that same thread
 the server answers /healthz (state ``loading``) while it loads.
 
 Admission matches capacity: the worker measures how long a job takes (a moving average), and a
-request whose expected wait (the jobs before it and its own) is over the timeout is refused at
-once with Busy, not accepted to time out later. A job whose request timed out, or whose client
+request whose expected wait (the jobs before it and its own) is over half the timeout is refused
+at once with Busy, not accepted to time out later. Half, because the estimate comes from jobs run
+before the burst that it is applied to: on two cores the burst's own HTTP handling (and, in a
+test, its client threads) competes with the model thread for the CPU and the GIL, and the full
+suite measured burst jobs up to ~2x the idle ones; a queue admitted to exactly the timeout turned
+that into 504s. A job that has run longer than the average so far counts at its own elapsed time,
+so the estimate rises during a burst instead of after it. A job whose request timed out, or whose client
 went away, is told to stop (cancel.py): it ends at its next clause or simulation step, so the
 model thread is free for the next request instead of finishing work nobody waits for.
 """
@@ -27,6 +32,9 @@ from .. import cancel
 from ..errors import Busy, Cancelled, ClientGone, NotReady, TimedOut
 
 __all__ = ["ModelWorker"]
+
+#: The share of the timeout an admitted request's expected wait may fill (the reason is above).
+ADMIT_SHARE = 0.5
 
 
 class ModelWorker:
@@ -48,6 +56,7 @@ class ModelWorker:
         self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="rosgpt-model")
         self._started = time.perf_counter()
         self.service_s: float | None = None  # moving average of a job's run time (admission control)
+        self._running_since: float | None = None  # perf_counter() when the running job began
         self.cancelled = 0  # jobs told to stop because nobody waited any more
         self.stopped = 0  # of those, jobs that were running and stopped at a safe point
 
@@ -75,9 +84,16 @@ class ModelWorker:
             self._pending -= 1
 
     def expected_wait(self, pending: int | None = None) -> float:
-        """Seconds a new request would take, queue included, by the measured service time."""
+        """Seconds a new request would take, queue included, by the measured service time (or the
+        running job's elapsed time, where that is longer: the machine is slower than measured)."""
         n = self._pending if pending is None else pending
-        return 0.0 if self.service_s is None else (n + 1) * self.service_s
+        if self.service_s is None:
+            return 0.0
+        per_job = self.service_s
+        since = self._running_since
+        if since is not None:
+            per_job = max(per_job, time.perf_counter() - since)
+        return (n + 1) * per_job
 
     def submit(self, fn: Callable, *args, cancel_event: threading.Event | None = None) -> Future:
         """Queue ``fn(obj, *args)`` for the model thread. Raises NotReady or Busy at once."""
@@ -87,10 +103,10 @@ class ModelWorker:
             if self._pending >= self.max_pending:
                 raise Busy(f"{self._pending} requests are queued (the limit is {self.max_pending})")
             wait = self.expected_wait()
-            if wait > self.timeout_s and self._pending:
+            if wait > ADMIT_SHARE * self.timeout_s and self._pending:
                 raise Busy(
-                    f"{self._pending} requests are queued; at {self.service_s:.2f} s each this one would "
-                    f"wait ~{wait:.0f} s, over the {self.timeout_s:g} s timeout"
+                    f"{self._pending} requests are queued; at ~{wait / (self._pending + 1):.2f} s each this "
+                    f"one would wait ~{wait:.1f} s, over half the {self.timeout_s:g} s timeout"
                 )
             self._pending += 1
         event = cancel_event or threading.Event()
@@ -98,7 +114,7 @@ class ModelWorker:
         def job(obj):
             if event.is_set():  # nobody waits for it any more: do not start it
                 raise TimedOut("cancelled before it started")
-            t0 = time.perf_counter()
+            t0 = self._running_since = time.perf_counter()
             try:
                 with cancel.scope(event):
                     return fn(obj, *args)
@@ -106,6 +122,7 @@ class ModelWorker:
                 self.stopped += 1
                 raise
             finally:
+                self._running_since = None
                 dt = time.perf_counter() - t0
                 self.service_s = dt if self.service_s is None else 0.8 * self.service_s + 0.2 * dt
 

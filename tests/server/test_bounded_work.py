@@ -81,9 +81,9 @@ def test_a_client_that_leaves_stops_the_work(tiny_translator):
 
 
 def test_admission_refuses_what_would_time_out():
-    """With the service time measured, a request that would wait past the timeout is refused at
-    once (Busy: 503 + Retry-After), never accepted to time out."""
-    w = ModelWorker(lambda: object(), max_pending=64, timeout_s=1.0)
+    """With the service time measured, a request that would wait past half the timeout is refused
+    at once (Busy: 503 + Retry-After), never accepted to time out."""
+    w = ModelWorker(lambda: object(), max_pending=64, timeout_s=2.0)
     w.start().result()
 
     async def go():
@@ -95,19 +95,19 @@ def test_admission_refuses_what_would_time_out():
                 futs.append(w.submit(lambda _o: time.sleep(0.3)))
             except Busy as e:
                 refused += 1
-                assert "over the 1 s timeout" in str(e)
+                assert "over half the 2 s timeout" in str(e)
         for f in futs:
             f.result()
         return first, len(futs), refused
 
     _, accepted, refused = asyncio.run(go())
-    assert accepted == 3 and refused == 7   # 3 x 0.3 s fits in 1 s, the 4th would not
+    assert accepted == 3 and refused == 7   # 3 x 0.3 s fits in half of 2 s, the 4th would not
     assert w.retry_after() >= 1
     w.shutdown()
 
 
 def test_fifty_parallel_clients_are_answered_or_refused_at_once(tiny_translator):
-    s = LiveServer(create_app(ServerConfig(translator_factory=lambda: tiny_translator, timeout_s=3.0,
+    s = LiveServer(create_app(ServerConfig(translator_factory=lambda: tiny_translator, timeout_s=5.0,
                                            max_pending=64))).start()
     plan = [{"action": "rotate", "params": {"is_clockwise": True, "angle": 720, "angular_velocity": 30,
                                             "unit": "degrees"}}]   # ~0.1 s of CPU each
@@ -122,7 +122,10 @@ def test_fifty_parallel_clients_are_answered_or_refused_at_once(tiny_translator)
         with ThreadPoolExecutor(50) as pool:
             out = list(pool.map(one, range(50)))
         codes = [c for c, _, _ in out]
-        assert set(codes) <= {200, 503} and 504 not in codes, codes
+        seen = {c: codes.count(c) for c in sorted(set(codes))}
+        worker = s.app.state.worker
+        slowest = max(t for _, t, _ in out)
+        assert set(codes) <= {200, 503}, (seen, f"service {worker.service_s:.3f} s", f"slowest {slowest:.2f} s")
         assert codes.count(200) >= 5
         assert all(ra and int(ra) >= 1 for c, _, ra in out if c == 503)
     finally:
