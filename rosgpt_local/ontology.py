@@ -33,6 +33,7 @@ from typing import Any, NoReturn
 
 import yaml
 
+from . import limits
 from .errors import OntologyError
 from .package_data import data_path
 from .params import PARAM_CLASSES, WIRE_TYPE, Param, Place
@@ -589,15 +590,19 @@ def load_ontology(path: str | Path | None = None) -> Ontology:
     path = ontology_path(path)
     src = str(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        text = limits.read_text(path, "ontology", OntologyError)
     except FileNotFoundError:
         raise OntologyError(f"{src}: ontology file not found") from None
     except (OSError, UnicodeDecodeError) as e:
         raise OntologyError(f"{src}: cannot read ({e})") from None
+    fmt = "JSON" if path.suffix == ".json" else "YAML"
     try:
         data = json.loads(text) if path.suffix == ".json" else yaml.safe_load(text)
-    except (yaml.YAMLError, json.JSONDecodeError) as e:
-        raise OntologyError(f"{src}: not valid {'JSON' if path.suffix == '.json' else 'YAML'} ({e})") from None
+    except (yaml.YAMLError, ValueError) as e:  # JSONDecodeError, or an integer of over 4300 digits
+        raise OntologyError(f"{src}: not valid {fmt} ({e})") from None
+    except RecursionError:
+        raise OntologyError(f"{src}: the {fmt} is nested too deeply to be an ontology") from None
+    limits.check_tree(data, src, OntologyError)
     if not isinstance(data, dict):
         _fail(src, "top level", "expected a mapping with name, actions, ...")
     unknown = set(data) - _TOP_KEYS

@@ -12,6 +12,7 @@ import json
 import math
 from pathlib import Path
 
+from . import limits
 from .errors import PlanError
 
 __all__ = ["SEQUENCE", "load_plan", "check_finite", "as_plan"]
@@ -75,13 +76,17 @@ def _loads(text: str, path: Path, what: str = ""):
         return json.loads(text)
     except RecursionError:
         raise PlanError(f"plan file {str(path)!r}{what}: the JSON is nested too deeply to be a plan") from None
+    except json.JSONDecodeError:
+        raise
+    except ValueError as e:  # Python's bound on an integer's digits (4300): no plan needs that
+        raise PlanError(f"plan file {str(path)!r}{what}: a number too long to be a plan's ({e})") from None
 
 
 def load_plan(path: str | Path) -> list:
     """Read a plan file (a command list, one command or ROSGPT's envelope); PlanError if it is not one."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        text = limits.read_text(path, "plan", PlanError)
     except FileNotFoundError:
         raise PlanError(f"plan file {str(path)!r} does not exist") from None
     except (OSError, UnicodeDecodeError) as e:

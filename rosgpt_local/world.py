@@ -17,6 +17,7 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from . import limits
 from .errors import WorldError
 from .package_data import data_path
 
@@ -190,11 +191,16 @@ def load_world(path: str | Path | None = None) -> World:
 
 def _read_world_json(path: Path, src: str) -> dict:
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
+        data = json.loads(limits.read_text(path, "world", WorldError))
     except FileNotFoundError:
         raise WorldError(f"{src}: world file not found") from None
-    except (UnicodeDecodeError, json.JSONDecodeError) as e:
+    except (UnicodeDecodeError, ValueError) as e:  # JSONDecodeError, or an integer of over 4300 digits
         raise WorldError(f"{src}: not valid UTF-8 JSON ({e})") from None
+    except RecursionError:
+        raise WorldError(f"{src}: the JSON is nested too deeply to be a world") from None
+    except OSError as e:
+        raise WorldError(f"{src}: cannot read ({e})") from None
+    limits.check_tree(data, src, WorldError)
     if not isinstance(data, dict):
         raise WorldError(f"{src}: top level must be an object with keys name, bounds, walls, places, start")
     return data
@@ -225,6 +231,9 @@ def _bounds(b, src: str) -> tuple[float, float, float, float]:
     bounds = (x0, y0, x1, y1)
     if bounds[2] <= bounds[0] or bounds[3] <= bounds[1]:
         raise WorldError(f"{src}: bounds: xmax/ymax must exceed xmin/ymin, got {b!r}")
+    side = max(x1 - x0, y1 - y0)
+    if side > limits.WORLD_SIDE_M:
+        raise WorldError(f"{src}: bounds: {side:g} m across, over the {limits.WORLD_SIDE_M:g} m a world may be")
     return bounds
 
 

@@ -16,6 +16,7 @@ import numpy as np
 from matplotlib.path import Path as MplPath
 
 from ..errors import NoPathError
+from ..limits import GRID_CELLS
 from ..world import World
 
 __all__ = ["GridPlanner", "NoPathError", "segment_distance"]
@@ -33,8 +34,11 @@ class GridPlanner:
     """A* on an occupancy grid of the world, walls inflated by the robot's radius."""
 
     def __init__(self, world: World, radius: float, resolution: float = 0.05, margin: float = 0.08):
-        self.world, self.res = world, resolution
         x0, y0, x1, y1 = world.bounds
+        # At most GRID_CELLS cells (~10 float arrays of them: ~80 MB): a large world gets coarser
+        # cells rather than gigabytes (300 m at 5 cm was 2.6 GB for one 9 m move).
+        resolution = max(resolution, math.sqrt((x1 - x0) * (y1 - y0) / GRID_CELLS))
+        self.world, self.res = world, resolution
         self.x0, self.y0 = x0, y0
         self.nx, self.ny = int(math.ceil((x1 - x0) / resolution)), int(math.ceil((y1 - y0) / resolution))
         xs = x0 + (np.arange(self.nx) + 0.5) * resolution
