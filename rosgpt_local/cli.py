@@ -17,6 +17,7 @@ An unexpected error (a bug) is one line and exit 1; ``rosgpt-local --debug ...``
 from __future__ import annotations
 
 import argparse
+import errno
 import json
 import os
 import stat
@@ -631,7 +632,7 @@ def main(argv: list[str] | None = None) -> int:
             return 2
         args.ontology = args.robot
     try:
-        return {
+        code = {
             "translate": _cmd_translate,
             "compile": _cmd_compile,
             "execute": _cmd_execute,
@@ -640,6 +641,16 @@ def main(argv: list[str] | None = None) -> int:
             "ros": _cmd_ros,
             "train": _cmd_train,
         }[args.cmd](args)
+        sys.stdout.flush()  # a full or closed stdout fails here, not at exit as an ignored exception
+        return code
+    except OSError as e:
+        if e.errno not in _OUTPUT_ERRNOS or e.filename is not None:
+            return _internal_error(args, e)
+        _drop_stdout()  # nothing more can be written there, and exiting must not try again
+        if e.errno == errno.EPIPE:  # the reader went away (``| head``): quiet, as a tool SIGPIPE ends
+            return 141
+        print(f"rosgpt-local: error: cannot write the output ({e.strerror})", file=sys.stderr)
+        return 1
     except RosgptLocalError as e:
         print(f"rosgpt-local: error: {e}", file=sys.stderr)
         # Bad input of any kind (text, files, model name) is a usage error; a model that fails
@@ -649,11 +660,26 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         return 130
     except Exception as e:  # noqa: BLE001 - a bug: one line for the user, the traceback on request
-        if args.debug or os.environ.get("ROSGPT_DEBUG"):
-            raise
-        print(
-            f"rosgpt-local: internal error: {type(e).__name__}: {e} (a bug; run again with --debug for the "
-            "traceback, and please report it)",
-            file=sys.stderr,
-        )
-        return 1
+        return _internal_error(args, e)
+
+
+# A write to stdout that cannot succeed: a full disk, a closed pipe, a device error.
+_OUTPUT_ERRNOS = {errno.ENOSPC, errno.EPIPE, errno.EIO, errno.EFBIG, errno.EDQUOT}
+
+
+def _drop_stdout() -> None:
+    try:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
+
+
+def _internal_error(args, e: Exception) -> int:
+    if args.debug or os.environ.get("ROSGPT_DEBUG"):
+        raise e
+    print(
+        f"rosgpt-local: internal error: {type(e).__name__}: {e} (a bug; run again with --debug for the "
+        "traceback, and please report it)",
+        file=sys.stderr,
+    )
+    return 1
