@@ -234,19 +234,24 @@ class Translator:
             else:
                 errors.append(f"clause {clause!r}: {parsed.status}: {parsed.error}")
         warnings: list[str] = []
+        most = self.ontology.max_steps
         if skipped:
+            warnings.append(f"{skipped} of {n_clauses} clauses not translated: the ontology allows {most} steps")
+        elif not self.segment and (said_clauses := len(split_clauses(said))) > most:
+            # one reply for the whole text: the grammar stops it at max_steps steps, silently
             warnings.append(
-                f"{skipped} of {n_clauses} clauses not translated: the ontology allows {self.ontology.max_steps} steps"
+                f"the text has {said_clauses} clauses, more than the {most} steps the ontology allows: "
+                f"{min(len(steps), most)} translated, the rest not done"
             )
         commands = None
         dropped: list[dict] = []
         if worst == "valid":
             if self.ground:
                 steps = self._ground(said, steps, warnings)
-            steps = self._collapse_repeats(steps)
-            if len(steps) > self.ontology.max_steps:
-                warnings.append(f"{len(steps)} steps; kept the first {self.ontology.max_steps} (max_steps)")
-                steps = steps[: self.ontology.max_steps]
+            steps = self._collapse_repeats(steps, warnings)
+            if len(steps) > most:
+                warnings.append(f"{len(steps)} steps; kept the first {most} (max_steps)")
+                steps = steps[:most]
             commands, conv_warnings = to_wire(self.ontology, steps)
             warnings += conv_warnings
             dropped = [d.to_dict() for d in dropped_parts(self.ontology, said, steps)]
@@ -300,15 +305,17 @@ class Translator:
             if " " + " ".join(re.findall(r"[a-z]+", w.lower())) + " " in words
         }
 
-    def _collapse_repeats(self, steps: list[dict]) -> list[dict]:
+    def _collapse_repeats(self, steps: list[dict], warnings: list[str]) -> list[dict]:
         """ "go to the kitchen ... when you reach the kitchen" yields the same goal twice in a row.
         An action whose only parameters are places is idempotent (driving to where the robot
-        already is does nothing), so an identical repeat of it is dropped; the ontology, not a
-        hard-coded action name, says which actions those are."""
+        already is does nothing), so an identical repeat of it is dropped, with a warning; the
+        ontology, not a hard-coded action name, says which actions those are."""
         idempotent = {a.name for a in self.ontology.actions if a.params and len(a.place_params) == len(a.params)}
         out: list[dict] = []
-        for s in steps:
+        for i, s in enumerate(steps):
             if out and s == out[-1] and s["action"] in idempotent:
+                said = f"step {i + 1} ({s['action']}) repeats the step before it"
+                warnings.append(f"{said}: done once (it would do nothing)")
                 continue
             out.append(s)
         return out

@@ -149,6 +149,33 @@ def test_clause_work_is_bounded_by_the_step_bound(tiny_translator):
     assert any("clauses not translated" in w for w in r.warnings), r.warnings
 
 
+def test_a_whole_text_reply_over_the_step_bound_says_so(tiny_translator):
+    """One reply for the whole text (the tuned models' way): the grammar stops it at max_steps
+    steps, so a text of more clauses than that gets a warning, whatever the model wrote; a text
+    within the bound gets none."""
+    from rosgpt_local import Translator
+
+    tr = Translator(backend=tiny_translator.backend, segment=False)
+    most = tr.ontology.max_steps
+    r = tr.translate(", ".join(["turn left"] * 40))
+    assert r.valid and len(r.commands) <= most
+    assert [w for w in r.warnings if w.startswith("the text has 40 clauses, more than the "
+                                                  f"{most} steps the ontology allows: ")], r.warnings
+    short = tr.translate(", ".join(["turn left"] * most))
+    assert not [w for w in short.warnings if "clauses, more than" in w], short.warnings
+
+
+def test_a_merged_repeat_is_reported(tiny_translator):
+    """Driving to where the robot already is does nothing, so an identical repeat is done once;
+    the warning says so (it was silent). A repeat of another action is two steps."""
+    kitchen = {"action": "go_to_goal", "place": "kitchen"}
+    turn = {"action": "rotate", "direction": "left", "angle": "90 degrees", "duration": None, "speed": None}
+    w: list[str] = []
+    got = tiny_translator._collapse_repeats([kitchen, kitchen, turn, turn], w)
+    assert got == [kitchen, turn, turn]
+    assert w == ["step 2 (go_to_goal) repeats the step before it: done once (it would do nothing)"]
+
+
 def test_blank_is_pythons_whitespace_and_the_bom_and_the_schema_pattern_agrees():
     """The OpenAPI text pattern and check_text agree on every character (schemathesis found
     U+001E: ECMA's \\S took it for a character, Python's strip() for a space)."""
