@@ -109,3 +109,54 @@ def real_server():
     s = LiveServer(create_app(ServerConfig(threads=2))).start()
     yield s
     s.stop()
+
+
+def _mount(*args: str) -> bool:
+    import shutil
+    import subprocess
+
+    return bool(shutil.which("mount")) and subprocess.run(["mount", *args], capture_output=True).returncode == 0
+
+
+@pytest.fixture
+def read_only():
+    """``with read_only(d):`` the folder ``d`` on a read-only bind mount: writes fail with EROFS,
+    as on a read-only volume (root's writes are not stopped by file modes). A skip where this
+    machine may not mount (not root)."""
+    import contextlib
+    import subprocess
+
+    @contextlib.contextmanager
+    def ro(d):
+        d = str(d)
+        if not _mount("--bind", d, d):
+            pytest.skip("a read-only bind mount needs root")
+        try:
+            if not _mount("-o", "remount,bind,ro", d):
+                pytest.skip("this machine refuses a read-only remount")
+            yield
+        finally:
+            subprocess.run(["umount", d], check=True)
+
+    return ro
+
+
+@pytest.fixture
+def small_disk(tmp_path):
+    """A folder on a tmpfs of ``size`` (``small_disk("20m")``): writes past it fail with ENOSPC, a
+    full disk. Unmounted afterwards; a skip where this machine may not mount (not root)."""
+    import subprocess
+
+    mounted = []
+
+    def make(size: str):
+        d = tmp_path / f"disk{len(mounted)}"
+        d.mkdir()
+        if not _mount("-t", "tmpfs", "-o", f"size={size}", "tmpfs", str(d)):
+            pytest.skip("mounting a tmpfs needs root")
+        mounted.append(d)
+        return d
+
+    yield make
+    for d in mounted:
+        subprocess.run(["umount", str(d)], check=True)

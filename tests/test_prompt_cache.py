@@ -113,10 +113,89 @@ def test_saving_a_model_copy_prunes_the_models_cache(tiny_model_dir, tmp_path):
 
 
 def test_a_cache_file_is_written_whole_or_not_at_all(tmp_path):
-    cache.write_atomically(tmp_path / "a.bin", b"data")
-    assert (tmp_path / "a.bin").read_bytes() == b"data" and [p.name for p in tmp_path.iterdir()] == ["a.bin"]
-    cache.write_atomically(tmp_path / "missing-folder" / "b.bin", b"x")  # cannot be written: no error
+    assert cache.write_atomically(tmp_path / "a.bin", b"data")
+    assert cache.read_checked(tmp_path / "a.bin") == b"data" and [p.name for p in tmp_path.iterdir()] == ["a.bin"]
+    assert not cache.write_atomically(tmp_path / "missing-folder" / "b.bin", b"x")  # cannot be written: no error
     assert not (tmp_path / "missing-folder").exists()
+
+
+@pytest.mark.parametrize("damage", ["truncated", "garbled header", "garbled data", "no header", "empty"])
+def test_a_damaged_cache_file_is_never_read_and_is_removed(tmp_path, damage, caplog):
+    path = tmp_path / "entry.bin"
+    payload = bytes(range(256)) * 40
+    cache.write_atomically(path, payload)
+    raw = bytearray(path.read_bytes())
+    if damage == "truncated":
+        raw = raw[:-100]
+    elif damage == "garbled header":
+        raw[len(cache.HEADER) + 3] ^= 0x01        # a digit of the recorded sha256
+    elif damage == "garbled data":
+        raw[len(raw) // 2] ^= 0x40
+    elif damage == "no header":
+        raw = bytearray(payload)                   # what the previous version wrote
+    else:
+        raw = bytearray()
+    path.write_bytes(bytes(raw))
+    with caplog.at_level("WARNING", logger="rosgpt_local.cache"):
+        assert cache.read_checked(path) is None
+    assert not path.exists()                                   # so that it is written afresh
+    assert [r.getMessage() for r in caplog.records if "not whole" in r.getMessage()] or damage == "empty", caplog.text
+    assert cache.read_checked(tmp_path / "absent.bin") is None  # absent: None, no warning needed
+
+
+def _entry(tmp_path):
+    e = tmp_path / "entry"
+    e.mkdir()
+    (e / "model.safetensors").write_bytes(bytes(range(256)) * 64)
+    (e / "tokenizer.json").write_text('{"a": 1}')
+    cache.seal(e)
+    return e
+
+
+def test_a_sealed_folder_entry_is_checked_by_size_always_and_by_hash_when_touched(tmp_path):
+    import os
+
+    e = _entry(tmp_path)
+    assert cache.check(e) is None and cache.usable(e)
+    os.utime(e / "tokenizer.json", (1e9, 1e9))          # the same bytes, touched: hashed once, still whole
+    assert cache.check(e) is None
+    assert json.loads((e / cache.MANIFEST).read_text())["files"]["tokenizer.json"]["mtime_ns"] == 10**18
+    data = bytearray((e / "model.safetensors").read_bytes())
+    data[5000] ^= 0xFF                                  # garbled inside the data: same size, new mtime
+    (e / "model.safetensors").write_bytes(bytes(data))
+    assert "model.safetensors changed after it was written" in cache.check(e)
+    (e / "model.safetensors").write_bytes(bytes(data[:-1]))
+    assert "model.safetensors has 16383 bytes, not 16384" in cache.check(e)
+    (e / "model.safetensors").unlink()
+    assert cache.check(e) == "model.safetensors is missing"
+    (e / cache.MANIFEST).write_text("{not json")
+    assert cache.check(e) == "it has no manifest of its files"
+    assert not cache.usable(e)
+
+
+def test_replace_dir_puts_a_new_entry_in_place_of_an_old_one(tmp_path):
+    old = _entry(tmp_path)
+    new = tmp_path / ".tmp-new"
+    new.mkdir()
+    (new / "config.json").write_text("{}")
+    cache.replace_dir(new, old)
+    assert sorted(p.name for p in old.iterdir()) == ["config.json"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["entry"]    # nothing left aside
+    again = tmp_path / ".tmp-again"
+    again.mkdir()
+    cache.replace_dir(again, tmp_path / "fresh")                       # no old one: a plain rename
+    assert (tmp_path / "fresh").is_dir() and not again.exists()
+
+
+def test_an_unwritable_cache_file_warns_once_and_fails_nothing(tmp_path, caplog, read_only):
+    d = tmp_path / "ro"
+    d.mkdir()
+    with read_only(d), caplog.at_level("WARNING", logger="rosgpt_local.cache"):
+        assert not cache.write_atomically(d / "a.bin", b"x")
+        assert not cache.write_atomically(d / "b.bin", b"y")
+    warned = [r.getMessage() for r in caplog.records]
+    assert len(warned) == 1 and "cannot write the cache at" in warned[0] and "going on uncached" in warned[0], warned
+    assert list(d.iterdir()) == []
 
 
 def test_cache_keys_are_stable_and_distinguish_their_parts():
@@ -147,6 +226,6 @@ def test_the_grammar_index_is_cached_on_disk_and_a_corrupt_entry_is_rebuilt(tmp_
     monkeypatch.setattr(oc, "_MEMO", {})
     rebuilt = oc.build_index(smollm2_tokenizer, schema)
     assert same(rebuilt, first)
-    assert pickle.loads(files[0].read_bytes()) is not None
+    assert pickle.loads(cache.read_checked(files[0])) is not None
     other = oc.build_index(smollm2_tokenizer, schema, whitespace_pattern=r"[ ]?")
     assert len(list((tmp_path / "index").glob("*.pickle"))) == 2 and not same(other, first)

@@ -359,10 +359,13 @@ class FastBackend(TransformersBackend):
             return fp32
         path = self._maxima_path()
         maxima = None
-        if path is not None and path.exists():
+        data = None if path is None else disk_cache.read_checked(path)  # None where absent or not whole
+        if data is not None:
             try:
-                maxima = torch.load(path, weights_only=True)
-            except Exception:  # noqa: BLE001 - a truncated or foreign entry: measure afresh
+                maxima = torch.load(io.BytesIO(data), weights_only=True)
+                if not _plausible_maxima(maxima, fp32):
+                    maxima = None
+            except Exception:  # noqa: BLE001 - whole, yet foreign (another torch): measure afresh
                 maxima = None
         if maxima is None:
             store: dict | None = None if fp32 is self._body else {}  # the engine's prefix caches, or its own
@@ -370,9 +373,9 @@ class FastBackend(TransformersBackend):
             with torch.inference_mode():
                 maxima = fp32.input_maxima(runs)
             if path is not None:
-                data = io.BytesIO()
-                torch.save(maxima, data)
-                disk_cache.write_atomically(path, data.getvalue())
+                buf = io.BytesIO()
+                torch.save(maxima, buf)
+                disk_cache.write_atomically(path, buf.getvalue())
         return smoothed(fp32, maxima)
 
     def _maxima_path(self):
@@ -618,3 +621,19 @@ def _copy_tokens(tokenizer, tail: str, source: str) -> list[int]:
             rest = source[at + n : at + n + COPY_SPAN]
             return tokenizer(rest, add_special_tokens=False)["input_ids"] if rest else []
     return []
+
+
+def _plausible_maxima(maxima, model: LeanLlama) -> bool:
+    """Whether cached calibration maxima fit ``model``: three finite, non-negative vectors per
+    layer (whole by its header yet another model's, or NaN, they would make every int8 command fail)."""
+    try:
+        return len(maxima) == len(model.layers) and all(
+            len(layer) == 3
+            and all(
+                isinstance(m, torch.Tensor) and m.dim() == 1 and bool(torch.isfinite(m).all()) and bool((m >= 0).all())
+                for m in layer
+            )
+            for layer in maxima
+        )
+    except TypeError:
+        return False

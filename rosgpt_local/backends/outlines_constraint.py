@@ -50,11 +50,12 @@ def build_index(tokenizer, schema_json: str, whitespace_pattern: str = ""):
             # release may not load, or may load and mean something else.
             k = cache.key(_vocab_fingerprint(tokenizer), schema_json, whitespace_pattern, version("outlines-core"))
             path = d / f"{k}.pickle"
-            if path.exists():
+            data = cache.read_checked(path)  # None: absent, or not whole (then removed, and rebuilt)
+            if data is not None:
                 try:
-                    _MEMO[memo_key] = pickle.loads(path.read_bytes())
+                    _MEMO[memo_key] = pickle.loads(data)
                     return _MEMO[memo_key]
-                except Exception:  # a truncated/corrupt entry: rebuild it
+                except Exception:  # noqa: BLE001 - whole, yet not an Index this version reads: rebuild it
                     pass
         from outlines.backends.outlines_core import OutlinesCoreBackend
         from outlines.models.transformers import TransformerTokenizer

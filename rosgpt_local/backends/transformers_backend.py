@@ -160,15 +160,16 @@ def _prepare(spec: ModelSpec) -> None:
 
 
 def _from_cache(d):
-    """(tokenizer, model) from a cached copy in ``d``, or None when there is none or it is unreadable
-    (the caller then rebuilds it)."""
-    if d is None or not (d / "config.json").exists():
+    """(tokenizer, model) from a cached copy in ``d``, or None when there is none, it is damaged
+    (its manifest, ``cache.check``) or it is unreadable: the caller then rebuilds it."""
+    if d is None or not d.exists() or not disk_cache.usable(d):
         return None
     from transformers import AutoModelForCausalLM, AutoTokenizer
 
     try:
         got = AutoTokenizer.from_pretrained(d), AutoModelForCausalLM.from_pretrained(d, dtype=torch.float32)
-    except (OSError, ValueError):
+    except Exception as e:  # noqa: BLE001 - whole by its manifest yet unreadable (another version): rebuild
+        disk_cache.warn_once(str(d), f"the cache entry {d} cannot be read ({type(e).__name__}): rebuilding it")
         return None
     disk_cache.touch(d)
     return got
@@ -255,6 +256,8 @@ def ready_copy(spec: ModelSpec):
     if d is None or not (d / "config.json").exists():
         return None
     if spec.gguf_file:
+        if not disk_cache.usable(d):  # damaged: the caller loads through transformers, which rebuilds it
+            return None
         disk_cache.touch(d)  # a use, for the cache's least-recently-used order
     return d
 
@@ -280,8 +283,9 @@ def _save_atomically(target, tok, model) -> None:
     import shutil
     import tempfile
 
-    tmp = tempfile.mkdtemp(dir=target.parent, prefix=".tmp-")
+    tmp = None
     try:
+        tmp = tempfile.mkdtemp(dir=target.parent, prefix=".tmp-")
         # The weights are already plain fp32 after dequantisation; only the "gguf" marker
         # stops save_pretrained, so the copy is saved as the ordinary model it now is.
         if hasattr(model.config, "quantization_config"):
@@ -290,8 +294,11 @@ def _save_atomically(target, tok, model) -> None:
         model.is_quantized = False
         tok.save_pretrained(tmp)
         model.save_pretrained(tmp)
-        os.replace(tmp, target)
-    except Exception:  # caching is an optimisation: never fail a load because of it
-        shutil.rmtree(tmp, ignore_errors=True)
+        disk_cache.seal(Path(tmp))
+        disk_cache.replace_dir(Path(tmp), target)
+    except Exception as e:  # noqa: BLE001 - caching is an optimisation: never fail a load because of it
+        if tmp is not None:
+            shutil.rmtree(tmp, ignore_errors=True)
+        disk_cache.warn_once(str(target.parent), f"cannot write the cache at {target.parent} ({e}): going on uncached")
         return
     disk_cache.prune(target.parent, MODEL_COPIES, protect=target)
