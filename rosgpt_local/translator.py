@@ -233,16 +233,8 @@ class Translator:
                 steps.extend(parsed.steps or [])
             else:
                 errors.append(f"clause {clause!r}: {parsed.status}: {parsed.error}")
-        warnings: list[str] = []
         most = self.ontology.max_steps
-        if skipped:
-            warnings.append(f"{skipped} of {n_clauses} clauses not translated: the ontology allows {most} steps")
-        elif not self.segment and (said_clauses := len(split_clauses(said))) > most:
-            # one reply for the whole text: the grammar stops it at max_steps steps, silently
-            warnings.append(
-                f"the text has {said_clauses} clauses, more than the {most} steps the ontology allows: "
-                f"{min(len(steps), most)} translated, the rest not done"
-            )
+        warnings = self._cut(said, n_clauses, skipped, len(steps))
         commands = None
         dropped: list[dict] = []
         if worst == "valid":
@@ -304,6 +296,20 @@ class Translator:
             for w in world.all_place_words()
             if " " + " ".join(re.findall(r"[a-z]+", w.lower())) + " " in words
         }
+
+    def _cut(self, said: str, n_clauses: int, skipped: int, n_steps: int) -> list[str]:
+        """The warning when the step bound cut the text: clauses not translated (split on), or a
+        whole-text reply (split off, the tuned models') for more clauses than the bound, which
+        the grammar stops at max_steps steps, silently."""
+        most = self.ontology.max_steps
+        if skipped:
+            return [f"{skipped} of {n_clauses} clauses not translated: the ontology allows {most} steps"]
+        if not self.segment and (said_clauses := len(split_clauses(said))) > most:
+            return [
+                f"the text has {said_clauses} clauses, more than the {most} steps the ontology allows: "
+                f"{min(n_steps, most)} translated, the rest not done"
+            ]
+        return []
 
     def _collapse_repeats(self, steps: list[dict], warnings: list[str]) -> list[dict]:
         """ "go to the kitchen ... when you reach the kitchen" yields the same goal twice in a row.
