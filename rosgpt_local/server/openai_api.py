@@ -17,9 +17,10 @@ object (wire.py). System messages are ignored: the ontology is the prompt.
 Decoding is greedy and constrained, so ``temperature``, ``top_p``, ``seed``, ``max_tokens`` and
 ``stop`` change nothing and are accepted; any ``model`` name is accepted and the reply names ours.
 What we cannot honour is refused with 400: ``n`` > 1, tools or functions, logprobs, non-text
-content parts, and a ``response_format`` other than text, json_object, or json_schema with our
-wire schema (``GET /v1/models`` lists it under ``rosgpt_local.wire_schema``; the content is then
-the command list) or our decode schema (the content is then the steps as the model decoded them,
+content parts, and a ``response_format`` other than text, json_object (an object, as OpenAI's
+contract says: ROSGPT's one object, the step or ``{"action": "sequence", "params": [...]}``), or
+json_schema with our wire schema (``GET /v1/models`` lists it under ``rosgpt_local.wire_schema``;
+the content is then the command list) or our decode schema (the content is then the steps as the model decoded them,
 grounded: what another rosgpt-local's remote backend, backends/openai_backend.py, asks for). Errors use OpenAI's
 shape, ``{"error": {"message", "type", "param", "code"}}`` (http.py writes them for every /v1 path).
 With ``"stream": true`` the reply is server-sent events as the SDK reads them: a role chunk, the
@@ -131,9 +132,10 @@ def command_text(messages: list[ChatMessage]) -> tuple[str, bool]:
 
 
 def _check_honourable(req: ChatRequest, compiled) -> str:
-    """Refuse what cannot be honoured; else the reply's form: "wire" (the command list) or
-    "decode" (the steps as the model decoded them, for a client that asks for the decode schema:
-    another rosgpt-local using this server as its remote backend)."""
+    """Refuse what cannot be honoured; else the reply's form: "wire" (the command list),
+    "object" (``json_object``: ROSGPT's one object, ``wire.rosgpt_object``) or "decode" (the
+    steps as the model decoded them, for a client that asks for the decode schema: another
+    rosgpt-local using this server as its remote backend)."""
     if req.n not in (None, 1):
         raise _refuse(f"n={req.n}: decoding is greedy, so there is one answer; use n=1", "n")
     for name in ("tools", "functions"):
@@ -142,10 +144,12 @@ def _check_honourable(req: ChatRequest, compiled) -> str:
     if req.logprobs:
         raise _refuse("logprobs are not supported", "logprobs")
     rf = req.response_format
-    if rf is None or rf.get("type") in ("text", "json_object"):
+    if rf is None or rf.get("type") == "text":
         return "wire"
-    if rf.get("type") == "json_schema":
-        schema = (rf.get("json_schema") or {}).get("schema")
+    if rf.get("type") == "json_object" and "schema" not in rf:
+        return "object"  # OpenAI's contract is an object: ROSGPT's one (the step, or the sequence)
+    if rf.get("type") in ("json_schema", "json_object"):  # json_object + schema: llama.cpp's server's form
+        schema = (rf.get("json_schema") or {}).get("schema") if rf.get("type") == "json_schema" else rf["schema"]
         if isinstance(schema, dict) and _same_schema(schema, compiled.wire_schema()):
             return "wire"
         if isinstance(schema, dict) and _same_schema(schema, compiled.decode_schema()):
@@ -224,7 +228,7 @@ async def chat_completions(req: ChatRequest, request: Request, ctx: Ctx):
         raise HTTPError(422, f"the model's reply is not a valid command list: {t.error}", param="messages")
     if form == "decode":
         content = render_steps(t.decoded or [])
-    elif rosgpt_prompt:
+    elif rosgpt_prompt or form == "object":
         content = rosgpt_json(t.commands)
     else:
         content = json.dumps(t.commands, allow_nan=False)

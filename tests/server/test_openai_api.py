@@ -93,7 +93,26 @@ def test_our_wire_schema_as_response_format_is_honoured(client, tiny_translator)
     schema = compile_ontology(tiny_translator.ontology).wire_schema()
     r = ask(client, response_format={"type": "json_schema", "json_schema": {"name": "commands", "schema": schema}})
     assert isinstance(json.loads(r.choices[0].message.content), list)
-    assert ask(client, response_format={"type": "json_object"}).choices[0].finish_reason == "stop"
+    r = ask(client, response_format={"type": "text"})
+    assert isinstance(json.loads(r.choices[0].message.content), list)
+
+
+@pytest.mark.parametrize("text", ["turn left", "turn left and go to the kitchen", "take a photo"])
+def test_json_object_gives_an_object_rosgpts_one(client, tiny_translator, text):
+    """OpenAI's json_object contract is an object (it was a JSON array): ROSGPT's one object."""
+    r = ask(client, text, response_format={"type": "json_object"})
+    obj = json.loads(r.choices[0].message.content)
+    assert isinstance(obj, dict) and r.choices[0].finish_reason == "stop"
+    expected = tiny_translator.translate(text).commands
+    assert (obj["params"] if obj["action"] == "sequence" else [obj]) == expected
+
+
+def test_json_object_with_our_schema_is_llama_cpps_form_of_json_schema(client, tiny_translator):
+    schema = compile_ontology(tiny_translator.ontology).decode_schema()
+    r = ask(client, "go to the office", response_format={"type": "json_object", "schema": schema})
+    assert isinstance(json.loads(r.choices[0].message.content), list)
+    with pytest.raises(openai.BadRequestError, match="only this ontology's wire schema"):
+        ask(client, response_format={"type": "json_object", "schema": {"type": "object"}})
 
 
 @pytest.mark.parametrize("kwargs,status,param,needle", [
