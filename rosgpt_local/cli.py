@@ -553,7 +553,7 @@ def _cmd_serve(args) -> int:
         require(module, "serve")
     import uvicorn
 
-    from .server import ServerConfig, create_app
+    from .server import SHUTDOWN_S, ServerConfig, create_app
     from .server.app import check_origin
 
     if not 0 < args.port < 65536:
@@ -593,7 +593,7 @@ def _cmd_serve(args) -> int:
         f"rosgpt-local: serving on http://{args.host}:{args.port}/ (model loading; GET /healthz for readiness)",
         file=sys.stderr,
     )
-    uvicorn.run(app, host=args.host, port=args.port, log_level="info")
+    uvicorn.run(app, host=args.host, port=args.port, log_level="info", timeout_graceful_shutdown=SHUTDOWN_S)
     return 0
 
 
@@ -650,7 +650,7 @@ def main(argv: list[str] | None = None) -> int:
         if e.errno == errno.EPIPE:  # the reader went away (``| head``): quiet, as a tool SIGPIPE ends
             return 141
         print(f"rosgpt-local: error: cannot write the output ({e.strerror})", file=sys.stderr)
-        return 1
+        return 2  # as a batch's --output that cannot be written (docs/cli.md)
     except RosgptLocalError as e:
         print(f"rosgpt-local: error: {e}", file=sys.stderr)
         # Bad input of any kind (text, files, model name) is a usage error; a model that fails

@@ -121,5 +121,5 @@ def _cli(*args, stdout=None):
 def test_an_output_that_cannot_be_written_is_an_error_of_its_own():
     with open("/dev/full", "w") as full:
         r = _cli("compile", "--check", "ground_robot", stdout=full)
-    assert r.returncode == 1, r.stderr
+    assert r.returncode == 2, r.stderr
     assert r.stderr.strip().splitlines()[-1] == "rosgpt-local: error: cannot write the output (No space left on device)"

@@ -67,9 +67,13 @@ class TranslatorNode:
     def _serve(self, host: str, port: int) -> None:
         import uvicorn
 
+        from ..service import SHUTDOWN_S
+
         assert self.rest_app is not None
         app = self.rest_app(self.cfg, self.worker, self.publish_translation)
-        self.server = uvicorn.Server(uvicorn.Config(app, host=host, port=port, log_level="warning"))
+        self.server = uvicorn.Server(
+            uvicorn.Config(app, host=host, port=port, log_level="warning", timeout_graceful_shutdown=SHUTDOWN_S)
+        )
         threading.Thread(target=self.server.run, name="rosgpt-rest", daemon=True).start()
         self.ad.log(f"translator: REST API and web page on http://{host}:{port}/")
 

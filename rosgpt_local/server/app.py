@@ -39,7 +39,7 @@ from fastapi import FastAPI
 from fastapi.staticfiles import StaticFiles
 
 from .. import __version__
-from ..service import ModelWorker, make_loader
+from ..service import SHUTDOWN_S, ModelWorker, make_loader
 from . import openai_api, routes
 from .context import Served
 from .http import install_error_handlers
@@ -47,7 +47,7 @@ from .middleware import add_middleware
 from .settings import ServerConfig, check_origin, checked_origins
 from .types import MAX_BODY_BYTES, MAX_PLAN_COMMANDS
 
-__all__ = ["create_app", "check_origin", "ServerConfig", "MAX_BODY_BYTES", "MAX_PLAN_COMMANDS"]
+__all__ = ["create_app", "check_origin", "ServerConfig", "MAX_BODY_BYTES", "MAX_PLAN_COMMANDS", "SHUTDOWN_S"]
 
 log = logging.getLogger("rosgpt_local.server")
 

@@ -14,7 +14,12 @@ from typing import Any
 
 from .worker import ModelWorker
 
-__all__ = ["ModelWorker", "ServiceConfig", "make_loader"]
+__all__ = ["ModelWorker", "SHUTDOWN_S", "ServiceConfig", "make_loader"]
+
+# Seconds a SIGTERM waits for open connections (the REST server's, the ROS node's): a client that
+# kept sending a slow body once held the shutdown as long as it pleased (26 s measured); after
+# this its task is cancelled.
+SHUTDOWN_S = 10.0
 
 
 @dataclass
