@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from . import __version__
+from .wire import WIRE_FORMS
 from .errors import (
     InputError,
     MissingExtraError,
@@ -105,6 +106,14 @@ def _model_opts(sp) -> None:
         help="with --backend openai: the model name (default: the server's first in /v1/models)",
     )
     sp.add_argument("--api-key", default=None, help="with --backend openai (default: $OPENAI_API_KEY, if set)")
+    sp.add_argument(
+        "--wire",
+        choices=WIRE_FORMS,
+        default="full",
+        help="the commands' form: full (default: the ontology's wire schema, null where the text gave "
+        "nothing) or rosgpt (what ROSGPT's own parsers read: a time-based step with the distance or "
+        "angle it comes to, no null)",
+    )
 
 
 def _add_translate(sub) -> None:
@@ -293,9 +302,14 @@ def _translator(args):
 
         key = args.api_key or os.environ.get("OPENAI_API_KEY")
         return Translator(
-            args.ontology, backend=OpenAIBackend(args.base_url, args.api_model, api_key=key), mode=args.mode
+            args.ontology,
+            backend=OpenAIBackend(args.base_url, args.api_model, api_key=key),
+            mode=args.mode,
+            wire=args.wire,
         )
-    return Translator(args.ontology, args.model, mode=args.mode, threads=args.threads, engine=args.engine)
+    return Translator(
+        args.ontology, args.model, mode=args.mode, threads=args.threads, engine=args.engine, wire=args.wire
+    )
 
 
 def _notes(r) -> None:
@@ -580,6 +594,7 @@ def _cmd_serve(args) -> int:
             mode=args.mode,
             threads=args.threads,
             engine=args.engine,
+            wire=args.wire,
             max_pending=args.max_pending,
             timeout_s=args.timeout,
             cors_origins=origins,

@@ -30,6 +30,7 @@ from .parsing import STATUSES, parse_reply
 from .prompt import PROMPT_STYLES, build_messages, render_steps
 from .registry import default_model, resolve_model
 from .units import plain_numbers
+from .wire import WIRE_FORMS, in_form
 
 __all__ = ["Translator", "Translation", "MODES", "MAX_TEXT_CHARS", "REPLY_FIELDS", "BATCH_FIELDS", "check_text"]
 
@@ -134,7 +135,9 @@ class Translator:
     the text never stated. Left as None, each takes the model's registry setting (models/*.yaml,
     ``translator:``), else the base model's defaults (few-shot, full prompt, segment, ground).
     ``engine`` picks the decoding engine (backends.ENGINES; default "fast"); ``backend`` lets
-    several Translators share one loaded model.
+    several Translators share one loaded model. ``wire``: the form of the returned commands
+    (``wire.WIRE_FORMS``): "full", the ontology's wire schema, or "rosgpt", what ROSGPT's own
+    parsers read (a time-based step with the amount it comes to, no ``null``).
     """
 
     def __init__(
@@ -150,7 +153,11 @@ class Translator:
         threads: int | None = None,
         backend=None,
         engine: str | None = None,
+        wire: str = "full",
     ):
+        if wire not in WIRE_FORMS:
+            raise InputError(f"unknown wire form {wire!r}; allowed: {', '.join(WIRE_FORMS)}")
+        self.wire = wire
         self.ontology = ontology if isinstance(ontology, Ontology) else load_ontology(ontology)
         self.compiled = compile_ontology(self.ontology)
         self.mode = check_mode(mode)
@@ -245,6 +252,7 @@ class Translator:
                 warnings.append(f"{len(steps)} steps; kept the first {most} (max_steps)")
                 steps = steps[:most]
             commands, conv_warnings = to_wire(self.ontology, steps)
+            commands = in_form(self.ontology, commands, self.wire)
             warnings += conv_warnings
             dropped = [d.to_dict() for d in dropped_parts(self.ontology, said, steps)]
         latency = (time.perf_counter() - t0) * 1000

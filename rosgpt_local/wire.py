@@ -16,6 +16,19 @@ from the returned commands only (``describe``), so a consumer that searches the 
 for a place name, as ROSGPT's TurtleBot3 parser does, never finds a step we did not return.
 
 The reverse direction (any of these forms back to a command list) is ``plans.as_plan``.
+
+**Two forms of a command** (``WIRE_FORMS``; ``--wire`` on ``translate``, ``run``, ``serve`` and the
+ROS translator). ``full`` (the default) is the ontology's wire schema: every parameter, ``null``
+where the text gave none, so "reverse for 3 seconds" is ``distance: null, duration: 3``.
+``rosgpt`` is what ROSGPT's own parsers read: they take each parameter with ``.get(name,
+default)`` and do arithmetic on it, so a ``null`` is a TypeError in their worker thread and the
+robot never moves. There a time-based step is written with the amount it comes to (the action's
+``rate``: distance = speed x duration), and no parameter is ``null``:
+
+    >>> from rosgpt_local import load_ontology
+    >>> rosgpt_form(load_ontology(), [{"action": "move", "params": {"is_forward": False,
+    ...     "distance": None, "duration": 3, "linear_speed": 0.5, "unit": "meter"}}])
+    [{'action': 'move', 'params': {'is_forward': False, 'distance': 1.5, 'linear_speed': 0.5, 'unit': 'meter'}}]
 """
 
 from __future__ import annotations
@@ -23,9 +36,23 @@ from __future__ import annotations
 import json
 
 from .ontology import Ontology
+from .params import round_number
 from .plans import SEQUENCE
 
-__all__ = ["SEQUENCE", "rosgpt_object", "rosgpt_json", "envelope", "describe", "not_done", "NOTHING"]
+__all__ = [
+    "SEQUENCE",
+    "WIRE_FORMS",
+    "rosgpt_object",
+    "rosgpt_json",
+    "rosgpt_form",
+    "in_form",
+    "envelope",
+    "describe",
+    "not_done",
+    "NOTHING",
+]
+
+WIRE_FORMS = ("full", "rosgpt")  # the ontology's wire schema; what ROSGPT's own parsers read
 
 NOTHING = "Nothing to do: no command in the text is an action this robot can perform."
 
@@ -103,3 +130,29 @@ def _step(onto: Ontology, cmd: dict) -> str:
         head += [word] if word else []
         rest += [said] if said else []
     return " ".join(head) + (": " + ", ".join(rest) if rest else "")
+
+
+def rosgpt_form(onto: Ontology, commands: list) -> list:
+    """``commands`` as ROSGPT's parsers read them: a step given by time gets the amount it comes
+    to (``rate``: numerator = target x denominator, the time then dropped), and no ``null``."""
+    out = []
+    for cmd in commands:
+        try:
+            rate, params = onto.action(cmd["action"]).rate, dict(cmd["params"])
+        except (KeyError, TypeError, ValueError):
+            out.append(cmd)  # not one of this ontology's commands: as it is
+            continue
+        if rate:
+            t, n, d = rate["target"], rate["numerator"], rate["denominator"]
+            if params.get(n) is None and params.get(t) is not None and params.get(d) is not None:
+                params[n] = round_number(params[t] * params[d])
+                params.pop(d)  # "1.5 m at 0.5 m/s" is the same step, and what such a parser can do
+        out.append({"action": cmd["action"], "params": {k: v for k, v in params.items() if v is not None}})
+    return out
+
+
+def in_form(onto: Ontology, commands: list | None, form: str = "full") -> list | None:
+    """``commands`` in the wire form ``form`` (``WIRE_FORMS``); None stays None."""
+    if form not in WIRE_FORMS:
+        raise ValueError(f"unknown wire form {form!r}; allowed: {', '.join(WIRE_FORMS)}")
+    return commands if commands is None or form == "full" else rosgpt_form(onto, commands)

@@ -166,3 +166,15 @@ def test_parameter_types_keep_their_rules_in_their_classes():
         want = {"wire_type", "from_decoded"} if not cls.said else {"decode_type", "wire_type", "from_decoded",
                                                                    "prompt_line"}
         assert own == want, (cls.type, own)
+
+
+@pytest.mark.parametrize("name", ["limits", "wire", "units", "dropped", "geometry", "package_data",
+                                  "training.data", "training.heldout", "training.phenomena", "translator"])
+def test_the_worked_examples_in_docstrings_run(name):
+    """A module's docstring example is documentation a reader copies: it must still be true."""
+    import doctest
+    import importlib
+
+    mod = importlib.import_module(f"rosgpt_local.{name}")
+    result = doctest.testmod(mod, optionflags=doctest.ELLIPSIS)
+    assert result.attempted and result.failed == 0, result

@@ -111,3 +111,33 @@ def test_an_explicit_id_is_used(tmp_path):
     world = _world(tmp_path, place_values="id", id="lounge_1")
     assert world.wire_value(world.resolve("living room")) == "lounge_1"
     assert world.resolve("lounge_1").name == "living room"
+
+
+def test_the_rosgpt_form_writes_what_a_time_based_step_comes_to_and_no_null():
+    from rosgpt_local import load_ontology
+    from rosgpt_local.wire import in_form, rosgpt_form
+
+    onto = load_ontology()
+    rotate = {"action": "rotate", "params": {"is_clockwise": True, "angle": None, "duration": 2,
+                                             "angular_velocity": 45, "unit": "degrees"}}
+    move = {"action": "move", "params": {"is_forward": True, "distance": 2, "duration": None,
+                                         "linear_speed": 0.5, "unit": "meter"}}
+    kitchen = {"action": "go_to_goal", "params": {"location": {"type": "str", "value": "kitchen"}}}
+    got = rosgpt_form(onto, [rotate, move, kitchen])
+    assert got == [{"action": "rotate", "params": {"is_clockwise": True, "angle": 90, "angular_velocity": 45,
+                                                   "unit": "degrees"}},
+                   {"action": "move", "params": {"is_forward": True, "distance": 2, "linear_speed": 0.5,
+                                                 "unit": "meter"}},
+                   kitchen]
+    assert rotate["params"]["angle"] is None                      # the input is not changed
+    assert in_form(onto, [move], "full") == [move] and in_form(onto, None, "rosgpt") is None
+    with pytest.raises(ValueError, match="unknown wire form 'ros'"):
+        in_form(onto, [move], "ros")
+
+
+def test_the_rosgpt_form_leaves_a_foreign_command_as_it_is():
+    from rosgpt_local import load_ontology
+    from rosgpt_local.wire import rosgpt_form
+
+    odd = [{"action": "dance", "params": {"style": None}}, {"no": "action"}]
+    assert rosgpt_form(load_ontology(), odd) == odd

@@ -40,6 +40,7 @@ class TranslatorNode:
             mode=ad.param("mode", "constrained"),
             threads=int(ad.param("threads", 0)) or None,
             engine=ad.param("engine", "") or None,
+            wire=ad.param("wire", "full"),
             backend=ad.param("backend", "local"),
             base_url=ad.param("base_url", "") or None,
             api_model=ad.param("api_model", "") or None,

@@ -35,6 +35,7 @@ class ServiceConfig:
     base_url: str | None = None  # with backend "openai": the server's /v1 URL
     api_model: str | None = None
     api_key: str | None = None
+    wire: str = "full"  # wire.WIRE_FORMS: the ontology's schema, or "rosgpt" for ROSGPT's own parsers
     max_pending: int = 8  # requests queued for the model before 503
     timeout_s: float = 60.0  # per request, queueing included
     translator_factory: Any = None  # tests inject a Translator built on a tiny model
@@ -54,11 +55,14 @@ def make_loader(cfg: ServiceConfig):
                 cfg.ontology,
                 backend=OpenAIBackend(cfg.base_url or "", cfg.api_model, api_key=cfg.api_key),
                 mode=cfg.mode,
+                wire=cfg.wire,
             )
         else:
             from ..translator import Translator
 
-            tr = Translator(cfg.ontology, cfg.model, mode=cfg.mode, threads=cfg.threads, engine=cfg.engine)
+            tr = Translator(
+                cfg.ontology, cfg.model, mode=cfg.mode, threads=cfg.threads, engine=cfg.engine, wire=cfg.wire
+            )
         tr.constraint  # noqa: B018 - compile (or load) the grammar now, not on the first request
         # Two warm-up commands: the first fills the prompt cache, the second lets an engine build
         # what it builds only once a process translates more than once (the fast engine's int8

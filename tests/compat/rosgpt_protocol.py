@@ -38,11 +38,18 @@ def turtlesim(data: str) -> list[tuple]:
         calls.append(("go_to_goal", cmd["params"]["location"]["value"]))
     elif action == "move":
         p = cmd["params"]
-        calls.append(("move", p.get("linear_speed", 0.2), p.get("distance", 1.0), p.get("is_forward", True)))
+        calls.append(("move", _num(p.get("linear_speed", 0.2)), _num(p.get("distance", 1.0)), p.get("is_forward", True)))
     elif action == "rotate":
         p = cmd["params"]
-        calls.append(("rotate", p.get("angular_velocity", 1.0), p.get("angle", 90.0), p.get("is_clockwise", True)))
+        calls.append(("rotate", _num(p.get("angular_velocity", 1.0)), _num(p.get("angle", 90.0)),
+                      p.get("is_clockwise", True)))
     return calls
+
+
+def _num(v):
+    """The parser computes with each value it reads (distance / speed, the angle in radians): a
+    null there is the TypeError its worker thread died of."""
+    return v * 1.0
 
 
 def tb3_goal(data: str, places=TB3_PLACES) -> str | None:

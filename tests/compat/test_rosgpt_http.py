@@ -97,3 +97,30 @@ def test_place_ids_for_the_turtlebot3_parser(tmp_path):
     assert cmd == {"action": "go_to_goal", "params": {"location": {"type": "str", "value": "living_room"}}}
     assert rosgpt.tb3_goal(voice_msg(reply)) == "living_room"
     assert rosgpt.turtlesim(voice_msg(reply)) == [("go_to_goal", "living_room")]
+
+
+@pytest.mark.parametrize("text,want", [
+    ("reverse for 3 seconds", ("move", 1.5, False)),          # 0.5 m/s (the default) for 3 s
+    ("turn right for 2 seconds", ("rotate", 60, True)),        # 30 deg/s (the default) for 2 s
+])
+def test_time_based_steps_move_rosgpts_turtlesim_parser_with_wire_rosgpt(text, want):
+    """A time-based step is sent as distance/angle null + duration, which ROSGPT's turtlesim parser
+    cannot compute with (a TypeError in its thread: the turtle never moves); ``wire="rosgpt"``
+    writes the amount it comes to."""
+    from rosgpt_local.server import ServerConfig, create_app
+
+    s = LiveServer(create_app(ServerConfig(threads=2, wire="rosgpt"))).start()
+    try:
+        body, reply = ask(s, text)
+    finally:
+        s.stop()
+    [(action, speed, amount, flag)] = rosgpt.turtlesim(voice_msg(reply))
+    assert (action, round(amount, 4), flag) == want and speed > 0
+    assert "null" not in reply["json"]
+
+
+def test_the_full_wire_form_is_what_rosgpts_turtlesim_parser_cannot_read(server):
+    body, reply = ask(server, "reverse for 3 seconds")
+    assert json.loads(reply["json"])["params"]["distance"] is None
+    with pytest.raises(TypeError):
+        rosgpt.turtlesim(voice_msg(reply))
