@@ -114,6 +114,12 @@ def _model_opts(sp) -> None:
         "nothing) or rosgpt (what ROSGPT's own parsers read: a time-based step with the distance or "
         "angle it comes to, no null)",
     )
+    sp.add_argument("--world", type=Path, default=None, help="a world file in place of the ontology's own (its places)")
+    sp.add_argument(
+        "--place-ids",
+        action="store_true",
+        help="place ids on the wire (living_room), as ROSGPT's TurtleBot3 parser reads them",
+    )
 
 
 def _add_translate(sub) -> None:
@@ -161,7 +167,6 @@ def _add_execute(sub) -> None:
 def _add_run(sub) -> None:
     r = sub.add_parser("run", help="translate TEXT and execute it on the simulated robot")
     r.add_argument("text")
-    r.add_argument("--world", type=Path, default=None)
     r.add_argument("--png", type=Path, default=None)
     r.add_argument("--gif", type=Path, default=None)
     r.add_argument(
@@ -306,9 +311,18 @@ def _translator(args):
             backend=OpenAIBackend(args.base_url, args.api_model, api_key=key),
             mode=args.mode,
             wire=args.wire,
+            world=args.world,
+            place_ids=args.place_ids,
         )
     return Translator(
-        args.ontology, args.model, mode=args.mode, threads=args.threads, engine=args.engine, wire=args.wire
+        args.ontology,
+        args.model,
+        mode=args.mode,
+        threads=args.threads,
+        engine=args.engine,
+        wire=args.wire,
+        world=args.world,
+        place_ids=args.place_ids,
     )
 
 
@@ -595,6 +609,8 @@ def _cmd_serve(args) -> int:
             threads=args.threads,
             engine=args.engine,
             wire=args.wire,
+            world=str(args.world) if args.world else None,
+            place_ids=args.place_ids,
             max_pending=args.max_pending,
             timeout_s=args.timeout,
             cors_origins=origins,

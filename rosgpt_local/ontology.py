@@ -34,7 +34,7 @@ from typing import Any, NoReturn
 import yaml
 
 from . import limits
-from .errors import OntologyError
+from .errors import OntologyError, WorldError
 from .package_data import data_path
 from .params import PARAM_CLASSES, WIRE_TYPE, Param, Place
 from .units import DIMENSIONS
@@ -190,6 +190,32 @@ class Ontology:
             if a.name == name:
                 return a
         raise KeyError(name)
+
+    def with_world(self, world: World | str | Path | None = None, place_ids: bool = False) -> Ontology:
+        """This ontology in another world (a world file or packaged name; None: its own), and with
+        place ids on the wire where ``place_ids`` (``living_room``, as ROSGPT's TurtleBot3 parser
+        reads them): no copied ontology file needed. Its examples must still name places of that
+        world (``compile_ontology`` checks them)."""
+        import dataclasses
+
+        w = self.world if world is None else world if isinstance(world, World) else load_world(world)
+        if place_ids:
+            w = dataclasses.replace(w, place_values="id")
+        if w is self.world:
+            return self
+        for i, ex in enumerate(self.examples):  # the examples teach the prompt: their places must exist
+            for step in ex.steps:
+                params = self.action(step["action"]).place_params if step.get("action") in self.action_names else ()
+                for p in params:
+                    try:
+                        if step.get(p.key) is not None:
+                            w.resolve(step[p.key])
+                    except WorldError:
+                        raise OntologyError(
+                            f"{self.source}: examples[{i}] ({ex.text!r}) names the place {step[p.key]!r}, which "
+                            f"the world {w.name!r} ({w.source}) does not have; its places: {', '.join(w.place_names)}"
+                        ) from None
+        return dataclasses.replace(self, world=w)
 
 
 def _fail(src: str, where: str, msg: str) -> NoReturn:

@@ -137,7 +137,8 @@ class Translator:
     ``engine`` picks the decoding engine (backends.ENGINES; default "fast"); ``backend`` lets
     several Translators share one loaded model. ``wire``: the form of the returned commands
     (``wire.WIRE_FORMS``): "full", the ontology's wire schema, or "rosgpt", what ROSGPT's own
-    parsers read (a time-based step with the amount it comes to, no ``null``).
+    parsers read (a time-based step with the amount it comes to, no ``null``). ``world`` and
+    ``place_ids``: the ontology in another world, with place ids on the wire (``Ontology.with_world``).
     """
 
     def __init__(
@@ -154,11 +155,14 @@ class Translator:
         backend=None,
         engine: str | None = None,
         wire: str = "full",
+        world: str | Path | None = None,
+        place_ids: bool = False,
     ):
         if wire not in WIRE_FORMS:
             raise InputError(f"unknown wire form {wire!r}; allowed: {', '.join(WIRE_FORMS)}")
         self.wire = wire
         self.ontology = ontology if isinstance(ontology, Ontology) else load_ontology(ontology)
+        self.ontology = self.ontology.with_world(world, place_ids)
         self.compiled = compile_ontology(self.ontology)
         self.mode = check_mode(mode)
         if backend is None:

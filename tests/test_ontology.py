@@ -106,3 +106,36 @@ def test_out_of_range_values_are_clamped_with_a_warning():
     cmds, warnings = to_wire(onto, [{"action": "move", "direction": None, "distance": "9 km", "duration": None, "speed": None}])
     assert cmds[0]["params"]["distance"] == 1000
     assert "distance 9000 is outside the ontology range [0.0, 1000.0]; clamped to 1000" in warnings[0]
+
+
+def test_an_ontology_in_another_world_without_a_copied_file(tmp_path):
+    """`--world` / `--place-ids` (serve, translate, run, the ROS translator): the ontology's own
+    file is not copied; the grammar follows the world, and its examples must name its places."""
+    import json
+
+    from rosgpt_local import OntologyError, load_ontology
+    from rosgpt_local.compiler import compile_ontology
+    from rosgpt_local.world import DEFAULT_WORLD_PATH
+
+    onto = load_ontology()
+    ids = onto.with_world(None, place_ids=True)
+    assert ids.world.place_values == "id" and onto.world.place_values == "name"   # a copy
+    assert "living_room" in json.dumps(compile_ontology(ids).wire_schema())
+    assert "living_room" not in json.dumps(compile_ontology(onto).wire_schema())
+    assert onto.with_world(None) is onto
+    house = json.loads(DEFAULT_WORLD_PATH.read_text())
+    house["places"].append({"name": "garage", "x": 2.0, "y": 1.5})
+    (tmp_path / "bigger.json").write_text(json.dumps(house))
+    bigger = onto.with_world(tmp_path / "bigger.json")
+    assert "garage" in bigger.world.place_names and "garage" in json.dumps(compile_ontology(bigger).wire_schema())
+    with pytest.raises(OntologyError, match=r"names the place 'office', which the world 'uav_field' .* does not have"):
+        onto.with_world("uav_field")
+
+
+def test_the_translator_and_service_take_the_world(tiny_translator):
+    from rosgpt_local import Translator
+
+    tr = Translator(backend=tiny_translator.backend, place_ids=True)
+    r = tr.translate("go to the living room")
+    assert r.valid and all(c["params"]["location"]["value"] in {p.id for p in tr.ontology.world.places}
+                           for c in r.commands if c["action"] == "go_to_goal")

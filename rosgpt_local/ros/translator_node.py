@@ -41,6 +41,8 @@ class TranslatorNode:
             threads=int(ad.param("threads", 0)) or None,
             engine=ad.param("engine", "") or None,
             wire=ad.param("wire", "full"),
+            world=ad.param("world", "") or None,
+            place_ids=_bool(ad.param("place_ids", False)),
             backend=ad.param("backend", "local"),
             base_url=ad.param("base_url", "") or None,
             api_model=ad.param("api_model", "") or None,

@@ -19,7 +19,7 @@ __all__ = ["ModelWorker", "SHUTDOWN_S", "ServiceConfig", "make_loader"]
 # Seconds a SIGTERM waits for open connections (the REST server's, the ROS node's): a client that
 # kept sending a slow body once held the shutdown as long as it pleased (26 s measured); after
 # this its task is cancelled.
-SHUTDOWN_S = 10.0
+SHUTDOWN_S = 10
 
 
 @dataclass
@@ -36,6 +36,8 @@ class ServiceConfig:
     api_model: str | None = None
     api_key: str | None = None
     wire: str = "full"  # wire.WIRE_FORMS: the ontology's schema, or "rosgpt" for ROSGPT's own parsers
+    world: str | None = None  # a world file or packaged name in place of the ontology's own
+    place_ids: bool = False  # place ids on the wire (living_room), as ROSGPT's TurtleBot3 parser reads
     max_pending: int = 8  # requests queued for the model before 503
     timeout_s: float = 60.0  # per request, queueing included
     translator_factory: Any = None  # tests inject a Translator built on a tiny model
@@ -56,12 +58,21 @@ def make_loader(cfg: ServiceConfig):
                 backend=OpenAIBackend(cfg.base_url or "", cfg.api_model, api_key=cfg.api_key),
                 mode=cfg.mode,
                 wire=cfg.wire,
+                world=cfg.world,
+                place_ids=cfg.place_ids,
             )
         else:
             from ..translator import Translator
 
             tr = Translator(
-                cfg.ontology, cfg.model, mode=cfg.mode, threads=cfg.threads, engine=cfg.engine, wire=cfg.wire
+                cfg.ontology,
+                cfg.model,
+                mode=cfg.mode,
+                threads=cfg.threads,
+                engine=cfg.engine,
+                wire=cfg.wire,
+                world=cfg.world,
+                place_ids=cfg.place_ids,
             )
         tr.constraint  # noqa: B018 - compile (or load) the grammar now, not on the first request
         # Two warm-up commands: the first fills the prompt cache, the second lets an engine build
