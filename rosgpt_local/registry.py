@@ -47,6 +47,7 @@ class ModelSpec:
     origin: str = "registry"  # registry | directory | gguf | hub
     adapter: dict | None = None  # {"path": absolute file, "sha256": ...}: merged at load
     translator: dict = field(default_factory=dict)  # Translator defaults (TRANSLATOR_KEYS)
+    gguf_sha256: str | None = None  # the GGUF file's, checked before it is dequantised
 
     @property
     def max_new_tokens(self) -> int:
@@ -110,7 +111,22 @@ def _from_registry(d: dict) -> ModelSpec:
         raise ModelNotFoundError(
             f"model {d['name']!r}: unknown translator setting(s) {sorted(unknown)}; allowed: {sorted(TRANSLATOR_KEYS)}"
         )
-    return ModelSpec(d["name"], str(base), gguf, dict(d.get("generation") or {}), "registry", adapter, translator)
+    return ModelSpec(
+        d["name"], str(base), gguf, dict(d.get("generation") or {}), "registry", adapter, translator, _gguf_sha256(src)
+    )
+
+
+def _gguf_sha256(src: dict) -> str | None:
+    """The GGUF file's sha256: the entry's own, else that of the entry that declares the same
+    file (the base model's: a tuned entry points at the same weights, and one place owns their hash)."""
+    if src.get("sha256") or not src.get("gguf_file"):
+        return src.get("sha256")
+    same = (src.get("python_package"), src.get("path"), src["gguf_file"])
+    for d in _registry().values():
+        o = d.get("source") or {}
+        if (o.get("python_package"), o.get("path"), o.get("gguf_file")) == same and o.get("sha256"):
+            return str(o["sha256"])
+    return None
 
 
 def trained_for(name: str) -> str | None:

@@ -41,3 +41,27 @@ def test_directory_without_model(tmp_path):
 
 def test_hub_id_is_accepted_without_loading():
     assert resolve_model("HuggingFaceTB/SmolLM2-135M-Instruct").origin == "hub"
+
+
+def test_the_base_gguf_is_checked_against_its_sha256_before_it_is_dequantised(tmp_path, monkeypatch):
+    """The base entry owns the GGUF's sha256 and every entry on the same file inherits it; a
+    damaged file is refused by name before transformers turns it into a silently wrong model."""
+    import shutil
+    from dataclasses import replace
+
+    from rosgpt_local import ModelError
+    from rosgpt_local.backends.transformers_backend import _load
+    from rosgpt_local.registry import BASE_MODEL, resolve_model
+
+    base, tuned = resolve_model(BASE_MODEL), resolve_model(None)
+    assert base.gguf_sha256 and tuned.gguf_sha256 == base.gguf_sha256 and len(base.gguf_sha256) == 64
+    copy = tmp_path / base.gguf_file
+    shutil.copy(f"{base.path}/{base.gguf_file}", copy)
+    with open(copy, "r+b") as f:
+        f.seek(copy.stat().st_size // 2)
+        byte = f.read(1)
+        f.seek(-1, 1)
+        f.write(bytes([byte[0] ^ 0xFF]))
+    monkeypatch.setenv("ROSGPT_LOCAL_CACHE", str(tmp_path / "cache"))
+    with pytest.raises(ModelError, match="does not match its sha256"):
+        _load(replace(base, path=str(tmp_path)))

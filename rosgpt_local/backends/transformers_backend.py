@@ -175,6 +175,22 @@ def _from_cache(d):
     return got
 
 
+def _check_gguf(spec: ModelSpec) -> None:
+    """A GGUF with a recorded sha256 is checked before it is dequantised (~0.2 s, once: the
+    dequantised copy is cached under the file's size and mtime): a damaged or other file would
+    otherwise become a model that answers wrongly, silently."""
+    if not (spec.gguf_file and spec.gguf_sha256):
+        return
+    from .adapters import sha256_file
+
+    f = Path(spec.path) / spec.gguf_file
+    if sha256_file(f) != spec.gguf_sha256:
+        raise ModelError(
+            f"model {spec.name!r}: {f} does not match its sha256 (damaged, or another version of the file); "
+            "reinstall it (models/*.yaml, install:)"
+        )
+
+
 def load_transformers(spec: ModelSpec):
     """(tokenizer, model in eval mode) through transformers: the base model, or the base with
     the spec's adapter merged in; from the disk cache where it holds them."""
@@ -193,6 +209,7 @@ def _load(spec: ModelSpec):
         got = _from_cache(cached)
         if got is not None:
             return got
+        _check_gguf(spec)
         tok = AutoTokenizer.from_pretrained(spec.path, **kw)
         model = AutoModelForCausalLM.from_pretrained(spec.path, dtype=torch.float32, **kw)
         if cached is not None:
