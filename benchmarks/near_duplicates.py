@@ -60,7 +60,7 @@ def keys(text: str, onto) -> tuple[str, str, str]:
 def measure(robot: str) -> dict:
     from rosgpt_local import load_ontology
     from rosgpt_local.registry import default_model, registry_entry
-    from rosgpt_local.training.data import generate
+    from rosgpt_local.training.data import from_recipe
     from rosgpt_local.training.heldout import heldout_texts
     from rosgpt_local.training.train import data_jsonl
     from robot_devsets import load_robot_dev
@@ -71,7 +71,7 @@ def measure(robot: str) -> dict:
     rec = registry_entry(model)["recipe"]
     st = rec["settings"]
     onto = load_ontology(robot)
-    samples = generate(onto, st["samples"], st["seed"], heldout_texts(require_eval=False), st.get("phenomena", 0))
+    samples = from_recipe(st, heldout_texts(require_eval=False))
     verified = hashlib.sha256(data_jsonl(samples).encode("utf-8")).hexdigest() == rec["data_sha256"]
     train = [set() for _ in LEVELS]
     for s in samples:

@@ -206,7 +206,7 @@ def leakage(onto, dev, recipe: dict | None) -> dict:
     sha256; a mismatch is reported, not hidden."""
     import hashlib
 
-    from rosgpt_local.training.data import generate
+    from rosgpt_local.training.data import from_recipe
     from rosgpt_local.training.heldout import clause_keys, heldout_texts, leak_key
     from rosgpt_local.training.train import data_jsonl
 
@@ -215,7 +215,7 @@ def leakage(onto, dev, recipe: dict | None) -> dict:
     out["rows_with_a_clause_that_is_an_example"] = sum(bool(clause_keys(r["text"]) & examples) for r in dev)
     settings = (recipe or {}).get("settings")
     if settings:
-        samples = generate(onto, settings["samples"], settings["seed"], heldout_texts(require_eval=False))
+        samples = from_recipe(settings, heldout_texts(require_eval=False))
         out["training_data_verified"] = (hashlib.sha256(data_jsonl(samples).encode("utf-8")).hexdigest()
                                          == recipe.get("data_sha256"))
         train = {leak_key(s.text) for s in samples}

@@ -39,7 +39,17 @@ from ..errors import OntologyError
 from ..ontology import OUTSIDE_SLOT, SLOT, Action, Ontology, Param
 from ..units import DIMENSIONS, LARGE_UNITS
 
-__all__ = ["ONES", "Sample", "Generator", "generate", "int_words", "normalise", "number_words", "format_number"]
+__all__ = [
+    "ONES",
+    "Sample",
+    "Generator",
+    "from_recipe",
+    "generate",
+    "int_words",
+    "normalise",
+    "number_words",
+    "format_number",
+]
 
 
 @dataclass(frozen=True)
@@ -584,3 +594,13 @@ def generate(onto: Ontology, n: int, seed: int = 0, exclude=(), phenomena: float
         seen.add(key)
         out.append(s)
     return out
+
+
+def from_recipe(settings: dict, exclude=()) -> list[Sample]:
+    """The training set a registry entry's ``recipe.settings`` describe (ontology, samples, seed,
+    phenomena): what every check of a shipped model's data regenerates (its sha256, leakage,
+    near-duplicates), so that none of them forgets a setting."""
+    from ..ontology import load_ontology
+
+    onto = load_ontology(settings.get("ontology"))
+    return generate(onto, settings["samples"], settings.get("seed", 0), exclude, settings.get("phenomena", 0.0))

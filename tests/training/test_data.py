@@ -6,9 +6,8 @@ import pytest
 
 from rosgpt_local import OntologyError, load_ontology
 from rosgpt_local.convert import to_wire
-from rosgpt_local.training.data import Generator, format_number, generate, normalise, number_words
+from rosgpt_local.training.data import Generator, format_number, from_recipe, generate, normalise, number_words
 from rosgpt_local.training.heldout import heldout_texts, leak_key
-from rosgpt_local.training.train import Recipe
 from rosgpt_local.units import DIMENSIONS, LARGE_UNITS, parse_number
 
 
@@ -23,10 +22,11 @@ def heldout():
 
 
 @pytest.fixture(scope="module")
-def shipped(onto, heldout):
-    """Exactly the data set the shipped recipe trains on."""
-    r = Recipe()
-    return generate(onto, r.samples, r.seed, heldout)
+def shipped(heldout):
+    """Exactly the data set the shipped ground model was trained on (its registry recipe)."""
+    from rosgpt_local.registry import DEFAULT_MODEL, _registry
+
+    return from_recipe(_registry()[DEFAULT_MODEL]["recipe"]["settings"], heldout)
 
 
 def test_every_sample_validates_and_converts(onto, shipped):
@@ -109,7 +109,7 @@ def test_every_shipped_adapter_regenerates_from_its_recipe(heldout):
     assert {"smollm2-135m-rosgpt", "smollm2-135m-rosgpt-uav", "smollm2-135m-rosgpt-arm"} <= set(tuned)
     for name, rec in tuned.items():
         st = rec["settings"]
-        data = generate(load_ontology(st["ontology"]), st["samples"], st["seed"], heldout, st.get("phenomena", 0))
+        data = from_recipe(st, heldout)
         assert hashlib.sha256(data_jsonl(data).encode("utf-8")).hexdigest() == rec["data_sha256"], name
         assert (f"--ontology {st['ontology']} " in rec["command"]) == bool(st["ontology"]), name
 
