@@ -12,7 +12,9 @@ in words near the generator's, not how unseen wording fares (that is what the bl
 
 Each ``--model`` (default: the ground robot's default model) translates every row, the models
 interleaved row by row on the default engine, and is scored as the dev sets are
-(``metrics.exact_match``). Writes results/phenomena.json.
+(``metrics.exact_match``); ``--dev`` scores the ground dev set too, in the same run, so that a
+candidate model's gain here and its cost on ordinary commands are read side by side. Writes
+results/phenomena.json.
 """
 
 from __future__ import annotations
@@ -50,6 +52,7 @@ def by_tag(records: list[dict]) -> dict[str, list[int]]:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--model", action="append", help="a model to score (repeatable; default: the default model)")
+    ap.add_argument("--dev", action="store_true", help="score the ground dev set too (228 rows)")
     ap.add_argument("--threads", type=int, default=2)
     a = ap.parse_args(argv)
     import torch
@@ -69,19 +72,30 @@ def main(argv=None) -> int:
     world = next(iter(trs.values())).ontology.world
     execute = Executability(world)
     recs: dict[str, list[dict]] = {m: [] for m in models}
+    dev_recs: dict[str, list[dict]] = {m: [] for m in models}
     t0 = time.perf_counter()
     for row in rows:
         for m, tr in trs.items():
             rec = run_config(tr, "constrained", row, world, execute)
             rec.update(tags=row["tags"], text=row["text"])
             recs[m].append(rec)
+    if a.dev:
+        from devset import load_dev
+
+        for row in load_dev():
+            for m, tr in trs.items():
+                dev_recs[m].append(run_config(tr, "constrained", row, world, execute))
     res = {"machine": machine(), "rows": len(rows), "data": DATA.name,
-           "models": {m: {"summary": summarise(v), "by_tag": by_tag(v), "records": v} for m, v in recs.items()},
+           "models": {m: {"summary": summarise(v), "by_tag": by_tag(v), "records": v,
+                          **({"dev": summarise(dev_recs[m]), "dev_missed": [r["id"] for r in dev_recs[m]
+                                                                           if not r["exact"]]} if a.dev else {})}
+                      for m, v in recs.items()},
            "seconds": round(time.perf_counter() - t0, 1)}
     OUT.write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")
     for m, r in res["models"].items():
         tags = ", ".join(f"{t} {a}/{n}" for t, (a, n) in r["by_tag"].items())
-        print(f"{m}: exact {r['summary']['exact_accuracy']:.3f} of {len(rows)}; {tags}")
+        dev = f"; dev set exact {r['dev']['exact_accuracy']:.3f} of {r['dev']['n']}" if "dev" in r else ""
+        print(f"{m}: exact {r['summary']['exact_accuracy']:.3f} of {len(rows)}{dev}; {tags}")
     misses = Counter(t for r in recs[models[0]] if not r["exact"] for t in r["tags"])
     print("misses by tag (first model):", dict(misses))
     return 0

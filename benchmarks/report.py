@@ -384,6 +384,27 @@ def _reliability(outdir: Path) -> list[str]:
     return L
 
 
+def _faults(outdir: Path) -> list[str]:
+    """Faults outside the happy path, each run for real (benchmarks/faults.py)."""
+    e, source = _source(outdir, "faults")
+    if e is None:
+        return []
+    kinds = {"cache": "model cache", "batch": "batch output", "numbers": "numbers in the text",
+             "files": "input files and output", "shutdown": "shutdown"}
+    cases = [(kinds[k], c) for k in kinds for c in e.get(k, [])]
+    n = {o: sum(c["outcome"] == o for _, c in cases) for o in ("recovered", "refused")}
+    L = ["## Faults: a damaged, read-only or full cache, a cut batch, odd numbers, huge files", "",
+         f"{source}. Each case a new process on the real default model, as a user's next command: "
+         "*recovered* is the whole run's answers (at most a warning line), *refused* exit 2 with one clear line; "
+         f"anything else is a defect. {n['recovered']} recovered, {n['refused']} refused, "
+         f"{len(cases) - n['recovered'] - n['refused']} other, of {len(cases)}.", "",
+         "| kind | fault | outcome | what the user is told |", "|---|---|---|---|"]
+    for kind, c in cases:
+        said = c["message"].replace("|", "/")
+        L.append(f"| {kind} | {c['fault']} | {c['outcome']} | {said[:160]} |")
+    return L + [""]
+
+
 def _robots(outdir: Path) -> list[str]:
     """ROSGPT's UAV and arm commands under their own grammars (benchmarks/robots_stress.py)."""
     e, source = _source(outdir, "robots_stress")
@@ -572,6 +593,32 @@ def _dropped(outdir: Path) -> list[str]:
     return L + [""]
 
 
+def _phenomena(outdir: Path) -> list[str]:
+    """The ground robot's phenomena dev set, per model and per phenomenon (phenomena.py)."""
+    from rosgpt_local.registry import DEFAULT_MODEL
+
+    e, source = _source(outdir, "phenomena")
+    if e is None:
+        return []
+    models = e["models"]
+    tags = sorted({t for m in models.values() for t in m["by_tag"]})
+    L = ["## How people really talk: the ground robot's phenomena dev set", "",
+         f"{source}. `benchmarks/data/{e['data']}` ({e['rows']} rows written for the phenomena the ground dev "
+         "set has none of; a dev set: its author also wrote the generator's phrasing, so it shows the phenomena "
+         "were learned, not how unseen wording fares, which the blind sets measure). Exact rows per phenomenon "
+         "(a row may have several):", "",
+         "| model | exact % | valid % | ground dev set exact % (same run) | " + " | ".join(tags) + " |",
+         "|---|---:|---:|---:|" + "---:|" * len(tags)]
+    for name, m in models.items():
+        s = m["summary"]
+        cells = " | ".join("{}/{}".format(*m["by_tag"][t]) if t in m["by_tag"] else "–" for t in tags)
+        dev = _pct(m["dev"]["exact_accuracy"]) if "dev" in m else "–"
+        shipped = " (shipped)" if name == DEFAULT_MODEL else " (a candidate, not shipped)"
+        L.append(f"| `{name}`{shipped} | {_pct(s['exact_accuracy'])} | {_pct(s['schema_valid_rate'])} | {dev} | "
+                 f"{cells} |")
+    return L + [""]
+
+
 def _near_duplicates(outdir: Path) -> list[str]:
     """Training texts against the dev and blind rows, past the exact rule (near_duplicates.py)."""
     e, source = _source(outdir, "near_duplicates")
@@ -646,8 +693,9 @@ def write_report(results: dict, path: Path | None = None) -> Path:
     L += _stale(rec)
     if results.get("llamacpp_skipped"):
         L += [f"llama.cpp peer not run: {results['llamacpp_skipped']}", ""]
-    L += _engines(outdir) + _remote(outdir) + _reliability(outdir) + _robots(outdir) + _robot_accuracy(outdir)
-    L += _speech_style(outdir) + _blind(outdir) + _dropped(outdir) + _near_duplicates(outdir)
+    L += _engines(outdir) + _remote(outdir) + _reliability(outdir) + _faults(outdir) + _robots(outdir)
+    L += _robot_accuracy(outdir)
+    L += _speech_style(outdir) + _phenomena(outdir) + _blind(outdir) + _dropped(outdir) + _near_duplicates(outdir)
     L += ["## Dev set, all configurations side by side", "",
           f"{results['dev_rows_scored']} of the {results['dev_rows_total']} labelled commands "
           f"(`benchmarks/data/ground_robot_dev.jsonl`" + (f", rows 1, {1 + results['every']}, {1 + 2 * results['every']}, ..." if results["every"] > 1 else "") + ").", ""]
@@ -774,13 +822,19 @@ def readme_numbers(bench: dict, outdir: Path = HERE) -> list[str]:
     for what, run in runs.items():
         if run:
             cpus.setdefault(run["machine"]["cpu"], []).append(what)
+    where = 'REPORT "Dev set"'
+    if _stale((bench.get("models") or {}).get("recipe")) and speech.get("ground_robot"):
+        # the full run measured the previous ground adapter: the shipped one's dev rows are the
+        # clean column of the speech-style run (same rows, same scoring)
+        dev = speech["ground_robot"]["clean"]["summary"]
+        where = 'REPORT "Speech-style copies", clean (the full run is of the previous model)'
     L = [README_BEGIN, f"Measured on {bench['machine']['cpus']} cores, `torch.get_num_threads()` = "
          f"{bench['machine']['torch_threads']}: " + "; ".join(f"{c} ({', '.join(w)})" for c, w in cpus.items()) + ".",
          "",
          "| what | number | where |", "|---|---|---|",
          f"| ground robot, dev set ({dev['n']} rows, seen during development), tuned, constrained | "
          f"{pct(dev['exact_accuracy'])} exact, {pct(dev['schema_valid_rate'])} valid, "
-         f"{pct(dev['invented_action_rate'])} invented | REPORT \"Dev set\" |"]
+         f"{pct(dev['invented_action_rate'])} invented | {where} |"]
     if speech.get("ground_robot"):
         L.append(f"| the same rows as a speech recogniser writes them | "
                  f"{pct(speech['ground_robot']['speech']['summary']['exact_accuracy'])} exact | "
