@@ -61,7 +61,7 @@ check: setup
 	$(BIN)/lint-imports
 
 test: setup system-deps ros-setup check
-	ROSGPT_REQUIRE_BROWSER=1 ROSGPT_REQUIRE_ROS=1 ROSGPT_REQUIRE_EVAL=1 $(BIN)/python -m pytest -q
+	ROSGPT_REQUIRE_BROWSER=1 ROSGPT_REQUIRE_ROS=1 ROSGPT_REQUIRE_EVAL=1 $(BIN)/python -m pytest -q --durations=15
 
 test-fast: setup
 	$(BIN)/python -m pytest -q -m "not slow and not llamacpp"

@@ -44,9 +44,18 @@ def flip(path, at):
 
 @pytest.fixture(scope="module")
 def whole(tmp_path_factory):
-    """A cache built by two runs (the first writes the model copies, the second the calibration),
-    and the first run's answers."""
+    """A cache built by two runs (the first writes the merged copy, the second the calibration),
+    and the first run's answers. The dequantised base is the real cache's, linked (it is never
+    damaged here, and dequantising costs ~18 s); built here where the real cache has none."""
+    from rosgpt_local import cache as disk_cache
+    from rosgpt_local.backends.transformers_backend import _gguf_cache_dir
+    from rosgpt_local.registry import resolve_model
+
     cache = tmp_path_factory.mktemp("cache")
+    base = _gguf_cache_dir(resolve_model(None))
+    if base is not None and (base / "config.json").exists() and disk_cache.check(base) is None:
+        (cache / "models").mkdir()
+        (cache / "models" / base.name).symlink_to(base)
     answers, warned = run(cache)
     assert warned == [] and all(answers), (answers, warned)
     assert run(cache) == (answers, [])
@@ -56,14 +65,22 @@ def whole(tmp_path_factory):
 
 
 def test_damaged_entries_are_rebuilt_with_one_warning_each(whole):
+    """Each kind of damage is caught by the manifest or the header (the unit tests in
+    test_prompt_cache.py take them one by one); here they are made at once on the real entries,
+    and the next runs must answer as the whole cache did."""
     cache, answers = whole
     (_, merged), (index,), _ = entries(cache)
     weights = merged / "model.safetensors"
     flip(weights, weights.stat().st_size // 2)             # garbled inside the data area: same size
+    tokenizer = merged / "tokenizer.json"
+    tokenizer.write_text(tokenizer.read_text(encoding="utf-8")[:-10], encoding="utf-8")     # truncated
+    for name in ("config.json", "chat_template.jinja"):   # edited: a space more
+        (merged / name).write_text((merged / name).read_text(encoding="utf-8") + " ", encoding="utf-8")
     flip(index, 40)                                       # garbled header (a digit of its sha256)
     got, warned = run(cache)
     assert got == answers and len(warned) == 2, (got, warned)
-    assert any(f"the cache entry {merged} is damaged (model.safetensors changed after it was written" in w
+    # the first damaged file in the manifest's (sorted) order is named
+    assert any(f"the cache entry {merged} is damaged (chat_template.jinja has " in w
                and w.endswith("rebuilding it") for w in warned), warned
     assert any(f"the cache file {index} is not whole (its sha256 does not match): rebuilding it" in w for w in warned)
     assert run(cache) == (answers, [])                    # whole again: no warning, nothing rebuilt
@@ -72,16 +89,6 @@ def test_damaged_entries_are_rebuilt_with_one_warning_each(whole):
     flip(calibration, calibration.stat().st_size - 20)    # garbled, though torch might still load it
     got, warned = run(cache)
     assert got == answers and len(warned) == 1 and f"the cache file {calibration} is not whole" in warned[0]
-
-    tokenizer = merged / "tokenizer.json"
-    tokenizer.write_text(tokenizer.read_text(encoding="utf-8")[:-10], encoding="utf-8")     # truncated
-    got, warned = run(cache)
-    assert got == answers and len(warned) == 1 and "(tokenizer.json has " in warned[0], warned
-    for name in ("config.json", "chat_template.jinja"):   # edited: a space more
-        (merged / name).write_text((merged / name).read_text(encoding="utf-8") + " ", encoding="utf-8")
-    got, warned = run(cache)
-    assert got == answers and len(warned) == 1 and "(chat_template.jinja has " in warned[0], warned
-    assert run(cache) == (answers, [])
 
 
 def test_a_read_only_cache_fails_no_command(whole, read_only):
@@ -95,8 +102,16 @@ def test_a_read_only_cache_fails_no_command(whole, read_only):
     assert len(warned) == 1 and "cannot write the cache at" in warned[0] and "going on uncached" in warned[0], warned
 
 
-def test_a_full_cache_fails_no_command(whole, small_disk):
-    _, answers = whole
-    got, warned = run(small_disk("4m"))                  # no room for a model copy (~540 MB)
-    assert got == answers
-    assert warned and all("cannot write the cache at" in w for w in warned), warned
+def test_a_full_cache_fails_no_load(tiny_model_dir, small_disk, caplog):
+    """A model copy that does not fit (a real 1 MB tmpfs): one warning, no exception, nothing left
+    behind. (benchmarks/faults.py runs the default model on a full cache end to end.)"""
+    from transformers import AutoModelForCausalLM, AutoTokenizer
+
+    from rosgpt_local.backends.transformers_backend import _save_atomically
+
+    d = small_disk("1m")
+    tok, model = AutoTokenizer.from_pretrained(tiny_model_dir), AutoModelForCausalLM.from_pretrained(tiny_model_dir)
+    with caplog.at_level("WARNING", logger="rosgpt_local.cache"):
+        _save_atomically(d / "entry", tok, model)
+    assert [r.getMessage() for r in caplog.records if "cannot write the cache at" in r.getMessage()], caplog.text
+    assert list(d.iterdir()) == []

@@ -296,6 +296,9 @@ def test_on_transformers_model_the_int8_copy_is_smoothed_alike(tiny_model_dir, m
 def test_the_calibration_is_measured_once_and_kept_in_the_disk_cache(tiny_model_dir):
     """The activations' maxima the smoothing needs are cached under the model file and the
     calibration's tokens; a damaged entry is measured afresh and replaced."""
+    import io
+
+    from rosgpt_local import cache as disk_cache
     from rosgpt_local.backends import load_backend
     from rosgpt_local.registry import resolve_model
 
@@ -307,12 +310,13 @@ def test_the_calibration_is_measured_once_and_kept_in_the_disk_cache(tiny_model_
     runs = [(t, b._cache_for(p, b._body).clone()) for p, t in b._calibration]
     with torch.inference_mode():
         fresh = b._body.input_maxima(runs)
-    kept = torch.load(path, weights_only=True)
+    kept = torch.load(io.BytesIO(disk_cache.read_checked(path)), weights_only=True)
     assert all(torch.equal(x, y) for a, c in zip(kept, fresh, strict=True) for x, y in zip(a, c, strict=True))
     path.write_bytes(b"not a tensor file")
     again = b._smoothed(b._body)
     assert torch.equal(again.state_dict()["model.layers.0.input_layernorm.weight"], b._draft_body.layers[0][0])
-    assert torch.load(path, weights_only=True)[0][0].shape == fresh[0][0].shape  # rewritten
+    rewritten = torch.load(io.BytesIO(disk_cache.read_checked(path)), weights_only=True)
+    assert rewritten[0][0].shape == fresh[0][0].shape
     b.calibrate([([1, 2], [3, 4])])
     assert b._maxima_path() != path  # other tokens, another entry
 
