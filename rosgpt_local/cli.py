@@ -298,32 +298,33 @@ def _check_model_args(args) -> None:
         raise InputError(f"{', '.join(k for k, v in remote.items() if v is not None)}: only with --backend openai")
 
 
-def _translator(args):
-    from .translator import Translator
+def _service_config(args, **more):
+    """The model settings of ``args`` (``_model_opts``) as the service's record: the CLI, the
+    server and the ROS node build a Translator from the same one (``service.build_translator``)."""
+    from .service import ServiceConfig
 
-    _check_model_args(args)
-    if args.backend == "openai":
-        from .backends.openai_backend import OpenAIBackend
-
-        key = args.api_key or os.environ.get("OPENAI_API_KEY")
-        return Translator(
-            args.ontology,
-            backend=OpenAIBackend(args.base_url, args.api_model, api_key=key),
-            mode=args.mode,
-            wire=args.wire,
-            world=args.world,
-            place_ids=args.place_ids,
-        )
-    return Translator(
-        args.ontology,
-        args.model,
+    return ServiceConfig(
+        model=args.model,
+        ontology=args.ontology,
         mode=args.mode,
         threads=args.threads,
         engine=args.engine,
+        backend=args.backend,
+        base_url=args.base_url,
+        api_model=args.api_model,
+        api_key=args.api_key or os.environ.get("OPENAI_API_KEY"),
         wire=args.wire,
-        world=args.world,
+        world=str(args.world) if args.world else None,
         place_ids=args.place_ids,
+        **more,
     )
+
+
+def _translator(args):
+    from .service import build_translator
+
+    _check_model_args(args)
+    return build_translator(_service_config(args))
 
 
 def _notes(r) -> None:
@@ -602,22 +603,8 @@ def _cmd_serve(args) -> int:
         )
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s: %(message)s")
     app = create_app(
-        ServerConfig(
-            model=args.model,
-            ontology=args.ontology,
-            mode=args.mode,
-            threads=args.threads,
-            engine=args.engine,
-            wire=args.wire,
-            world=str(args.world) if args.world else None,
-            place_ids=args.place_ids,
-            max_pending=args.max_pending,
-            timeout_s=args.timeout,
-            cors_origins=origins,
-            backend=args.backend,
-            base_url=args.base_url,
-            api_model=args.api_model,
-            api_key=args.api_key or os.environ.get("OPENAI_API_KEY"),
+        ServerConfig.of(
+            _service_config(args, max_pending=args.max_pending, timeout_s=args.timeout), cors_origins=origins
         )
     )
     print(

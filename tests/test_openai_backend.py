@@ -20,6 +20,7 @@ from rosgpt_local import Translator
 from rosgpt_local.backends.openai_backend import OpenAIBackend
 from rosgpt_local.errors import InputError, ModelError
 from tests.conftest import REPO
+from tests.server.live import serve_process
 
 TEXTS = ["turn left", "go to the kitchen", "move forward 2 meters and then turn right", "make me a pizza"]
 
@@ -35,20 +36,8 @@ def _free_port() -> int:
 @pytest.fixture(scope="module")
 def remote(tiny_model_dir, tmp_path_factory):
     """`rosgpt-local serve` on the tiny model, a second process on loopback."""
-    port = _free_port()
     log = open(tmp_path_factory.mktemp("remote") / "serve.log", "w")
-    p = subprocess.Popen([sys.executable, "-m", "rosgpt_local", "serve", "--port", str(port), "--model",
-                          str(tiny_model_dir)], stdout=log, stderr=subprocess.STDOUT, cwd=REPO)
-    url = f"http://127.0.0.1:{port}"
-    t0 = time.time()
-    while time.time() - t0 < 120:
-        try:
-            if requests.get(url + "/healthz", timeout=2).json()["status"] == "ready":
-                break
-        except requests.ConnectionError:
-            pass
-        assert p.poll() is None, open(log.name).read()
-        time.sleep(0.2)
+    p, url = serve_process(["--model", str(tiny_model_dir)], log)
     yield url + "/v1"
     p.terminate()
     p.wait(timeout=30)

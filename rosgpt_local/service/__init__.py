@@ -14,7 +14,7 @@ from typing import Any
 
 from .worker import ModelWorker
 
-__all__ = ["ModelWorker", "SHUTDOWN_S", "ServiceConfig", "make_loader"]
+__all__ = ["ModelWorker", "SHUTDOWN_S", "ServiceConfig", "build_translator", "make_loader"]
 
 # Seconds a SIGTERM waits for open connections (the REST server's, the ROS node's): a client that
 # kept sending a slow body once held the shutdown as long as it pleased (26 s measured); after
@@ -43,37 +43,37 @@ class ServiceConfig:
     translator_factory: Any = None  # tests inject a Translator built on a tiny model
 
 
+def build_translator(cfg: ServiceConfig):
+    """The Translator ``cfg`` describes: on a remote server's model where ``cfg.backend`` is
+    "openai", else on a local one (the CLI builds its Translator here too: one mapping of settings)."""
+    if cfg.translator_factory is not None:
+        return cfg.translator_factory()
+    from ..translator import Translator
+
+    local = cfg.backend != "openai"
+    backend = None
+    if not local:
+        from ..backends.openai_backend import OpenAIBackend
+
+        backend = OpenAIBackend(cfg.base_url or "", cfg.api_model, api_key=cfg.api_key)
+    return Translator(
+        cfg.ontology,
+        cfg.model if local else None,
+        mode=cfg.mode,
+        threads=cfg.threads if local else None,
+        engine=cfg.engine if local else None,
+        backend=backend,
+        wire=cfg.wire,
+        world=cfg.world,
+        place_ids=cfg.place_ids,
+    )
+
+
 def make_loader(cfg: ServiceConfig):
     """The function the model thread runs once: build the Translator, compile, warm up."""
 
     def load():
-        if cfg.translator_factory is not None:
-            tr = cfg.translator_factory()
-        elif cfg.backend == "openai":
-            from ..backends.openai_backend import OpenAIBackend
-            from ..translator import Translator
-
-            tr = Translator(
-                cfg.ontology,
-                backend=OpenAIBackend(cfg.base_url or "", cfg.api_model, api_key=cfg.api_key),
-                mode=cfg.mode,
-                wire=cfg.wire,
-                world=cfg.world,
-                place_ids=cfg.place_ids,
-            )
-        else:
-            from ..translator import Translator
-
-            tr = Translator(
-                cfg.ontology,
-                cfg.model,
-                mode=cfg.mode,
-                threads=cfg.threads,
-                engine=cfg.engine,
-                wire=cfg.wire,
-                world=cfg.world,
-                place_ids=cfg.place_ids,
-            )
+        tr = build_translator(cfg)
         tr.constraint  # noqa: B018 - compile (or load) the grammar now, not on the first request
         # Two warm-up commands: the first fills the prompt cache, the second lets an engine build
         # what it builds only once a process translates more than once (the fast engine's int8

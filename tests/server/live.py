@@ -39,3 +39,29 @@ class LiveServer:
         self.server.should_exit = True
         self.thread.join(timeout=30)
         self.sock.close()
+
+
+def serve_process(args: list[str], log, timeout: float = 120.0):
+    """``rosgpt-local serve ARGS`` as a second process on a free loopback port, returned once its
+    /healthz says ready: (the process, its base URL). Its output goes to the open file ``log``."""
+    import subprocess
+    import sys
+
+    from tests.conftest import REPO
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    p = subprocess.Popen([sys.executable, "-m", "rosgpt_local", "serve", "--port", str(port), *args],
+                         stdout=log, stderr=subprocess.STDOUT, cwd=REPO)
+    url, t0 = f"http://127.0.0.1:{port}", time.time()
+    while time.time() - t0 < timeout:
+        try:
+            if requests.get(url + "/healthz", timeout=2).json()["status"] == "ready":
+                return p, url
+        except requests.ConnectionError:
+            pass
+        assert p.poll() is None, open(log.name).read()
+        time.sleep(0.2)
+    p.kill()
+    raise TimeoutError(f"rosgpt-local serve not ready after {timeout} s")

@@ -6,34 +6,18 @@ from __future__ import annotations
 
 import signal
 import socket
-import subprocess
-import sys
 import threading
 import time
 
-import requests
-
 from rosgpt_local.service import SHUTDOWN_S
-from tests.conftest import REPO
+from tests.server.live import serve_process
 
 
 def test_sigterm_does_not_wait_for_a_slow_client_past_its_deadline(tiny_model_dir, tmp_path):
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
     log = open(tmp_path / "serve.log", "w")
-    p = subprocess.Popen([sys.executable, "-m", "rosgpt_local", "serve", "--port", str(port), "--model",
-                          str(tiny_model_dir)], stdout=log, stderr=subprocess.STDOUT, cwd=REPO)
+    p, url = serve_process(["--model", str(tiny_model_dir)], log)
+    port = int(url.rsplit(":", 1)[1])
     try:
-        url, t0 = f"http://127.0.0.1:{port}", time.time()
-        while time.time() - t0 < 120:
-            try:
-                if requests.get(url + "/healthz", timeout=2).json()["status"] == "ready":
-                    break
-            except requests.ConnectionError:
-                pass
-            assert p.poll() is None, (tmp_path / "serve.log").read_text()
-            time.sleep(0.2)
         slow = socket.create_connection(("127.0.0.1", port))
         slow.sendall(b"POST /api/translate HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
                      b"Content-Length: 1000\r\n\r\n{")
