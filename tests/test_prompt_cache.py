@@ -206,12 +206,12 @@ def test_cache_keys_are_stable_and_distinguish_their_parts():
 
 def test_the_grammar_index_is_cached_on_disk_and_a_corrupt_entry_is_rebuilt(tmp_path, monkeypatch,
                                                                             smollm2_tokenizer):
-    from rosgpt_local import compile_ontology
     from rosgpt_local.backends import outlines_constraint as oc
 
     monkeypatch.setenv("ROSGPT_LOCAL_CACHE", str(tmp_path))
     monkeypatch.setattr(oc, "_MEMO", {})
-    schema = compile_ontology(load_ontology()).decode_schema_json()
+    # a small schema: the caching is what is tested (the ontology's grammar took ~20 s a build here)
+    schema = json.dumps({"type": "array", "items": {"enum": ["left", "right", "kitchen"]}, "maxItems": 3})
     first = oc.build_index(smollm2_tokenizer, schema)
 
     def same(a, b):
