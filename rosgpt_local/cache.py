@@ -142,6 +142,10 @@ def seal(entry: Path) -> None:
         if p.is_file() and p.name != MANIFEST:
             st = p.stat()
             files[p.name] = {"size": st.st_size, "mtime_ns": st.st_mtime_ns, "sha256": _sha256(p)}
+    _write_manifest(entry, files)
+
+
+def _write_manifest(entry: Path, files: dict) -> None:
     (entry / MANIFEST).write_text(json.dumps({"version": 1, "files": files}, indent=1), encoding="utf-8")
 
 
@@ -169,7 +173,7 @@ def check(entry: Path) -> str | None:
             want["mtime_ns"], moved = st.st_mtime_ns, True
     if moved:  # the same bytes, touched: hash them once, not on every use
         try:
-            (entry / MANIFEST).write_text(json.dumps({"version": 1, "files": files}, indent=1), encoding="utf-8")
+            _write_manifest(entry, files)
         except OSError:
             pass
     return None
