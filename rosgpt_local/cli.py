@@ -228,8 +228,10 @@ def _add_train(sub) -> None:
         ("alpha", float),
         ("threads", int),
         ("phenomena", float),
+        ("phenomena_mix", int),
     ):
-        tr.add_argument(f"--{name}", type=typ, default=getattr(d, name), help=f"(default {getattr(d, name)})")
+        flag, default = f"--{name.replace('_', '-')}", getattr(d, name)
+        tr.add_argument(flag, type=typ, default=default, help=f"(default {default})")
     tr.add_argument("--base", default=d.base, help=f"base model (default {d.base})")
     tr.add_argument("--ontology", default=None, help="ontology file or packaged name (default ground_robot)")
     tr.add_argument("--max-steps", type=int, default=None, help="stop after this many steps (smoke runs)")
@@ -252,6 +254,10 @@ def _cmd_train(args) -> int:
         raise InputError("--lr and --alpha must be > 0")
     if not 0 <= args.phenomena <= 1:
         raise InputError(f"--phenomena is a share of the samples, from 0 to 1; got {args.phenomena}")
+    from .training.phenomena import MIXES
+
+    if args.phenomena_mix not in MIXES:
+        raise InputError(f"--phenomena-mix must be one of {sorted(MIXES)}, got {args.phenomena_mix}")
     recipe = Recipe(
         base=args.base,
         ontology=args.ontology,
@@ -264,6 +270,7 @@ def _cmd_train(args) -> int:
         alpha=args.alpha,
         threads=args.threads,
         phenomena=args.phenomena,
+        phenomena_mix=args.phenomena_mix,
     )
     log = train(recipe, args.out, exclude=heldout_texts(), resume=args.resume, max_steps=args.max_steps)
     print(

@@ -555,20 +555,23 @@ def _gerund(verb: str) -> str:
     return v + "ing"
 
 
-def generate(onto: Ontology, n: int, seed: int = 0, exclude=(), phenomena: float = 0.0) -> list[Sample]:
+def generate(
+    onto: Ontology, n: int, seed: int = 0, exclude=(), phenomena: float = 0.0, mix: int | None = None
+) -> list[Sample]:
     """``n`` distinct samples, each valid in the decode grammar and convertible to the wire
     format; a text equal to one in ``exclude`` (held-out data) after ``heldout.leak_key`` (case,
     punctuation, number words folded) is never produced. ``phenomena``: the share of samples
     rewritten as people really talk (``phenomena.py``: repetition, corrections, speech style ...);
-    0 draws nothing more, so the data is what it was before they existed."""
+    0 draws nothing more, so the data is what it was before they existed; ``mix``: which rewrites
+    (``phenomena.MIXES``; default the newest)."""
     from .heldout import leak_key
 
     gen = Generator(onto, seed)
     rewrite = None
     if phenomena:
-        from .phenomena import SPEECH, Phenomena
+        from .phenomena import MIX, SPEECH, Phenomena
 
-        rewrite = Phenomena(onto, seed)
+        rewrite = Phenomena(onto, seed, MIX if mix is None else mix)
     banned = {leak_key(t) for t in exclude}
     seen: set[str] = set()
     out: list[Sample] = []
@@ -598,9 +601,11 @@ def generate(onto: Ontology, n: int, seed: int = 0, exclude=(), phenomena: float
 
 def from_recipe(settings: dict, exclude=()) -> list[Sample]:
     """The training set a registry entry's ``recipe.settings`` describe (ontology, samples, seed,
-    phenomena): what every check of a shipped model's data regenerates (its sha256, leakage,
-    near-duplicates), so that none of them forgets a setting."""
+    phenomena and their mix): what every check of a shipped model's data regenerates (its sha256,
+    leakage, near-duplicates), so that none of them forgets a setting. A recipe from before mixes
+    existed used mix 1."""
     from ..ontology import load_ontology
 
     onto = load_ontology(settings.get("ontology"))
-    return generate(onto, settings["samples"], settings.get("seed", 0), exclude, settings.get("phenomena", 0.0))
+    ph, mix = settings.get("phenomena", 0.0), settings.get("phenomena_mix", 1)
+    return generate(onto, settings["samples"], settings.get("seed", 0), exclude, ph, mix)

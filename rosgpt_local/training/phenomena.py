@@ -28,20 +28,35 @@ import re
 from ..ontology import Ontology
 from .data import ONES, Generator, Sample, int_words
 
-__all__ = ["KINDS", "Phenomena"]
+__all__ = ["KINDS", "MIX", "MIXES", "Phenomena"]
 
 # Rewrites and how often each is drawn; one that does not apply to a sample (no place action, too
-# many steps) is skipped. Speech style is drawn on its own, after any of them.
-KINDS = {"repeat": 3, "correct": 3, "return_home": 1, "leave": 1, "long": 2, "other_robot": 2}
+# many steps) is skipped. Speech style is drawn on its own, after any of them. A mix, once a shipped
+# model was trained on it, stays as it is (the registry regenerates every model's data from its
+# recipe, ``phenomena_mix`` naming the mix); a change is a new mix.
+#
+# Mix 2 adds ``pair``, the contrast to ``correct``: the same two clauses of one action joined as a
+# plain sequence, both kept. Without it (measured, a 40 % phenomena run of mix 1) the model learnt
+# "two clauses of one action -> the second" and dropped the first of "go to the kitchen, then go to
+# the office".
+MIXES = {
+    1: {"repeat": 3, "correct": 3, "return_home": 1, "leave": 1, "long": 2, "other_robot": 2},
+    2: {"repeat": 3, "correct": 3, "pair": 3, "return_home": 1, "leave": 1, "long": 2, "other_robot": 2},
+}
+MIX = max(MIXES)  # what a new recipe uses
+KINDS = MIXES[MIX]
 SPEECH = 0.35  # share of rewritten samples also written speech-style
 _END = re.compile(r"[.!?]*$")
 
 
 class Phenomena:
-    """Rewrites of one ontology's samples; ``apply(sample)`` picks one (or none) and maybe speech."""
+    """Rewrites of one ontology's samples; ``apply(sample)`` picks one (or none) and maybe speech.
+    ``mix`` picks the kinds and their weights (``MIXES``)."""
 
-    def __init__(self, onto: Ontology, seed: int = 0):
-        self.onto, self.ph = onto, onto.phrasing
+    def __init__(self, onto: Ontology, seed: int = 0, mix: int = MIX):
+        if mix not in MIXES:
+            raise ValueError(f"phenomena mix must be one of {sorted(MIXES)}, not {mix!r}")
+        self.onto, self.ph, self.kinds = onto, onto.phrasing, MIXES[mix]
         self.rnd = random.Random(f"phenomena-{seed}")
         self.gen = Generator(onto, seed + 7919)  # clauses of its own, off the base stream
         self.place = next(((a, p) for a in onto.actions for p in a.place_params), None)
@@ -49,10 +64,10 @@ class Phenomena:
 
     # -- the rewrites ------------------------------------------------------------------------------
     def apply(self, s: Sample) -> Sample:
-        """``s`` rewritten by one kind (``KINDS``; some make a new sample), maybe speech-style."""
-        kinds = [k for k in KINDS if self._applies(k, s)]
+        """``s`` rewritten by one kind of the mix (some make a new sample), maybe speech-style."""
+        kinds = [k for k in self.kinds if self._applies(k, s)]
         if kinds:
-            kind = self.rnd.choices(kinds, [KINDS[k] for k in kinds])[0]
+            kind = self.rnd.choices(kinds, [self.kinds[k] for k in kinds])[0]
             s = getattr(self, kind)(s)
         return self.speech(s) if self.rnd.random() < SPEECH else s
 
@@ -61,6 +76,7 @@ class Phenomena:
         return {
             "repeat": bool(ph.get("repeat")) and most >= 2,
             "correct": bool(ph.get("correction")),
+            "pair": most >= 2,
             "return_home": bool(ph.get("return_home")) and self.place is not None and n < most,
             "leave": bool(ph.get("leave")) and self.place is not None and n == 1,
             "long": 0 < n < most,
@@ -98,6 +114,20 @@ class Phenomena:
                 fix = self.rnd.choice(self.ph["correction"])
                 return Sample(gen.decorate(f"{said}, {fix}{fixed}"), (other,))
         return Sample(gen.decorate(said), (step,))
+
+    def pair(self, s: Sample | None = None) -> Sample:
+        """ "A, then B": a new sample of two clauses of one action, as ``correct`` makes them, joined
+        by an ordinary joiner, so both steps are kept, in order. ``s`` is not used."""
+        gen = self.gen
+        a = self.rnd.choice(gen.actions)
+        said, step = gen.step_clause(a)
+        more, other = gen.step_clause(a)
+        for _ in range(20):  # two different steps, as in a correction ("go there, then there")
+            if other != step:
+                break
+            more, other = gen.step_clause(a)
+        joiner = self.rnd.choice(self.ph.get("joiners", [", then "]))
+        return Sample(gen.decorate(f"{said}{joiner}{more}"), (step, other))
 
     def return_home(self, s: Sample) -> Sample:
         """ "..., then go back to where you started": the world's start place, by its name."""

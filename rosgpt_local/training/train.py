@@ -43,12 +43,14 @@ class Recipe:
     threads: int = 2
     checkpoint_every: int = 20
     phenomena: float = 0.0  # share of samples rewritten as people talk (data.generate); 0: as before
+    phenomena_mix: int = 2  # which rewrites (phenomena.MIXES; a test holds this to phenomena.MIX)
 
     def key(self) -> str:
         from ..cache import key
 
-        # a recipe from before ``phenomena`` existed keeps its key (and so its checkpoints)
-        return key(*sorted((k, v) for k, v in asdict(self).items() if not (k == "phenomena" and v == 0)))
+        # a recipe without phenomena keeps its key (and so its checkpoints) from before they existed
+        skip = ("phenomena", "phenomena_mix") if not self.phenomena else ()
+        return key(*sorted((k, v) for k, v in asdict(self).items() if k not in skip))
 
 
 def encode(backend, onto, sample: Sample) -> tuple[list[int], int]:
@@ -170,7 +172,7 @@ def _run_folder(out: Path, resume: bool) -> Path:
 def _training_data(recipe: Recipe, onto, out: Path, exclude) -> tuple[list[Sample], float, str]:
     """Generate the samples and write them to out/data.jsonl; return them, the seconds it took and their sha256."""
     t0 = time.perf_counter()
-    samples = generate(onto, recipe.samples, recipe.seed, exclude, recipe.phenomena)
+    samples = generate(onto, recipe.samples, recipe.seed, exclude, recipe.phenomena, recipe.phenomena_mix)
     gen_seconds = time.perf_counter() - t0
     data = data_jsonl(samples)
     (out / "data.jsonl").write_text(data, encoding="utf-8")  # what was trained on, for reading
@@ -375,9 +377,11 @@ def install(run: Path, name: str) -> list[Path]:
             "command": "rosgpt-local train --out RUN "
             + (f"--ontology {recipe['ontology']} " if recipe.get("ontology") else "")
             + " ".join(
-                f"--{k} {v}"
+                f"--{k.replace('_', '-')} {v}"
                 for k, v in recipe.items()
-                if v is not None and k not in ("base", "ontology") and k != "checkpoint_every" and k != "warmup"
+                if v is not None
+                and k not in ("base", "ontology", "checkpoint_every", "warmup")
+                and not (k == "phenomena_mix" and not recipe.get("phenomena"))
             )
             + f" --install {name}",
         },

@@ -48,6 +48,16 @@ def test_a_correction_leaves_only_the_step_that_replaced_the_first(ph):
         assert any(f in s.text.lower() for f in fixes), s
 
 
+def test_a_plain_pair_of_one_action_keeps_both_steps_in_order(ph):
+    """The contrast to a correction: the same two clauses with an ordinary joiner, no correction
+    words, and both steps, first the first."""
+    fixes = [c.strip(" ,").lower() for c in ph.ph["correction"]]
+    for _ in range(60):
+        s = ph.pair()
+        assert len(s.steps) == 2 and s.steps[0]["action"] == s.steps[1]["action"], s
+        assert not any(f in s.text.lower() for f in fixes), s
+
+
 def test_going_back_to_the_start_is_the_worlds_start_place():
     onto = load_ontology("ground_robot")
     p = Phenomena(onto, seed=3)
@@ -140,3 +150,34 @@ def test_cli_train_refuses_a_share_outside_0_to_1(capsys):
 
     assert main(["train", "--out", "/tmp/x", "--phenomena", "1.5"]) == 2
     assert "--phenomena" in capsys.readouterr().err
+
+
+def test_cli_train_refuses_an_unknown_mix(capsys):
+    from rosgpt_local.cli import main
+
+    assert main(["train", "--out", "/tmp/x", "--phenomena", "0.2", "--phenomena-mix", "9"]) == 2
+    assert "--phenomena-mix" in capsys.readouterr().err
+
+
+def test_a_mix_draws_only_its_own_kinds_and_new_recipes_use_the_newest():
+    """Mix 1 (what the UAV and arm models were trained on) has no ``pair``; the newest has, and
+    is what a new Recipe and ``generate`` use; a mix that does not exist is refused."""
+    from rosgpt_local.training.phenomena import MIX, MIXES
+    from rosgpt_local.training.train import Recipe
+
+    onto = load_ontology()
+    seen = {m: set() for m in MIXES}
+    for m in MIXES:
+        p = Phenomena(onto, seed=4, mix=m)
+        for name in MIXES[m]:
+            monkey = getattr(p, name)
+            setattr(p, name, lambda *a, _n=name, _f=monkey, _m=m: (seen[_m].add(_n), _f(*a))[1])
+        for _ in range(400):
+            p.apply(p.gen.sample())
+    assert seen[1] == set(MIXES[1]) and "pair" not in seen[1]
+    assert "pair" in seen[MIX]
+    assert Recipe().phenomena_mix == MIX
+    assert generate(onto, 60, seed=3, phenomena=0.5) == generate(onto, 60, seed=3, phenomena=0.5, mix=MIX)
+    assert generate(onto, 60, seed=3, phenomena=0.5) != generate(onto, 60, seed=3, phenomena=0.5, mix=1)
+    with pytest.raises(ValueError, match="mix"):
+        Phenomena(onto, mix=max(MIXES) + 1)
