@@ -62,6 +62,7 @@ def _parser() -> argparse.ArgumentParser:
     _add_serve(sub)
     _add_ros(sub)
     _add_train(sub)
+    _add_export(sub)
     return p
 
 
@@ -241,6 +242,31 @@ def _add_train(sub) -> None:
         metavar="NAME",
         help="copy the adapter to models/adapters/NAME.safetensors and write models/NAME.yaml",
     )
+
+
+def _add_export(sub) -> None:
+    from .export import GGUF_TYPES
+
+    ex = sub.add_parser("export", help="a tuned model as GGUF (llama.cpp, ollama) or its adapter in PEFT's layout")
+    what = ex.add_mutually_exclusive_group(required=True)
+    what.add_argument("--gguf", type=Path, help="OUT.gguf: the merged model, with OUT.schema.json, OUT.prompt.json ...")
+    what.add_argument("--peft", type=Path, help="a folder: adapter_config.json + adapter_model.safetensors")
+    ex.add_argument("--model", default=None, help="registry name (default: the robot's tuned model)")
+    ex.add_argument("--ontology", default=None, help="ontology file or packaged name (default ground_robot)")
+    _robot_opt(ex)
+    ex.add_argument("--type", choices=GGUF_TYPES, default="q8_0", help="GGUF weight type (default q8_0)")
+
+
+def _cmd_export(args) -> int:
+    from .export import export_gguf, export_peft
+
+    if args.gguf:
+        paths = export_gguf(args.gguf, args.ontology, args.model, args.type)
+    else:
+        paths = export_peft(args.peft, args.ontology, args.model)
+    for path in paths:
+        print(f"wrote {path}", file=sys.stderr)
+    return 0
 
 
 def _cmd_train(args) -> int:
@@ -665,6 +691,7 @@ def main(argv: list[str] | None = None) -> int:
             "serve": _cmd_serve,
             "ros": _cmd_ros,
             "train": _cmd_train,
+            "export": _cmd_export,
         }[args.cmd](args)
         sys.stdout.flush()  # a full or closed stdout fails here, not at exit as an ignored exception
         return code

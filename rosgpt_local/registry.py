@@ -12,6 +12,7 @@ was trained with and the Translator defaults measured best for it (``prompt``, `
 from __future__ import annotations
 
 import importlib.util
+import json
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -36,6 +37,7 @@ MODELS_DIR = data_path("models")  # the packaged registry (package_data.py)
 DEFAULT_MODEL = "smollm2-135m-rosgpt"
 BASE_MODEL = "smollm2-135m-instruct"
 TRANSLATOR_KEYS = {"prompt", "few_shot", "segment", "ground"}
+TRANSLATOR_KEY = "rosgpt_local.translator"  # the same settings as JSON in an exported GGUF (export.py)
 
 
 @dataclass(frozen=True)
@@ -151,6 +153,26 @@ def default_model(ontology_name: str) -> str:
     return next((n for n in sorted(_registry()) if trained_for(n) == ontology_name), BASE_MODEL)
 
 
+def gguf_translator(path: Path) -> dict:
+    """The Translator settings an exported GGUF carries (``TRANSLATOR_KEY``), else none (a GGUF
+    from elsewhere: the base model's defaults). ModelNotFoundError for a file that is no GGUF."""
+    from gguf import GGUFReader
+
+    try:
+        field = GGUFReader(str(path)).fields.get(TRANSLATOR_KEY)
+    except (ValueError, OSError) as e:
+        raise ModelNotFoundError(f"{path} is not a readable GGUF file ({e})") from None
+    if field is None:
+        return {}
+    try:
+        got = json.loads(field.contents())
+    except (json.JSONDecodeError, TypeError):
+        got = None
+    if not isinstance(got, dict):
+        raise ModelNotFoundError(f"{path}: its {TRANSLATOR_KEY} is not a JSON object")
+    return {k: v for k, v in got.items() if k in TRANSLATOR_KEYS}
+
+
 def resolve_model(name: str | None = None) -> ModelSpec:
     """Turn a --model value into a ModelSpec; ModelNotFoundError says what is known and how to install."""
     name = name or DEFAULT_MODEL
@@ -159,13 +181,14 @@ def resolve_model(name: str | None = None) -> ModelSpec:
         return _from_registry(reg[name])
     p = Path(name).expanduser()
     if p.is_file() and p.suffix == ".gguf":
-        return ModelSpec(p.stem, str(p.parent.resolve()), p.name, origin="gguf")
+        return ModelSpec(p.stem, str(p.parent.resolve()), p.name, origin="gguf", translator=gguf_translator(p))
     if p.is_dir():
         if (p / "config.json").exists():
             return ModelSpec(p.name, str(p.resolve()), origin="directory")
         ggufs = sorted(p.glob("*.gguf"))
         if len(ggufs) == 1:
-            return ModelSpec(ggufs[0].stem, str(p.resolve()), ggufs[0].name, origin="gguf")
+            g = ggufs[0]
+            return ModelSpec(g.stem, str(p.resolve()), g.name, origin="gguf", translator=gguf_translator(g))
         raise ModelNotFoundError(
             f"{name!r} is a directory but holds neither config.json (a transformers model) nor exactly "
             f"one .gguf file (found {len(ggufs)})"
