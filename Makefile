@@ -95,11 +95,12 @@ train: setup
 	$(BIN)/rosgpt-local train --out out/train-$(TUNED) --resume --install $(TUNED)
 
 # the UAV's and the arm's models from their ontology files, 40 % of the data rewritten as people
-# really talk (training/phenomena.py): 3000 and 2000 samples (~45 and ~30 min here)
+# really talk (training/phenomena.py, mix 1: what they were trained on): 3000 and 2000 samples
+# (~45 and ~30 min here)
 train-robots: setup
-	$(BIN)/rosgpt-local train --out out/train-uav --resume --ontology uav --samples 3000 --phenomena 0.4 \
+	$(BIN)/rosgpt-local train --out out/train-uav --resume --ontology uav --samples 3000 --phenomena 0.4 --phenomena-mix 1 \
 	  --install smollm2-135m-rosgpt-uav
-	$(BIN)/rosgpt-local train --out out/train-arm --resume --ontology robotic_arm --samples 2000 --phenomena 0.4 \
+	$(BIN)/rosgpt-local train --out out/train-arm --resume --ontology robotic_arm --samples 2000 --phenomena 0.4 --phenomena-mix 1 \
 	  --install smollm2-135m-rosgpt-arm
 
 clean:

@@ -38,6 +38,14 @@ def load_rows(path: Path = DATA) -> list[dict]:
     return [json.loads(line) for line in path.read_text(encoding="utf-8").splitlines() if line.strip()]
 
 
+def recipe(model: str) -> str | None:
+    """How a registry model was trained (its ``recipe.command``), so that a candidate scored here
+    and not shipped can be rebuilt from the results alone."""
+    from rosgpt_local.registry import registry_entry
+
+    return ((registry_entry(model) or {}).get("recipe") or {}).get("command")
+
+
 def by_tag(records: list[dict]) -> dict[str, list[int]]:
     """Per tag: [exact, rows]."""
     out: dict[str, list[int]] = {}
@@ -86,7 +94,7 @@ def main(argv=None) -> int:
             for m, tr in trs.items():
                 dev_recs[m].append(run_config(tr, "constrained", row, world, execute))
     res = {"machine": machine(), "rows": len(rows), "data": DATA.name,
-           "models": {m: {"summary": summarise(v), "by_tag": by_tag(v), "records": v,
+           "models": {m: {"summary": summarise(v), "by_tag": by_tag(v), "records": v, "recipe": recipe(m),
                           **({"dev": summarise(dev_recs[m]), "dev_missed": [r["id"] for r in dev_recs[m]
                                                                            if not r["exact"]]} if a.dev else {})}
                       for m, v in recs.items()},

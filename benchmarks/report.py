@@ -616,7 +616,8 @@ def _phenomena(outdir: Path) -> list[str]:
         shipped = " (shipped)" if name == DEFAULT_MODEL else " (a candidate, not shipped)"
         L.append(f"| `{name}`{shipped} | {_pct(s['exact_accuracy'])} | {_pct(s['schema_valid_rate'])} | {dev} | "
                  f"{cells} |")
-    return L + [""]
+    recipes = [f"- `{name}`: `{m['recipe']}`" for name, m in models.items() if m.get("recipe")]
+    return L + (["", "Each model's recipe (a candidate is rebuilt from it):", "", *recipes] if recipes else []) + [""]
 
 
 def _near_duplicates(outdir: Path) -> list[str]:

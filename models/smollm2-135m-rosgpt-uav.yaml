@@ -44,5 +44,6 @@ recipe:
     threads: 2
     checkpoint_every: 20
     phenomena: 0.4
+    phenomena_mix: 1
   command: rosgpt-local train --out RUN --ontology uav --samples 3000 --seed 0 --epochs 1 --batch 8 --lr
-    0.001 --rank 16 --alpha 32 --threads 2 --phenomena 0.4 --install smollm2-135m-rosgpt-uav
+    0.001 --rank 16 --alpha 32 --threads 2 --phenomena 0.4 --phenomena-mix 1 --install smollm2-135m-rosgpt-uav

@@ -235,6 +235,7 @@ def _add_train(sub) -> None:
         tr.add_argument(flag, type=typ, default=default, help=f"(default {default})")
     tr.add_argument("--base", default=d.base, help=f"base model (default {d.base})")
     tr.add_argument("--ontology", default=None, help="ontology file or packaged name (default ground_robot)")
+    tr.add_argument("--init", default=None, help="a registry model whose adapter the run starts from")
     tr.add_argument("--max-steps", type=int, default=None, help="stop after this many steps (smoke runs)")
     tr.add_argument(
         "--install",
@@ -297,6 +298,7 @@ def _cmd_train(args) -> int:
         threads=args.threads,
         phenomena=args.phenomena,
         phenomena_mix=args.phenomena_mix,
+        init=args.init,
     )
     log = train(recipe, args.out, exclude=heldout_texts(), resume=args.resume, max_steps=args.max_steps)
     print(

@@ -44,12 +44,15 @@ class Recipe:
     checkpoint_every: int = 20
     phenomena: float = 0.0  # share of samples rewritten as people talk (data.generate); 0: as before
     phenomena_mix: int = 2  # which rewrites (phenomena.MIXES; a test holds this to phenomena.MIX)
+    init: str | None = None  # a registry model whose adapter the LoRA factors start from (None: fresh)
 
     def key(self) -> str:
         from ..cache import key
 
-        # a recipe without phenomena keeps its key (and so its checkpoints) from before they existed
-        skip = ("phenomena", "phenomena_mix") if not self.phenomena else ()
+        # a recipe keeps its key (and so its checkpoints) from before a setting existed: without
+        # phenomena, with mix 1 (the only mix then), without --init
+        skip = ("phenomena", "phenomena_mix") if not self.phenomena else ("phenomena_mix",) * (self.phenomena_mix == 1)
+        skip += ("init",) if self.init is None else ()
         return key(*sorted((k, v) for k, v in asdict(self).items() if k not in skip))
 
 
@@ -152,12 +155,20 @@ def train(
         "losses": run.losses,
         "data_sha256": data_sha,
         "adapter_sha256": sha,
+        "init_sha256": _init_sha(recipe),
         "adapter_bytes": (out / "adapter.safetensors").stat().st_size,
         "torch_threads": torch.get_num_threads(),
         "cpus": os.cpu_count(),
     }
     (out / "train_log.json").write_text(json.dumps(log, indent=1) + "\n", encoding="utf-8")
     return log
+
+
+def _init_sha(recipe: Recipe) -> str | None:
+    """The sha256 of the adapter a run started from (``Recipe.init``), for its registry entry."""
+    from ..registry import resolve_model
+
+    return (resolve_model(recipe.init).adapter or {}).get("sha256") if recipe.init else None
 
 
 def _run_folder(out: Path, resume: bool) -> Path:
@@ -197,7 +208,35 @@ def _set_up_model(recipe: Recipe, onto, samples: list[Sample]):
     lengths = [len(ids) for ids, _ in encoded]
     batches = _batches(lengths, recipe.batch, recipe.epochs, recipe.seed)
     wrapped = add_lora(backend.model, recipe.rank, recipe.alpha)
+    if recipe.init:
+        _start_from(wrapped, recipe)
     return backend, encoded, batches, wrapped
+
+
+def _start_from(wrapped: dict, recipe: Recipe) -> None:
+    """Copy the adapter of the registry model ``recipe.init`` into the fresh LoRA factors: a run
+    that adds to what a model knows, instead of learning it all again (the data is the recipe's)."""
+    from safetensors import safe_open
+
+    from ..backends.adapters import ADAPTER_PREFIX, sha256_file
+    from ..registry import resolve_model
+
+    adapter = resolve_model(recipe.init).adapter
+    if not adapter:
+        raise InputError(f"--init {recipe.init!r} has no adapter to start from")
+    path = Path(adapter["path"])
+    if adapter.get("sha256") and sha256_file(path) != adapter["sha256"]:
+        raise InputError(f"--init {recipe.init!r}: {path} does not match its sha256")
+    with safe_open(str(path), framework="pt") as f:
+        meta = f.metadata() or {}
+        if (int(meta.get("r", -1)), float(meta.get("lora_alpha", -1))) != (recipe.rank, float(recipe.alpha)):
+            raise InputError(
+                f"--init {recipe.init!r} has r={meta.get('r')}, alpha={meta.get('lora_alpha')}; "
+                f"the recipe has r={recipe.rank}, alpha={recipe.alpha}"
+            )
+        for name, m in wrapped.items():
+            m.lora_A.data.copy_(f.get_tensor(f"{ADAPTER_PREFIX}{name}.lora_A.weight").float())
+            m.lora_B.data.copy_(f.get_tensor(f"{ADAPTER_PREFIX}{name}.lora_B.weight").float())
 
 
 def _optimiser(recipe: Recipe, params: list, n_batches: int):
@@ -369,8 +408,9 @@ def install(run: Path, name: str) -> list[Path]:
                 "final_loss_mean20",
                 "torch_threads",
                 "data_sha256",
+                "init_sha256",
             )
-            if k in log
+            if log.get(k) is not None
         }
         | {
             "settings": recipe,

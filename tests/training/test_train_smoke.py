@@ -104,3 +104,27 @@ def test_cli_train_refuses_bad_numbers(capsys):
 
     assert main(["train", "--out", "/tmp/x", "--samples", "0"]) == 2
     assert "--samples must be >= 1" in capsys.readouterr().err
+
+
+def test_a_run_can_start_from_an_installed_adapter(run, recipe, tmp_path, monkeypatch):
+    """``--init NAME``: the LoRA factors start as that model's adapter (a run of no step saves it
+    back unchanged), its sha256 goes into the log and the entry; another rank is refused."""
+    import dataclasses
+
+    from safetensors.torch import load_file
+
+    from rosgpt_local import InputError, registry
+
+    models = tmp_path / "models"
+    monkeypatch.setattr(registry, "MODELS_DIR", models)
+    install(run[0], "tiny-tuned")
+    warm = dataclasses.replace(recipe, init="tiny-tuned")
+    assert warm.key() != recipe.key()
+    log = train(warm, tmp_path / "warm", progress=False, max_steps=0)
+    a, b = load_file(run[0] / "adapter.safetensors"), load_file(tmp_path / "warm" / "adapter.safetensors")
+    assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
+    assert log["init_sha256"] == registry.resolve_model("tiny-tuned").adapter["sha256"]
+    install(tmp_path / "warm", "tiny-warm")
+    assert "--init tiny-tuned" in (models / "tiny-warm.yaml").read_text()
+    with pytest.raises(InputError, match="r=4"):
+        train(dataclasses.replace(warm, rank=8), tmp_path / "other", progress=False, max_steps=0)
