@@ -37,6 +37,9 @@ MODELS_DIR = data_path("models")  # the packaged registry (package_data.py)
 DEFAULT_MODEL = "smollm2-135m-rosgpt"
 BASE_MODEL = "smollm2-135m-instruct"
 TRANSLATOR_KEYS = {"prompt", "few_shot", "segment", "ground"}
+# How a model trained here is prompted: whole sentences, no grounding (measured best for a tuned
+# model, benchmarks/REPORT.md); an installed entry and a run folder both get these
+TUNED_TRANSLATOR = {"prompt": "short", "few_shot": False, "segment": False, "ground": False}
 TRANSLATOR_KEY = "rosgpt_local.translator"  # the same settings as JSON in an exported GGUF (export.py)
 
 
@@ -46,7 +49,7 @@ class ModelSpec:
     path: str  # directory or hub id given to from_pretrained
     gguf_file: str | None = None
     generation: dict = field(default_factory=dict)
-    origin: str = "registry"  # registry | directory | gguf | hub
+    origin: str = "registry"  # registry | directory | gguf | hub | run
     adapter: dict | None = None  # {"path": absolute file, "sha256": ...}: merged at load
     translator: dict = field(default_factory=dict)  # Translator defaults (TRANSLATOR_KEYS)
     gguf_sha256: str | None = None  # the GGUF file's, checked before it is dequantised
@@ -173,6 +176,21 @@ def gguf_translator(path: Path) -> dict:
     return {k: v for k, v in got.items() if k in TRANSLATOR_KEYS}
 
 
+def run_folder(run: Path) -> ModelSpec:
+    """A training run's folder as a model (``rosgpt-local train --out RUN``, no ``--install``): its
+    recipe's base with the run's adapter, prompted as an installed tuned model is."""
+    import dataclasses
+
+    try:
+        log = json.loads((run / "train_log.json").read_text(encoding="utf-8"))
+        base = log["recipe"]["base"]
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        raise ModelNotFoundError(f"{run}: its train_log.json does not name a base model ({e})") from None
+    adapter = {"path": str((run / "adapter.safetensors").resolve()), "sha256": log.get("adapter_sha256")}
+    spec = resolve_model(base)
+    return dataclasses.replace(spec, name=run.name, origin="run", adapter=adapter, translator=dict(TUNED_TRANSLATOR))
+
+
 def resolve_model(name: str | None = None) -> ModelSpec:
     """Turn a --model value into a ModelSpec; ModelNotFoundError says what is known and how to install."""
     name = name or DEFAULT_MODEL
@@ -183,6 +201,8 @@ def resolve_model(name: str | None = None) -> ModelSpec:
     if p.is_file() and p.suffix == ".gguf":
         return ModelSpec(p.stem, str(p.parent.resolve()), p.name, origin="gguf", translator=gguf_translator(p))
     if p.is_dir():
+        if (p / "adapter.safetensors").is_file() and (p / "train_log.json").is_file():
+            return run_folder(p)
         if (p / "config.json").exists():
             return ModelSpec(p.name, str(p.resolve()), origin="directory")
         ggufs = sorted(p.glob("*.gguf"))

@@ -74,7 +74,10 @@ def test_the_gguf_export_is_the_base_file_plus_the_adapter_and_loads_in_ggufs_re
 def _answers_as_the_shipped_model(out):
     """The export is a working model: named by its path, it is prompted as the tuned model (its
     metadata carries the registry's translator settings) and answers as the shipped one does."""
+    import shutil
+
     from rosgpt_local import Translator
+    from rosgpt_local.backends.transformers_backend import _gguf_cache_dir
     from rosgpt_local.registry import DEFAULT_MODEL, resolve_model
 
     assert resolve_model(str(out)).translator == resolve_model(DEFAULT_MODEL).translator
@@ -82,6 +85,8 @@ def _answers_as_the_shipped_model(out):
     for text in ("back up two meters, then spin right a quarter turn", "head over to the office please"):
         a, b = ours.translate(text), exported.translate(text)
         assert b.valid and b.commands == a.commands, (text, a.commands, b.raw)
+    # the export's dequantised copy (540 MB) would stay in the user's cache, one per run
+    shutil.rmtree(_gguf_cache_dir(resolve_model(str(out))), ignore_errors=True)
 
 
 @pytest.mark.slow

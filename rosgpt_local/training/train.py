@@ -395,8 +395,7 @@ def install(run: Path, name: str) -> list[Path]:
             "lora_alpha": recipe["alpha"],
             "merge": "once at load",
         },
-        # Whole sentences, no grounding: measured best for a tuned model (benchmarks/REPORT.md)
-        "translator": {"prompt": "short", "few_shot": False, "segment": False, "ground": False},
+        "translator": dict(registry.TUNED_TRANSLATOR),
         "recipe": {
             k: log[k]
             for k in (

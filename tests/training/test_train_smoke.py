@@ -128,3 +128,25 @@ def test_a_run_can_start_from_an_installed_adapter(run, recipe, tmp_path, monkey
     assert "--init tiny-tuned" in (models / "tiny-warm.yaml").read_text()
     with pytest.raises(InputError, match="r=4"):
         train(dataclasses.replace(warm, rank=8), tmp_path / "other", progress=False, max_steps=0)
+
+
+def test_a_run_folder_is_a_model_without_installing_it(run, tiny_model_dir):
+    """``--model RUN``: a run folder anywhere serves as its installed entry would (its recipe's
+    base, its adapter merged, the tuned prompt); an altered adapter is refused by the log's sha256."""
+    import shutil
+
+    from rosgpt_local import Translator, registry
+    from rosgpt_local.backends.transformers_backend import TransformersBackend
+
+    spec = registry.resolve_model(str(run[0]))
+    assert spec.origin == "run" and spec.adapter and spec.translator == registry.TUNED_TRANSLATOR
+    tuned, base = TransformersBackend(spec), TransformersBackend(registry.resolve_model(str(tiny_model_dir)))
+    ids = torch.tensor([[1, 2, 3, 4]])
+    with torch.no_grad():
+        assert not torch.allclose(tuned.model(ids).logits, base.model(ids).logits)
+    assert Translator(backend=tuned).prompt == "short"
+    bad = run[0].parent / "bad-run"
+    shutil.copytree(run[0], bad)
+    (bad / "adapter.safetensors").write_bytes((bad / "adapter.safetensors").read_bytes()[:-8] + b"\0" * 8)
+    with pytest.raises(ModelError, match="does not match its sha256"):
+        TransformersBackend(registry.resolve_model(str(bad)))
