@@ -163,8 +163,8 @@ def gguf_translator(path: Path) -> dict:
 
     try:
         field = GGUFReader(str(path)).fields.get(TRANSLATOR_KEY)
-    except (ValueError, OSError) as e:
-        raise ModelNotFoundError(f"{path} is not a readable GGUF file ({e})") from None
+    except (ValueError, IndexError, KeyError, OSError) as e:  # what gguf's parser raises on a bad file
+        raise ModelNotFoundError(f"{path} is not a readable GGUF file ({type(e).__name__}: {e})") from None
     if field is None:
         return {}
     try:

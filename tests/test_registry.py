@@ -65,3 +65,42 @@ def test_the_base_gguf_is_checked_against_its_sha256_before_it_is_dequantised(tm
     monkeypatch.setenv("ROSGPT_LOCAL_CACHE", str(tmp_path / "cache"))
     with pytest.raises(ModelError, match="does not match its sha256"):
         _load(replace(base, path=str(tmp_path)))
+
+
+@pytest.mark.parametrize("content", [b"", b"GGUF", b"not a gguf file at all"])
+def test_a_gguf_path_that_is_no_gguf_is_refused_by_name(tmp_path, content):
+    bad = tmp_path / "model.gguf"
+    bad.write_bytes(content)
+    with pytest.raises(ModelNotFoundError, match="is not a readable GGUF file"):
+        resolve_model(str(bad))
+
+
+def _gguf_with(path, translator):
+    from gguf import GGUFWriter
+
+    w = GGUFWriter(str(path), "llama")
+    if translator is not None:
+        w.add_string("rosgpt_local.translator", translator)
+    w.write_header_to_file()
+    w.write_kv_data_to_file()
+    w.write_tensors_to_file()
+    w.close()
+
+
+def test_an_exported_ggufs_prompt_settings_are_read_and_bad_ones_refused(tmp_path):
+    """The settings ``export --gguf`` writes come back as the spec's translator (unknown keys
+    left out); a GGUF without them gets none; one that is no JSON object is refused."""
+    _gguf_with(tmp_path / "a.gguf", '{"prompt": "short", "few_shot": false, "colour": "red"}')
+    assert resolve_model(str(tmp_path / "a.gguf")).translator == {"prompt": "short", "few_shot": False}
+    _gguf_with(tmp_path / "b.gguf", None)
+    assert resolve_model(str(tmp_path / "b.gguf")).translator == {}
+    _gguf_with(tmp_path / "c.gguf", "[1, 2]")
+    with pytest.raises(ModelNotFoundError, match="is not a JSON object"):
+        resolve_model(str(tmp_path / "c.gguf"))
+
+
+def test_a_run_folder_without_a_base_in_its_log_is_refused(tmp_path):
+    (tmp_path / "adapter.safetensors").write_bytes(b"x")
+    (tmp_path / "train_log.json").write_text('{"recipe": {}}')
+    with pytest.raises(ModelNotFoundError, match="does not name a base model"):
+        resolve_model(str(tmp_path))
