@@ -39,9 +39,14 @@ __all__ = ["KINDS", "MIX", "MIXES", "Phenomena"]
 # plain sequence, both kept. Without it (measured, a 40 % phenomena run of mix 1) the model learnt
 # "two clauses of one action -> the second" and dropped the first of "go to the kitchen, then go to
 # the office".
+#
+# Mix 3 draws repetition more often (5 of 17 instead of 3 of 15): a warm start of 2000 samples at
+# 30 % of mix 2 saw about a hundred repetitions and got 1 of 8 of the phenomena set's right, the
+# 40 % run of mix 1 (500 of them) 7 of 8.
 MIXES = {
     1: {"repeat": 3, "correct": 3, "return_home": 1, "leave": 1, "long": 2, "other_robot": 2},
     2: {"repeat": 3, "correct": 3, "pair": 3, "return_home": 1, "leave": 1, "long": 2, "other_robot": 2},
+    3: {"repeat": 5, "correct": 3, "pair": 3, "return_home": 1, "leave": 1, "long": 2, "other_robot": 2},
 }
 MIX = max(MIXES)  # what a new recipe uses
 KINDS = MIXES[MIX]

@@ -43,7 +43,7 @@ class Recipe:
     threads: int = 2
     checkpoint_every: int = 20
     phenomena: float = 0.0  # share of samples rewritten as people talk (data.generate); 0: as before
-    phenomena_mix: int = 2  # which rewrites (phenomena.MIXES; a test holds this to phenomena.MIX)
+    phenomena_mix: int = 3  # which rewrites (phenomena.MIXES; a test holds this to phenomena.MIX)
     init: str | None = None  # a registry model whose adapter the LoRA factors start from (None: fresh)
 
     def key(self) -> str:
