@@ -88,19 +88,21 @@ bench-engines: setup
 
 # The shipped model's recipe (docs/training.md): generated data, LoRA on the CPU,
 # ~45 min on 2 cores, resumable (run it again after an interruption); then installs
-# models/adapters/$(TUNED).safetensors and models/$(TUNED).yaml. Needs ../shared (ROSGPT_EVAL_DIR):
-# the evaluation commands are kept out of the training data.
+# models/adapters/$(TUNED).safetensors and models/$(TUNED).yaml (the shipped models install into
+# the repository's models/, not the user's folder: ROSGPT_LOCAL_MODELS). Needs ../shared
+# (ROSGPT_EVAL_DIR): the evaluation commands are kept out of the training data.
 TUNED ?= smollm2-135m-rosgpt
+SHIP := ROSGPT_LOCAL_MODELS=$(CURDIR)/models
 train: setup
-	$(BIN)/rosgpt-local train --out out/train-$(TUNED) --resume --install $(TUNED)
+	$(SHIP) $(BIN)/rosgpt-local train --out out/train-$(TUNED) --resume --install $(TUNED)
 
 # the UAV's and the arm's models from their ontology files, 40 % of the data rewritten as people
 # really talk (training/phenomena.py, mix 1: what they were trained on): 3000 and 2000 samples
 # (~45 and ~30 min here)
 train-robots: setup
-	$(BIN)/rosgpt-local train --out out/train-uav --resume --ontology uav --samples 3000 --phenomena 0.4 --phenomena-mix 1 \
+	$(SHIP) $(BIN)/rosgpt-local train --out out/train-uav --resume --ontology uav --samples 3000 --phenomena 0.4 --phenomena-mix 1 \
 	  --install smollm2-135m-rosgpt-uav
-	$(BIN)/rosgpt-local train --out out/train-arm --resume --ontology robotic_arm --samples 2000 --phenomena 0.4 --phenomena-mix 1 \
+	$(SHIP) $(BIN)/rosgpt-local train --out out/train-arm --resume --ontology robotic_arm --samples 2000 --phenomena 0.4 --phenomena-mix 1 \
 	  --install smollm2-135m-rosgpt-arm
 
 clean:

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import importlib.util
 import json
+import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -27,6 +28,7 @@ __all__ = [
     "resolve_model",
     "registry_entry",
     "MODELS_DIR",
+    "user_models_dir",
     "DEFAULT_MODEL",
     "BASE_MODEL",
     "default_model",
@@ -59,30 +61,72 @@ class ModelSpec:
         return int(self.generation.get("max_new_tokens", 192))
 
 
+def user_models_dir() -> Path:
+    """The user's models folder, where ``train --install`` writes and which the registry reads
+    beside the packaged one: ``$ROSGPT_LOCAL_MODELS``, else ``$XDG_DATA_HOME/rosgpt_local/models``
+    (``~/.local/share/rosgpt_local/models``). Not the package's own folder: in a wheel install
+    that is site-packages, which a user should not have to write to."""
+    env = os.environ.get("ROSGPT_LOCAL_MODELS")
+    if env:
+        return Path(env).expanduser()
+    return Path(os.environ.get("XDG_DATA_HOME") or "~/.local/share").expanduser() / "rosgpt_local" / "models"
+
+
+def _folders() -> list[Path]:
+    """Registry folders, packaged first; the same folder once (the Makefile installs shipped
+    models into the package's own by pointing ROSGPT_LOCAL_MODELS there)."""
+    folders = [MODELS_DIR]
+    user = user_models_dir()
+    if user.is_dir() and user.resolve() != MODELS_DIR.resolve():
+        folders.append(user)
+    return folders
+
+
 def _registry() -> dict[str, dict]:
-    out = {}
-    for f in sorted(MODELS_DIR.glob("*.yaml")):
-        d = yaml.safe_load(f.read_text(encoding="utf-8"))
-        out[d["name"]] = d
+    """Every entry by name, each with ``_dir`` (its folder, which its adapter path is relative to).
+    A packaged name keeps the packaged entry; an entry that cannot be read is kept as
+    ``{"_error": ...}`` so that only asking for that name fails, not every command."""
+    out: dict[str, dict] = {}
+    for folder in _folders():
+        for f in sorted(folder.glob("*.yaml")):
+            try:
+                d = yaml.safe_load(f.read_text(encoding="utf-8"))
+                name = d["name"] if isinstance(d, dict) and isinstance(d.get("name"), str) else None
+            except (OSError, UnicodeDecodeError, yaml.YAMLError) as e:
+                d, name = None, None
+                error = f"{type(e).__name__}: {str(e).splitlines()[0] if str(e) else ''}"
+            else:
+                error = "it is not a mapping with a name" if name is None else ""
+            if name is None:
+                out.setdefault(f.stem, {"name": f.stem, "_dir": folder, "_error": f"{f} cannot be read ({error})"})
+                continue
+            if name not in out:
+                out[name] = {**d, "_dir": folder}
     return out
 
 
 def registry_entry(name: str) -> dict | None:
-    """Registry model ``name``'s entry as its models/NAME.yaml has it (None if there is none)."""
-    return _registry().get(name)
+    """Registry model ``name``'s entry as its NAME.yaml has it (None if there is none, or it cannot
+    be read: ``resolve_model`` says why)."""
+    d = _registry().get(name)
+    return None if d is None or "_error" in d else d
 
 
 def registry_translator(name: str) -> dict | None:
     """The Translator settings of registry model ``name`` (None if it is not one), without
     looking for its weights: a remote server may serve them under that name."""
-    d = _registry().get(name)
+    d = registry_entry(name)
     if d is None:
         return None
     return {k: v for k, v in (d.get("translator") or {}).items() if k in TRANSLATOR_KEYS}
 
 
 def _from_registry(d: dict) -> ModelSpec:
-    src = d["source"]
+    if "_error" in d:
+        raise ModelNotFoundError(f"model {d['name']!r}: its registry entry {d['_error']}")
+    src = d.get("source")
+    if not isinstance(src, dict):
+        raise ModelNotFoundError(f"model {d['name']!r}: its entry in {d['_dir']} has no source: mapping")
     pkg = src.get("python_package")
     if pkg:
         spec = importlib.util.find_spec(pkg)
@@ -103,12 +147,14 @@ def _from_registry(d: dict) -> ModelSpec:
     adapter = None
     if d.get("adapter"):
         a = d["adapter"]
-        f = MODELS_DIR / a["file"]
+        f = Path(d["_dir"]) / a["file"]
         if not f.is_file():
-            raise ModelNotFoundError(
-                f"model {d['name']!r}: adapter file {f} is missing; it ships in the "
-                "repository's models/ folder (restore it with git checkout)"
+            where = (
+                "it ships in the repository's models/ folder (restore it with git checkout)"
+                if Path(d["_dir"]) == MODELS_DIR
+                else "`rosgpt-local train --out RUN --install NAME` writes it"
             )
+            raise ModelNotFoundError(f"model {d['name']!r}: adapter file {f} is missing; {where}")
         adapter = {"path": str(f), "sha256": a.get("sha256")}
     translator = dict(d.get("translator") or {})
     unknown = set(translator) - TRANSLATOR_KEYS

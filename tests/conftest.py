@@ -6,11 +6,17 @@ from __future__ import annotations
 
 import importlib.util
 import os
+import tempfile
 from pathlib import Path
 
 import pytest
 
 REPO = Path(__file__).resolve().parent.parent
+
+# The registry reads the user's models folder beside the packaged one (registry.user_models_dir):
+# the suite, and every process it starts, gets an empty one of its own, so models a developer has
+# installed never change what a test sees.
+os.environ["ROSGPT_LOCAL_MODELS"] = tempfile.mkdtemp(prefix="rosgpt-test-models-")
 
 
 def need_eval_data() -> Path:

@@ -104,3 +104,41 @@ def test_a_run_folder_without_a_base_in_its_log_is_refused(tmp_path):
     (tmp_path / "train_log.json").write_text('{"recipe": {}}')
     with pytest.raises(ModelNotFoundError, match="does not name a base model"):
         resolve_model(str(tmp_path))
+
+
+def test_the_users_models_folder_is_read_beside_the_packaged_one(tmp_path, monkeypatch):
+    """``$ROSGPT_LOCAL_MODELS`` (where ``train --install`` writes): its entries resolve, their
+    adapters relative to that folder; a packaged name there does not shadow the packaged model;
+    an entry that cannot be read fails only when it is asked for, naming its file."""
+    from rosgpt_local import registry
+
+    user = tmp_path / "user"
+    (user / "adapters").mkdir(parents=True)
+    (user / "adapters" / "mine.safetensors").write_bytes(b"x")
+    (user / "mine.yaml").write_text(f"name: mine\nsource: {{path: {tmp_path}}}\nadapter: {{file: adapters/mine.safetensors}}\n")
+    (user / "shadow.yaml").write_text(f"name: {registry.DEFAULT_MODEL}\nsource: {{path: {tmp_path}}}\n")
+    (user / "broken.yaml").write_text("name: [unclosed\n")
+    monkeypatch.setenv("ROSGPT_LOCAL_MODELS", str(user))
+    mine = resolve_model("mine")
+    assert mine.adapter["path"] == str(user / "adapters" / "mine.safetensors") and mine.origin == "registry"
+    assert resolve_model(registry.DEFAULT_MODEL).gguf_file == "SmolLM2-135M-Instruct.Q4_1.gguf"
+    with pytest.raises(ModelNotFoundError, match=r"model 'broken': its registry entry .*broken.yaml cannot be read"):
+        resolve_model("broken")
+    assert registry.registry_entry("broken") is None
+    (user / "adapters" / "mine.safetensors").unlink()
+    with pytest.raises(ModelNotFoundError, match="install NAME` writes it"):
+        resolve_model("mine")
+
+
+def test_install_refuses_a_packaged_name_and_a_name_that_is_no_file_name(tmp_path, monkeypatch):
+    from rosgpt_local import InputError, registry
+    from rosgpt_local.training.train import install_folder
+
+    monkeypatch.setenv("ROSGPT_LOCAL_MODELS", str(tmp_path))
+    assert install_folder("my-vacuum_1.0") == tmp_path
+    with pytest.raises(InputError, match="a packaged model has that name"):
+        install_folder(registry.DEFAULT_MODEL)
+    assert install_folder(registry.DEFAULT_MODEL, into=registry.MODELS_DIR) == registry.MODELS_DIR  # shipping one
+    for bad in ("../escape", "a/b", "", "-x"):
+        with pytest.raises(InputError, match="a model name is letters"):
+            install_folder(bad)

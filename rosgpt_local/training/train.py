@@ -17,6 +17,8 @@ import json
 import math
 import os
 import random
+import re
+import sys
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -25,7 +27,7 @@ from typing import Any
 from ..errors import InputError
 from .data import Sample, generate
 
-__all__ = ["Recipe", "train", "encode", "install", "data_jsonl"]
+__all__ = ["Recipe", "train", "encode", "install", "install_folder", "data_jsonl", "suggested_samples"]
 
 
 @dataclass(frozen=True)
@@ -54,6 +56,27 @@ class Recipe:
         skip = ("phenomena", "phenomena_mix") if not self.phenomena else ("phenomena_mix",) * (self.phenomena_mix == 1)
         skip += ("init",) if self.init is None else ()
         return key(*sorted((k, v) for k, v in asdict(self).items() if k not in skip))
+
+
+# Training speed measured here (2-core AMD EPYC, torch threads 2, SmolLM2-135M, LoRA r=16, batch 8):
+# 217-235 tokens (prompt + answer) a second in the runs here (their logs). Only the estimate
+# a run prints before it starts uses it.
+TOKENS_PER_SECOND = 225.0
+
+
+def suggested_samples(onto) -> int:
+    """How many samples a run on ``onto`` needs when ``--samples`` is not given: enough for every
+    action and for each value the model must learn to copy or choose (300 an action, 30 an enum
+    value, 30 a place word per place action, 100 a quantity), from 800 to 5000. The vacuum robot of
+    docs/new-robot.md gets ~1900; 400 samples (measured, issue 30) left it inventing steps."""
+    from ..params import Enum, Quantity
+
+    n = 0
+    for a in onto.actions:
+        n += 300 + 30 * len(onto.world.all_place_words()) * len(a.place_params)
+        n += sum(30 * len(p.values) for p in a.params if isinstance(p, Enum))
+        n += sum(100 for p in a.params if isinstance(p, Quantity))
+    return max(800, min(5000, n))
 
 
 def encode(backend, onto, sample: Sample) -> tuple[list[int], int]:
@@ -136,6 +159,14 @@ def train(
     run = _Run(recipe, out, ckpt_path, wrapped, opt, sched)
     if ckpt_path.exists():
         run.resume()
+    if progress and run.step < total:
+        per_step = sum(len(ids) for ids, _ in encoded) * recipe.epochs / max(1, len(batches))
+        tokens = per_step * (total - run.step)
+        print(
+            f"{len(samples)} samples, {total - run.step} steps to go: about {tokens / TOKENS_PER_SECOND / 60:.0f} min "
+            f"on 2 cores ({tokens:.0f} tokens at the ~{TOKENS_PER_SECOND:.0f} tokens/s measured here)",
+            file=sys.stderr,
+        )
     tokens_run, t_this = _train_loop(run, backend, params, encoded, batches, total, progress)
     backend.model.eval()
     sha = save_adapter(wrapped, out / "adapter.safetensors", recipe.rank, recipe.alpha)
@@ -359,8 +390,27 @@ def _train_step(model, run: _Run, params: list, ids_b: list[tuple[list[int], int
     return round(float(loss.detach()), 5), int(att.sum())
 
 
-def install(run: Path, name: str) -> list[Path]:
-    """Copy a run's adapter into models/ and write its registry entry (models/NAME.yaml)."""
+def install_folder(name: str, into: Path | None = None) -> Path:
+    """The registry folder ``install`` would write ``name`` to; InputError for a name that is no
+    file name or that a packaged model has (checked before a run, not after its hour of training)."""
+    from .. import registry
+
+    folder = Path(into) if into is not None else registry.user_models_dir()
+    if not re.fullmatch(r"[A-Za-z0-9][\w.-]*", name):
+        raise InputError(f"--install {name!r}: a model name is letters, digits, '.', '_' and '-'")
+    packaged = (registry.MODELS_DIR / f"{name}.yaml").is_file()
+    if packaged and folder.resolve() != registry.MODELS_DIR.resolve():
+        raise InputError(
+            f"--install {name!r}: a packaged model has that name; choose another (the packaged one "
+            "would still be found first)"
+        )
+    return folder
+
+
+def install(run: Path, name: str, into: Path | None = None) -> list[Path]:
+    """Copy a run's adapter into a registry folder (``into``, default the user's models folder,
+    ``registry.user_models_dir()``) as ``adapters/NAME.safetensors`` and write its entry
+    ``NAME.yaml`` there; ``--model NAME`` finds it from then on."""
     import shutil
 
     import yaml
@@ -370,6 +420,7 @@ def install(run: Path, name: str) -> list[Path]:
     from ..backends.adapters import sha256_file
 
     run = Path(run)
+    folder = install_folder(name, into)
     log = json.loads((run / "train_log.json").read_text(encoding="utf-8"))
     recipe = log["recipe"]
     base = registry_entry(recipe["base"])
@@ -377,7 +428,7 @@ def install(run: Path, name: str) -> list[Path]:
         if not (Path(recipe["base"]) / "config.json").is_file():
             raise InputError(f"base model {recipe['base']!r} is neither a registry model nor a model directory")
         base = {"description": Path(recipe["base"]).name, "source": {"path": str(Path(recipe["base"]).resolve())}}
-    dst = registry.MODELS_DIR / "adapters" / f"{name}.safetensors"
+    dst = folder / "adapters" / f"{name}.safetensors"
     dst.parent.mkdir(parents=True, exist_ok=True)
     shutil.copyfile(run / "adapter.safetensors", dst)
     entry = {
@@ -425,7 +476,7 @@ def install(run: Path, name: str) -> list[Path]:
             + f" --install {name}",
         },
     }
-    path = registry.MODELS_DIR / f"{name}.yaml"
+    path = folder / f"{name}.yaml"
     path.write_text(
         f"# Written by `rosgpt-local train --install {name}`; the recipe below rebuilds it.\n"
         + yaml.safe_dump(entry, sort_keys=False, width=100),

@@ -46,9 +46,11 @@ def test_installed_entry_resolves_and_merges(run, tmp_path, monkeypatch, tiny_mo
     from rosgpt_local import Translator, registry
     from rosgpt_local.backends.transformers_backend import TransformersBackend
 
-    monkeypatch.setattr(registry, "MODELS_DIR", tmp_path)
+    monkeypatch.setenv("ROSGPT_LOCAL_MODELS", str(tmp_path / "user"))   # the user's folder: the default
     paths = install(run[0], "tiny-tuned")
-    entry = (tmp_path / "tiny-tuned.yaml").read_text()
+    assert paths == [tmp_path / "user" / "adapters" / "tiny-tuned.safetensors", tmp_path / "user" / "tiny-tuned.yaml"]
+    assert not (registry.MODELS_DIR / "tiny-tuned.yaml").exists()
+    entry = (tmp_path / "user" / "tiny-tuned.yaml").read_text()
     assert "sha256" in entry and "rosgpt-local train" in entry
     spec = registry.resolve_model("tiny-tuned")
     assert spec.adapter and spec.translator == {"prompt": "short", "few_shot": False, "segment": False,
@@ -116,7 +118,7 @@ def test_a_run_can_start_from_an_installed_adapter(run, recipe, tmp_path, monkey
     from rosgpt_local import InputError, registry
 
     models = tmp_path / "models"
-    monkeypatch.setattr(registry, "MODELS_DIR", models)
+    monkeypatch.setenv("ROSGPT_LOCAL_MODELS", str(models))
     install(run[0], "tiny-tuned")
     warm = dataclasses.replace(recipe, init="tiny-tuned")
     assert warm.key() != recipe.key()
