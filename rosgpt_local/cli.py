@@ -63,6 +63,8 @@ def _parser() -> argparse.ArgumentParser:
     _add_ros(sub)
     _add_train(sub)
     _add_export(sub)
+    _add_eval(sub)
+    _add_new_robot(sub)
     return p
 
 
@@ -219,8 +221,13 @@ def _add_train(sub) -> None:
     from .training.train import Recipe
 
     d = Recipe()
+    tr.add_argument(
+        "--samples",
+        type=int,
+        default=None,
+        help=f"(default {d.samples}; with --ontology, sized by the ontology: its actions, values and places)",
+    )
     for name, typ in (
-        ("samples", int),
         ("seed", int),
         ("epochs", int),
         ("batch", int),
@@ -241,7 +248,8 @@ def _add_train(sub) -> None:
         "--install",
         default=None,
         metavar="NAME",
-        help="copy the adapter to models/adapters/NAME.safetensors and write models/NAME.yaml",
+        help="then install it as registry model NAME in the user's models folder ($ROSGPT_LOCAL_MODELS, "
+        "default ~/.local/share/rosgpt_local/models): adapters/NAME.safetensors and NAME.yaml",
     )
 
 
@@ -258,6 +266,68 @@ def _add_export(sub) -> None:
     ex.add_argument("--type", choices=GGUF_TYPES, default="q8_0", help="GGUF weight type (default q8_0)")
 
 
+def _add_new_robot(sub) -> None:
+    nr = sub.add_parser("new-robot", help="write a commented ontology and world to start a robot from")
+    nr.add_argument("name", help="the robot's name: NAME.yaml and NAME_world.json")
+    nr.add_argument("--dir", type=Path, default=Path("."), help="where to write them (default: here)")
+
+
+def _cmd_new_robot(args) -> int:
+    from .scaffold import new_robot
+
+    for path in new_robot(args.name, args.dir):
+        print(f"wrote {path}", file=sys.stderr)
+    print(
+        f"next: edit them, then `rosgpt-local compile {args.dir / (args.name + '.yaml')}` (docs/new-robot.md)",
+        file=sys.stderr,
+    )
+    return 0
+
+
+def _add_eval(sub) -> None:
+    ev = sub.add_parser("eval", help="score a model on your own labelled commands (JSONL; docs/new-robot.md)")
+    ev.add_argument("file", type=Path, help='JSON lines: {"text": ..., "steps": [...]} or {"text": ..., "gold": [...]}')
+    _model_opts(ev)
+    ev.add_argument("--output", type=Path, default=None, help="each row's record, JSONL")
+    ev.add_argument("--show", type=int, default=20, help="misses printed on stderr (default 20)")
+
+
+def _cmd_eval(args) -> int:
+    from .evaluate import evaluate, load_labelled
+    from .ontology import load_ontology
+
+    if args.show < 0:
+        raise InputError(f"--show must be >= 0, got {args.show}")
+    onto = load_ontology(args.ontology).with_world(args.world, args.place_ids)
+    rows = load_labelled(args.file, onto)  # a bad line fails here, before the model loads
+    if args.output is not None and args.output.resolve() == args.file.resolve():
+        raise InputError("--output is the labelled file itself; choose another path")
+    if args.output is not None and not args.output.parent.is_dir():
+        raise InputError(f"--output {str(args.output)!r}: its folder does not exist")
+    from tqdm import tqdm
+
+    bar = tqdm(total=len(rows), desc="scoring", unit="cmd", file=sys.stderr)
+    score = evaluate(_translator(args), rows, progress=lambda i, n: bar.update(1))
+    bar.close()
+    if args.output is not None:
+        lines = [json.dumps(r, ensure_ascii=False) + "\n" for r in score.records]
+        args.output.write_text("".join(lines), encoding="utf-8")
+    misses = [r for r in score.records if not r["exact"]]
+    for r in misses[: args.show]:
+        print(
+            f"miss {r['id']}: {r['text']!r}\n  got  {json.dumps(r['commands'])}\n  want {json.dumps(r['gold'])}",
+            file=sys.stderr,
+        )
+    summary = score.to_dict()
+    print(
+        f"{summary['exact']} of {summary['n']} exact ({100 * summary['exact_rate']:.1f} %), "
+        f"{100 * summary['valid_rate']:.1f} % valid, p50 {summary['latency_ms_p50']} ms",
+        file=sys.stderr,
+    )
+    print(json.dumps(summary))
+    return 0
+
+
 def _cmd_export(args) -> int:
     from .export import export_gguf, export_peft
 
@@ -272,8 +342,16 @@ def _cmd_export(args) -> int:
 
 def _cmd_train(args) -> int:
     from .training.heldout import heldout_texts
-    from .training.train import Recipe, install, train
+    from .training.train import Recipe, install, install_folder, train
 
+    if args.samples is None:
+        args.samples = Recipe.samples
+        if args.ontology:
+            from .ontology import load_ontology
+            from .training.train import suggested_samples
+
+            args.samples = suggested_samples(load_ontology(args.ontology))
+            print(f"--samples {args.samples}: sized for {args.ontology} (give --samples to choose)", file=sys.stderr)
     for name in ("samples", "epochs", "batch", "rank", "threads"):
         if getattr(args, name) < 1:
             raise InputError(f"--{name} must be >= 1, got {getattr(args, name)}")
@@ -300,6 +378,8 @@ def _cmd_train(args) -> int:
         phenomena_mix=args.phenomena_mix,
         init=args.init,
     )
+    if args.install:
+        install_folder(args.install)  # a name that cannot be installed fails now, not after the run
     log = train(recipe, args.out, exclude=heldout_texts(), resume=args.resume, max_steps=args.max_steps)
     print(
         f"{log['samples']} samples, {log['steps']} steps, {log['train_seconds']:.0f} s, "
@@ -694,6 +774,8 @@ def main(argv: list[str] | None = None) -> int:
             "ros": _cmd_ros,
             "train": _cmd_train,
             "export": _cmd_export,
+            "eval": _cmd_eval,
+            "new-robot": _cmd_new_robot,
         }[args.cmd](args)
         sys.stdout.flush()  # a full or closed stdout fails here, not at exit as an ignored exception
         return code

@@ -278,7 +278,13 @@ class Generator:
                 step[p.key] = p.slot_word(m.group(3))
                 return ""
             allowed = m.group(2).split("|") if m.group(2) else None
-            return getattr(self, f"_slot_{p.type}")(a, p, allowed, step)  # one sayer per type, below
+            said = getattr(self, f"_slot_{p.type}")(a, p, allowed, step)  # one sayer per type, below
+            # a template's own article before a place ("vacuum the {room}") takes the place of the
+            # place form's ("the toilet"): never "vacuum the the toilet". Places only: a quantity
+            # after "a" ("a a hundred") is in the shipped models' data, which must regenerate.
+            if p in a.place_params and _ARTICLE_END.search(m.string, 0, m.start()) and _ARTICLE_START.match(said):
+                said = _ARTICLE_START.sub("", said, count=1)
+            return said
 
         text = SLOT.sub(say, text)
         return " ".join(text.split()).replace(" ,", ",")
@@ -542,6 +548,10 @@ class Generator:
             end = rnd.random()
             text += "?" if question and end < 0.6 else "." if end < 0.4 else "!" if end < 0.45 else ""
         return text
+
+
+_ARTICLE_END = re.compile(r"\b(?:the|a|an) $", re.IGNORECASE)
+_ARTICLE_START = re.compile(r"(?:the|a|an) (?=\S)", re.IGNORECASE)
 
 
 def _gerund(verb: str) -> str:
