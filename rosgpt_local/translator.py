@@ -182,6 +182,7 @@ class Translator:
         if self.prompt not in PROMPT_STYLES:
             raise InputError(f"unknown prompt style {self.prompt!r}; allowed: {', '.join(PROMPT_STYLES)}")
         self._constraint = None
+        self._examples_checked = False  # _check_examples, at the first command that gives no step
 
     @property
     def constraint(self):
@@ -194,6 +195,43 @@ class Translator:
             if isinstance(self.backend, Calibrates):  # optional: engines with an int8 copy
                 self.backend.calibrate([self._example_run(self.backend, ex) for ex in self.ontology.examples])
         return self._constraint
+
+    def _check_examples(self) -> None:
+        """Run once, at the first command that gives no step: a tuned local model must give at
+        least one of the ontology's own examples its steps. Weights damaged in a way no file check
+        sees (same size, loadable) answered ``[]`` to every command, ``valid: true`` (issue 31).
+        The examples are tried in order until one is right (a healthy model pays one short
+        translation, and only after an empty answer: checked at load, the fast engine's first
+        result came 3.4 s later, measured, its int8 build moved into it). ``[]`` to every one is
+        ModelError, on this command and every later one until a check passes; other wrong answers
+        give one warning (a model trained for another robot, or too little). Untuned models (a
+        base model few-shot, tiny test models) are not checked: they answer a new robot's
+        examples weakly by nature."""
+        from .cache import warn_once
+        from .registry import ModelSpec
+        from .scoring import exact_match
+
+        self._examples_checked = True  # also keeps the examples' own translations from checking
+        spec = getattr(self.backend, "spec", None)
+        with_steps = [ex for ex in self.ontology.examples if ex.steps]
+        if not isinstance(spec, ModelSpec) or not spec.translator or not with_steps:
+            return  # remote (its operator's to check), untuned, or no example to check with
+        answers = []
+        for ex in with_steps:
+            got = self.translate(ex.text).commands
+            if exact_match(got, {"gold": to_wire(self.ontology, list(ex.steps))[0]}, self.ontology.world):
+                return
+            answers.append(got)
+        message = (
+            f"model {spec.name!r} gives none of the {len(with_steps)} examples of {self.ontology.name!r} their steps"
+        )
+        if all(a == [] for a in answers):
+            self._examples_checked = False  # the next command checks again: none is served unchecked
+            raise ModelError(
+                f"{message}: it answered [] to every one, so its weights are damaged; delete the "
+                "model cache (ROSGPT_LOCAL_CACHE, default ~/.cache/rosgpt_local) to rebuild it"
+            )
+        warn_once(f"examples:{spec.name}:{self.ontology.name}", f"{message}; was it trained for this robot?")
 
     def _example_run(self, backend: Calibrates, ex) -> tuple[list[int], list[int]]:
         """An ontology example as the prompt puts it: (prefix, the command and its reply)."""
@@ -259,6 +297,8 @@ class Translator:
             commands = in_form(self.ontology, commands, self.wire)
             warnings += conv_warnings
             dropped = [d.to_dict() for d in dropped_parts(self.ontology, said, steps)]
+            if commands == [] and not self._examples_checked:
+                self._check_examples()
         latency = (time.perf_counter() - t0) * 1000
         return Translation(
             text,

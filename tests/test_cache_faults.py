@@ -115,3 +115,26 @@ def test_a_full_cache_fails_no_load(tiny_model_dir, small_disk, caplog):
         _save_atomically(d / "entry", tok, model)
     assert [r.getMessage() for r in caplog.records if "cannot write the cache at" in r.getMessage()], caplog.text
     assert list(d.iterdir()) == []
+
+
+def test_a_tuned_model_that_answers_nothing_to_its_own_examples_fails_the_load():
+    """Damage no file check sees (issue 31): the real tuned model with its last norm garbled in
+    memory, as a flipped exponent bit does, answered ``[]`` to every command with ``valid: true``.
+    The ontology's examples catch it at the first empty answer: ModelError, on every try (nothing
+    is served unchecked); the undamaged model passes with one short translation."""
+    import torch
+
+    from rosgpt_local import ModelError, Translator
+    from rosgpt_local.backends import load_backend
+    from rosgpt_local.registry import resolve_model
+
+    backend = load_backend(resolve_model(None), "loop")
+    whole = Translator(backend=backend)
+    assert whole.translate("go to the kitchen").commands[0]["action"] == "go_to_goal"
+    assert whole.translate("good morning").commands == []       # checked here, and passed
+    with torch.no_grad():
+        backend.model.model.norm.weight.zero_()
+    damaged = Translator(backend=backend)
+    for _ in range(2):
+        with pytest.raises(ModelError, match=r"answered \[\] to every one, so its weights are damaged"):
+            damaged.translate("go to the kitchen")
