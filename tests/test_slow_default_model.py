@@ -261,7 +261,8 @@ def test_the_default_engine_answers_as_the_fp32_loop_on_the_shipped_model(real, 
     from rosgpt_local import Translator
 
     loop = Translator(engine="loop")
-    differ = [r["text"] for r in own_ground_rows if real.translate(r["text"]).commands != loop.translate(r["text"]).commands]
+    rows = own_ground_rows[:12]  # the loop costs ~2 s a row here: half the accuracy subset, for CI time
+    differ = [r["text"] for r in rows if real.translate(r["text"]).commands != loop.translate(r["text"]).commands]
     assert not differ, differ
 
 

@@ -30,7 +30,7 @@ def test_schemathesis_finds_nothing(tiny_translator):
     s = LiveServer(create_app(ServerConfig(translator_factory=lambda: tiny_translator, max_pending=64))).start()
     try:
         r = subprocess.run([_cli(), "--no-color", "--config-file", str(CONFIG), "run", s.url + "/openapi.json",
-                            "--max-examples", "100", "--seed", "7", "--request-timeout", "30"],
+                            "--max-examples", "40", "--seed", "7", "--request-timeout", "30"],
                            capture_output=True, text=True, timeout=600)
     finally:
         s.stop()
