@@ -335,6 +335,26 @@ def _engines(outdir: Path) -> list[str]:
     return L + [""]
 
 
+def _llamacpp_tuned(outdir: Path) -> list[str]:
+    """llama.cpp on the tuned model's GGUF export beside the fast engine (benchmarks/llamacpp_tuned.py)."""
+    e, source = _source(outdir, "llamacpp_tuned")
+    if e is None:
+        return []
+    L = ["## The tuned model in llama.cpp: the export beside the fast engine", "",
+         f"{source}; llama-cpp-python {e['machine'].get('versions', {}).get('llama-cpp-python', '?')}. "
+         f"`rosgpt-local export --gguf` of `{e['model']}` (merged weights, its prompt settings read back from the "
+         "file), run by llama.cpp with its own GBNF converter on our decode schema, greedy, beside our default "
+         f"engine on the fp32 merged weights, interleaved row by row on {_every(e['every'])} of the dev set.", "",
+         "| engine | rows | valid % | exact % | p50 ms | p95 ms | tokens/cmd |", "|---|---:|---:|---:|---:|---:|---:|"]
+    for n, s in e["engines"].items():
+        L.append(f"| {n} | {s['n']} | {_pct(s['valid_rate'])} | {_pct(s['exact_accuracy'])} | {_ms(s['p50_ms'])} | "
+                 f"{_ms(s['p95_ms'])} | {s['tokens_mean']} |")
+    L += ["", "Ratios: " + "; ".join(f"{k} = {v}" for k, v in e["ratios"].items()) + ". Answers that differ from "
+          "ours: " + "; ".join(f"{n}: {len(ids)}" + (f" ({', '.join(ids)})" if ids else "")
+                               for n, ids in e["differ_from_ours"].items()) + ".", ""]
+    return L
+
+
 def _remote(outdir: Path) -> list[str]:
     """The remote backend beside the local path (benchmarks/remote_backend.py)."""
     e, source = _source(outdir, "remote_backend")
@@ -694,7 +714,7 @@ def write_report(results: dict, path: Path | None = None) -> Path:
     L += _stale(rec)
     if results.get("llamacpp_skipped"):
         L += [f"llama.cpp peer not run: {results['llamacpp_skipped']}", ""]
-    L += _engines(outdir) + _remote(outdir) + _reliability(outdir) + _faults(outdir) + _robots(outdir)
+    L += _engines(outdir) + _llamacpp_tuned(outdir) + _remote(outdir) + _reliability(outdir) + _faults(outdir) + _robots(outdir)
     L += _robot_accuracy(outdir)
     L += _speech_style(outdir) + _phenomena(outdir) + _blind(outdir) + _dropped(outdir) + _near_duplicates(outdir)
     L += ["## Dev set, all configurations side by side", "",

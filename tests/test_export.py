@@ -99,3 +99,30 @@ def test_bad_export_requests_are_refused_in_one_line(tmp_path, capsys, argv, mes
     assert main(["export", *argv]) == 2
     assert message in capsys.readouterr().err
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.llamacpp
+def test_the_gguf_export_runs_in_llama_cpp_and_answers_as_the_tuned_model(tmp_path):
+    """Issue 30: the export loads in llama.cpp itself (``make test-llamacpp`` builds it and runs
+    this), is prompted as the tuned model from the file's own settings, and with llama.cpp's GBNF
+    converter on our decode schema answers these commands as the fast engine does."""
+    import importlib.util
+    import os
+
+    if importlib.util.find_spec("llama_cpp") is None:
+        msg = "llama-cpp-python is not installed (make test-llamacpp builds it; DEVELOPERS.md)"
+        if os.environ.get("ROSGPT_REQUIRE_LLAMACPP"):
+            pytest.fail(msg)
+        pytest.skip(msg)
+    from rosgpt_local import Translator
+    from rosgpt_local.backends.llamacpp_backend import LlamaCppBackend
+    from rosgpt_local.export import export_gguf
+    from rosgpt_local.registry import resolve_model
+
+    path, *side = export_gguf(tmp_path / "tuned.gguf", None, None, "f16")
+    assert any(p.suffix == ".gbnf" for p in side)  # written where llama-cpp-python converts the schema
+    spec = resolve_model(str(path))
+    ours, theirs = Translator(), Translator(backend=LlamaCppBackend(spec, threads=2))
+    assert (theirs.prompt, theirs.few_shot) == ("short", False)
+    for text in ("go to the bathroom", "turn right 45 degrees, then move forward 2 meters", "tell me a joke"):
+        assert theirs.translate(text).commands == ours.translate(text).commands, text
