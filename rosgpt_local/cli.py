@@ -298,6 +298,8 @@ def _cmd_eval(args) -> int:
 
     if args.show < 0:
         raise InputError(f"--show must be >= 0, got {args.show}")
+    if args.wire != "full":  # the labels are in the full form (or converted to it from steps)
+        raise InputError("eval scores the full wire form; --wire rosgpt is for consumers, not for scoring")
     onto = load_ontology(args.ontology).with_world(args.world, args.place_ids)
     rows = load_labelled(args.file, onto)  # a bad line fails here, before the model loads
     if args.output is not None and args.output.resolve() == args.file.resolve():

@@ -121,6 +121,17 @@ def test_eval_refuses_a_bad_line_by_number_before_loading_a_model(robot, tmp_pat
     assert message in capsys.readouterr().err
 
 
+def test_eval_refuses_what_it_cannot_score(robot, tmp_path, capsys):
+    labelled = tmp_path / "mine.jsonl"
+    labelled.write_text('{"text": "dock", "steps": [{"action": "dock"}]}\n')
+    for extra, message in ((["--wire", "rosgpt"], "eval scores the full wire form"),
+                           (["--output", str(labelled)], "--output is the labelled file itself"),
+                           (["--output", str(tmp_path / "no" / "r.jsonl")], "its folder does not exist"),
+                           (["--show", "-1"], "--show must be >= 0")):
+        assert main(["eval", str(labelled), "--ontology", str(robot), *extra]) == 2, extra
+        assert message in capsys.readouterr().err, extra
+
+
 def test_an_installed_run_is_found_by_name_in_the_users_folder(robot, run, tmp_path, monkeypatch, capsys):
     from rosgpt_local import registry
     from rosgpt_local.training.train import install
