@@ -219,7 +219,8 @@ class Translator:
         answers = []
         for ex in with_steps:
             got = self.translate(ex.text).commands
-            if exact_match(got, {"gold": to_wire(self.ontology, list(ex.steps))[0]}, self.ontology.world):
+            want = in_form(self.ontology, to_wire(self.ontology, list(ex.steps))[0], self.wire)  # as ``got`` is
+            if exact_match(got, {"gold": want}, self.ontology.world):
                 return
             answers.append(got)
         message = (
