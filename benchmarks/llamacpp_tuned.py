@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import statistics
 import sys
 import tempfile
 import time
@@ -27,18 +26,17 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 from devset import load_dev  # noqa: E402
-from metrics import exact_match, percentile  # noqa: E402
+from metrics import exact_match, summarise  # noqa: E402
 from run_benchmarks import machine  # noqa: E402
 
 OUT = HERE / "results" / "llamacpp_tuned.json"
 
 
 def _summary(recs: list[dict]) -> dict:
-    lat = [r["latency_ms"] for r in recs]
-    return {"n": len(recs), "valid_rate": round(sum(r["valid"] for r in recs) / len(recs), 4),
-            "exact_accuracy": round(sum(r["exact"] for r in recs) / len(recs), 4),
-            "p50_ms": round(statistics.median(lat), 1), "p95_ms": round(percentile(lat, 0.95), 1),
-            "tokens_mean": round(statistics.fmean(r["tokens"] for r in recs), 1)}
+    """The benchmarks' own summary (metrics.summarise), under this table's column names."""
+    s = summarise(recs)
+    return {"n": s["n"], "valid_rate": s["schema_valid_rate"], "exact_accuracy": s["exact_accuracy"],
+            "p50_ms": s["latency_ms_p50"], "p95_ms": s["latency_ms_p95"], "tokens_mean": s["tokens_mean"]}
 
 
 def main(argv=None) -> int:

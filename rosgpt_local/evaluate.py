@@ -58,8 +58,11 @@ def load_labelled(path: Path, onto: Ontology) -> list[dict]:
                 compiled.validate_decoded(d["steps"])
                 gold = to_wire(onto, d["steps"])[0]
             else:
-                gold = compiled.validate_wire(d["gold"]) and d["gold"]
-            also = [compiled.validate_wire(a) and a for a in d.get("also_accept", [])]
+                compiled.validate_wire(d["gold"])
+                gold = d["gold"]
+            also = d.get("also_accept", [])
+            for a in also:
+                compiled.validate_wire(a)
         except (ValidationError, TypeError, ValueError, RosgptLocalError) as e:
             first = str(e).splitlines()[:3]
             raise InputError(f"{where}: the answer is not one {onto.name!r} can give: {' '.join(first)}") from None
