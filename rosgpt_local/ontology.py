@@ -35,7 +35,7 @@ import yaml
 
 from . import limits
 from .errors import OntologyError, WorldError
-from .package_data import data_path
+from .package_data import data_path, load_yaml
 from .params import PARAM_CLASSES, WIRE_TYPE, Param, Place
 from .units import DIMENSIONS
 from .world import World, load_world, world_path
@@ -623,7 +623,7 @@ def load_ontology(path: str | Path | None = None) -> Ontology:
         raise OntologyError(f"{src}: cannot read ({e})") from None
     fmt = "JSON" if path.suffix == ".json" else "YAML"
     try:
-        data = json.loads(text) if path.suffix == ".json" else yaml.safe_load(text)
+        data = json.loads(text) if path.suffix == ".json" else load_yaml(text)
     except (yaml.YAMLError, ValueError) as e:  # JSONDecodeError, or an integer of over 4300 digits
         raise OntologyError(f"{src}: not valid {fmt} ({e})") from None
     except RecursionError:

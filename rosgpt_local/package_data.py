@@ -16,9 +16,11 @@ from __future__ import annotations
 from importlib.resources import files
 from pathlib import Path
 
+import yaml
+
 from .errors import RosgptLocalError
 
-__all__ = ["data_path", "DATA_DIRS"]
+__all__ = ["data_path", "load_yaml", "DATA_DIRS"]
 
 DATA_DIRS = ("grammars", "models", "worlds")
 
@@ -36,3 +38,21 @@ def data_path(name: str) -> Path:
             "or a checkout (pip install .)"
         )
     return p
+
+
+# libyaml's loader when PyYAML was built with it (the wheels are): the same objects as the pure
+# Python one at ~1/12 of the time (the ground ontology: 5 ms, not 60), and a cold start reads
+# the ontology and every registry entry.
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+def load_yaml(text: str):
+    """``yaml.safe_load(text)``, faster. Nesting too deep to load is a RecursionError whichever
+    loader runs: the Python one hits the interpreter's limit, libyaml refuses flow nesting past
+    its own (1000 levels) with a ScannerError that callers would otherwise take for a typo."""
+    try:
+        return yaml.load(text, Loader=_LOADER)  # noqa: S506 - a safe loader
+    except yaml.YAMLError as e:
+        if "maximum nesting depth" in str(e):
+            raise RecursionError(str(e).replace("\n", " ")) from None
+        raise

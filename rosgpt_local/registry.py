@@ -21,7 +21,7 @@ from pathlib import Path
 import yaml
 
 from .errors import ModelNotFoundError
-from .package_data import data_path
+from .package_data import data_path, load_yaml
 
 __all__ = [
     "ModelSpec",
@@ -90,9 +90,9 @@ def _registry() -> dict[str, dict]:
     for folder in _folders():
         for f in sorted(folder.glob("*.yaml")):
             try:
-                d = yaml.safe_load(f.read_text(encoding="utf-8"))
+                d = load_yaml(f.read_text(encoding="utf-8"))
                 name = d["name"] if isinstance(d, dict) and isinstance(d.get("name"), str) else None
-            except (OSError, UnicodeDecodeError, yaml.YAMLError) as e:
+            except (OSError, UnicodeDecodeError, yaml.YAMLError, RecursionError) as e:
                 d, name = None, None
                 error = f"{type(e).__name__}: {str(e).splitlines()[0] if str(e) else ''}"
             else:

@@ -25,7 +25,7 @@ from .compiler import compile_ontology
 from .convert import to_wire
 from .dropped import dropped_parts
 from .errors import InputError, ModelError, TextTooLong
-from .ontology import Ontology, load_ontology
+from .ontology import Ontology, default_ontology, load_ontology
 from .parsing import STATUSES, parse_reply
 from .prompt import PROMPT_STYLES, build_messages, render_steps
 from .registry import default_model, resolve_model
@@ -161,6 +161,8 @@ class Translator:
         if wire not in WIRE_FORMS:
             raise InputError(f"unknown wire form {wire!r}; allowed: {', '.join(WIRE_FORMS)}")
         self.wire = wire
+        if ontology is None:  # the packaged default, parsed once per process (the registry reads it too)
+            ontology = default_ontology()
         self.ontology = ontology if isinstance(ontology, Ontology) else load_ontology(ontology)
         self.ontology = self.ontology.with_world(world, place_ids)
         self.compiled = compile_ontology(self.ontology)
