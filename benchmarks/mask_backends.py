@@ -45,7 +45,7 @@ def main(argv=None) -> int:
     b = FastBackend(resolve_model(None))
     tr = Translator(backend=b)
     walk = tr.constraint
-    head, vocab = b._head, b.vocab_size
+    head, vocab = b.head, b.vocab_size
     h = torch.randn(head.shape[1])
     times: dict[str, list[float]] = {"walk": [], "bitmask": [], "list": []}
     steps = disagreements = 0

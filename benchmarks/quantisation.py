@@ -74,18 +74,13 @@ def _old_int8(body):
 
 def logit_error(b, hf, seqs, variants) -> dict:
     import torch
-    from transformers import DynamicCache
 
-    from rosgpt_local.backends.lean_llama import KV, LeanLlama
+    from rosgpt_local.backends.body import Body
 
     def run(body, prefix_body, pre, suf, rep):
-        cache = DynamicCache()
-        prefix_body(input_ids=torch.tensor([pre]), cache=cache, use_cache=True)
-        if isinstance(body, LeanLlama):
-            h = body(suf + rep, KV.from_dynamic(cache))
-        else:
-            h = body(input_ids=torch.tensor([suf + rep]), cache=cache, use_cache=True).last_hidden_state[0]
-        return h[len(suf) - 1 : -1] @ b._head.t()
+        fed = Body(body)  # the prefix through ``prefix_body``'s cache (transformers'), the rest through ``body``
+        h = fed(suf + rep, fed.adopt(Body(prefix_body).prefill(pre)))
+        return h[len(suf) - 1 : -1] @ b.head.t()
 
     out = {}
     with torch.inference_mode():
@@ -176,7 +171,7 @@ def main(argv=None) -> int:
     from rosgpt_local.backends.int8 import activation_bits, full_range
     from rosgpt_local.backends.lean_llama import LeanLlama
 
-    plain = LeanLlama(b._body, int8=True)  # the engine's int8 copy without smoothing
+    plain = LeanLlama(b.fp32.module, int8=True)  # the engine's int8 copy without smoothing
     hf = b.model.get_decoder()  # transformers' fp32 blocks: the reference, and what torch's int8 wraps
     old = _old_int8(hf)
     forced8 = LeanLlama(b.model, int8=True, bits=8)  # whatever this CPU's kernel does with them
@@ -194,7 +189,7 @@ def main(argv=None) -> int:
         f"our int8 copy, {bits}-bit activations, not smoothed, fp32 prefix cache": (plain, hf),
         f"our int8 copy as the engine runs it here ({bits}-bit activations, smoothed on the ontology's examples), "
         "fp32 prefix cache (now)":
-            (b._draft_body, hf)})
+            (b.int8.module, hf)})
     res["seconds"] = round(time.perf_counter() - t0)
     out = RESULTS / f"quantisation_{kind()}.json"
     out.parent.mkdir(exist_ok=True)

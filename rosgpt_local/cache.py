@@ -1,4 +1,5 @@
-"""On-disk cache for the two slow start-up steps: GGUF dequantisation and grammar compilation.
+"""On-disk cache for the slow start-up steps: GGUF dequantisation and grammar compilation above
+all, and the smaller ones beside them (the int8 calibration, every token's text).
 
 Measured on the 2-core machine: loading the GGUF through transformers takes ~18 s (dequantising
 every tensor) and compiling the grammar's Index ~6 s; reading the cached fp32 safetensors and the

@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from . import __version__
+from .backends import engine_help
 from .wire import WIRE_FORMS
 from .errors import (
     InputError,
@@ -89,10 +90,7 @@ def _model_opts(sp) -> None:
     sp.add_argument(
         "--engine",
         default=None,
-        help="decoding engine: fast (default: an int8 copy writes, the fp32 model checks in one "
-        "pass any reply with a close choice), fast-exact (the fp32 model checks every reply; "
-        "answers as fast-fp32 does), fast-fp32, fast-int8 (int8 alone: a few answers differ; "
-        "benchmarks/REPORT.md), loop (the one-token-per-pass reference)",
+        help=engine_help(),
     )
     sp.add_argument(
         "--backend",

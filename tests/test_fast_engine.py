@@ -18,17 +18,19 @@ texts = st.text(alphabet=st.characters(codec="utf-8", categories=("L", "N", "P",
 def _double(backend):
     """The backend's fp32 model in float64: transformers' model for the loop (and the fast engine
     with ``lean=False``), the fast engine's own ``LeanLlama`` otherwise (what it runs by default)."""
+    from rosgpt_local.backends.body import Body
     from rosgpt_local.backends.lean_llama import LeanLlama
 
-    if isinstance(getattr(backend, "_body", None), LeanLlama):
-        backend._body = LeanLlama(_with_weights(backend._body, lambda w: w.double()))
-        backend._head = backend._body.head
+    fp32 = getattr(backend, "fp32", None)
+    if fp32 is not None and fp32.lean:
+        backend.fp32 = Body(LeanLlama(_with_weights(fp32.module, lambda w: w.double())))
+        backend.head = backend.fp32.module.head
     else:
         backend.model.double()
-        if hasattr(backend, "_head"):
-            backend._head = backend.model.get_output_embeddings().weight.detach()
-            backend._body = backend.model.get_decoder()
-    backend._prefix_caches.clear()
+        if fp32 is not None:
+            backend.head = backend.model.get_output_embeddings().weight.detach()
+            backend.fp32 = Body(backend.model.get_decoder())
+    getattr(backend, "prefixes", getattr(backend, "_prefix_caches", None)).clear()
     return backend
 
 
@@ -87,11 +89,12 @@ LENGTHS: list[int] = []
 def _noisy_drafter(backend, noise: float):
     """The verify engine with a drafter that often disagrees: a float64 copy of the blocks with
     noise on every weight (the shipped drafter is an int8 copy, whose kernels take float32 only)."""
+    from rosgpt_local.backends.body import Body
     from rosgpt_local.backends.lean_llama import LeanLlama
 
     g = torch.Generator().manual_seed(0)
     noisy = lambda p: p + noise * p.std() * torch.randn(p.shape, generator=g, dtype=p.dtype)  # noqa: E731
-    backend._draft_body = LeanLlama(_with_weights(backend._body, noisy))
+    backend.int8 = Body(LeanLlama(_with_weights(backend.fp32.module, noisy)))
     backend.verify = True
     backend.verify_margin = None  # check every reply ("fast-exact"); the gate has its own test
     return backend
@@ -149,7 +152,7 @@ def test_the_engine_answers_alike_on_its_own_decoder_and_on_transformers(engines
     from rosgpt_local.backends.lean_llama import LeanLlama
 
     own, theirs = engines[seed]["jump"], engines[seed]["jump-transformers"]
-    assert isinstance(own._body, LeanLlama) and not isinstance(theirs._body, LeanLlama)
+    assert isinstance(own.fp32.module, LeanLlama) and not isinstance(theirs.fp32.module, LeanLlama)
     a, _ = _generate(own, text)
     b, _ = _generate(theirs, text)
     assert a.token_ids == b.token_ids and a.finished == b.finished
@@ -240,22 +243,24 @@ def test_int8_engines_run_and_stay_inside_the_grammar(tiny_model_dir, engine):
     tr = Translator(backend=b)
     r = tr.translate("go to the kitchen")
     if engine != "fast-int8":   # the drafter is built at the second command, not for a one-shot run
-        assert b._draft_body is None and b.stats["verifies"] == 0
+        assert b.int8 is None and b.stats["verifies"] == 0
         tr.translate("turn right")
         assert b.stats["verifies"] + b.stats["verify_skipped"] == 1
         assert b.last_margin is not None
+        assert b.last_verdict is not None and b.last_verdict.check == (b.stats["verifies"] == 1)
     # The tiny model is a plain Llama: the lean decoder with int8 products drafts.
-    assert isinstance(b._draft_body, LeanLlama)
-    assert all(isinstance(m, Int8Matrix) for _, _, mats in b._draft_body.layers for m in mats)
+    int8, fp32 = b.int8.module, b.fp32.module
+    assert isinstance(int8, LeanLlama)
+    assert all(isinstance(m, Int8Matrix) for _, _, mats in int8.layers for m in mats)
     # The fp32 blocks stay fp32 (they compute the prompt prefix and check); the copy shares the rest.
-    assert isinstance(b._body, LeanLlama) and not b._body.int8 and b._body.embed.dtype == torch.float32
-    assert not any(isinstance(m, (Int8Matrix, Int8Linear)) for _, _, mats in b._body.layers for m in mats)
-    assert b._draft_body.embed.data_ptr() == b._body.embed.data_ptr()
+    assert isinstance(fp32, LeanLlama) and not fp32.int8 and fp32.embed.dtype == torch.float32
+    assert not any(isinstance(m, (Int8Matrix, Int8Linear)) for _, _, mats in fp32.layers for m in mats)
+    assert int8.embed.data_ptr() == fp32.embed.data_ptr()
     # The Translator calibrated it on the ontology's examples: the int8 copy is smoothed (its
     # norms' weights took the scales), while the fp32 model's own are as loaded.
-    assert len(b._calibration) == len(tr.ontology.examples)
-    assert not torch.equal(b._draft_body.layers[0][0], b._body.layers[0][0])
-    assert b._body.layers[0][0].data_ptr() == b._body.state_dict()["model.layers.0.input_layernorm.weight"].data_ptr()
+    assert len(b.builder.runs) == len(tr.ontology.examples)
+    assert not torch.equal(int8.layers[0][0], fp32.layers[0][0])
+    assert fp32.layers[0][0].data_ptr() == fp32.state_dict()["model.layers.0.input_layernorm.weight"].data_ptr()
     r = tr.translate("rotate 90 degrees to the left")
     assert r.valid and r.status == "valid"
 
@@ -267,10 +272,11 @@ def test_without_a_translator_the_int8_copy_is_not_smoothed(tiny_model_dir):
     from rosgpt_local.registry import resolve_model
 
     b = FastBackend(resolve_model(str(tiny_model_dir)), quantize="int8")
-    assert b._calibration == [] and b._smoothed(b._body) is b._body
-    assert torch.equal(b._quantized().layers[0][0], b._body.layers[0][0])
+    fp32 = b.fp32.module
+    assert b.builder.runs == [] and b.builder.smoothed(fp32, b.prefixes) is fp32
+    assert torch.equal(b._quantized().module.layers[0][0], fp32.layers[0][0])
     b.calibrate([([1, 2], [])])  # a run with no tokens after its prefix calibrates nothing
-    assert b._calibration == []
+    assert b.builder.runs == []
 
 
 def test_on_transformers_model_the_int8_copy_is_smoothed_alike(tiny_model_dir, monkeypatch):
@@ -286,9 +292,10 @@ def test_on_transformers_model_the_int8_copy_is_smoothed_alike(tiny_model_dir, m
     monkeypatch.setattr(lean_load, "load", lambda d: None)
     theirs = load_backend(spec, "fast-int8")
     Translator(backend=theirs).translate("go to the kitchen")
-    assert isinstance(own._body, LeanLlama) and not isinstance(theirs._body, LeanLlama)
-    assert not torch.equal(theirs._draft_body.layers[0][0], theirs.model.model.layers[0].input_layernorm.weight)
-    for (a_in, a_post, _), (b_in, b_post, _) in zip(own._draft_body.layers, theirs._draft_body.layers, strict=True):
+    assert isinstance(own.fp32.module, LeanLlama) and not isinstance(theirs.fp32.module, LeanLlama)
+    assert not torch.equal(theirs.int8.module.layers[0][0], theirs.model.model.layers[0].input_layernorm.weight)
+    pairs = zip(own.int8.module.layers, theirs.int8.module.layers, strict=True)
+    for (a_in, a_post, _), (b_in, b_post, _) in pairs:
         torch.testing.assert_close(b_in, a_in, rtol=1e-5, atol=0)
         torch.testing.assert_close(b_post, a_post, rtol=1e-5, atol=0)
 
@@ -305,20 +312,21 @@ def test_the_calibration_is_measured_once_and_kept_in_the_disk_cache(tiny_model_
     b = load_backend(resolve_model(str(tiny_model_dir)), "fast-int8")
     tr = Translator(backend=b)
     tr.translate("go to the kitchen")
-    path = b._maxima_path()
+    path = b.builder.maxima_path()
     assert path is not None and path.exists()
-    runs = [(t, b._cache_for(p, b._body).clone()) for p, t in b._calibration]
+    fp32 = b.fp32.module
+    runs = [(t, b.prefixes.get(p, b.fp32.prefill).clone()) for p, t in b.builder.runs]
     with torch.inference_mode():
-        fresh = b._body.input_maxima(runs)
+        fresh = fp32.input_maxima(runs)
     kept = torch.load(io.BytesIO(disk_cache.read_checked(path)), weights_only=True)
     assert all(torch.equal(x, y) for a, c in zip(kept, fresh, strict=True) for x, y in zip(a, c, strict=True))
     path.write_bytes(b"not a tensor file")
-    again = b._smoothed(b._body)
-    assert torch.equal(again.state_dict()["model.layers.0.input_layernorm.weight"], b._draft_body.layers[0][0])
+    again = b.builder.smoothed(fp32, b.prefixes)
+    assert torch.equal(again.state_dict()["model.layers.0.input_layernorm.weight"], b.int8.module.layers[0][0])
     rewritten = torch.load(io.BytesIO(disk_cache.read_checked(path)), weights_only=True)
     assert rewritten[0][0].shape == fresh[0][0].shape
     b.calibrate([([1, 2], [3, 4])])
-    assert b._maxima_path() != path  # other tokens, another entry
+    assert b.builder.maxima_path() != path  # other tokens, another entry
 
 
 def test_the_int8_copy_starts_from_the_fp32_prefix_cache(tiny_model_dir):
@@ -331,7 +339,7 @@ def test_the_int8_copy_starts_from_the_fp32_prefix_cache(tiny_model_dir):
     tr = Translator(backend=b)
     tr.translate("go to the kitchen")
     prefix, _ = b.split_prompt(build_messages(tr.ontology, "x", tr.few_shot, tr.prompt))
-    fp32, int8 = b._prefix_caches[tuple(prefix)], b._draft_caches[tuple(prefix)]
+    fp32, int8 = b.prefixes[tuple(prefix)], b.int8_prefixes[tuple(prefix)]
     assert fp32.get_seq_length() == int8.get_seq_length() == len(prefix)
     n = len(prefix)
     for a, b_, k, v in zip(fp32.k, fp32.v, int8.k, int8.v, strict=True):  # both the engine's own KV
@@ -378,22 +386,27 @@ def test_the_gate_checks_a_reply_with_any_close_choice(tiny_model_dir):
     """The fp32 model checks an int8 reply with any choice (or the choice to end) won by less
     than the margin, every reply without a margin or when the budget cut it off, and none whose
     every choice was wide."""
+    from rosgpt_local.backends.check_gate import CheckGate
     from rosgpt_local.backends.fast_backend import FastBackend
     from rosgpt_local.registry import resolve_model
 
-    b = FastBackend(resolve_model(str(tiny_model_dir)), verify=True, verify_margin=3.0)
+    gate = CheckGate(3.0)
     close = [(0, True, None), (1, False, 5.0), (2, False, 0.5), (3, False, 4.0)]
     wide = [(0, True, None), (1, False, 5.0), (2, False, 3.0), (3, False, 4.0)]
-    b._eos_margin = None
-    assert b._must_check(True, close, None)
-    assert not b._must_check(True, wide, None)
-    assert b._must_check(False, wide, None)  # cut off by the budget
-    b._eos_margin = 1.0
-    assert b._must_check(True, wide, 7)  # the choice to end was close
-    b._eos_margin = 9.0
-    assert not b._must_check(True, wide, 7)
+    assert gate.decide(True, close, None, None).check
+    assert gate.decide(True, close, None, None).smallest == 0.5
+    assert not gate.decide(True, wide, None, None).check
+    assert gate.decide(False, wide, None, None).check  # cut off by the budget
+    assert gate.decide(True, wide, 7, 1.0).check  # the choice to end was close
+    assert gate.decide(True, wide, 7, None).check  # ... or has no margin
+    assert not gate.decide(True, wide, 7, 9.0).check
+    assert gate.decide(True, [(1, False, None)], None, None).check  # a choice with no margin
+    assert CheckGate(None).decide(True, wide, 7, 9.0).check
+    # the engine's own gate is the one its margin names
+    b = FastBackend(resolve_model(str(tiny_model_dir)), verify=True, verify_margin=3.0)
+    assert b.gate.margin == b.verify_margin == 3.0 and b.engine == "fast"
     b.verify_margin = None
-    assert b._must_check(True, wide, 7)
+    assert b.gate.margin is None
 
 
 def test_the_gate_test_saw_a_draft_the_check_would_overrule():
@@ -410,6 +423,28 @@ def test_token_texts_equal_decoding_each_id(smollm2_tokenizer):
     slow = tok.batch_decode([[i] for i in range(len(tok))], skip_special_tokens=False,
                             clean_up_tokenization_spaces=False)
     assert fast == slow
+
+
+def test_token_texts_are_cached_under_the_tokenizer_file_and_a_damaged_entry_is_remade(
+        smollm2_tokenizer, tmp_path, monkeypatch):
+    from rosgpt_local.backends import grammar_walk
+    from rosgpt_local.backends.grammar_walk import cached_token_texts, token_texts
+
+    monkeypatch.setenv("ROSGPT_LOCAL_CACHE", str(tmp_path / "cache"))
+    tok, source = smollm2_tokenizer, tmp_path / "tokenizer.json"
+    source.write_text("{}", encoding="utf-8")  # only its identity is read
+    want = token_texts(tok, len(tok))
+    assert cached_token_texts(tok, len(tok), source) == want
+    (entry,) = (tmp_path / "cache" / "index").glob("texts-*.json")
+    entry.write_bytes(entry.read_bytes()[:-40])  # truncated: found, not used, remade
+    assert cached_token_texts(tok, len(tok), source) == want
+    with monkeypatch.context() as m:  # read back whole: nothing computed
+        m.setattr(grammar_walk, "token_texts", lambda *a: pytest.fail("computed, not read from the cache"))
+        assert cached_token_texts(tok, len(tok), source) == want
+    source.write_text("{ }", encoding="utf-8")  # another file: another entry
+    assert cached_token_texts(tok, len(tok), source) == want
+    assert len(list((tmp_path / "cache" / "index").glob("texts-*.json"))) == 2
+    assert cached_token_texts(tok, len(tok), None) == want  # not read from a file: computed
 
 
 def test_the_merged_adapter_is_cached_and_an_altered_adapter_is_still_refused(tmp_path, monkeypatch):

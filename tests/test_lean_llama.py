@@ -124,9 +124,9 @@ def test_the_fast_engine_falls_back_to_transformers_blocks_for_other_models(tiny
     from rosgpt_local.registry import resolve_model
 
     b = FastBackend(resolve_model(str(tiny_model_dir)), quantize="int8", lean=False)
-    assert any(isinstance(m, Int8Linear) for m in b._quantized().modules())
+    assert any(isinstance(m, Int8Linear) for m in b._quantized().module.modules())
     lean = FastBackend(resolve_model(str(tiny_model_dir)), quantize="int8")
-    assert isinstance(lean._quantized(), LeanLlama)
+    assert isinstance(lean._quantized().module, LeanLlama)
 
 
 def test_the_int8_product_is_right_where_8_bit_pairs_would_saturate():

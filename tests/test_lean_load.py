@@ -128,7 +128,7 @@ def test_a_fast_engine_process_does_not_import_transformers(tiny_model_dir, tmp_
             f"tr = Translator(model={str(tiny_model_dir)!r})\n"
             "r = tr.translate('go to the kitchen')\n"
             "assert r.valid, r\n"
-            "print(type(tr.backend._body).__name__, 'transformers' in sys.modules)\n")
+            "print(type(tr.backend.fp32.module).__name__, 'transformers' in sys.modules)\n")
     env = {**os.environ, "ROSGPT_LOCAL_CACHE": str(tmp_path / "cache")}
     runs = [subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True)
             for _ in range(2)]

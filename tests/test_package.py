@@ -168,7 +168,8 @@ def test_parameter_types_keep_their_rules_in_their_classes():
         assert own == want, (cls.type, own)
 
 
-@pytest.mark.parametrize("name", ["limits", "wire", "units", "dropped", "geometry", "package_data",
+@pytest.mark.parametrize("name", ["limits", "wire", "units", "dropped", "geometry", "package_data", "backends.check_gate",
+                                  "backends.drafting",
                                   "training.data", "training.heldout", "training.phenomena", "translator"])
 def test_the_worked_examples_in_docstrings_run(name):
     """A module's docstring example is documentation a reader copies: it must still be true."""

@@ -221,10 +221,10 @@ def test_the_smoothed_int8_copy_is_closer_to_fp32_than_the_plain_one(real):
     b = real.backend
     real.translate("go to the kitchen")
     real.translate("turn right")  # the second command builds the int8 copy
-    assert len(b._calibration) == len(real.ontology.examples)
+    assert len(b.builder.runs) == len(real.ontology.examples)
     # the engine's fp32 model: its own LeanLlama, or transformers' on the first run ever (the
     # ready copy not written yet), whose weights an fp32 LeanLlama then runs
-    fp32 = b._body if isinstance(b._body, LeanLlama) else LeanLlama(b.model)
+    fp32 = b.fp32.module if b.fp32.lean else LeanLlama(b.model)
     prefix, suffix = b.split_prompt(build_messages(real.ontology, "Spin left a quarter turn, then head to the garage.",
                                                    real.few_shot, real.prompt))
     reply = b.generate(prefix, suffix, real.constraint).token_ids
@@ -234,10 +234,10 @@ def test_the_smoothed_int8_copy_is_closer_to_fp32_than_the_plain_one(real):
         fp32(prefix, kv)
 
         def logits(body):
-            return body(suffix + reply, kv.clone())[len(suffix) - 1 : -1] @ b._head.t()
+            return body(suffix + reply, kv.clone())[len(suffix) - 1 : -1] @ b.head.t()
 
         want = logits(fp32)
-        smooth = (logits(b._draft_body) - want).abs().mean()
+        smooth = (logits(b.int8.module) - want).abs().mean()
         plain = (logits(LeanLlama(fp32, int8=True)) - want).abs().mean()
     assert smooth < 0.8 * plain, (float(smooth), float(plain))
 

@@ -32,12 +32,54 @@ benchmarks as the peer a user would pick.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from .base import Backend
 
-__all__ = ["ENGINES", "DEFAULT_ENGINE", "check_engine", "load_backend"]
+__all__ = ["ENGINES", "ENGINE_CONFIGS", "DEFAULT_ENGINE", "EngineConfig", "check_engine", "engine_help", "load_backend"]
 
-ENGINES = ("fast", "fast-exact", "fast-fp32", "fast-int8", "loop")
+
+@dataclass(frozen=True)
+class EngineConfig:
+    """What one engine name means: the one place names map to settings (``load_backend``) and
+    back (``fast_backend.engine_name``), and where each is described (``engine_help``)."""
+
+    name: str
+    help: str
+    """What it does, for ``--engine``'s help."""
+    loop: bool = False
+    """The one-token-per-pass reference (``transformers_backend``); the rest are the fast engine."""
+    quantize: str | None = None
+    """"int8": the int8 copy answers alone."""
+    verify: bool = False
+    """An int8 copy writes each reply and the fp32 model checks it in one pass."""
+    gated: bool = False
+    """... only a reply with a close choice (``fast_backend.verify_margin()``, per CPU kind)."""
+
+
+ENGINE_CONFIGS = {
+    c.name: c
+    for c in (
+        EngineConfig(
+            "fast",
+            "an int8 copy writes, the fp32 model checks in one pass any reply with a close choice",
+            verify=True,
+            gated=True,
+        ),
+        EngineConfig("fast-exact", "the fp32 model checks every reply; answers as fast-fp32 does", verify=True),
+        EngineConfig("fast-fp32", "the fp32 model alone, the loop's answers"),
+        EngineConfig("fast-int8", "int8 alone: a few answers differ; benchmarks/REPORT.md", quantize="int8"),
+        EngineConfig("loop", "the one-token-per-pass reference", loop=True),
+    )
+}
+ENGINES = tuple(ENGINE_CONFIGS)
 DEFAULT_ENGINE = "fast"
+
+
+def engine_help() -> str:
+    """Every engine and what it does, the default first, as ``--engine`` describes them."""
+    said = [f"{c.name} ({'default: ' if c.name == DEFAULT_ENGINE else ''}{c.help})" for c in ENGINE_CONFIGS.values()]
+    return "decoding engine: " + ", ".join(said)
 
 
 def check_engine(engine: str | None) -> str:
@@ -52,14 +94,12 @@ def check_engine(engine: str | None) -> str:
 
 def load_backend(spec, engine: str | None = None, threads: int | None = None) -> Backend:
     """The backend for ``engine`` (see ENGINES) over the resolved model ``spec``."""
-    engine = check_engine(engine)
-    if engine == "loop":
+    c = ENGINE_CONFIGS[check_engine(engine)]
+    if c.loop:
         from .transformers_backend import TransformersBackend
 
         return TransformersBackend(spec, threads=threads)
     from .fast_backend import FastBackend, verify_margin
 
-    if engine in ("fast", "fast-exact"):
-        margin = verify_margin() if engine == "fast" else None
-        return FastBackend(spec, threads=threads, verify=True, verify_margin=margin)
-    return FastBackend(spec, threads=threads, quantize="int8" if engine == "fast-int8" else None)
+    margin = verify_margin() if c.gated else None
+    return FastBackend(spec, threads=threads, quantize=c.quantize, verify=c.verify, verify_margin=margin)

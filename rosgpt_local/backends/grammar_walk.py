@@ -28,12 +28,16 @@ so such a token stays with the model.
 
 from __future__ import annotations
 
+import json
 import threading
 from dataclasses import dataclass
+from pathlib import Path
 
 import torch
 
-__all__ = ["Walk", "StateInfo", "token_texts"]
+from .. import cache as disk_cache
+
+__all__ = ["Walk", "StateInfo", "token_texts", "cached_token_texts"]
 
 
 def token_texts(tokenizer, vocab_size: int) -> list[str]:
@@ -53,6 +57,35 @@ def token_texts(tokenizer, vocab_size: int) -> list[str]:
         else:
             out.append(bytes(byte_of[c] for c in tok).decode("utf-8", errors="replace"))
     return out
+
+
+def cached_token_texts(tokenizer, vocab_size: int, source: Path | None) -> list[str]:
+    """``token_texts``, kept in the disk cache under the identity of the tokenizer file
+    ``source`` (its path, size and mtime: the fast engine passes its model copy's, a sealed cache
+    entry). Mapping 49k tokens costs ~0.1 s of every cold start; reading them back ~20 ms. No
+    ``source`` (a tokenizer not read from a file), cache off or a damaged entry: computed."""
+    path = None
+    if source is not None and (d := disk_cache.cache_dir("index")) is not None:
+        try:
+            st = source.stat()
+        except OSError:
+            st = None
+        if st is not None:
+            k = disk_cache.key("token_texts", 1, source.resolve(), st.st_size, st.st_mtime_ns, vocab_size)
+            path = d / f"texts-{k}.json"
+            data = disk_cache.read_checked(path)
+            got = None
+            if data is not None:
+                try:
+                    got = json.loads(data)
+                except ValueError:
+                    got = None
+            if isinstance(got, list) and len(got) == vocab_size and all(isinstance(t, str) for t in got):
+                return got
+    texts = token_texts(tokenizer, vocab_size)
+    if path is not None:
+        disk_cache.write_atomically(path, json.dumps(texts, ensure_ascii=False).encode("utf-8"))
+    return texts
 
 
 def _bytes_to_unicode() -> dict[int, str]:
@@ -81,7 +114,9 @@ class StateInfo:
 class Walk:
     """The Index plus its per-state cache. Thread-safe: a lock guards the cache's writes."""
 
-    def __init__(self, index, tokenizer, vocab_size: int, eos_ids: set[int], jump: bool = True):
+    def __init__(
+        self, index, tokenizer, vocab_size: int, eos_ids: set[int], jump: bool = True, texts: list[str] | None = None
+    ):
         self.index = index
         self.tokenizer = tokenizer
         self.vocab_size = vocab_size
@@ -90,9 +125,10 @@ class Walk:
         self.initial = index.get_initial_state()
         self._info: dict[int, StateInfo] = {}
         self._lock = threading.Lock()
-        # Every token's text, decoded once: the first character decides forcing, and a token
-        # that is exactly one character is how the walk steps one character at a time.
-        texts = token_texts(tokenizer, vocab_size)
+        # Every token's text, decoded once (or given: ``cached_token_texts``): the first character
+        # decides forcing, and a token that is exactly one character is how the walk steps one
+        # character at a time.
+        texts = token_texts(tokenizer, vocab_size) if texts is None else texts
         self._texts = texts
         self._first = [t[:1] for t in texts]
         self._char_token: dict[str, int] = {}

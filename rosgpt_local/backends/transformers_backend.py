@@ -10,18 +10,20 @@ from __future__ import annotations
 import os
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import torch
 
 from .. import cache as disk_cache
 from ..errors import ModelError, ModelNotFoundError
 from ..registry import ModelSpec
+from .body import Body
 from .generation import Generation
+from .prefix import PrefixCaches, end_ids, split_prompt
 
 __all__ = ["TransformersBackend", "Generation", "CONSTRAINED_MAX_TOKENS"]
 
 CONSTRAINED_MAX_TOKENS = 4096
-PREFIX_CACHES = 4  # prompt prefixes whose KV cache is kept (~18 MB each for SmolLM2-135M)
 # model copies the disk cache keeps (dequantised or merged, ~540 MB each for SmolLM2-135M): the
 # three robots' tuned models and their base, and two more
 MODEL_COPIES = 6
@@ -39,31 +41,18 @@ class TransformersBackend:
         t0 = time.perf_counter()
         self._load_model()
         self.load_seconds = time.perf_counter() - t0
-        tok = self.tokenizer
-        self.eos_ids = {
-            i for i in (tok.eos_token_id, tok.convert_tokens_to_ids("<|im_end|>")) if isinstance(i, int) and i >= 0
-        }
-        self._prefix_caches: dict[tuple, object] = {}
+        self.eos_ids = end_ids(self.tokenizer)
+        self._prefix_caches = PrefixCaches()
 
     def _load_model(self) -> None:
-        """Sets ``tokenizer``, ``model`` and ``vocab_size`` (the fast engine loads its own way)."""
+        """Sets ``tokenizer``, ``model`` and ``vocab_size``."""
         self.tokenizer, self.model = load_transformers(self.spec)
         self.vocab_size = self.model.get_output_embeddings().weight.shape[0]
 
     # -- prompt ---------------------------------------------------------------------------
     def split_prompt(self, messages: list[dict]) -> tuple[list[int], list[int]]:
-        """Token ids of (constant prefix, per-command suffix). The prefix ends right before the
-        last user message's text, so consecutive commands share its cache."""
-        sentinel = "\u2063SENTINEL\u2063"
-        msgs = messages[:-1] + [{"role": "user", "content": sentinel}]
-        tok = self.tokenizer
-        if getattr(tok, "chat_template", None):
-            rendered = tok.apply_chat_template(msgs, tokenize=False, add_generation_prompt=True)
-        else:  # base models without a template: plain "User:/Assistant:" turns
-            rendered = "".join(f"{m['role'].capitalize()}: {m['content']}\n" for m in msgs) + "Assistant: "
-        head, tail = rendered.split(sentinel)
-        enc = lambda s: tok(s, add_special_tokens=False)["input_ids"]  # noqa: E731
-        return enc(head), enc(messages[-1]["content"] + tail)
+        """Token ids of (constant prefix, per-command suffix): ``prefix.split_prompt``."""
+        return split_prompt(self.tokenizer, messages)
 
     def compile_constraint(self, schema_json: str):
         """The decode schema as an outlines-core Index over this tokenizer (memoised, disk-cached)."""
@@ -120,31 +109,9 @@ class TransformersBackend:
         text = self.tokenizer.decode(out_ids, skip_special_tokens=False)
         return Generation(text, out_ids, len(prefix) + len(suffix), finished)
 
-    def _cache_for(self, prefix: list[int], body=None, store: dict | None = None):
-        """The KV cache of ``prefix`` under ``body`` (default: the model), computed once. A few
-        prefixes are kept in ``store`` (default: this backend's) - few-shot and zero-shot prompts,
-        say - so that interleaving them, as the benchmarks do, does not recompute them. The fast
-        engine keeps one store per body (its fp32 blocks and its int8 drafter)."""
-        body = self.model if body is None else body
-        store = self._prefix_caches if store is None else store
-        key = tuple(prefix)
-        cache = store.pop(key, None)
-        if cache is None:
-            new_kv = getattr(body, "new_kv", None)  # the fast engine's LeanLlama: its own cache
-            if new_kv is not None:
-                cache = new_kv(len(prefix))
-                with torch.inference_mode():
-                    body(prefix, cache)
-            else:
-                from transformers import DynamicCache
-
-                cache = DynamicCache()
-                with torch.inference_mode():
-                    body(input_ids=torch.tensor([prefix], dtype=torch.long), cache=cache, use_cache=True)
-        store[key] = cache  # most recently used last
-        while len(store) > PREFIX_CACHES:
-            store.pop(next(iter(store)))
-        return cache
+    def _cache_for(self, prefix: list[int]):
+        """The KV cache of ``prefix``, computed once (``prefix.PrefixCaches``)."""
+        return self._prefix_caches.get(prefix, Body(self.model).prefill)
 
 
 def _prepare(spec: ModelSpec) -> None:
@@ -319,3 +286,9 @@ def _save_atomically(target, tok, model) -> None:
         disk_cache.warn_once(str(target.parent), f"cannot write the cache at {target.parent} ({e}): going on uncached")
         return
     disk_cache.prune(target.parent, MODEL_COPIES, protect=target)
+
+
+if TYPE_CHECKING:  # mypy holds it to the engine contract (backends/base.py)
+    from .base import Backend
+
+    _contract: type[Backend] = TransformersBackend
