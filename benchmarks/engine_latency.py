@@ -76,31 +76,44 @@ class NaiveOutlines:
 
 
 def cold(engine: str, model: str | None = None) -> dict:
-    """A new process: import, load, grammar, first translation; its peak RSS."""
-    code = ("import time; t0 = time.perf_counter()\n"
+    """A new process: import, load, grammar, first translation; its peak RSS. ``total_s`` runs
+    from the process's start to its first result (the clock both processes share), so the
+    interpreter's teardown after it (``exit_s``: ~0.5 s with torch loaded) is not counted;
+    ``cli_cold`` gives the console script's whole run, which ends without that teardown."""
+    code = ("import time; w = time.time; t0 = time.perf_counter()\n"
             "from rosgpt_local import Translator; t1 = time.perf_counter()\n"
             f"tr = Translator(model={model!r}, engine={engine!r}); t2 = time.perf_counter()\n"
             "tr.constraint; t3 = time.perf_counter()\n"
-            "r = tr.translate('go to the kitchen'); t4 = time.perf_counter()\n"
+            "r = tr.translate('go to the kitchen'); t4 = time.perf_counter(); done = w()\n"
             "assert r.valid\n"
             # VmHWM, not ru_maxrss: Linux carries ru_maxrss over exec from the forked parent (this
             # process, with every engine loaded)
             "hwm = int(open('/proc/self/status').read().split('VmHWM:')[1].split()[0]) // 1024\n"
-            "print(round(t1 - t0, 2), round(t2 - t1, 2), round(t3 - t2, 2), round(t4 - t3, 2), hwm)")
-    t = time.perf_counter()
+            "print(round(t1 - t0, 2), round(t2 - t1, 2), round(t3 - t2, 2), round(t4 - t3, 2), hwm, repr(done))")
+    t = time.time()
     out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True, cwd=ROOT)
-    total = time.perf_counter() - t
-    imp, load, grammar, first, rss = out.stdout.split()
-    return {"total_s": round(total, 2), "import_s": float(imp), "load_s": float(load), "grammar_s": float(grammar),
-            "first_translation_s": float(first), "peak_rss_mb": int(rss)}
+    end = time.time()
+    imp, load, grammar, first, rss, done = out.stdout.split()
+    return {"total_s": round(float(done) - t, 2), "import_s": float(imp), "load_s": float(load),
+            "grammar_s": float(grammar), "first_translation_s": float(first), "peak_rss_mb": int(rss),
+            "exit_s": round(end - float(done), 2)}
+
+
+def cli_cold() -> dict:
+    """``rosgpt-local translate 'go to the kitchen'`` in a new process, start to end (what a
+    person waits for one translation from the shell), on the default engine."""
+    t = time.time()
+    subprocess.run([sys.executable, "-m", "rosgpt_local", "translate", "go to the kitchen"], check=True,
+                   capture_output=True, text=True, cwd=ROOT)
+    return {"total_s": round(time.time() - t, 2)}
 
 
 def _cold_starts(runs: int) -> dict:
-    """Median of ``runs`` cold starts per engine, interleaved."""
-    got: dict[str, list] = {"fast": [], "loop": []}
+    """Median of ``runs`` cold starts per engine and of the console script, interleaved."""
+    got: dict[str, list] = {"fast": [], "loop": [], "rosgpt-local translate": []}
     for _ in range(runs):
         for e in got:
-            got[e].append(cold(e))
+            got[e].append(cli_cold() if e == "rosgpt-local translate" else cold(e))
     return {e: {k: statistics.median(x[k] for x in v) for k in v[0]} for e, v in got.items()}
 
 

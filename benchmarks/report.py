@@ -328,8 +328,18 @@ def _engines(outdir: Path) -> list[str]:
               "| engine | total s | import s | load s | grammar s | first translation s | peak RSS MB |",
               "|---|---:|---:|---:|---:|---:|---:|"]
         for n, c in cs.items():
+            if "import_s" not in c:
+                continue
             L.append(f"| {n} | {c['total_s']} | {c['import_s']} | {c['load_s']} | {c['grammar_s']} | "
                      f"{c['first_translation_s']} | {c['peak_rss_mb']} |")
+        exits = [f"{n} {c['exit_s']} s" for n, c in cs.items() if "exit_s" in c]
+        if exits:
+            L += ["", "*Total* ends at the first result; the interpreter's teardown after it, not counted, took "
+                  + ", ".join(exits) + "."]
+        cli = cs.get("rosgpt-local translate")
+        if cli:
+            L += [f"`rosgpt-local translate \"go to the kitchen\"` from the shell, start to end (the console script "
+                  f"ends a one-shot command without that teardown): {cli['total_s']} s."]
     if e.get("llamacpp_skipped"):
         L += ["", f"llama.cpp not run: {e['llamacpp_skipped']}"]
     return L + [""]

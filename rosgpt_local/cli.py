@@ -23,7 +23,7 @@ import os
 import stat
 import sys
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 from . import __version__
 from .backends import engine_help
@@ -754,6 +754,29 @@ def _cmd_ros(args) -> int:
         TranslatorNode(ad, rest_app)
     ad.spin()
     return 0
+
+
+# Commands that load a model, do one job and end: the console script leaves them without the
+# interpreter's teardown (``console``).
+_ONE_SHOT = ("translate", "run", "eval")
+
+
+def console() -> NoReturn:
+    """The ``rosgpt-local`` console script: ``main``, then the exit. After a one-shot command the
+    process ends at once (``os._exit``): tearing down torch and a loaded model costs ~0.5 s of
+    the wall time a person waits for one translation, and nothing is left to do then (every
+    file the command wrote is closed, both output streams are flushed here). Other commands
+    (a server, a training run) exit as Python does."""
+    argv = sys.argv[1:]
+    code = main(argv)
+    if argv and argv[0] in _ONE_SHOT:
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except (OSError, ValueError):  # closed, or a reader gone: nothing more can be said there
+                pass
+        os._exit(code)
+    sys.exit(code)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -284,3 +284,22 @@ def test_batch_records_carry_the_translations_warnings(tiny_model_dir, tmp_path)
     main(["translate", "--batch", str(src), "--output", str(out), "--model", str(tiny_model_dir)])
     tr = Translator(model=str(tiny_model_dir))
     assert [x["warnings"] for x in _records(out)] == [tr.translate(t).warnings for t in texts]
+
+
+@pytest.mark.parametrize("argv, fast", [(["translate", "x"], True), (["run", "x"], True), (["eval", "f"], True),
+                                        (["serve"], False), (["compile"], False), ([], False)])
+def test_the_console_script_ends_a_one_shot_command_without_teardown(monkeypatch, argv, fast):
+    """After translate, run and eval the process ends at once (``os._exit``, skipping ~0.5 s of
+    torch's teardown) with main's exit code and both streams flushed; other commands exit as
+    Python does. main itself is what the subprocess tests above run end to end."""
+    from rosgpt_local import cli as cli_module
+
+    ended = []
+    monkeypatch.setattr(sys, "argv", ["rosgpt-local", *argv])
+    monkeypatch.setattr(cli_module, "main", lambda a: 3 if a == argv else pytest.fail(f"main got {a}"))
+    monkeypatch.setattr(cli_module.os, "_exit", lambda code: ended.append(("_exit", code)) or sys.exit(code))
+    monkeypatch.setattr(sys.stdout, "flush", lambda: ended.append(("flush", "stdout")))
+    with pytest.raises(SystemExit) as e:
+        cli_module.console()
+    assert e.value.code == 3
+    assert ended == ([("flush", "stdout"), ("_exit", 3)] if fast else [])
