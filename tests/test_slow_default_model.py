@@ -114,9 +114,9 @@ def test_each_robot_runs_its_own_tuned_model_and_every_reply_is_its_commands(rob
 
 
 # The shipped models on their dev sets' own rows (results/robots_accuracy.json, AMD EPYC): the UAV 24
-# of 25, the arm 17 of 20. The floors sit two rows under: a model or engine change that loses
-# accuracy fails in CI, not only in REPORT.md.
-ROBOT_OWN_FLOOR = {"uav": 22, "robotic_arm": 15}
+# of 25, the arm 19 of 20 (its v2 model; v1 got 17). The floors sit two rows under: a model or
+# engine change that loses accuracy fails in CI, not only in REPORT.md.
+ROBOT_OWN_FLOOR = {"uav": 22, "robotic_arm": 17}
 
 
 @pytest.mark.slow
