@@ -62,7 +62,7 @@ class CheckGate:
             return Verdict(True, "the token budget cut it off", smallest)
         if eos_state is not None and (eos_margin is None or eos_margin < vm):
             return Verdict(True, f"the choice to end won by {eos_margin}", smallest)
-        close = next((m for _, forced, m in trace if not forced and (m is None or m < vm)), False)
-        if close is not False:
-            return Verdict(True, f"a choice won by {close}", smallest)
+        close = [m for _, forced, m in trace if not forced and (m is None or m < vm)]
+        if close:
+            return Verdict(True, f"a choice won by {close[0]}", smallest)
         return Verdict(False, f"every choice won by {vm} or more", smallest)

@@ -64,28 +64,39 @@ def cached_token_texts(tokenizer, vocab_size: int, source: Path | None) -> list[
     ``source`` (its path, size and mtime: the fast engine passes its model copy's, a sealed cache
     entry). Mapping 49k tokens costs ~0.1 s of every cold start; reading them back ~20 ms. No
     ``source`` (a tokenizer not read from a file), cache off or a damaged entry: computed."""
-    path = None
-    if source is not None and (d := disk_cache.cache_dir("index")) is not None:
-        try:
-            st = source.stat()
-        except OSError:
-            st = None
-        if st is not None:
-            k = disk_cache.key("token_texts", 1, source.resolve(), st.st_size, st.st_mtime_ns, vocab_size)
-            path = d / f"texts-{k}.json"
-            data = disk_cache.read_checked(path)
-            got = None
-            if data is not None:
-                try:
-                    got = json.loads(data)
-                except ValueError:
-                    got = None
-            if isinstance(got, list) and len(got) == vocab_size and all(isinstance(t, str) for t in got):
-                return got
+    path = _texts_entry(source, vocab_size)
+    got = None if path is None else _read_texts(path, vocab_size)
+    if got is not None:
+        return got
     texts = token_texts(tokenizer, vocab_size)
     if path is not None:
         disk_cache.write_atomically(path, json.dumps(texts, ensure_ascii=False).encode("utf-8"))
     return texts
+
+
+def _texts_entry(source: Path | None, vocab_size: int) -> Path | None:
+    """Where ``cached_token_texts`` keeps the texts of the tokenizer file ``source`` (None: no file, cache off)."""
+    d = None if source is None else disk_cache.cache_dir("index")
+    if d is None or source is None:
+        return None
+    try:
+        st = source.stat()
+    except OSError:
+        return None
+    k = disk_cache.key("token_texts", 1, source.resolve(), st.st_size, st.st_mtime_ns, vocab_size)
+    return d / f"texts-{k}.json"
+
+
+def _read_texts(path: Path, vocab_size: int) -> list[str] | None:
+    """The texts ``path`` holds, or None: absent, damaged (``read_checked`` removes it), or not
+    ``vocab_size`` strings."""
+    data = disk_cache.read_checked(path)
+    try:
+        got = None if data is None else json.loads(data)
+    except ValueError:
+        return None
+    ok = isinstance(got, list) and len(got) == vocab_size and all(isinstance(t, str) for t in got)
+    return got if ok else None
 
 
 def _bytes_to_unicode() -> dict[int, str]:
