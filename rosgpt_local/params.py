@@ -10,7 +10,7 @@ An ontology's parameter is one of ``Quantity``, ``Bool``, ``Enum``, ``Tuple``, `
 * ``prompt_line``: its line in the system prompt (``prompt.py``);
 * ``describe``: how a wire value reads to a person (``wire.py``).
 
-So a new type is one class here (and its YAML fields in ``ontology.py``), not a branch in every
+So a new type is one class here (and its YAML mapping in ``ontology/spec.py``), not a branch in every
 module. The shared fields are the dataclass ``Param``; the YAML loader checks them.
 
     >>> from rosgpt_local import load_ontology

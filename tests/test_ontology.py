@@ -1,3 +1,4 @@
+import re
 import shutil
 
 import pytest
@@ -60,7 +61,7 @@ def _base():
      r"actions\[1\] \(rotate\)\.phrasing\.idioms\[0\]\.then\.fly: no such action; known: \['go_to_goal', 'move', 'rotate'\]"),
     (lambda d: d["actions"][1]["phrasing"]["idioms"][0]["then"]["move"].update(linear_speed={"true": ["x"]}),
      r"then\.move\.linear_speed: not a bool parameter of action 'move'"),
-    (lambda d: d["actions"][1]["phrasing"]["idioms"][0].update(next={}), r"idioms\[0\]: expected \{say: .*then"),
+    (lambda d: d["actions"][1]["phrasing"]["idioms"][0].update(next={}), r"idioms\[0\]: unknown key\(s\) \['next'\]; allowed: \['say', 'set', 'then'\]"),
 ])
 def test_malformed_ontology_names_file_field_and_allowed(tmp_path, mutate, match):
     d = _base()
@@ -69,6 +70,61 @@ def test_malformed_ontology_names_file_field_and_allowed(tmp_path, mutate, match
     with pytest.raises(OntologyError, match=match) as e:
         compile_ontology(load_ontology(p))   # examples are checked when compiled, the rest at load
     assert str(p) in str(e.value)
+
+
+@pytest.mark.parametrize("mutate,match", [
+    # no coercion: a quoted number, a "yes" for a boolean are mistakes the file should hear about
+    (lambda d: d["actions"][0]["params"][1].update(maximum="10"),
+     r"params\[1\] \(distance\)\.maximum: expected a number, got '10'$"),
+    (lambda d: d["actions"][0]["params"][1].update(optional="yes"), r"\.optional: expected true or false, got 'yes'$"),
+    (lambda d: d.update(max_steps=True), r"max_steps: expected an integer, got True$"),
+    # each type says its own keys, and a missing type lists the types
+    (lambda d: d["actions"][0]["params"][1].update(colour=1),
+     r"\(distance\): unknown key\(s\) \['colour'\] for type quantity; allowed: \['default', 'description'"),
+    (lambda d: d["actions"][0]["params"][1].pop("type"),
+     r"\(distance\)\.type: required; allowed: quantity, bool, const, place, enum, tuple$"),
+    (lambda d: d["actions"][0]["params"].append("speed"), r"params\[5\]: expected a mapping, got 'speed'$"),
+    (lambda d: d["examples"][0].update(note="x"), r"examples\[0\]: unknown key\(s\) \['note'\]; allowed: \['steps', 'text'\]$"),
+    (lambda d: d["actions"][0].update(rate={"target": "duration"}), r"rate\.numerator: required\n.*rate\.denominator: required"),
+])
+def test_the_file_is_checked_by_its_schema_with_a_path_per_problem(tmp_path, mutate, match):
+    """The ontology file's schema (ontology/spec.py, pydantic): strict types, keys per parameter
+    type, and every problem on its own line with the field's path, as the file writes it."""
+    d = _base()
+    mutate(d)
+    with pytest.raises(OntologyError) as e:
+        load_ontology(_write(tmp_path, d))
+    assert re.search(match, str(e.value), re.M), str(e.value)
+
+
+def test_every_problem_is_listed_not_only_the_first(tmp_path):
+    d = _base()
+    d["actions"][0]["params"][1].update(maximum="10")
+    d["actions"][1]["name"] = "turn left"
+    d["simulator"] = "teleporter"
+    p = _write(tmp_path, d)
+    with pytest.raises(OntologyError) as e:
+        load_ontology(p)
+    lines = str(e.value).splitlines()
+    assert lines[0] == f"{p}: 3 problems:"
+    assert lines[1:] == ["  simulator: 'teleporter' is not allowed; allowed: ground_robot, uav, robotic_arm, none",
+                         "  actions[0] (move).params[1] (distance).maximum: expected a number, got '10'",
+                         "  actions[1] (turn left).name: expected an identifier (letters, digits, _), got 'turn left'"]
+
+
+def test_the_schema_builds_the_same_records_the_package_reads():
+    """A parameter's mapping, read by the model its type names, builds the params class that
+    knows its rules (``PARAM_CLASSES``), with the defaults the file leaves out."""
+    from rosgpt_local.ontology.spec import OntologySpec
+    from rosgpt_local.params import PARAM_CLASSES
+
+    spec = OntologySpec.model_validate(_base())
+    for a_spec, action in zip(spec.actions, load_ontology().actions):
+        assert a_spec.action == action and a_spec.action.phrasing == action.phrasing
+        assert [type(p) for p in action.params] == [PARAM_CLASSES[p.type] for p in a_spec.params]
+    tup = OntologySpec.model_validate({"name": "x", "actions": [{"name": "a", "params": [
+        {"name": "at", "type": "tuple"}]}]}).actions[0].action.param("at")
+    assert (tup.size, tup.wire, tup.optional) == ((2, 3), "typed", False)
 
 
 def test_new_robot_needs_no_code_change(tmp_path):

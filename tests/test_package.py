@@ -169,6 +169,7 @@ def test_parameter_types_keep_their_rules_in_their_classes():
 
 
 @pytest.mark.parametrize("name", ["limits", "wire", "units", "dropped", "geometry", "package_data", "backends.check_gate",
+                                  "ontology.spec",
                                   "backends.drafting",
                                   "training.data", "training.heldout", "training.phenomena", "translator"])
 def test_the_worked_examples_in_docstrings_run(name):

@@ -262,8 +262,8 @@ def test_the_simulator_key_is_checked_and_none_runs_nothing(tmp_path):
     (tmp_path / "orchard.json").write_text(json.dumps(ORCHARD))
     bad = tmp_path / "bad.yaml"
     bad.write_text(SURVEY_DRONE.replace("simulator: uav", "simulator: teleporter"))
-    with pytest.raises(OntologyError, match="simulator: expected one of ground_robot, uav, robotic_arm, none, "
-                                            "got 'teleporter'"):
+    with pytest.raises(OntologyError, match="simulator: 'teleporter' is not allowed; allowed: ground_robot, uav, "
+                                            "robotic_arm, none"):
         load_ontology(bad)
     quiet = tmp_path / "quiet.yaml"
     quiet.write_text(SURVEY_DRONE.replace("simulator: uav", "simulator: none"))
