@@ -6,7 +6,7 @@ Walks the grammar states of well-formed replies (the ontology's examples) and, a
 where the model has a choice, times (interleaved, same hidden state):
 
 - **walk**: the fast engine's way: the state's cached allowed-id tensor, the head over those rows
-  only, argmax (``grammar_walk.Walk`` + ``FastBackend._logits``);
+  only, argmax (``grammar_walk.GrammarWalk`` + ``FastBackend._logits``);
 - **bitmask**: outlines-core's own kernels: ``fill_next_token_bitmask`` from a ``Guide``, the full
   49152-row head, ``apply_token_bitmask_inplace``, argmax;
 - **list**: the old loop's way: the Index's Python list, a bool mask built from it, the full head,

@@ -484,14 +484,14 @@ def test_the_merged_adapter_is_cached_and_an_altered_adapter_is_still_refused(tm
 def test_priming_seeds_drafts_from_the_examples_and_changes_no_answer(engines):
     """The Translator primes a drafting engine with the ontology's example replies; the drafts
     are then checked like any other, so a primed and an unprimed engine answer alike."""
-    from rosgpt_local.backends.grammar_walk import Walk
+    from rosgpt_local.backends.grammar_walk import GrammarWalk
     from rosgpt_local.prompt import render_steps
 
     b = engines[1]["jump-nodraft"]
     primed = Translator(backend=engines[1]["jump"])
     walk = primed.constraint
     assert walk.last_choice, "the examples seeded no draft"
-    fresh = Walk(walk.index, b.tokenizer, b.vocab_size, b.eos_ids)
+    fresh = GrammarWalk(walk.index, b.tokenizer, b.vocab_size, b.eos_ids)
     replies = [render_steps(ex.steps) for ex in primed.ontology.examples]
     assert engines[1]["jump"].prime(fresh, replies) == len(fresh.last_choice) > 0
     assert engines[1]["jump"].prime(fresh, ["not json"]) == 0     # refused at once, seeds nothing

@@ -119,7 +119,7 @@ def test_the_schema_builds_the_same_records_the_package_reads():
     from rosgpt_local.params import PARAM_CLASSES
 
     spec = OntologySpec.model_validate(_base())
-    for a_spec, action in zip(spec.actions, load_ontology().actions):
+    for a_spec, action in zip(spec.actions, load_ontology().actions, strict=True):
         assert a_spec.action == action and a_spec.action.phrasing == action.phrasing
         assert [type(p) for p in action.params] == [PARAM_CLASSES[p.type] for p in a_spec.params]
     tup = OntologySpec.model_validate({"name": "x", "actions": [{"name": "a", "params": [

@@ -6,7 +6,7 @@ asks ``isinstance(backend, Primes)`` rather than looking for a method by name.
 The two prompt parts are each backend's own type: token ids for a local engine, chat messages for
 a remote one (``openai_backend``); whatever ``split_prompt`` returns, ``generate`` takes
 (positionally: each backend names its third argument after what its constraint is). The
-constraint too is the backend's own: an outlines-core Index (loop), a grammar ``Walk`` (fast), a
+constraint too is the backend's own: an outlines-core Index (loop), a grammar ``GrammarWalk`` (fast), a
 GBNF grammar (llama.cpp) or the JSON schema itself (remote), built once by ``compile_constraint``
 and then passed to every ``generate``.
 

@@ -2,13 +2,13 @@
 
 At each choice the grammar leaves the model, a guess is proposed: inside a value, the command's
 own text after the part of it the reply has just copied ("2 meters", "kitchen"); elsewhere the
-model's last choice at that grammar state (``Walk.last_choice``). A chain of guesses and the
+model's last choice at that grammar state (``GrammarWalk.last_choice``). A chain of guesses and the
 forced tokens between them is checked in one pass and kept up to the first token the model
 would not have chosen there, so drafting never changes an answer, only the number of passes.
 
 Why a chain stops where it does: a pass costs about as much as ~14 more tokens fed in it
 (``PASS_TOKENS``, SmolLM2-135M on 2 cores), so a guess is worth feeding while the odds that
-every guess up to it is right (each kind of draft keeps its record in the ``Walk``) pay for the
+every guess up to it is right (each kind of draft keeps its record in the ``GrammarWalk``) pay for the
 tokens a wrong one would waste (``pays``).
 
     >>> pays(0.5, 10, PASS_TOKENS), pays(0.1, 10, PASS_TOKENS)   # an even bet pays for 10 tokens

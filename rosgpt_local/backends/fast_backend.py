@@ -4,7 +4,7 @@ Measured on the 2-core machine, a constrained command was ~30 output tokens, eac
 pass (~44 ms fp32, 85 % of it matrix products bound by memory bandwidth), about half of them
 forced by the grammar. This engine (numbers: benchmarks/engine_latency.py, REPORT.md):
 
-1. **jumps forward** over forced text (``grammar_walk.Walk``): tokens the grammar forces are
+1. **jumps forward** over forced text (``grammar_walk.GrammarWalk``): tokens the grammar forces are
    appended without asking the model and fed to it in the next pass, with the token before them
    (a 16-token pass costs ~1.6x a 1-token one, not 16x);
 2. **drafts and verifies**: at each choice a guess is proposed (inside a value, the command's
@@ -225,8 +225,8 @@ class FastBackend:
         return split_prompt(self.tokenizer, messages)
 
     def compile_constraint(self, schema_json: str):
-        """A ``Walk`` over the outlines-core Index: the Index plus its per-state cache."""
-        from .grammar_walk import Walk, cached_token_texts
+        """A ``GrammarWalk`` over the outlines-core Index: the Index plus its per-state cache."""
+        from .grammar_walk import GrammarWalk, cached_token_texts
         from .outlines_constraint import build_index
 
         index = build_index(self.tokenizer, schema_json)
@@ -234,7 +234,9 @@ class FastBackend:
         if key not in self._walks:
             source = None if self._ready is None else self._ready / "tokenizer.json"
             texts = cached_token_texts(self.tokenizer, self.vocab_size, source)
-            self._walks[key] = Walk(index, self.tokenizer, self.vocab_size, self.eos_ids, jump=self.jump, texts=texts)
+            self._walks[key] = GrammarWalk(
+                index, self.tokenizer, self.vocab_size, self.eos_ids, jump=self.jump, texts=texts
+            )
         return self._walks[key]
 
     def prime(self, walk, replies: list[str]) -> int:
@@ -316,7 +318,7 @@ class FastBackend:
     def generate(
         self, prefix: list[int], suffix: list[int], walk=None, max_new_tokens: int | None = None
     ) -> Generation:
-        """Greedy decoding, constrained by a ``Walk`` (from compile_constraint) or free (None)."""
+        """Greedy decoding, constrained by a ``GrammarWalk`` (from compile_constraint) or free (None)."""
         max_new = max_new_tokens or (CONSTRAINED_MAX_TOKENS if walk is not None else self.spec.max_new_tokens)
         t0 = time.perf_counter()
         caches = []

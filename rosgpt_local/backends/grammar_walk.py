@@ -3,14 +3,14 @@
 The old loop asked the outlines-core Index for a Python list of allowed tokens at every step and
 built a fresh index tensor from it. A grammar state, though, means the same thing every time it is
 reached, and a command visits the same few hundred states as the last one ("[{", "action", "\\",\\"",
-key names, closing brackets). So a ``Walk`` keeps, per state it has seen:
+key names, closing brackets). So a ``GrammarWalk`` keeps, per state it has seen:
 
 - ``allowed``: the allowed token ids as a sorted LongTensor (argmax over them equals argmax over
   the masked full vocabulary, ties included: the first of equal logits wins in both);
 - ``final`` / ``only_eos``: whether the grammar may end here, and whether it must;
 - ``jump`` / ``after``: the *forced* text from here, as tokens to append without asking the model,
   and the state after them;
-- ``last_choice`` (per Walk): the model's last choice at each state, the fast engine's draft.
+- ``last_choice`` (per GrammarWalk): the model's last choice at each state, the fast engine's draft.
 
 Forced text is found character by character: a state forces character c when every allowed token
 starts with c (then every completion does: any completion's first character is itself an allowed
@@ -20,7 +20,7 @@ tokenizer writes whatever follows: BPE may merge the last characters with the fr
 (``":"`` before a value, ``":`` + ``null``), and forcing that split would put the model off its data,
 so such a token stays with the model.
 
-    >>> walk = Walk(index, tokenizer, vocab_size, eos_ids)               # doctest: +SKIP
+    >>> walk = GrammarWalk(index, tokenizer, vocab_size, eos_ids)               # doctest: +SKIP
     >>> s = walk.next_state(walk.info(walk.initial).after, tok("["))     # after "[" the model chose
     >>> tokenizer.convert_ids_to_tokens(walk.info(s).jump)               # doctest: +SKIP
     ['{"', 'action', '":"']                                              # forced, stable: jumped
@@ -37,7 +37,7 @@ import torch
 
 from .. import cache as disk_cache
 
-__all__ = ["Walk", "StateInfo", "token_texts", "cached_token_texts"]
+__all__ = ["GrammarWalk", "StateInfo", "token_texts", "cached_token_texts"]
 
 
 def token_texts(tokenizer, vocab_size: int) -> list[str]:
@@ -122,7 +122,7 @@ class StateInfo:
     after: int  # the state after ``jump``
 
 
-class Walk:
+class GrammarWalk:
     """The Index plus its per-state cache. Thread-safe: a lock guards the cache's writes."""
 
     def __init__(

@@ -217,7 +217,7 @@ class SimArm:
         return self.grip is not None
 
 
-class _Cell:
+class _ArmRun:
     """One plan's run: the arm, the tip's trajectory (t, x, y, hand angle, step), link poses."""
 
     def __init__(self, world: World, spec: ArmSpec, budget_s: float):
@@ -320,7 +320,7 @@ def _check(i: int, cmd, world: World, onto: Ontology) -> dict:
     return p
 
 
-def _do_move_joint(c: _Cell, p: dict, warnings: list[str], label: str) -> None:
+def _do_move_joint(c: _ArmRun, p: dict, warnings: list[str], label: str) -> None:
     speed = clamp(float(p["speed"]), c.spec.max_speed, "speed", "deg/s", warnings, label, "arm")
     if speed <= 0:
         raise Blocked("speed is 0: the joint cannot move")
@@ -328,7 +328,7 @@ def _do_move_joint(c: _Cell, p: dict, warnings: list[str], label: str) -> None:
     c.turn(p["joint_name"], sign * float(p["angle"]), speed)
 
 
-def _do_extend(c: _Cell, p: dict, warnings: list[str], label: str) -> None:
+def _do_extend(c: _ArmRun, p: dict, warnings: list[str], label: str) -> None:
     s, a = c.spec, c.arm
     length = float(p["extension_length"]) / 100.0  # the wire unit is centimeters
     speed = clamp(float(p["speed"]), s.max_extend_speed, "speed", "cm/s", warnings, label, "arm") / 100.0
@@ -347,13 +347,13 @@ def _do_extend(c: _Cell, p: dict, warnings: list[str], label: str) -> None:
         c.tick()
 
 
-def _between_fingers(c: _Cell) -> bool:
+def _between_fingers(c: _ArmRun) -> bool:
     a = c.arm
     tip = a.links[2].local_to_world((c.spec.hand, 0))
     return math.dist(tip, a.object.position) <= c.spec.object_size * 0.75 and abs(a.yaw) < 3.0
 
 
-def _do_grip(c: _Cell, p: dict, warnings: list[str], label: str) -> None:
+def _do_grip(c: _ArmRun, p: dict, warnings: list[str], label: str) -> None:
     s, a = c.spec, c.arm
     force = clamp(float(p["force"]), s.max_force, "force", "N", warnings, label, "arm")
     duration = float(p["duration"])
@@ -374,7 +374,7 @@ def _do_grip(c: _Cell, p: dict, warnings: list[str], label: str) -> None:
     c.settle()
 
 
-def _do_release(c: _Cell, p: dict, warnings: list[str], label: str) -> None:
+def _do_release(c: _ArmRun, p: dict, warnings: list[str], label: str) -> None:
     a = c.arm
     if a.grip is None:
         warnings.append(f"{label}: nothing to release")
@@ -387,7 +387,7 @@ def _do_release(c: _Cell, p: dict, warnings: list[str], label: str) -> None:
 _ORIENT = {"horizontal": 0.0, "upright": 90.0, "downward": -90.0, "inverted": 0.0}
 
 
-def _do_orient(c: _Cell, p: dict, warnings: list[str], label: str) -> None:
+def _do_orient(c: _ArmRun, p: dict, warnings: list[str], label: str) -> None:
     a, s = c.arm, c.spec
     o = p["orientation"]
     want = _ORIENT[o]
@@ -426,7 +426,7 @@ def execute_arm_plan(
     spec = spec or ArmSpec()
     onto = ontology or load_ontology("robotic_arm")
     t_wall = time.perf_counter()
-    c = _Cell(world, spec, budget_s)
+    c = _ArmRun(world, spec, budget_s)
 
     def check(i: int, cmd) -> dict:
         params = _check(i, cmd, world, onto)

@@ -128,7 +128,7 @@ class SimUav:
             self.vel = tuple(self.body.velocity)
 
 
-class _Flight:
+class _UavRun:
     """One plan's run: the drone, its trajectory (t, x, y, yaw, step, altitude) and the watch."""
 
     def __init__(self, world: World, spec: UavSpec, budget_s: float):
@@ -259,13 +259,13 @@ _COMPASS = {"north": math.pi / 2, "south": -math.pi / 2, "east": 0.0, "west": ma
 _BODY = {"forward": 0.0, "backward": math.pi, "left": math.pi / 2, "right": -math.pi / 2}
 
 
-def _airborne(f: _Flight, warnings: list[str], label: str) -> None:
+def _airborne(f: _UavRun, warnings: list[str], label: str) -> None:
     if f.uav.alt < 0.5:
         warnings.append(f"{label}: on the ground; took off to {TAKEOFF_ALTITUDE:g} m first")
         f.climb_to(TAKEOFF_ALTITUDE)
 
 
-def _do_fly(f: _Flight, p: dict, warnings: list[str], label: str) -> None:
+def _do_fly(f: _UavRun, p: dict, warnings: list[str], label: str) -> None:
     s = f.spec
     d, alt, t = p["direction"], _num(p.get("altitude")), _num(p.get("duration"))
     speed = float(p["speed"])
@@ -302,7 +302,7 @@ def _do_fly(f: _Flight, p: dict, warnings: list[str], label: str) -> None:
         f.for_time(t, lambda: vel, vz)
 
 
-def _do_hover(f: _Flight, p: dict, warnings: list[str], label: str) -> None:
+def _do_hover(f: _UavRun, p: dict, warnings: list[str], label: str) -> None:
     alt = _num(p.get("altitude"))
     if alt is not None:
         f.climb_to(alt)
@@ -311,7 +311,7 @@ def _do_hover(f: _Flight, p: dict, warnings: list[str], label: str) -> None:
     f.for_time(float(p["duration"]), lambda: (0.0, 0.0), lambda: 0.0)
 
 
-def _do_rotate(f: _Flight, p: dict, warnings: list[str], label: str) -> None:
+def _do_rotate(f: _UavRun, p: dict, warnings: list[str], label: str) -> None:
     s = f.spec
     w = clamp(float(p["angular_velocity"]), s.max_yaw_rate_deg, "angular_velocity", "deg/s", warnings, label, "drone")
     if w <= 0:
@@ -330,13 +330,13 @@ def _do_rotate(f: _Flight, p: dict, warnings: list[str], label: str) -> None:
         f.tick(0.0, 0.0, 0.0, sign * wc)
 
 
-def _do_navigate(f: _Flight, p: dict, warnings: list[str], label: str) -> None:
+def _do_navigate(f: _UavRun, p: dict, warnings: list[str], label: str) -> None:
     x, y, alt = p["_point"]
     _airborne(f, warnings, label)
     f.go_to(x, y, CRUISE_SPEED, alt)
 
 
-def _do_land(f: _Flight, p: dict, warnings: list[str], label: str) -> None:
+def _do_land(f: _UavRun, p: dict, warnings: list[str], label: str) -> None:
     if p.get("_point") is not None:
         x, y, _ = p["_point"]
         _airborne(f, warnings, label)
@@ -365,7 +365,7 @@ def execute_uav_plan(
     spec = spec or UavSpec()
     onto = ontology or load_ontology("uav")
     t_wall = time.perf_counter()
-    f = _Flight(world, spec, budget_s)
+    f = _UavRun(world, spec, budget_s)
 
     def check(i: int, cmd) -> dict:
         params = _check(i, cmd, world, onto, spec)
