@@ -303,9 +303,10 @@ def spoken_to_digits(text: str) -> str:
 
 _EXPONENT = re.compile(r"(?<![\w.])([0-9]+(?:[.][0-9]+)?)[eE]([+-]?[0-9]{1,4})(?![\w.])")
 _ALL_UNITS = sorted({u for d in DIMENSIONS.values() for u in d["units"]}, key=len, reverse=True)
-# A minus sign (or the word) right before a number with a unit: "-3 meters", "minus three meters".
+# A minus sign (or the word) right before a number with a unit: "-3 meters", "minus three meters",
+# "minus one hundred and twenty meters" (a run of number words, as spoken_to_digits reads it).
 _NEGATIVE = re.compile(
-    rf"(?:(?<![\w.)])-\s?|\bminus\s+|\bnegative\s+)([0-9]+(?:[.][0-9]+)?|[a-z]+(?:[ -][a-z]+)?)\s?"
+    rf"(?:(?<![\w.)])-\s?|\bminus\s+|\bnegative\s+)([0-9]+(?:[.][0-9]+)?|{_RUN.pattern}|[a-z]+(?:[ -][a-z]+)?)\s?"
     rf"(?<![a-z])({'|'.join(map(re.escape, _ALL_UNITS))})\b",
     re.IGNORECASE,
 )

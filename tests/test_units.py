@@ -72,6 +72,7 @@ def test_numbers_in_exponent_form_are_written_out(text, want):
     ("move -3 meters", "'-3 meters' is a negative amount"),
     ("move minus three meters", "'minus three meters' is a negative amount"),
     ("rotate -90 degrees", "'-90 degrees' is a negative amount"),
+    ("move minus one hundred and twenty meters", "'minus one hundred and twenty meters' is a negative amount"),
     ("stop at minus extra m, then move -3 meters", "'-3 meters' is a negative amount"),  # not only the first
 ])
 def test_a_number_that_would_be_read_wrong_is_refused(text, msg):
@@ -80,4 +81,76 @@ def test_a_number_that_would_be_read_wrong_is_refused(text, msg):
     from rosgpt_local.translator import check_text
 
     with pytest.raises(InputError, match=msg):
+        check_text(text)
+
+
+# -- property tests over number formats (issue 31 item 4): every way of writing a value the
+# grammar can carry reads as that value; every negative amount is refused, never read as positive
+from decimal import Decimal  # noqa: E402
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+# values the grammar's digits can carry: at most 4 digits before the point and 5 after
+_values = st.decimals(min_value=Decimal("0.001"), max_value=Decimal("9999.9"), places=3, allow_nan=False)
+_UNITS = [("meters", "length", 1.0), ("cm", "length", 0.01), ("degrees", "angle", 1.0), ("seconds", "time", 1.0)]
+
+
+def _scientific(v: Decimal) -> str:
+    """``v`` as a person may type it in exponent form: "2.5e2", "1E3", "1.5e-3"."""
+    digits = format(v.normalize(), "e")  # "2.5e+2"
+    mantissa, exp = digits.split("e")
+    return f"{mantissa}e{int(exp)}"
+
+
+_ONES = "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen " \
+        "seventeen eighteen nineteen".split()
+_TENS = "_ _ twenty thirty forty fifty sixty seventy eighty ninety".split()
+
+
+def _words(n: int) -> str:
+    """0..999 in English words ("one hundred and twenty-three"), written independently of units.py."""
+    if n < 20:
+        return _ONES[n]
+    if n < 100:
+        return _TENS[n // 10] + ("" if n % 10 == 0 else "-" + _ONES[n % 10])
+    rest = n % 100
+    return _ONES[n // 100] + " hundred" + ("" if rest == 0 else " and " + _words(rest))
+
+
+@settings(max_examples=150, deadline=None)
+@given(v=_values, unit=st.sampled_from(_UNITS), form=st.sampled_from(["plain", "scientific", "upper"]))
+def test_any_written_form_of_a_value_reads_as_that_value(v, unit, form):
+    from rosgpt_local.units import plain_numbers
+
+    word, dim, factor = unit
+    said = {"plain": format(v.normalize(), "f"), "scientific": _scientific(v),
+            "upper": _scientific(v).upper()}[form]
+    text = plain_numbers(f"{said} {word}")
+    assert parse_quantity(text, dim) == pytest.approx(float(v) * factor, rel=1e-9), (said, text)
+
+
+@settings(max_examples=100, deadline=None)
+@given(n=st.integers(21, 999), unit=st.sampled_from(_UNITS))
+def test_spoken_compound_numbers_read_as_their_value(n, unit):
+    from rosgpt_local.units import spoken_to_digits
+
+    word, dim, factor = unit
+    text = spoken_to_digits(f"{_words(n)} {word}")
+    if n % 10 == 0 and n < 100:  # "forty" is one word: the grammar's number words read it as it is
+        assert text == f"{_words(n)} {word}"
+    else:
+        assert parse_quantity(text, dim) == pytest.approx(n * factor), text
+
+
+@settings(max_examples=100, deadline=None)
+@given(v=_values, unit=st.sampled_from(_UNITS), form=st.sampled_from(["-{} ", "- {} ", "minus {} ", "negative {} "]),
+       spoken=st.booleans())
+def test_every_negative_amount_is_refused_not_read_as_positive(v, unit, form, spoken):
+    from rosgpt_local.errors import InputError
+    from rosgpt_local.translator import check_text
+
+    number = _words(int(v) % 1000) if spoken and "-" not in form else format(v.normalize(), "f")
+    text = "move forward " + form.format(number) + unit[0]
+    with pytest.raises(InputError, match="is a negative amount"):
         check_text(text)
