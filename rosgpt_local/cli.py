@@ -155,6 +155,7 @@ def _add_execute(sub) -> None:
         default=None,
         help="record the run (pose, twists, plan, step results, the house) as MCAP for Foxglove",
     )
+    _live_opts(e)
     e.add_argument("--json", action="store_true", help="print the execution report as JSON")
     e.add_argument("--ontology", default=None, help="ontology the commands are checked against (default ground_robot)")
     _robot_opt(e)
@@ -162,6 +163,35 @@ def _add_execute(sub) -> None:
         "--strict",
         action="store_true",
         help="refuse what the wire schema refuses (default: accept null speeds, bare place names)",
+    )
+
+
+def _port(text: str) -> int:
+    try:
+        port = int(text)
+    except ValueError:
+        port = -1
+    if not 0 <= port < 65536:
+        raise argparse.ArgumentTypeError(f"a port is 0-65535 (0: any free one), not {text!r}")
+    return port
+
+
+def _live_opts(p) -> None:
+    p.add_argument(
+        "--foxglove",
+        type=_port,
+        nargs="?",
+        const=8765,
+        default=None,
+        metavar="PORT",
+        help="show the run live in Foxglove over its WebSocket protocol (default port 8765; the --mcap channels)",
+    )
+    p.add_argument(
+        "--foxglove-wait",
+        type=float,
+        default=60.0,
+        metavar="S",
+        help="with --foxglove: seconds to wait for Foxglove to connect before the run plays (default 60)",
     )
 
 
@@ -176,6 +206,7 @@ def _add_run(sub) -> None:
         default=None,
         help="record the run (pose, twists, plan, step results, the house) as MCAP for Foxglove",
     )
+    _live_opts(r)
     r.add_argument("--json", action="store_true")
     _model_opts(r)
 
@@ -188,6 +219,13 @@ def _add_serve(sub) -> None:
         help="interface to bind (default 127.0.0.1, this machine only; 0.0.0.0 exposes it to the network)",
     )
     s.add_argument("--port", type=int, default=5000)
+    s.add_argument(
+        "--foxglove",
+        type=_port,
+        default=None,
+        metavar="PORT",
+        help="also show every /api/execute run live in Foxglove, on this WebSocket port",
+    )
     s.add_argument("--max-pending", type=int, default=8, help="requests queued for the model before 503 (default 8)")
     s.add_argument("--timeout", type=float, default=60.0, help="seconds per request, queueing included (default 60)")
     s.add_argument(
@@ -622,7 +660,31 @@ def _open_mcap(args):
         raise InputError(f"cannot write --mcap {str(args.mcap)!r}: {e.strerror or e}") from None
 
 
-def _execute_and_report(commands, args, mcap=None, text=None) -> int:
+def _open_live(args):
+    """--foxglove: the live view, started before the model loads (a port in use is exit 2 at once)."""
+    if getattr(args, "foxglove", None) is None:
+        return None
+    if not args.foxglove_wait >= 0:
+        raise InputError(f"--foxglove-wait must be 0 or more seconds, got {args.foxglove_wait}")
+    from .sim.live import LiveView
+
+    return LiveView(args.foxglove)
+
+
+def _show_live(view, world, report, commands, text, wait: float) -> None:
+    """Play the run on the live view once a client is there; close the view either way."""
+    try:
+        print(f"live view: {view.url} (in Foxglove: Open connection -> Foxglove WebSocket)", file=sys.stderr)
+        if not view.wait_for_client(wait):
+            print(f"rosgpt-local: no Foxglove client subscribed in {wait:g} s; the run was not shown", file=sys.stderr)
+            return
+        n = view.play(world, report, commands, text)
+        print(f"live view: played {n} messages", file=sys.stderr)
+    finally:
+        view.close()
+
+
+def _execute_and_report(commands, args, mcap=None, text=None, live=None) -> int:
     from .ontology import load_ontology
     from .sim.simulate import simulate
     from .world import load_world
@@ -651,6 +713,8 @@ def _execute_and_report(commands, args, mcap=None, text=None) -> int:
         if args.gif:
             render_gif(world, report, args.gif)
             print(f"animation: {args.gif}", file=sys.stderr)
+    if live is not None:
+        _show_live(live, world, report, commands, text, args.foxglove_wait)
     return 0 if report.ok else 1
 
 
@@ -658,7 +722,7 @@ def _cmd_execute(args) -> int:
     from .plans import load_plan
 
     plan = load_plan(args.plan)
-    return _execute_and_report(plan, args, _open_mcap(args))
+    return _execute_and_report(plan, args, _open_mcap(args), live=_open_live(args))
 
 
 def _cmd_run(args) -> int:
@@ -666,25 +730,28 @@ def _cmd_run(args) -> int:
 
     check_text(args.text)
     mcap = _open_mcap(args)
+    live = _open_live(args)
     try:
         r = _translator(args).translate(args.text)
     except BaseException:
-        _drop(mcap, args)
+        _drop(mcap, args, live)
         raise
     print(f"text: {r.text}\ncommands ({r.latency_ms:.0f} ms): {json.dumps(r.commands)}", file=sys.stderr)
     _notes(r)
     if not r.valid:
         print(f"rosgpt-local: translation failed: {r.status}: {r.error}", file=sys.stderr)
-        _drop(mcap, args)
+        _drop(mcap, args, live)
         return 1
-    return _execute_and_report(r.commands, args, mcap, r.text)
+    return _execute_and_report(r.commands, args, mcap, r.text, live)
 
 
-def _drop(mcap, args) -> None:
-    """Nothing ran: leave no empty recording behind."""
+def _drop(mcap, args, live=None) -> None:
+    """Nothing ran: leave no empty recording behind, and no live view open."""
     if mcap is not None:
         mcap.close()
         os.unlink(args.mcap)
+    if live is not None:
+        live.close()
 
 
 def _cmd_serve(args) -> int:
@@ -717,9 +784,17 @@ def _cmd_serve(args) -> int:
             file=sys.stderr,
         )
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s: %(message)s")
+    live = None
+    if args.foxglove is not None:
+        from .sim.live import LiveView
+
+        live = LiveView(args.foxglove)
+        print(f"rosgpt-local: live view of every /api/execute run: {live.url}", file=sys.stderr)
     app = create_app(
         ServerConfig.of(
-            _service_config(args, max_pending=args.max_pending, timeout_s=args.timeout), cors_origins=origins
+            _service_config(args, max_pending=args.max_pending, timeout_s=args.timeout),
+            cors_origins=origins,
+            live=live,
         )
     )
     print(

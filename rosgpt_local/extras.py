@@ -19,6 +19,7 @@ __all__ = ["EXTRAS", "require"]
 EXTRAS = {
     "server": ("fastapi", "uvicorn", "multipart"),
     "mcap": ("mcap",),
+    "foxglove": ("foxglove",),
     "llamacpp": ("llama_cpp",),
 }
 _EXTRA_OF = {m: extra for extra, mods in EXTRAS.items() for m in mods}

@@ -77,7 +77,7 @@ def test_one_version_everywhere(tmp_path):
 def test_extras_mirror_pyproject():
     """extras.EXTRAS (module names) names every optional dependency pyproject declares."""
     declared = tomllib.loads((REPO / "pyproject.toml").read_text())["project"]["optional-dependencies"]
-    dist_of = {"multipart": "python-multipart", "llama_cpp": "llama-cpp-python"}
+    dist_of = {"multipart": "python-multipart", "llama_cpp": "llama-cpp-python", "foxglove": "foxglove-sdk"}
     for extra, modules in extras.EXTRAS.items():
         names = {d.split("[")[0].split(">")[0].split("=")[0].split("<")[0].strip() for d in declared[extra]}
         assert {dist_of.get(m, m) for m in modules} == names, extra

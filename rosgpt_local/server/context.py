@@ -8,6 +8,7 @@ refuse in one way.
 from __future__ import annotations
 
 import logging
+import threading
 import time
 from functools import lru_cache
 from typing import Annotated, Any
@@ -119,13 +120,17 @@ def translate(tr, text: str, mode: str):
     return tr.translate(text, mode=mode)
 
 
-def simulate(tr, commands: list, onto) -> dict:
-    """A simulation, in the model thread (CPU work too: it queues fairly with translations)."""
+def simulate(tr, commands: list, onto, live=None) -> dict:
+    """A simulation, in the model thread (CPU work too: it queues fairly with translations); with
+    ``live`` (a sim.live.LiveView), the run then plays on it in a thread of its own."""
     from ..sim.simulate import simulate as run
 
     try:
-        return run(commands, onto).to_dict()
+        report = run(commands, onto)
     except Cancelled:
         raise
     except RosgptLocalError as e:
         raise InputError(str(e)) from e
+    if live is not None:  # at the simulator's pace: the reply does not wait for it
+        threading.Thread(target=live.play, args=(onto.world, report, commands), daemon=True).start()
+    return report.to_dict()

@@ -140,7 +140,7 @@ async def api_execute(req: ExecuteRequest, request: Request, ctx: Ctx):
         raise HTTPError(413, f"{len(commands)} commands; the limit is {MAX_PLAN_COMMANDS}")
     # The simulation is CPU work too: it runs in the model thread, so it queues fairly with
     # translations and is bounded by the same limits.
-    report = await ctx.on_model(request, simulate, commands, onto)
+    report = await ctx.on_model(request, simulate, commands, onto, ctx.cfg.live)
     return {"translation": translation, "report": report}
 
 

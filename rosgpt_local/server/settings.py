@@ -19,6 +19,7 @@ class ServerConfig(ServiceConfig):
 
     on_rosgpt: Any = None  # called with each /rosgpt Translation (the ROS node publishes it)
     cors_origins: tuple[str, ...] = ()  # origins whose pages may call the API (ROSGPT's page); none by default
+    live: Any = None  # a sim.live.LiveView (serve --foxglove): each /api/execute run is played on it
 
     @classmethod
     def of(cls, service: ServiceConfig, **server) -> ServerConfig:

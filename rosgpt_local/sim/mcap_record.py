@@ -23,7 +23,7 @@ would be no use.
 from __future__ import annotations
 
 import json
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from typing import IO
 
 from ..extras import require
@@ -31,7 +31,7 @@ from ..geometry import quaternion_from_yaw
 from ..world import World
 from .report import ExecutionReport
 
-__all__ = ["write_mcap", "TOPICS"]
+__all__ = ["write_mcap", "run_messages", "schema_of", "TOPICS"]
 
 _TIME = {"type": "object", "properties": {"sec": {"type": "integer"}, "nsec": {"type": "integer"}}}
 _VEC = {"type": "object", "properties": {k: {"type": "number"} for k in "xyz"}}
@@ -115,7 +115,7 @@ def _point(x: float, y: float, z: float = 0.0) -> dict:
 _ORIGIN = {"position": _point(0.0, 0.0), "orientation": _quat(0.0)}
 
 
-def _scene(world: World) -> dict:
+def _scene(world: World, origin: float = 0.0) -> dict:
     grey, brown, blue = (
         {"r": 0.3, "g": 0.3, "b": 0.3, "a": 1},
         {"r": 0.6, "g": 0.4, "b": 0.2, "a": 1},
@@ -166,7 +166,7 @@ def _scene(world: World) -> dict:
         for p in world.places
     ]
     entity = {
-        "timestamp": _stamp(0.0),
+        "timestamp": _stamp(origin),
         "frame_id": "map",
         "id": f"world {world.name}",
         "lifetime": {"sec": 0, "nsec": 0},
@@ -184,6 +184,25 @@ def _scene(world: World) -> dict:
     return {"deletions": [], "entities": [entity]}
 
 
+Message = tuple[str, float, dict]  # (topic, time in seconds from the run's origin, message)
+
+
+def run_messages(
+    world: World, report: ExecutionReport, commands: list | None = None, text: str | None = None, origin: float = 0.0
+) -> Iterator[Message]:
+    """Every message of the run, topic by topic: what the recording holds and the live view plays
+    (sim/live.py). Times are seconds since the epoch, ``origin`` plus the simulated time: 0 for a
+    file (Foxglove's timeline then starts at 1970), the wall clock at the start for a live view."""
+    t0 = report.trajectory[0][0] if report.trajectory else 0.0
+    yield "/scene", origin, _scene(world, origin)
+    plan = commands if commands is not None else [s.command for s in report.steps]
+    yield "/commands", origin, {"text": text, "commands": plan}
+    yield from _trajectory(report, origin - t0)
+    for t, v, om in report.twists:
+        yield "/cmd_vel", origin + t - t0, {"linear": _point(v, 0.0), "angular": _point(0.0, 0.0, om)}
+    yield from _steps(report, origin)
+
+
 def write_mcap(
     out: str | IO[bytes], world: World, report: ExecutionReport, commands: list | None = None, text: str | None = None
 ) -> None:
@@ -194,32 +213,25 @@ def write_mcap(
         w = Writer(f)
         w.start(profile="", library="rosgpt_local")
         put = _channels(w)
-        t0 = report.trajectory[0][0] if report.trajectory else 0.0
-        put("/scene", 0.0, _scene(world))
-        put(
-            "/commands",
-            0.0,
-            {"text": text, "commands": commands if commands is not None else [s.command for s in report.steps]},
-        )
-        _put_trajectory(put, report, t0)
-        for t, v, om in report.twists:
-            put("/cmd_vel", t - t0, {"linear": _point(v, 0.0), "angular": _point(0.0, 0.0, om)})
-        _put_steps(put, report)
+        for topic, t, msg in run_messages(world, report, commands, text):
+            put(topic, t, msg)
         w.finish()
     finally:
         f.close()
 
 
-_Put = Callable[[str, float, dict], None]  # put(topic, t, msg): one message at simulated time t
+def schema_of(topic: str) -> dict:
+    """The JSON Schema of ``topic``'s messages (``TOPICS``), as both sinks register it."""
+    name = TOPICS[topic]
+    return {"title": name, "type": "object", "properties": SCHEMAS[name]}
 
 
-def _channels(w) -> _Put:
+def _channels(w) -> Callable[[str, float, dict], None]:
     """Register every topic's schema and channel on writer ``w``; return the function that adds a
     message to a topic, numbering each topic's messages in order."""
     ids = {}
     for topic, name in TOPICS.items():
-        schema = {"title": name, "type": "object", "properties": SCHEMAS[name]}
-        sid = w.register_schema(name, "jsonschema", json.dumps(schema).encode())
+        sid = w.register_schema(name, "jsonschema", json.dumps(schema_of(topic)).encode())
         ids[topic] = w.register_channel(topic, "json", sid)
     seq = {t: 0 for t in TOPICS}
 
@@ -236,52 +248,42 @@ def _channels(w) -> _Put:
     return put
 
 
-def _put_trajectory(put: _Put, report: ExecutionReport, t0: float) -> None:
-    """Each pose sample as a map -> base_link transform and a pose, in time from the first sample."""
+def _trajectory(report: ExecutionReport, shift: float) -> Iterator[Message]:
+    """Each pose sample as a map -> base_link transform and a pose, at its time plus ``shift``."""
     for t, x, y, yaw, _step, *alt in report.trajectory:  # a drone's samples carry its altitude
-        z = alt[0] if alt else 0.0
-        put(
+        z, at = (alt[0] if alt else 0.0), t + shift
+        yield (
             "/tf",
-            t - t0,
+            at,
             {
-                "timestamp": _stamp(t - t0),
+                "timestamp": _stamp(at),
                 "parent_frame_id": "map",
                 "child_frame_id": "base_link",
                 "translation": _point(x, y, z),
                 "rotation": _quat(yaw),
             },
         )
-        put(
+        yield (
             "/pose",
-            t - t0,
+            at,
             {
-                "timestamp": _stamp(t - t0),
+                "timestamp": _stamp(at),
                 "frame_id": "map",
                 "pose": {"position": _point(x, y, z), "orientation": _quat(yaw)},
             },
         )
 
 
-def _put_steps(put: _Put, report: ExecutionReport) -> None:
+def _steps(report: ExecutionReport, origin: float) -> Iterator[Message]:
     """Each step's result, as a status message and a log line, at the simulated time it ended."""
-    end = 0.0
+    end = origin
     for s in report.steps:
         end += s.sim_time
         d = s.to_dict()
-        put(
-            "/step_status",
-            end,
-            {
-                "index": s.index,
-                "action": s.action,
-                "status": s.status,
-                "message": s.message,
-                "end_pose": d["end_pose"],
-                "sim_time": d["sim_time"],
-            },
-        )
+        status = {"index": s.index, "action": s.action, "status": s.status, "message": s.message}
+        yield "/step_status", end, {**status, "end_pose": d["end_pose"], "sim_time": d["sim_time"]}
         line = f"step {s.index} ({s.action}): {s.status}" + (f": {s.message}" if s.message else "")
-        put(
+        yield (
             "/log",
             end,
             {
