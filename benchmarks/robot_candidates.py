@@ -8,8 +8,9 @@ a user models folder, ``ROSGPT_LOCAL_MODELS``), constrained, on every dev row of
 interleaved row by row in one process, and says which rows each got right that the default did
 not and the reverse, by id. A candidate that wins here is shipped and then measured by
 ``robots_accuracy.py`` as every model is; this file only decides. Writes
-results/robot_candidates_<robot>.json with each model's recipe, so that a candidate left
-unshipped can be rebuilt from the results alone.
+results/robot_candidates_<robot>.json (or ``--out``: a later round keeps the earlier decision's
+file) with each model's recipe, so that a candidate left unshipped can be rebuilt from the results
+alone.
 """
 
 from __future__ import annotations
@@ -33,6 +34,8 @@ def main(argv=None) -> int:
     ap.add_argument("--robot", required=True, choices=sorted(ROBOTS))
     ap.add_argument("--model", action="append", required=True, help="a candidate model (repeatable)")
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--out", type=Path, default=None,
+                    help="results file (default results/robot_candidates_<robot>.json; a later round its own)")
     a = ap.parse_args(argv)
     import torch
 
@@ -63,7 +66,7 @@ def main(argv=None) -> int:
                           "gained": sorted(right[m] - right[shipped]), "lost": sorted(right[shipped] - right[m]),
                           "records": v} for m, v in recs.items()},
            "seconds": round(time.perf_counter() - t0, 1)}
-    out = HERE / "results" / f"robot_candidates_{a.robot}.json"
+    out = a.out or HERE / "results" / f"robot_candidates_{a.robot}.json"
     out.write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")
     for m, r in res["models"].items():
         s = r["summary"]
