@@ -32,7 +32,16 @@ from .registry import default_model, resolve_model
 from .units import plain_numbers
 from .wire import WIRE_FORMS, in_form
 
-__all__ = ["Translator", "Translation", "MODES", "MAX_TEXT_CHARS", "REPLY_FIELDS", "BATCH_FIELDS", "check_text"]
+__all__ = [
+    "Translator",
+    "Translation",
+    "MODES",
+    "MAX_TEXT_CHARS",
+    "REPLY_FIELDS",
+    "BATCH_FIELDS",
+    "check_text",
+    "translator_settings",
+]
 
 MODES = ("constrained", "free")
 MAX_TEXT_CHARS = 1000  # longer texts are refused: a spoken command is a sentence or three
@@ -126,6 +135,18 @@ def check_mode(mode: str) -> str:
     return mode
 
 
+_SETTING_DEFAULTS = {"few_shot": True, "segment": True, "ground": True, "prompt": "full"}  # registry.TRANSLATOR_KEYS
+
+
+def translator_settings(tuned: dict | None, **given) -> dict:
+    """A Translator's prompt settings: each one ``given`` (not None), else the model's registry
+    entry's (``tuned``: a tuned model says how it was trained to be prompted), else the default.
+    /v1/models lists them for a robot whose Translator is not built yet (server/openai_api.py)."""
+    tuned = tuned or {}
+    out = {k: given[k] if given.get(k) is not None else tuned.get(k, d) for k, d in _SETTING_DEFAULTS.items()}
+    return {k: (str(v) if k == "prompt" else bool(v)) for k, v in out.items()}
+
+
 class Translator:
     """Holds one model, one ontology and its compiled grammar; reuse it for many commands.
 
@@ -175,12 +196,10 @@ class Translator:
             backend = load_backend(resolve_model(model or default_model(self.ontology.name)), engine, threads=threads)
         self.backend: Backend = backend
         spec = getattr(backend, "spec", None)
-        tuned = dict(getattr(spec, "translator", None) or {})
-        pick = lambda name, given, default: given if given is not None else tuned.get(name, default)  # noqa: E731
-        self.few_shot = bool(pick("few_shot", few_shot, True))
-        self.segment = bool(pick("segment", segment, True))
-        self.ground = bool(pick("ground", ground, True))
-        self.prompt: str = str(pick("prompt", prompt, "full"))
+        given = {"few_shot": few_shot, "segment": segment, "ground": ground, "prompt": prompt}
+        settings = translator_settings(getattr(spec, "translator", None), **given)
+        self.few_shot, self.segment, self.ground = settings["few_shot"], settings["segment"], settings["ground"]
+        self.prompt: str = settings["prompt"]
         if self.prompt not in PROMPT_STYLES:
             raise InputError(f"unknown prompt style {self.prompt!r}; allowed: {', '.join(PROMPT_STYLES)}")
         self._constraint = None

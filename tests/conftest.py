@@ -106,6 +106,21 @@ def tiny_translator(tiny_model_dir):
 
 
 @pytest.fixture(scope="session")
+def tiny_robots(tiny_model_dir):
+    """A server's other robots, each on the tiny model (``ServerConfig.robot_factory``)."""
+    from rosgpt_local import Translator
+
+    built: dict = {}
+
+    def make(name: str):
+        if name not in built:
+            built[name] = Translator(name, model=str(tiny_model_dir))
+        return built[name]
+
+    return make
+
+
+@pytest.fixture(scope="session")
 def real_server():
     """One live server on the real default (tuned) model for the whole session: the browser, the
     ROSGPT-compatibility and the OpenAI-protocol tests share it (loading costs seconds)."""

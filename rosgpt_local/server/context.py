@@ -7,6 +7,8 @@ refuse in one way.
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import logging
 import threading
 import time
@@ -17,7 +19,7 @@ from fastapi import Depends, Request
 
 from ..errors import Busy, Cancelled, ClientGone, InputError, ModelError, NotReady, RosgptLocalError, TimedOut
 from ..ontology import load_ontology, packaged_robots
-from ..service import ModelWorker
+from ..service import ModelWorker, make_loader
 from ..translator import MODES, check_text
 from .http import HTTPError, status_of
 from .settings import ServerConfig
@@ -51,17 +53,25 @@ def _packaged(name: str):
 
 
 class Served:
-    """The app's settings and model worker, and the three things routes do with them."""
+    """The app's settings and model worker, and the three things routes do with them.
+
+    The server translates for its own robot (the worker's Translator, loaded at start) and for
+    every other packaged robot: a robot's Translator, on its own tuned model, is built in the
+    model thread at its first request (``on_model(..., robot=NAME)``) and kept."""
 
     def __init__(self, cfg: ServerConfig, worker: ModelWorker):
         self.cfg, self.worker = cfg, worker
         self.started = int(time.time())  # /v1/models' "created"
+        self._robots: dict[str, Any] = {}  # robot name -> its Translator, the served one's excepted
+        self.switch_s: dict[str, float] = {}  # robot name -> seconds its Translator took to build
 
-    async def on_model(self, request: Request, fn, *args):
-        """Run ``fn(translator, *args)`` in the model thread for ``request``: the job stops if the
-        request times out or the client disconnects (worker.py, cancel.py)."""
+    async def on_model(self, request: Request, fn, *args, robot: str | None = None):
+        """Run ``fn(translator, *args)`` in the model thread for ``request``, on ``robot``'s
+        Translator (None: the served robot's): the job stops if the request times out or the
+        client disconnects (worker.py, cancel.py)."""
+        job = fn if robot is None else functools.partial(self._on_robot, robot, fn)
         try:
-            return await self.worker.run(fn, *args, disconnected=request.is_disconnected)
+            return await self.worker.run(job, *args, disconnected=request.is_disconnected)
         except HTTPError:
             raise
         except RosgptLocalError as e:
@@ -94,6 +104,37 @@ class Served:
         if self.worker.state != "ready":
             raise HTTPError(503, self._not_ready(), {"Retry-After": "5"})
         return self.worker.obj
+
+    def _on_robot(self, name: str, fn, served, *args):
+        return fn(self._translator(served, name), *args)
+
+    def _translator(self, served, name: str):
+        """``name``'s Translator, built here at its first use (in the model thread: one load at a
+        time, queued fairly with the translations)."""
+        if name == served.ontology.name:
+            return served
+        tr = self._robots.get(name)
+        if tr is None:
+            if self.cfg.backend != "local":
+                raise InputError(
+                    f"this server's remote backend translates for {served.ontology.name!r} only; "
+                    f"start one with --robot {name} for {name!r}"
+                )
+            t0 = time.perf_counter()
+            if self.cfg.robot_factory is not None:
+                tr = self.cfg.robot_factory(name)
+            else:  # the robot's own tuned model, and its own world: --model and --world are the served robot's
+                cfg = dataclasses.replace(self.cfg, ontology=name, model=None, world=None, translator_factory=None)
+                tr = make_loader(cfg)()
+            self.switch_s[name] = round(time.perf_counter() - t0, 2)
+            log.info("robot %s loaded in %.1f s", name, self.switch_s[name])
+            self._robots[name] = tr
+        return tr
+
+    def loaded(self, name: str):
+        """``name``'s Translator if it is built (read from any thread), else None."""
+        served = self.worker.obj if self.worker.state == "ready" else None
+        return served if served is not None and served.ontology.name == name else self._robots.get(name)
 
     def robot(self, name: str | None):
         """A packaged robot's ontology by name (default: the one this server translates for)."""

@@ -15,7 +15,9 @@ on the last line); we translate TEXT and answer in the form that prompt teaches,
 object (wire.py). System messages are ignored: the ontology is the prompt.
 
 Decoding is greedy and constrained, so ``temperature``, ``top_p``, ``seed``, ``max_tokens`` and
-``stop`` change nothing and are accepted; any ``model`` name is accepted and the reply names ours.
+``stop`` change nothing and are accepted. ``model`` picks the robot: ``GET /v1/models`` lists one
+model per robot (its tuned model's name; a robot's name is accepted too); any other name is the
+server's own robot, as clients send whatever model they were configured with.
 What we cannot honour is refused with 400: ``n`` > 1, tools or functions, logprobs, non-text
 content parts, and a ``response_format`` other than text, json_object (an object, as OpenAI's
 contract says: ROSGPT's one object, the step or ``{"action": "sequence", "params": [...]}``), or
@@ -34,6 +36,8 @@ import json
 import re
 import time
 import uuid
+from dataclasses import dataclass
+from functools import lru_cache
 from typing import Any
 
 from fastapi import APIRouter, Request
@@ -41,8 +45,10 @@ from fastapi.responses import StreamingResponse
 from pydantic import BaseModel, ConfigDict, Field
 
 from ..compiler import compile_ontology
+from ..ontology import load_ontology, packaged_robots
 from ..prompt import render_steps
-from ..registry import TRANSLATOR_KEYS
+from ..registry import TRANSLATOR_KEYS, default_model, resolve_model
+from ..translator import translator_settings
 from ..wire import rosgpt_json
 from .context import Ctx, check_text_field
 from .http import HTTPError, OpenAIErrorBody, error_responses
@@ -176,23 +182,65 @@ def _same_schema(a: dict, b: dict) -> bool:
 router = APIRouter()
 
 
-@router.get("/v1/models", summary="OpenAI-compatible: the served model", responses=_errors(503))
+@dataclass(frozen=True)
+class _RobotModel:
+    """What /v1/models lists for one robot: its model's id (the name a client's ``model`` gives)."""
+
+    id: str
+    robot: str
+    loaded: Any  # its Translator where built, else None
+
+
+def _robot_models(ctx) -> list[_RobotModel]:
+    """One entry per robot the server translates for, its own first: a robot's tuned model's
+    registry name, or ``NAME@ROBOT`` where two robots would share a name (two on the base model)."""
+    served = ctx.ready()
+    out = [_RobotModel(served.backend.spec.name, served.ontology.name, served)]
+    others = [r for r in packaged_robots() if r != served.ontology.name] if ctx.cfg.backend == "local" else []
+    for r in others:
+        tr = ctx.loaded(r)
+        name = tr.backend.spec.name if tr is not None else default_model(r)
+        out.append(_RobotModel(name if name not in {m.id for m in out} else f"{name}@{r}", r, tr))
+    return out
+
+
+def _pick(ctx, model: str | None) -> _RobotModel:
+    """The robot a request's ``model`` names (a listed id, or a robot's name); the server's own
+    robot for any other name, as OpenAI clients send whatever model they were configured with."""
+    listed = _robot_models(ctx)
+    return next((m for m in listed if model in (m.id, m.robot)), listed[0])
+
+
+@lru_cache(maxsize=16)
+def _compiled(robot: str, place_ids: bool):
+    """A robot's compiled ontology as its Translator will have it (its own world), before it is built."""
+    return compile_ontology(load_ontology(robot).with_world(None, place_ids))
+
+
+def _compiled_of(ctx, m: _RobotModel):
+    return m.loaded.compiled if m.loaded is not None else _compiled(m.robot, ctx.cfg.place_ids)
+
+
+def _settings_of(m: _RobotModel) -> dict:
+    if m.loaded is not None:
+        return {k: getattr(m.loaded, k) for k in sorted(TRANSLATOR_KEYS)}
+    return translator_settings(resolve_model(m.id.split("@")[0]).translator)
+
+
+@router.get("/v1/models", summary="OpenAI-compatible: one model per robot", responses=_errors(503))
 async def models(ctx: Ctx):
-    tr = ctx.ready()
-    schema = compile_ontology(tr.ontology).wire_schema()
-    settings = {k: getattr(tr, k) for k in sorted(TRANSLATOR_KEYS)}  # so a remote client prompts alike
-    return {
-        "object": "list",
-        "data": [
-            {
-                "id": tr.backend.spec.name,
-                "object": "model",
-                "created": ctx.started,
-                "owned_by": "rosgpt_local",
-                "rosgpt_local": {"wire_schema": schema, "translator": settings},
-            }
-        ],
-    }
+    data = []
+    for m in _robot_models(ctx):
+        extra = {
+            "robot": m.robot,
+            "loaded": m.loaded is not None,  # a robot's first request loads its model (seconds)
+            "wire_schema": _compiled_of(ctx, m).wire_schema(),
+            "translator": _settings_of(m),  # so a remote client prompts alike
+        }
+        data.append(
+            {"id": m.id, "object": "model", "created": ctx.started, "owned_by": "rosgpt_local", "rosgpt_local": extra}
+        )
+    return {"object": "list", "data": data}
 
 
 _CHAT_REPLY = {
@@ -221,9 +269,10 @@ _CHAT_REPLY = {
 )
 async def chat_completions(req: ChatRequest, request: Request, ctx: Ctx):
     text, rosgpt_prompt = command_text(req.messages)
-    tr = ctx.ready()
-    form = _check_honourable(req, compile_ontology(tr.ontology))
-    t = await ctx.on_model(request, lambda tr, s: tr.translate(s), check_text_field(text, "messages"))
+    m = _pick(ctx, req.model)
+    form = _check_honourable(req, _compiled_of(ctx, m))
+    text = check_text_field(text, "messages")
+    t = await ctx.on_model(request, lambda tr, s: tr.translate(s), text, robot=m.robot)
     if not t.valid:
         raise HTTPError(422, f"the model's reply is not a valid command list: {t.error}", param="messages")
     if form == "decode":
@@ -237,7 +286,7 @@ async def chat_completions(req: ChatRequest, request: Request, ctx: Ctx):
         "completion_tokens": t.output_tokens,
         "total_tokens": t.prompt_tokens + t.output_tokens,
     }
-    head = {"id": f"chatcmpl-{uuid.uuid4().hex}", "created": int(time.time()), "model": tr.backend.spec.name}
+    head = {"id": f"chatcmpl-{uuid.uuid4().hex}", "created": int(time.time()), "model": m.id}
     extra = {"rosgpt_local": t.reply(("warnings", "dropped", "latency_ms"))}
     if not req.stream:
         return {

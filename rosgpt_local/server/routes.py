@@ -41,15 +41,18 @@ async def healthz(ctx: Ctx):
     if worker.state == "ready":
         tr = worker.obj
         body.update(model=tr.backend.spec.name, ontology=tr.ontology.name, mode=ctx.cfg.mode)
+        # the other robots it translates for: each loads at its first request (load_seconds then)
+        body["robots"] = {r: ctx.switch_s.get(r) for r in packaged_robots() if r != tr.ontology.name}
     return JSONResponse(body, status_code=200 if worker.state == "ready" else 503)
 
 
-async def _text_command(request: Request):
-    """``text_command`` from a form (ROSGPT's client) or a JSON object; None when it is missing."""
+async def _rosgpt_fields(request: Request) -> tuple:
+    """(``text_command``, ``robot``) from a form (ROSGPT's client) or a JSON object; None where
+    missing."""
     ctype = request.headers.get("content-type", "").split(";")[0].strip().lower()
     if ctype in ("application/x-www-form-urlencoded", "multipart/form-data"):
         form = await request.form()
-        return form.get("text_command")
+        return form.get("text_command"), form.get("robot")
     if ctype == "application/json":
         try:
             body = json.loads(await request.body())
@@ -59,14 +62,21 @@ async def _text_command(request: Request):
             raise HTTPError(400, "malformed JSON body: nested too deeply") from None
         if not isinstance(body, dict):
             raise HTTPError(422, f"JSON body must be an object with 'text_command', got {type(body).__name__}")
-        return body.get("text_command")
+        return body.get("text_command"), body.get("robot")
     if not ctype and not await request.body():
-        return None  # an empty POST: the field is simply missing
+        return None, None  # an empty POST: the field is simply missing
     raise HTTPError(
         415,
         f"unsupported content type {ctype or '(none)'!r}; send a form field "
         'text_command or a JSON body {"text_command": ...}',
     )
+
+
+def _robot_name(ctx: Ctx, robot) -> str:
+    """The robot a request names (422 for one this server does not know), or the served one."""
+    if robot is not None and not isinstance(robot, str):
+        raise HTTPError(422, f"field 'robot' must be a robot's name, got {type(robot).__name__}", param="robot")
+    return ctx.robot(robot).name
 
 
 @router.post(
@@ -79,15 +89,16 @@ async def _text_command(request: Request):
     openapi_extra=ROSGPT_REQUEST_BODY,
 )
 async def rosgpt(request: Request, ctx: Ctx):
-    text = await _text_command(request)
+    text, robot = await _rosgpt_fields(request)
     if text is None:
         raise HTTPError(422, "missing field 'text_command'")
     text = check_text_field(text, "text_command")
-    t = await ctx.on_model(request, translate, text, ctx.cfg.mode)
+    name = _robot_name(ctx, robot)
+    t = await ctx.on_model(request, translate, text, ctx.cfg.mode, robot=name)
     if ctx.cfg.on_rosgpt is not None and t.valid:
         ctx.cfg.on_rosgpt(t)
     return {
-        **envelope(ctx.worker.obj.ontology, t.commands, t.error, t.dropped),
+        **envelope(ctx.loaded(name).ontology, t.commands, t.error, t.dropped),
         **t.reply(("commands", "valid", "status", "error", "latency_ms", "warnings", "dropped")),
     }
 
@@ -98,14 +109,15 @@ async def rosgpt(request: Request, ctx: Ctx):
 async def api_translate(req: TranslateRequest, request: Request, ctx: Ctx):
     text = check_text_field(req.text, "text")
     mode = check_mode_field(req.mode, ctx.cfg.mode)
-    t = await ctx.on_model(request, translate, text, mode)
-    return t.reply()
+    name = _robot_name(ctx, req.robot)
+    t = await ctx.on_model(request, translate, text, mode, robot=name)
+    return {**t.reply(), "robot": name}
 
 
 @router.post(
     "/api/execute",
     summary="run commands (or a text, translated first) on the simulated robot",
-    responses=_errors(400, 409, 413, 422, 503, 504),
+    responses=_errors(400, 413, 422, 503, 504),
 )
 async def api_execute(req: ExecuteRequest, request: Request, ctx: Ctx):
     for name in ("commands", "text"):
@@ -122,15 +134,8 @@ async def api_execute(req: ExecuteRequest, request: Request, ctx: Ctx):
     translation = None
     commands = req.commands
     if req.text is not None:
-        if onto is not ctx.ready().ontology:
-            raise HTTPError(
-                409,
-                f"this server translates for {ctx.ready().ontology.name!r}; start one with --robot "
-                f"{onto.name} to translate for {onto.name!r} (commands run for any packaged robot)",
-                param="robot",
-            )
         text = check_text_field(req.text, "text")
-        t = await ctx.on_model(request, translate, text, mode)
+        t = await ctx.on_model(request, translate, text, mode, robot=onto.name)
         translation = t.reply(_FIELDS)
         if not t.valid:
             return {"translation": translation, "report": None}
@@ -161,7 +166,7 @@ async def api_world(
         **onto.world.to_dict(),
         "robot": onto.name,
         "simulator": onto.simulator,
-        "translates": onto is served_onto,  # a text can be sent for this robot
+        "translates": onto is served_onto or ctx.cfg.backend == "local",  # a text can be sent for this robot
         "robots": packaged_robots(),
     }
 

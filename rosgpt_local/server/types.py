@@ -59,13 +59,23 @@ _MODE_SCHEMA = {
     "description": "constrained (default) or free; null means the server's default",
 }
 # /rosgpt reads its body itself (a form, as ROSGPT's client sends, or JSON), so its schema is stated.
-_TEXT_COMMAND = {"type": "object", "required": ["text_command"], "properties": {"text_command": TEXT_SCHEMA}}
+_ROBOT = {"type": "string", "enum": packaged_robots(), "description": "the robot to translate for (default: --robot)"}
+# A form has no null; a JSON body's null robot is the default, as a JSON field left out is.
+_TEXT_COMMAND = {
+    "type": "object",
+    "required": ["text_command"],
+    "properties": {"text_command": TEXT_SCHEMA, "robot": _ROBOT},
+}
+_TEXT_COMMAND_JSON = {
+    **_TEXT_COMMAND,
+    "properties": {"text_command": TEXT_SCHEMA, "robot": {"anyOf": [_ROBOT, {"type": "null"}]}},
+}
 ROSGPT_REQUEST_BODY = {
     "requestBody": {
         "required": True,
         "content": {
             "application/x-www-form-urlencoded": {"schema": _TEXT_COMMAND},
-            "application/json": {"schema": _TEXT_COMMAND},
+            "application/json": {"schema": _TEXT_COMMAND_JSON},
         },
     }
 }
@@ -82,10 +92,18 @@ def _schema(**props):
     return fix
 
 
+def _robot_field(description: str):
+    return Field(None, description=description, json_schema_extra={"enum": [*packaged_robots(), None]})
+
+
 class TranslateRequest(BaseModel):
     model_config = ConfigDict(json_schema_extra=_schema(text=TEXT_SCHEMA, mode=_MODE_SCHEMA))
     text: str = Field(description=f"the command: at least one non-space character, at most {MAX_TEXT_CHARS}")
     mode: str | None = None
+    robot: str | None = _robot_field(
+        "the robot to translate for, on its own tuned model (GET /api/world lists them); default: the "
+        "server's --robot. A robot's first request loads its model (seconds)"
+    )
 
 
 def _execute_schema(s: dict) -> None:
@@ -100,9 +118,7 @@ class ExecuteRequest(BaseModel):
     commands: list | None = Field(None, description=f"ROSGPT command list to run, at most {MAX_PLAN_COMMANDS}")
     text: str | None = Field(None, description="or a text to translate first")
     mode: str | None = None
-    robot: str | None = Field(
-        None,
-        description="a packaged robot whose simulator runs the commands (GET /api/world lists them); "
-        "default and for a text: the robot this server translates for",
-        json_schema_extra={"enum": [*packaged_robots(), None]},  # as the server checks it (Served.robot)
+    robot: str | None = _robot_field(  # as the server checks it (Served.robot)
+        "a packaged robot whose simulator runs the commands, and that a text is translated for "
+        "(GET /api/world lists them); default: the server's --robot"
     )

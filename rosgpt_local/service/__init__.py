@@ -41,6 +41,7 @@ class ServiceConfig:
     max_pending: int = 8  # requests queued for the model before 503
     timeout_s: float = 60.0  # per request, queueing included
     translator_factory: Any = None  # tests inject a Translator built on a tiny model
+    robot_factory: Any = None  # tests: a robot's name -> its Translator (a server's other robots)
 
 
 def build_translator(cfg: ServiceConfig):

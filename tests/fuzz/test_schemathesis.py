@@ -26,8 +26,9 @@ def _cli() -> str:
     return found
 
 
-def test_schemathesis_finds_nothing(tiny_translator):
-    s = LiveServer(create_app(ServerConfig(translator_factory=lambda: tiny_translator, max_pending=64))).start()
+def test_schemathesis_finds_nothing(tiny_translator, tiny_robots):
+    cfg = ServerConfig(translator_factory=lambda: tiny_translator, robot_factory=tiny_robots, max_pending=64)
+    s = LiveServer(create_app(cfg)).start()
     try:
         r = subprocess.run([_cli(), "--no-color", "--config-file", str(CONFIG), "run", s.url + "/openapi.json",
                             "--max-examples", "40", "--seed", "7", "--request-timeout", "30"],

@@ -19,8 +19,9 @@ MOVE = {"action": "move", "params": {"linear_speed": 0.5, "distance": 1, "is_for
 
 
 @pytest.fixture(scope="module")
-def server(tiny_translator):
-    s = LiveServer(create_app(ServerConfig(translator_factory=lambda: tiny_translator, max_pending=2))).start()
+def server(tiny_translator, tiny_robots):
+    cfg = ServerConfig(translator_factory=lambda: tiny_translator, robot_factory=tiny_robots, max_pending=2)
+    s = LiveServer(create_app(cfg)).start()
     yield s
     s.stop()
 
@@ -95,7 +96,7 @@ def test_every_packaged_robot_has_its_world_and_runs_its_commands(server):
     assert served["robot"] == "ground_robot" and served["translates"] and served["simulator"] == "ground_robot"
     assert served["robots"] == ["ground_robot", "robotic_arm", "uav"]
     uav = requests.get(server.url + "/api/world", params={"robot": "uav"}).json()
-    assert uav["name"] == "uav_field" and uav["simulator"] == "uav" and not uav["translates"]
+    assert uav["name"] == "uav_field" and uav["simulator"] == "uav" and uav["translates"]
     assert len(uav["geo_origin"]) == 2
     r = requests.post(server.url + "/api/execute", json={"commands": [UP], "robot": "uav"})
     assert r.status_code == 200, r.text
@@ -120,10 +121,37 @@ def test_an_unknown_robot_is_refused(server, kwargs, needle):
     assert r.status_code == 422 and needle in r.json()["detail"]
 
 
-def test_a_text_for_a_robot_this_server_does_not_translate_for_is_refused(server):
-    r = requests.post(server.url + "/api/execute", json={"text": "climb to 20 meters", "robot": "uav"})
-    assert r.status_code == 409  # a valid request this server, set up for another robot, cannot serve
-    assert "this server translates for 'ground_robot'; start one with --robot uav" in r.json()["detail"]
+def test_one_server_translates_for_every_robot(server):
+    """``robot`` in /api/translate, /api/execute and /rosgpt, and the ``model`` of /v1: each robot's
+    text is translated under its own grammar and run by its own simulator (issue 30 item 1). Its
+    Translator is built at its first request (the tiny model here, each robot's tuned one in use)."""
+    from rosgpt_local.ontology import load_ontology
+
+    actions = {r: set(load_ontology(r).action_names) for r in ("uav", "robotic_arm", "ground_robot")}
+    r = requests.post(server.url + "/api/translate", json={"text": "climb to 20 meters", "robot": "uav"})
+    assert r.status_code == 200, r.text
+    d = r.json()
+    assert d["robot"] == "uav" and d["valid"] and {c["action"] for c in d["commands"]} <= actions["uav"]
+    assert requests.post(server.url + "/api/translate", json={"text": "go to the kitchen"}).json()["robot"] == "ground_robot"
+    r = requests.post(server.url + "/api/execute", json={"text": "open the gripper", "robot": "robotic_arm"})
+    assert r.status_code == 200, r.text
+    assert r.json()["report"]["world"] == "arm_cell" and r.json()["translation"]["valid"]
+    r = requests.post(server.url + "/rosgpt", data={"text_command": "land now", "robot": "uav"})
+    assert r.status_code == 200 and {c["action"] for c in r.json()["commands"]} <= actions["uav"]
+    r = requests.post(server.url + "/rosgpt", json={"text_command": "land now", "robot": "submarine"})
+    assert r.status_code == 422 and "unknown robot 'submarine'" in r.json()["detail"]
+    health = requests.get(server.url + "/healthz").json()
+    assert set(health["robots"]) == {"uav", "robotic_arm"} and all(s is not None for s in health["robots"].values())
+    models = requests.get(server.url + "/v1/models").json()["data"]
+    assert [m["rosgpt_local"]["robot"] for m in models] == ["ground_robot", "robotic_arm", "uav"]
+    by_robot = {m["rosgpt_local"]["robot"]: m for m in models}
+    assert by_robot["uav"]["rosgpt_local"]["loaded"] and len({m["id"] for m in models}) == 3
+    for model in (by_robot["uav"]["id"], "uav"):  # a listed id, or the robot's name
+        r = requests.post(server.url + "/v1/chat/completions",
+                          json={"model": model, "messages": [{"role": "user", "content": "hover for 5 seconds"}]})
+        assert r.status_code == 200, r.text
+        assert r.json()["model"] == by_robot["uav"]["id"]
+        assert {c["action"] for c in json.loads(r.json()["choices"][0]["message"]["content"])} <= actions["uav"]
 
 
 @pytest.mark.parametrize("path,kwargs,status,needle", [

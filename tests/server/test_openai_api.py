@@ -44,9 +44,21 @@ def ask(client, text="go to the kitchen", **kw):
 
 
 def test_models_lists_the_served_model_and_its_wire_schema(client, tiny_translator):
+    """The served model first, then one per other robot: its tuned model, listed before it is
+    loaded with the wire schema and prompt settings its Translator will have."""
+    from rosgpt_local.ontology import load_ontology
+    from rosgpt_local.registry import default_model
+
     models = client.models.list().data
-    assert [m.id for m in models] == [tiny_translator.backend.spec.name]
+    assert [m.id for m in models] == [tiny_translator.backend.spec.name, "smollm2-135m-rosgpt-arm",
+                                      "smollm2-135m-rosgpt-uav"]
+    assert [m.rosgpt_local["robot"] for m in models] == ["ground_robot", "robotic_arm", "uav"]
     assert models[0].rosgpt_local["wire_schema"] == compile_ontology(tiny_translator.ontology).wire_schema()
+    assert models[0].rosgpt_local["loaded"] and not models[2].rosgpt_local["loaded"]
+    assert models[2].id == default_model("uav")
+    assert models[2].rosgpt_local["wire_schema"] == compile_ontology(load_ontology("uav")).wire_schema()
+    assert models[2].rosgpt_local["translator"] == {"few_shot": False, "ground": False, "prompt": "short",
+                                                    "segment": False}  # as models/smollm2-135m-rosgpt-uav.yaml says
 
 
 def test_a_completion_is_the_command_list(client, tiny_translator):
@@ -167,3 +179,24 @@ def test_the_sdk_on_the_real_model_goes_to_the_kitchen(real_server):
     assert json.loads(ask(c, "Go to the kitchen").choices[0].message.content) == KITCHEN
     streamed = "".join(ch.choices[0].delta.content or "" for ch in ask(c, "Go to the kitchen", stream=True) if ch.choices)
     assert json.loads(streamed) == KITCHEN
+
+
+@pytest.mark.slow
+def test_one_real_server_answers_the_three_robots_on_their_own_models(real_server):
+    """One server, the three packaged robots (issue 30 item 1): the drone's and the arm's texts,
+    named by the SDK's ``model`` and by /api/translate's ``robot``, are answered by their own tuned
+    models under their own grammars, loaded at their first request."""
+    import requests
+
+    c = openai.OpenAI(base_url=real_server.url + "/v1", api_key="unused", max_retries=0, timeout=120)
+    ids = {m.rosgpt_local["robot"]: m.id for m in c.models.list().data}
+    assert ids == {"ground_robot": "smollm2-135m-rosgpt", "uav": "smollm2-135m-rosgpt-uav",
+                   "robotic_arm": "smollm2-135m-rosgpt-arm"}
+    r = c.chat.completions.create(model=ids["uav"], messages=[{"role": "user", "content": "land the drone"}])
+    assert r.model == ids["uav"] and [s["action"] for s in json.loads(r.choices[0].message.content)] == ["land"]
+    arm = requests.post(real_server.url + "/api/translate", json={"text": "open the gripper", "robot": "robotic_arm"},
+                        timeout=120).json()
+    assert arm["robot"] == "robotic_arm" and [s["action"] for s in arm["commands"]] == ["release_grip"]
+    assert json.loads(ask(c, "Go to the kitchen").choices[0].message.content) == KITCHEN  # its own robot still
+    loads = requests.get(real_server.url + "/healthz").json()["robots"]
+    assert loads["uav"] > 0 and loads["robotic_arm"] > 0
