@@ -387,6 +387,36 @@ def _remote(outdir: Path) -> list[str]:
     return L
 
 
+def _multi_robot(outdir: Path) -> list[str]:
+    """One server for the three robots against three servers (benchmarks/multi_robot.py)."""
+    e, source = _source(outdir, "multi_robot")
+    if e is None:
+        return []
+    one, three = e["one_server"], e["three_servers"]
+    robots = ("ground_robot", "uav", "robotic_arm")
+    L = ["## One server, three robots", "",
+         f"{source}. One `serve` translating for the three packaged robots (each on its own tuned model, "
+         "loaded at its first request) against three `serve --robot` processes; the same texts (our own, "
+         f"three per robot), {e['rounds']} rounds. Memory from /proc at the end of each run.", "",
+         "| | one server, three robots | three servers |", "|---|---:|---:|",
+         f"| resident memory at the end | {one['memory_end']['rss_mb']:.0f} MB | {three['total_rss_mb']:.0f} MB |",
+         f"| peak resident memory | {one['memory_end']['peak_mb']:.0f} MB | {three['total_peak_mb']:.0f} MB |",
+         f"| ready (the default robot) | {one['ready_s']} s | "
+         + ", ".join(f"{three[r]['ready_s']} s" for r in robots) + " |",
+         f"| first request of the UAV / the arm (its model loads) | {one['first']['uav']['ms'] / 1000:.1f} s / "
+         f"{one['first']['robotic_arm']['ms'] / 1000:.1f} s | (at start) |",
+         f"| warm p50 / p95, every request switching robot | {_ms(one['switching']['p50_ms'])} / "
+         f"{_ms(one['switching']['p95_ms'])} ms | |",
+         f"| warm p50 / p95, grouped by robot | {_ms(one['staying']['p50_ms'])} / {_ms(one['staying']['p95_ms'])} ms | "
+         + " ; ".join(f"{r} {_ms(three[r]['p50_ms'])} / {_ms(three[r]['p95_ms'])}" for r in robots) + " ms |",
+         "", "Memory after the default robot alone: "
+         f"{one['memory_ready']['rss_mb']:.0f} MB; after the UAV's first request {one['first']['uav']['memory']['rss_mb']:.0f}"
+         f" MB, after the arm's {one['first']['robotic_arm']['memory']['rss_mb']:.0f} MB. Each robot keeps its own "
+         "merged model (the adapters are not swapped on one base), so a robot switch costs no time and the "
+         "answers of switching and grouped requests are the same (checked on every request).", ""]
+    return L
+
+
 def _reliability(outdir: Path) -> list[str]:
     """Hostile input, injection, the evaluation commands and a load run (benchmarks/reliability.py)."""
     e, source = _source(outdir, "reliability")
@@ -724,7 +754,8 @@ def write_report(results: dict, path: Path | None = None) -> Path:
     L += _stale(rec)
     if results.get("llamacpp_skipped"):
         L += [f"llama.cpp peer not run: {results['llamacpp_skipped']}", ""]
-    L += _engines(outdir) + _llamacpp_tuned(outdir) + _remote(outdir) + _reliability(outdir) + _faults(outdir) + _robots(outdir)
+    L += _engines(outdir) + _llamacpp_tuned(outdir) + _remote(outdir) + _multi_robot(outdir) + _reliability(outdir)
+    L += _faults(outdir) + _robots(outdir)
     L += _robot_accuracy(outdir)
     L += _speech_style(outdir) + _phenomena(outdir) + _blind(outdir) + _dropped(outdir) + _near_duplicates(outdir)
     L += ["## Dev set, all configurations side by side", "",
