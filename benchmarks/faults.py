@@ -3,6 +3,7 @@ read-only or full model cache, a batch cut by a full disk or killed, numbers wri
 files far too large, an output that cannot be written, a SIGTERM held by a slow client.
 
     python benchmarks/faults.py [--threads 2]
+    python benchmarks/faults.py --quick --out RESULT.json     # CI's form: the numbers and the files (~20 s)
 
 Every case runs the CLI (or the server) as a new process on the real default model, as a user's
 next command would, and is judged by what came back: *recovered* (the same answers as a whole run,
@@ -156,7 +157,8 @@ def text_faults() -> list[dict]:
         got = json.loads(r.stdout)[0]["params"].get("distance") if r.returncode == 0 else None
         out.append({"fault": f"scientific notation: {text!r}", "outcome": "recovered" if got == want else "wrong",
                     "message": f"distance {got}"})
-    for text in ("move forward -3 meters", "move forward minus three meters", "move forward 1e308 meters"):
+    for text in ("move forward -3 meters", "move forward minus three meters", "move forward 1e308 meters",
+                 "move forward minus one hundred and twenty meters"):
         r = _cli("translate", text)
         out.append({"fault": f"no command can carry it: {text!r}", "outcome": "refused" if r.returncode == 2
                     and len(r.stderr.strip().splitlines()) == 1 else "wrong",
@@ -237,26 +239,32 @@ def shutdown_fault(tmp: Path) -> list[dict]:
              else "failed", "message": f"exited after {took:.1f} s (deadline {SHUTDOWN_S} s)"}]
 
 
+QUICK = ("numbers", "files")  # the kinds that need no copied cache, full disk or server: CI runs them
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--threads", type=int, default=2)
-    ap.parse_args(argv)
+    ap.add_argument("--quick", action="store_true", help=f"only {' and '.join(QUICK)} (CI; tests/benchmarks)")
+    ap.add_argument("--out", type=Path, default=OUT, help="results file (default results/faults.json)")
+    a = ap.parse_args(argv)
     from run_benchmarks import machine
 
-    res: dict = {"machine": machine()}
+    res: dict = {"machine": machine(), "quick": a.quick}
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as d:
         tmp = Path(d)
-        for name, run in (("cache", lambda: cache_faults(tmp)), ("batch", lambda: batch_faults(tmp)),
-                          ("numbers", text_faults), ("files", lambda: file_faults(tmp)),
-                          ("shutdown", lambda: shutdown_fault(tmp))):
+        kinds = {"cache": lambda: cache_faults(tmp), "batch": lambda: batch_faults(tmp), "numbers": text_faults,
+                 "files": lambda: file_faults(tmp), "shutdown": lambda: shutdown_fault(tmp)}
+        for name, run in kinds.items():
+            if a.quick and name not in QUICK:
+                continue
             res[name] = run()
             for c in res[name]:
                 print(f"{name:8s} {c['outcome']:9s} {c['fault']}: {c['message'][:110]}")
     res["seconds"] = round(time.perf_counter() - t0, 1)
-    OUT.write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")
-    bad = [c for k in ("cache", "batch", "numbers", "files", "shutdown") for c in res[k]
-           if c["outcome"] not in ("recovered", "refused")]
+    a.out.write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")
+    bad = [c for k in kinds if k in res for c in res[k] if c["outcome"] not in ("recovered", "refused")]
     print(f"{len(bad)} faults not recovered or refused")
     return 1 if bad else 0
 
