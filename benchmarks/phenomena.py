@@ -62,6 +62,8 @@ def main(argv=None) -> int:
     ap.add_argument("--model", action="append", help="a model to score (repeatable; default: the default model)")
     ap.add_argument("--dev", action="store_true", help="score the ground dev set too (228 rows)")
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--out", type=Path, default=OUT,
+                    help="results file (default results/phenomena.json, which REPORT.md shows; a later candidate its own)")
     a = ap.parse_args(argv)
     import torch
 
@@ -99,7 +101,7 @@ def main(argv=None) -> int:
                                                                            if not r["exact"]]} if a.dev else {})}
                       for m, v in recs.items()},
            "seconds": round(time.perf_counter() - t0, 1)}
-    OUT.write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")
+    a.out.write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")
     for m, r in res["models"].items():
         tags = ", ".join(f"{t} {a}/{n}" for t, (a, n) in r["by_tag"].items())
         dev = f"; dev set exact {r['dev']['exact_accuracy']:.3f} of {r['dev']['n']}" if "dev" in r else ""
