@@ -256,6 +256,9 @@ def test_int8_engines_run_and_stay_inside_the_grammar(tiny_model_dir, engine):
     assert isinstance(fp32, LeanLlama) and not fp32.int8 and fp32.embed.dtype == torch.float32
     assert not any(isinstance(m, (Int8Matrix, Int8Linear)) for _, _, mats in fp32.layers for m in mats)
     assert int8.embed.data_ptr() == fp32.embed.data_ptr()
+    # ... and keeps no fp32 product weights once they are quantised (they were ~430 MB held for nothing)
+    assert not [k for k in int8.state_dict() if k.endswith("_proj.weight")]
+    assert "model.layers.0.input_layernorm.weight" in int8.state_dict()
     # The Translator calibrated it on the ontology's examples: the int8 copy is smoothed (its
     # norms' weights took the scales), while the fp32 model's own are as loaded.
     assert len(b.builder.runs) == len(tr.ontology.examples)

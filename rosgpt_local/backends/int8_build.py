@@ -45,6 +45,12 @@ class Int8Builder:
     def build(self, body: Body, caches: PrefixCaches, transformers_model):
         """The int8 copy of ``body``'s blocks. ``caches``: ``body``'s prefix caches (calibration
         runs start from them); ``transformers_model()``: the model, where ``body`` is not lean."""
+        try:
+            return self._build(body, caches, transformers_model)
+        finally:
+            release_freed_memory()
+
+    def _build(self, body: Body, caches: PrefixCaches, transformers_model):
         if body.lean:
             return LeanLlama(self.smoothed(body.module, caches), int8=True)
         model = transformers_model() if self.lean else None
@@ -105,3 +111,16 @@ def plausible_maxima(maxima, model: LeanLlama) -> bool:
         )
     except TypeError:
         return False
+
+
+def release_freed_memory() -> None:
+    """Give the memory the build freed back to the system. The smoothed fp32 weights (~430 MB,
+    one tensor per product) are freed once quantised, but glibc keeps such blocks in its heap:
+    measured on a server's warm-up, resident memory stayed at 1.39 GB; after ``malloc_trim`` it
+    is 1.0 GB. Elsewhere than glibc (musl, macOS) this does nothing."""
+    import ctypes
+
+    try:
+        ctypes.CDLL("libc.so.6").malloc_trim(0)
+    except (OSError, AttributeError):
+        pass

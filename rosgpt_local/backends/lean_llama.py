@@ -150,11 +150,16 @@ class LeanLlama:
             products = [Int8Matrix(torch.cat(m), bits) if int8 else _Fp32(m) for m in mats]
             self.layers.append((w("input_layernorm"), w("post_attention_layernorm"), products))
         self.int8 = int8
+        if int8:  # the fp32 products are quantised now: held on, they were ~430 MB for nothing
+            # (an int8 copy is built from smoothed weights, fresh tensors only this dict kept alive)
+            quantised = ("_proj.weight",)
+            self._state = {k: v for k, v in sd.items() if not k.endswith(quantised)}
         self._cos = self._sin = torch.empty(0, self.head_dim)
         self._maxima: list[list[torch.Tensor | None]] | None = None  # see input_maxima
 
     def state_dict(self) -> dict[str, torch.Tensor]:
-        """The weights it was built from, under transformers' names (not copies)."""
+        """The weights it was built from, under transformers' names (not copies); for an int8 copy,
+        all but the quantised products' (norms, embedding, head)."""
         return dict(self._state)
 
     def new_kv(self, n: int) -> KV:
