@@ -42,6 +42,8 @@ decoder, and on transformers' with ``lean=False``).
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import torch
 import torch.nn.functional as F
 
@@ -100,6 +102,9 @@ class KV:
                 t[i] = grown
 
 
+_NORMS = ("input_layernorm", "post_attention_layernorm")  # a layer's norms, before attention and the MLP
+
+
 class LeanLlama:
     """The decoder blocks of a ``LlamaForCausalLM``, int8 (``int8=True``) or fp32, sharing the
     embedding and norms with it. ``lean(ids, kv)`` feeds ``ids`` after the ``kv.n`` cached
@@ -126,19 +131,22 @@ class LeanLlama:
         if not self.supports(model):
             raise ValueError(f"not a plain Llama model: {model.config.model_type}")
         c = self.config = model.config
-        sd = self._state = {k: v.detach() for k, v in model.state_dict().items()}
+        # an int8 copy reads its source layer by layer (``smoothed`` computes each layer when it
+        # is asked for it) and keeps no fp32 product: never the whole smoothed model at once
+        sd = model.state_dict() if int8 else {k: v.detach() for k, v in model.state_dict().items()}
         self.heads, self.kv_heads = c.num_attention_heads, c.num_key_value_heads
         self.head_dim = getattr(c, "head_dim", None) or c.hidden_size // self.heads
         self.eps = c.rms_norm_eps
         rope = getattr(c, "rope_parameters", None) or {}
         self.theta = rope.get("rope_theta", getattr(c, "rope_theta", 10000.0))
-        self.embed = sd["model.embed_tokens.weight"]
-        self.norm = sd["model.norm.weight"]
+        self.embed = sd["model.embed_tokens.weight"].detach()
+        self.norm = sd["model.norm.weight"].detach()
         # the LM head: its own matrix, or the embedding where they are tied (and the file omits it)
-        self.head = sd.get("lm_head.weight", self.embed)
+        self.head = sd["lm_head.weight"].detach() if "lm_head.weight" in sd else self.embed
+        kept = {"model.embed_tokens.weight": self.embed, "model.norm.weight": self.norm}
         self.layers = []
         for i in range(c.num_hidden_layers):
-            w = lambda name: sd[f"model.layers.{i}.{name}.weight"]  # noqa: B023, E731
+            w = lambda name: sd[f"model.layers.{i}.{name}.weight"].detach()  # noqa: B023, E731
             mats = [
                 [w("self_attn.q_proj"), w("self_attn.k_proj"), w("self_attn.v_proj")],
                 [w("self_attn.o_proj")],
@@ -148,12 +156,15 @@ class LeanLlama:
             # int8: one fused matrix per product (quantising makes a copy anyway); fp32: the
             # weights as they are, product by product, so that no weight is held twice
             products = [Int8Matrix(torch.cat(m), bits) if int8 else _Fp32(m) for m in mats]
-            self.layers.append((w("input_layernorm"), w("post_attention_layernorm"), products))
+            norms = w("input_layernorm"), w("post_attention_layernorm")
+            self.layers.append((*norms, products))
+            kept.update({f"model.layers.{i}.{n}.weight": t for n, t in zip(_NORMS, norms, strict=True)})
+        if "lm_head.weight" in sd:
+            kept["lm_head.weight"] = self.head
+        # fp32: every weight, as loaded; int8: all but the quantised products (their fp32 weights,
+        # held on, were ~430 MB for nothing: an int8 copy is built from smoothed, fresh tensors)
+        self._state: dict[str, torch.Tensor] = kept if int8 else sd
         self.int8 = int8
-        if int8:  # the fp32 products are quantised now: held on, they were ~430 MB for nothing
-            # (an int8 copy is built from smoothed weights, fresh tensors only this dict kept alive)
-            quantised = ("_proj.weight",)
-            self._state = {k: v for k, v in sd.items() if not k.endswith(quantised)}
         self._cos = self._sin = torch.empty(0, self.head_dim)
         self._maxima: list[list[torch.Tensor | None]] | None = None  # see input_maxima
 
@@ -235,10 +246,10 @@ SMOOTH_ALPHA = 0.6  # benchmarks/quantisation.py; 0.7 measured alike, 0.3 and 0.
 class Weights:
     """What ``LeanLlama`` reads from a model: transformers' ``config`` and ``state_dict()``."""
 
-    def __init__(self, config, tensors: dict[str, torch.Tensor]):
+    def __init__(self, config, tensors: Mapping[str, torch.Tensor]):
         self.config, self._tensors = config, tensors
 
-    def state_dict(self) -> dict[str, torch.Tensor]:
+    def state_dict(self) -> Mapping[str, torch.Tensor]:
         return self._tensors
 
 
@@ -256,27 +267,54 @@ def smoothed(lean: LeanLlama, maxima, alpha: float = SMOOTH_ALPHA) -> Weights:
     to 1691 of 1699 reply tokens, and the int8 reply differs from the fp32 one on 20 commands,
     not 30. Smoothing o's input too (in v's rows) gained nothing measurable and would have to
     rescale the fp32 prompt cache's values: left out. ``maxima``: from ``input_maxima``."""
-    sd = dict(lean.state_dict())
+    return Weights(lean.config, _SmoothedLayers(lean.state_dict(), maxima, alpha))
 
-    def scale(amax, weights):
-        w = torch.cat(weights).abs().amax(0)
-        return (amax.clamp(min=1e-5) ** alpha / w.clamp(min=1e-5) ** (1 - alpha)).clamp(min=1e-4)
 
-    for i, (a_in, a_post, a_down) in enumerate(maxima):
-        p = f"model.layers.{i}."
+class _SmoothedLayers(Mapping):
+    """``smoothed``'s state dict, computed a layer at a time when a layer's weight is asked for,
+    and only that layer kept: an int8 copy built from it quantises each layer and lets it go,
+    so the whole smoothed model (~430 MB beside the fp32 one) never exists at once. Each layer
+    is computed by the same operations as a whole-model pass would, so the weights are equal."""
+
+    def __init__(self, sd: dict[str, torch.Tensor], maxima, alpha: float):
+        self._sd, self._maxima, self._alpha = sd, maxima, alpha
+        self._layer: tuple[int, dict[str, torch.Tensor]] | None = None
+
+    def __iter__(self):
+        return iter(self._sd)
+
+    def __len__(self) -> int:
+        return len(self._sd)
+
+    def __getitem__(self, key: str) -> torch.Tensor:
+        if not key.startswith("model.layers."):
+            return self._sd[key]
+        i = int(key.split(".")[2])
+        if self._layer is None or self._layer[0] != i:
+            self._layer = (i, self._smooth(i))
+        return self._layer[1].get(key, self._sd[key])
+
+    def _smooth(self, i: int) -> dict[str, torch.Tensor]:
+        sd, (a_in, a_post, a_down), alpha = self._sd, self._maxima[i], self._alpha
+        p, out = f"model.layers.{i}.", dict[str, torch.Tensor]()
+        get = lambda k: out.get(k, sd[k])  # noqa: E731 - this layer's weights, smoothed so far
+
+        def scale(amax, weights):
+            w = torch.cat(weights).abs().amax(0)
+            return (amax.clamp(min=1e-5) ** alpha / w.clamp(min=1e-5) ** (1 - alpha)).clamp(min=1e-4)
 
         for norm, names, amax in (
             ("input_layernorm", ("self_attn.q_proj", "self_attn.k_proj", "self_attn.v_proj"), a_in),
             ("post_attention_layernorm", ("mlp.gate_proj", "mlp.up_proj"), a_post),
         ):
-            s = scale(amax, [sd[p + n + ".weight"] for n in names])
-            sd[p + norm + ".weight"] = sd[p + norm + ".weight"] / s
+            s = scale(amax, [get(p + n + ".weight") for n in names])
+            out[p + norm + ".weight"] = get(p + norm + ".weight") / s
             for n in names:
-                sd[p + n + ".weight"] = sd[p + n + ".weight"] * s
-        s = scale(a_down, [sd[p + "mlp.down_proj.weight"]])
-        sd[p + "mlp.up_proj.weight"] = sd[p + "mlp.up_proj.weight"] / s[:, None]
-        sd[p + "mlp.down_proj.weight"] = sd[p + "mlp.down_proj.weight"] * s
-    return Weights(lean.config, sd)
+                out[p + n + ".weight"] = get(p + n + ".weight") * s
+        s = scale(a_down, [get(p + "mlp.down_proj.weight")])
+        out[p + "mlp.up_proj.weight"] = get(p + "mlp.up_proj.weight") / s[:, None]
+        out[p + "mlp.down_proj.weight"] = get(p + "mlp.down_proj.weight") * s
+        return out
 
 
 def causal_mask(n: int, end: int, groups: int) -> torch.Tensor | None:
