@@ -193,9 +193,16 @@ def test_the_smoothed_weights_are_made_a_layer_at_a_time_and_equal_in_any_order(
     """``smoothed`` computes a layer when one of its weights is asked for and keeps that layer
     only (the int8 copy never holds the whole smoothed model): every access order gives the same
     tensors, and an int8 copy built from it equals one built from all of it materialised."""
+    import copy
+
+    from transformers import LlamaForCausalLM
+
     from rosgpt_local.backends.lean_llama import Weights, smoothed
 
-    lean = LeanLlama(tiny)
+    cfg = copy.deepcopy(tiny.config)
+    cfg.num_hidden_layers = 3  # layers to hold one of at a time
+    torch.manual_seed(3)
+    lean = LeanLlama(LlamaForCausalLM(cfg).eval())
     kv = lean.new_kv(len(PREFIX))
     lean(PREFIX, kv)
     maxima = lean.input_maxima([(list(range(500, 520)), kv.clone())])
@@ -203,10 +210,10 @@ def test_the_smoothed_weights_are_made_a_layer_at_a_time_and_equal_in_any_order(
     lazy = smoothed(lean, maxima).state_dict()
     for k in reversed(list(forward)):  # the other way round: every layer is recomputed
         assert torch.equal(lazy[k], forward[k]), k
-    n = tiny.config.num_hidden_layers
+    n = cfg.num_hidden_layers
     assert lazy._layer is not None and lazy._layer[0] == 0 and len(lazy._layer[1]) == 8  # one layer held (o is not smoothed)
-    assert n > 1
-    eager = LeanLlama(Weights(tiny.config, forward), int8=True)
+    assert n == 3 and len(lean.layers) == 3
+    eager = LeanLlama(Weights(cfg, forward), int8=True)
     streamed = LeanLlama(smoothed(lean, maxima), int8=True)
     assert torch.equal(eager(CHUNKS[2], kv.clone()), streamed(CHUNKS[2], kv.clone()))
     assert not [k for k in streamed.state_dict() if k.endswith("_proj.weight")]
