@@ -412,8 +412,10 @@ def _multi_robot(outdir: Path) -> list[str]:
          "", "Memory after the default robot alone: "
          f"{one['memory_ready']['rss_mb']:.0f} MB; after the UAV's first request {one['first']['uav']['memory']['rss_mb']:.0f}"
          f" MB, after the arm's {one['first']['robotic_arm']['memory']['rss_mb']:.0f} MB. Each robot keeps its own "
-         "merged model (the adapters are not swapped on one base), so a robot switch costs no time and the "
-         "answers of switching and grouped requests are the same (checked on every request).", ""]
+         "merged model (the adapters are not swapped on one base: each robot costs its model, the process and "
+         "runtime are shared), so a switch loads nothing (p50 "
+         f"{_ms(one['switching']['p50_ms'])} ms switching against {_ms(one['staying']['p50_ms'])} grouped), and "
+         "the answers of switching and grouped requests are the same (checked on every request).", ""]
     return L
 
 
