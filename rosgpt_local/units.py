@@ -312,11 +312,21 @@ _NEGATIVE = re.compile(
 )
 
 
+# A number with a unit whose whole part has more digits than the grammar's (``_DIGITS``): the
+# model could copy only its first four ("12345678901234567890 meters" became 1234.5679 m, then
+# clamped with a warning quoting that). More than five decimals are only rounded: 3.14159265 rad.
+_TOO_BIG = re.compile(
+    rf"(?<![\w.])([0-9]{{5,}}(?:[.][0-9]+)?)\s?(?<![a-z])(?:{'|'.join(map(re.escape, _ALL_UNITS))})\b",
+    re.IGNORECASE,
+)
+
+
 def plain_numbers(text: str) -> str:
     """``text`` with numbers in exponent form written out ("1e3 meters" -> "1000 meters",
     "1.5e-3" -> "0.0015"), which the grammar's digits can copy; InputError for a number that
     cannot be a command's value, so that nothing is read wrong in silence: an exponent too large
-    or too small for the grammar (at most 4 digits before the point and 5 after: "1e308"), and a
+    or too small for the grammar (at most 4 digits before the point and 5 after: "1e308"), a
+    whole number of more than 4 digits with a unit ("12345 meters": the grammar cannot copy it), and a
     negative amount ("-3 meters", "minus three meters": the direction says which way).
 
         >>> plain_numbers("move 2.5e2 cm, then 1e3 meters")
@@ -333,6 +343,11 @@ def plain_numbers(text: str) -> str:
         raise InputError(
             f"{neg.group(0).strip()!r} is a negative amount; say the direction instead "
             '("move backward 3 meters", "turn right 90 degrees")'
+        )
+
+    for big in _TOO_BIG.finditer(text):  # the grammar's 4 digits would read 12345678901234567890 m as 1234.5678 m
+        raise InputError(
+            f"the number {big.group(1)!r} cannot be a command value: at most 4 digits before the point and 5 after"
         )
 
     def plain(m: re.Match) -> str:

@@ -278,7 +278,7 @@ def test_batch_records_carry_the_translations_warnings(tiny_model_dir, tmp_path)
     from rosgpt_local import Translator
     from rosgpt_local.cli import main
 
-    texts = ["move forward 90000 meters", "turn left 7000 degrees", "go home"]
+    texts = ["move forward 9000 meters", "turn left 7000 degrees", "go home"]
     src, out = tmp_path / "in.txt", tmp_path / "out.jsonl"
     src.write_text("\n".join(texts) + "\n")
     main(["translate", "--batch", str(src), "--output", str(out), "--model", str(tiny_model_dir)])

@@ -73,6 +73,9 @@ def test_numbers_in_exponent_form_are_written_out(text, want):
     ("move minus three meters", "'minus three meters' is a negative amount"),
     ("rotate -90 degrees", "'-90 degrees' is a negative amount"),
     ("move minus one hundred and twenty meters", "'minus one hundred and twenty meters' is a negative amount"),
+    # the grammar copies 4 digits: 12345678901234567890 m was read as 1234.5679 m, then clamped
+    ("move forward 12345678901234567890 meters", "'12345678901234567890' cannot be a command value"),
+    ("wait 86400 seconds", "'86400' cannot be a command value"),
     ("stop at minus extra m, then move -3 meters", "'-3 meters' is a negative amount"),  # not only the first
 ])
 def test_a_number_that_would_be_read_wrong_is_refused(text, msg):
@@ -154,3 +157,11 @@ def test_every_negative_amount_is_refused_not_read_as_positive(v, unit, form, sp
     text = "move forward " + form.format(number) + unit[0]
     with pytest.raises(InputError, match="is a negative amount"):
         check_text(text)
+
+
+@pytest.mark.parametrize("text", ["fly to (40.7128, -74.0060, 100)", "go to room 12345", "move 9999 meters",
+                                  "turn 3.14159265 radians", "position the tool at X:60, Y:-10, Z:25"])
+def test_numbers_the_grammar_can_carry_or_that_have_no_unit_pass(text):
+    from rosgpt_local.translator import check_text
+
+    assert check_text(text) == text
