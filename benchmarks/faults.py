@@ -147,6 +147,21 @@ def batch_faults(tmp: Path) -> list[dict]:
     r3 = _cli("translate", "--batch", str(src), "--output", str(src))
     out.append({"fault": "--output is the input", "outcome": "refused" if r3.returncode == 2 and
                 src.read_text().splitlines() == lines else "lost", "message": r3.stderr.strip().splitlines()[-1]})
+    import fcntl
+
+    other = tmp / "shared.jsonl"
+    with open(other, "wb") as held:  # another batch writes it (its lock is an flock on the file)
+        fcntl.flock(held.fileno(), fcntl.LOCK_EX)
+        r4 = _cli("translate", "--batch", str(src), "--output", str(other))
+    out.append({"fault": "a second batch writing the same --output", "outcome": "refused" if r4.returncode == 2
+                and other.read_bytes() == b"" else "lost", "message": r4.stderr.strip().splitlines()[-1]})
+    clamp = tmp / "clamp.txt"
+    clamp.write_text("move forward 9 km\n")
+    r5 = _cli("translate", "--batch", str(clamp), "--output", str(tmp / "clamp.jsonl"))
+    rec = json.loads((tmp / "clamp.jsonl").read_text().splitlines()[0]) if r5.returncode == 0 else {}
+    warned = [w for w in rec.get("warnings", []) if "clamped" in w]
+    out.append({"fault": "a clamped value in a batch record", "outcome": "recovered" if warned else "wrong",
+                "message": warned[0] if warned else r5.stderr.strip()[-200:]})
     return out
 
 
@@ -157,8 +172,12 @@ def text_faults() -> list[dict]:
         got = json.loads(r.stdout)[0]["params"].get("distance") if r.returncode == 0 else None
         out.append({"fault": f"scientific notation: {text!r}", "outcome": "recovered" if got == want else "wrong",
                     "message": f"distance {got}"})
+    r = _cli("translate", "--details", ", ".join(["turn left"] * 40))
+    said = [w for w in (json.loads(r.stdout).get("warnings", []) if r.returncode == 0 else []) if "clauses" in w]
+    out.append({"fault": "forty 'turn left' clauses (more than max_steps)", "outcome": "recovered" if said
+                else "wrong", "message": said[0] if said else r.stderr.strip()[-200:]})
     for text in ("move forward -3 meters", "move forward minus three meters", "move forward 1e308 meters",
-                 "move forward minus one hundred and twenty meters"):
+                 "move forward minus one hundred and twenty meters", "move forward 12345678901234567890 meters"):
         r = _cli("translate", text)
         out.append({"fault": f"no command can carry it: {text!r}", "outcome": "refused" if r.returncode == 2
                     and len(r.stderr.strip().splitlines()) == 1 else "wrong",
@@ -197,6 +216,12 @@ def file_faults(tmp: Path) -> list[dict]:
     (tmp / "plan_ok.json").write_text('[{"action": "move", "params": {"is_forward": true, "distance": 1, '
                                       '"linear_speed": 0.5, "unit": "meter"}}]')
     refused("world bounds of 1e9 m", "execute", str(tmp / "plan_ok.json"), "--world", str(tmp / "huge.json"))
+    world["bounds"] = [-150, -150, 150, 150]  # 300 m: 2.6 GB of 5 cm cells once; a coarser grid now
+    (tmp / "large.json").write_text(json.dumps(world))
+    r = _cli("execute", str(tmp / "plan_ok.json"), "--world", str(tmp / "large.json"), "--json")
+    rep = json.loads(r.stdout) if r.returncode == 0 else {}
+    out.append({"fault": "world bounds of 300 m", "outcome": "recovered" if rep.get("ok") else "failed",
+                "message": f"exit {r.returncode}, {len(rep.get('steps', []))} step(s) done"})
     (tmp / "digits.json").write_text('[{"action": "move", "params": {"distance": ' + "9" * 5000 + "}}]")
     refused("a 5000-digit integer in a plan", "execute", str(tmp / "digits.json"))
     with open("/dev/full", "w") as full:

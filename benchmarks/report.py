@@ -451,7 +451,7 @@ def _faults(outdir: Path) -> list[str]:
     e, source = _source(outdir, "faults")
     if e is None:
         return []
-    kinds = {"cache": "model cache", "batch": "batch output", "numbers": "numbers in the text",
+    kinds = {"cache": "model cache", "batch": "batch output", "numbers": "the text: numbers, cuts",
              "files": "input files and output", "shutdown": "shutdown"}
     cases = [(kinds[k], c) for k in kinds for c in e.get(k, [])]
     n = {o: sum(c["outcome"] == o for _, c in cases) for o in ("recovered", "refused")}
