@@ -32,6 +32,7 @@ __all__ = ["LiveView", "LATCHED"]
 
 LATCHED = ("/scene", "/commands")  # sent to a client that subscribes after they were played
 SETTLE_S = 1.0  # after a client's first subscription, how long its others may take (one message each)
+FLUSH_S = 0.5  # after a run, how long close() lets the last messages reach the clients (stop drops them)
 
 
 class LiveView:
@@ -50,6 +51,7 @@ class LiveView:
         self._subscribed = threading.Event()
         self._topics_of: dict[int, set[str]] = {}  # per client, the topics it subscribed to
         self._playing = threading.Lock()
+        self._played = 0.0  # when the last run ended (time.monotonic)
         try:
             self._server = fg.start_server(
                 name="rosgpt_local", host=host, port=port, context=self._ctx, server_listener=_listener(self)
@@ -95,6 +97,7 @@ class LiveView:
                     self._latched[topic] = msg
                 self._channels[topic].log(msg, log_time=int(t * 1e9))
                 n += 1
+            self._played = time.monotonic()
             return n
 
     def _on_subscribe(self, client_id: int, topic: str) -> None:
@@ -104,6 +107,10 @@ class LiveView:
             self._channels[topic].log(self._latched[topic], log_time=time.time_ns(), sink_id=client_id)
 
     def close(self) -> None:
+        """Stop the server, once the last run's messages had ``FLUSH_S`` to go out: stopping drops
+        what is still queued (a CLI run's last steps never reached a client, seen on CI)."""
+        if self._played:
+            time.sleep(max(0.0, self._played + FLUSH_S - time.monotonic()))
         self._server.stop()
 
     def __enter__(self) -> LiveView:
