@@ -28,7 +28,8 @@ SLOT = re.compile(r"\{(\w+)(?::([\w|-]+)|=([\w-]+))?\}")
 # A slot of a phrasing ``outside`` part that the generator fills: {n} or a dimension (check_outside).
 OUTSIDE_SLOT = re.compile(r"\{(n|" + "|".join(DIMENSIONS) + r")\}")
 
-_Keyed = Annotated[dict[str, Any], BeforeValidator(keys_as_text)]  # checked against the parameters
+# value -> words; which values and parameters a mapping may name is checked against the parameters
+_Keyed = Annotated[dict[str, Words], BeforeValidator(keys_as_text)]
 _ByValue = Annotated[dict[str, _Keyed], BeforeValidator(keys_as_text)]
 
 
@@ -134,14 +135,8 @@ def _bool_lists(where: str, v: dict, ps: tuple[Param, ...], owner: str = "this a
             raise problem(f"{where}.{name}", f"not a bool parameter of {owner}")
         if not {k.lower() for k in vals} <= {"true", "false"}:
             raise problem(f"{where}.{name}", 'expected keys "true" and/or "false"')
-        out[name] = {k.lower() == "true": _strings(f"{where}.{name}.{k}", ws) for k, ws in vals.items()}
+        out[name] = {k.lower() == "true": list(ws) for k, ws in vals.items()}
     return out
-
-
-def _strings(where: str, v: Any) -> list[str]:
-    if not isinstance(v, list) or not v or not all(isinstance(s, str) and s.strip() for s in v):
-        raise problem(where, f"expected a non-empty list of strings, got {v!r}")
-    return list(v)
 
 
 def _value_lists(where: str, v: dict, ps: tuple[Param, ...]) -> dict:
@@ -157,7 +152,7 @@ def _value_lists(where: str, v: dict, ps: tuple[Param, ...]) -> dict:
             raise problem(f"{where}.{name}", "not a bool or enum parameter of this action")
         if not set(vals) <= set(p.values):
             raise problem(f"{where}.{name}", f"expected a mapping from values {list(p.values)} to words")
-        out[name] = {k: _strings(f"{where}.{name}.{k}", ws) for k, ws in vals.items()}
+        out[name] = {k: list(ws) for k, ws in vals.items()}
     return out
 
 

@@ -200,6 +200,7 @@ def test_new_robot_brings_its_own_phrasing(tmp_path):
     ({"say": ["go [far"]}, "unbalanced or nested"),
     ({"say": ["go {distance}"]}, r"slot \{distance\} needs quantity.distance.typical"),
     ({"words": {"distance": {"true": ["far"]}}}, "not a bool or enum parameter"),
+    ({"words": {"is_forward": {"true": ["ahead", ""]}}}, r"words\.is_forward\.true: expected a non-empty list of strings"),
 ])
 def test_bad_phrasing_is_refused_with_its_place(tmp_path, phrasing, match):
     import yaml
