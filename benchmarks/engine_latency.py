@@ -16,10 +16,11 @@ In one process, interleaved command by command, on the same dev rows, model file
   backend; llama.cpp applies no LoRA adapter, so the base model is where the two engines run the
   same file and prompt), on every ``--peer-every``-th row.
 
-Prints, and writes to results/engine_latency.json (REPORT.md shows it): p50/p95 per command,
-output tokens per command, tokens the model was asked for, forward passes, the forced share,
-seconds per phase, exact accuracy, every answer that differs from the loop's, cold start (new
-process to first result, warm disk cache) and peak RSS per engine, and the ratios ours/peer.
+Prints, and writes to results/engine_latency.json (engine_latency_vnni.json on a CPU with VNNI:
+``out_path``; REPORT.md shows both): p50/p95 per command, output tokens per command, tokens the
+model was asked for, forward passes, the forced share, seconds per phase, exact accuracy, every
+answer that differs from the loop's, cold start (new process to first result, warm disk cache)
+and peak RSS per engine, and the ratios ours/peer.
 """
 
 from __future__ import annotations
@@ -40,7 +41,17 @@ from devset import load_dev  # noqa: E402
 from metrics import exact_match, percentile  # noqa: E402
 from run_benchmarks import machine, rss_mb  # noqa: E402
 
-OUT = HERE / "results" / "engine_latency.json"
+RESULTS = HERE / "results"
+
+
+def out_path() -> Path:
+    """This CPU kind's results file: results/engine_latency.json where the int8 kernel is AVX2's
+    (the machine REPORT.md's main engine section has always been measured on), engine_latency_vnni.json
+    on a CPU with VNNI (8-bit activations, a margin of their own: backends/int8.py), so that a run on
+    one kind keeps the other's and REPORT.md shows both."""
+    from rosgpt_local.backends.int8 import full_range
+
+    return RESULTS / ("engine_latency_vnni.json" if full_range() else "engine_latency.json")
 
 
 class NaiveOutlines:
@@ -152,11 +163,12 @@ def main(argv=None) -> int:
     ap.add_argument("--cold-only", action="store_true",
                     help="only re-measure cold start and peak RSS, into the existing results file")
     args = ap.parse_args(argv)
+    out = out_path()
     if args.cold_only:
-        res = json.loads(OUT.read_text(encoding="utf-8"))
+        res = json.loads(out.read_text(encoding="utf-8"))
         res["cold_start"] = _cold_starts(args.cold_runs)
         res["cold_start_machine"] = machine()
-        OUT.write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")
+        out.write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")
         print(json.dumps(res["cold_start"], indent=1))
         return 0
     import torch
@@ -244,10 +256,10 @@ def main(argv=None) -> int:
     # The evaluation file has no licence: its rows keep no reply text (a reply may echo the command).
     res["records"] = {n: [{k: v for k, v in r.items() if k != "_quote" and (k != "raw" or r["_quote"])}
                           for r in rs] for n, rs in recs.items()}
-    OUT.parent.mkdir(exist_ok=True)
-    OUT.write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")
+    out.parent.mkdir(exist_ok=True)
+    out.write_text(json.dumps(res, indent=1) + "\n", encoding="utf-8")
     print(json.dumps({k: res[k] for k in ("engines", "ratios", "cold_start", "changed_vs_loop")}, indent=1))
-    print(f"wrote {OUT.relative_to(ROOT)}", file=sys.stderr)
+    print(f"wrote {out.relative_to(ROOT)}", file=sys.stderr)
     return 0
 
 

@@ -271,56 +271,60 @@ def _quantisation_kind(q: dict, source: str) -> list[str]:
     return L + [""]
 
 
-def _engines(outdir: Path) -> list[str]:
-    """The engine comparison of benchmarks/engine_latency.py (results/engine_latency.json)."""
-    e, source = _source(outdir, "engine_latency")
-    if e is None:
-        return []
-    L = ["## Engines: the fast engine, the loop it replaced, naive outlines, llama.cpp", "",
-         f"{source}; every engine in one process, "
-         "interleaved command by command, same rows, same prompt, same weights (the tuned rows share the "
-         "merged fp32 weights; the base rows share the GGUF file, which llama.cpp runs as Q4_1). Our engines "
-         f"on {_every(e['every'])} of the {e['dev_rows_total']} dev rows, the peers on {_every(e['peer_every'])}.", ""]
-    head = ["| engine | rows | p50 ms | p95 ms | tokens/cmd | asked of the model/cmd | forward passes/cmd | "
-            "forced share | drafts kept | exact % |", "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
-    L += head
+ENGINE_HEAD = ["| engine | rows | p50 ms | p95 ms | tokens/cmd | asked of the model/cmd | forward passes/cmd | "
+               "forced share | drafts kept | exact % |", "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+ENGINE_NAMES = {"fast": "tuned, **fast** (default)", "fast-exact": "tuned, fast-exact", "fast-fp32": "tuned, fast-fp32",
+                "fast-int8": "tuned, fast-int8", "loop": "tuned, loop (previous)",
+                "naive outlines": "tuned, naive outlines 1.3", "base fast": "base few-shot, fast",
+                "base llama.cpp": "base few-shot, llama.cpp + GBNF"}
 
-    def row(name, s):
-        g = lambda k: s.get(k, "–")  # noqa: E731
-        asked = g("model_tokens_per_cmd") if "model_tokens_per_cmd" in s else s.get("tokens_per_cmd")
-        fwd = g("forwards_per_cmd") if "forwards_per_cmd" in s else "= tokens"
-        share = f"{100 * s['forced_share']:.0f} %" if "forced_share" in s else "0 %"
-        kept = f"{100 * s['draft_kept_share']:.0f} %" if "draft_kept_share" in s else "–"
-        return (f"| {name} | {s['n']} | {_ms(s['p50_ms'])} | {_ms(s['p95_ms'])} | {s['tokens_per_cmd']} | {asked} | "
-                f"{fwd} | {share} | {kept} | {_pct(s['exact'])} |")
 
-    names = {"fast": "tuned, **fast** (default)", "fast-exact": "tuned, fast-exact", "fast-fp32": "tuned, fast-fp32", "fast-int8": "tuned, fast-int8", "loop": "tuned, loop (previous)",
-             "naive outlines": "tuned, naive outlines 1.3", "base fast": "base few-shot, fast",
-             "base llama.cpp": "base few-shot, llama.cpp + GBNF"}
-    L += [row(names.get(n, n), s) for n, s in e["engines"].items()]
+def _engine_row(name: str, s: dict) -> str:
+    g = lambda k: s.get(k, "–")  # noqa: E731
+    asked = g("model_tokens_per_cmd") if "model_tokens_per_cmd" in s else s.get("tokens_per_cmd")
+    fwd = g("forwards_per_cmd") if "forwards_per_cmd" in s else "= tokens"
+    share = f"{100 * s['forced_share']:.0f} %" if "forced_share" in s else "0 %"
+    kept = f"{100 * s['draft_kept_share']:.0f} %" if "draft_kept_share" in s else "–"
+    return (f"| {ENGINE_NAMES.get(name, name)} | {s['n']} | {_ms(s['p50_ms'])} | {_ms(s['p95_ms'])} | "
+            f"{s['tokens_per_cmd']} | {asked} | {fwd} | {share} | {kept} | {_pct(s['exact'])} |")
+
+
+def _engine_tables(e: dict) -> list[str]:
+    """An engine run's table, the same on the peer rows, and the ratios."""
+    L = ENGINE_HEAD + [_engine_row(n, s) for n, s in e["engines"].items()]
     L += ["", f"The same on the {e['on_peer_rows']['naive outlines']['n']} peer rows only:", "",
-          *head] + [row(names.get(n, n), s) for n, s in e["on_peer_rows"].items()]
-    L += ["", "Ratios (p50, on the peer rows): " + "; ".join(f"{k} = {v}" for k, v in e["ratios"].items()) + ".", ""]
+          *ENGINE_HEAD] + [_engine_row(n, s) for n, s in e["on_peer_rows"].items()]
+    return L + ["", "Ratios (p50, on the peer rows): " + "; ".join(f"{k} = {v}" for k, v in e["ratios"].items()) + ".", ""]
+
+
+def _engine_phases(e: dict) -> list[str]:
     ph = e["engines"]["fast"].get("phase_ms_per_cmd", {})
-    if ph:
-        L += ["Where the default engine's time goes, ms per command (mean): " +
-              ", ".join(f"{k.replace('_', ' ')} {v}" for k, v in ph.items()) +
-              " (*prefill*: each model's first forward pass over the command's text, with the first forced tokens, "
-              "and the fp32 model's checking pass; *forward*: the drafting int8 model's other passes; *verify*: the "
-              "checking pass alone; *head*: logits over the allowed rows; *mask and loop*: the grammar walk and "
-              f"Python; *outside generate*: parsing and conversion). The fp32 model checked "
-              f"{_checked(e['engines']['fast'])} commands (the rest stood on the margin gate) and overruled "
-              f"the int8 copy on {_overruled(e['engines']['fast'])} of them; fast-exact checked every command and "
-              f"overruled on {e['engines'].get('fast-exact', {}).get('verify_rejected', '–')}.", ""]
-    L += _quantisation(outdir)
-    ch = e.get("changed_vs_loop", {})
-    for n, items in ch.items():
+    if not ph:
+        return []
+    return ["Where the default engine's time goes, ms per command (mean): " +
+            ", ".join(f"{k.replace('_', ' ')} {v}" for k, v in ph.items()) +
+            " (*prefill*: each model's first forward pass over the command's text, with the first forced tokens, "
+            "and the fp32 model's checking pass; *forward*: the drafting int8 model's other passes; *verify*: the "
+            "checking pass alone; *head*: logits over the allowed rows; *mask and loop*: the grammar walk and "
+            f"Python; *outside generate*: parsing and conversion). The fp32 model checked "
+            f"{_checked(e['engines']['fast'])} commands (the rest stood on the margin gate) and overruled "
+            f"the int8 copy on {_overruled(e['engines']['fast'])} of them; fast-exact checked every command and "
+            f"overruled on {e['engines'].get('fast-exact', {}).get('verify_rejected', '–')}.", ""]
+
+
+def _engine_changes(e: dict) -> list[str]:
+    L = []
+    for n, items in e.get("changed_vs_loop", {}).items():
         better = sum(1 for x in items if x["exact"] and not x["loop_exact"])
         worse = sum(1 for x in items if x["loop_exact"] and not x["exact"])
         ids = ", ".join(x["id"] for x in items) or "none"
         L.append(f"- answers that differ from the loop's, {n}: {len(items)} ({worse} exact → wrong, {better} wrong → "
                  f"exact): {ids}")
-    cs = e.get("cold_start", {})
+    return L
+
+
+def _engine_cold(e: dict) -> list[str]:
+    cs, L = e.get("cold_start", {}), []
     if cs:
         when = e.get("cold_start_machine", e["machine"])["date"]
         L += ["", f"Cold start (new process to the first translation, warm disk caches; median of "
@@ -342,6 +346,28 @@ def _engines(outdir: Path) -> list[str]:
                   f"ends a one-shot command without that teardown): {cli['total_s']} s."]
     if e.get("llamacpp_skipped"):
         L += ["", f"llama.cpp not run: {e['llamacpp_skipped']}"]
+    return L
+
+
+def _engine_scope(e: dict, source: str) -> str:
+    return (f"{source}; every engine in one process, "
+            "interleaved command by command, same rows, same prompt, same weights (the tuned rows share the "
+            "merged fp32 weights; the base rows share the GGUF file, which llama.cpp runs as Q4_1). Our engines "
+            f"on {_every(e['every'])} of the {e['dev_rows_total']} dev rows, the peers on {_every(e['peer_every'])}.")
+
+
+def _engines(outdir: Path) -> list[str]:
+    """The engine comparison of benchmarks/engine_latency.py (results/engine_latency.json, AVX2's
+    int8 kernel), then the same run on a CPU with VNNI where one was made (engine_latency_vnni.json)."""
+    e, source = _source(outdir, "engine_latency")
+    if e is None:
+        return []
+    L = ["## Engines: the fast engine, the loop it replaced, naive outlines, llama.cpp", "", _engine_scope(e, source), ""]
+    L += _engine_tables(e) + _engine_phases(e) + _quantisation(outdir) + _engine_changes(e) + _engine_cold(e)
+    v, vsource = _source(outdir, "engine_latency", "engine_latency_vnni")
+    if v is not None:
+        L += ["", f"### The same engines on {v['machine']['cpu']} (8-bit activations)", "", _engine_scope(v, vsource), ""]
+        L += _engine_tables(v) + _engine_phases(v) + _engine_changes(v) + _engine_cold(v)
     return L + [""]
 
 
