@@ -218,3 +218,61 @@ def test_the_smoothed_weights_are_made_a_layer_at_a_time_and_equal_in_any_order(
     assert torch.equal(eager(CHUNKS[2], kv.clone()), streamed(CHUNKS[2], kv.clone()))
     assert not [k for k in streamed.state_dict() if k.endswith("_proj.weight")]
 
+
+
+def _adapter_file(path, model, rank: int, seed: int, modules=("q_proj", "v_proj", "gate_proj", "down_proj")):
+    """A LoRA file in peft's layout for ``model`` (random A and B on some of its modules)."""
+    from safetensors.torch import save_file
+
+    from rosgpt_local.backends.adapters import ADAPTER_PREFIX
+
+    g = torch.Generator().manual_seed(seed)
+    tensors = {}
+    for name, mod in model.named_modules():
+        if name.rsplit(".", 1)[-1] in modules:
+            out, inp = mod.weight.shape
+            tensors[f"{ADAPTER_PREFIX}{name}.lora_A.weight"] = torch.randn(rank, inp, generator=g) * 0.3
+            tensors[f"{ADAPTER_PREFIX}{name}.lora_B.weight"] = torch.randn(out, rank, generator=g) * 0.3
+    save_file(tensors, str(path), metadata={"format": "peft-lora", "r": str(rank), "lora_alpha": str(2 * rank)})
+    return {"path": str(path)}
+
+
+def test_another_adapter_applied_at_run_time_computes_its_merged_model(tiny_model_dir, tmp_path):
+    """A robot that shares another's weights (FastBackend(share=...)): the difference of the two
+    adapters (rank 4 and 2, on different modules) applied at run time over the first one's merged
+    weights gives, in float64, the hidden states of the second one merged on its own, and its
+    state_dict() those merged weights (which its int8 copy is built from); neither model's
+    weights are copied. (Merged here in float64: merge_adapter's float32 product alone parts the
+    two by ~4e-7.)"""
+    import copy
+
+    from transformers import LlamaForCausalLM
+
+    from rosgpt_local.backends.adapters import adapter_difference, read_adapter
+
+    base = LlamaForCausalLM.from_pretrained(tiny_model_dir).eval().double()
+    have = _adapter_file(tmp_path / "have.safetensors", base, 4, seed=1)
+    want = _adapter_file(tmp_path / "want.safetensors", base, 2, seed=2, modules=("k_proj", "o_proj", "up_proj"))
+    models = {}
+    for key, adapter in (("have", have), ("want", want)):
+        models[key] = copy.deepcopy(base)
+        scale, factors = read_adapter(adapter["path"])
+        with torch.no_grad():
+            for name, (a, b) in factors.items():
+                models[key].get_submodule(name).weight += scale * (b.double() @ a.double())
+    theirs = LeanLlama(models["have"])
+    delta = {k: (a.double(), b.double()) for k, (a, b) in adapter_difference(have, want).items()}
+    shared = LeanLlama(theirs, low_rank=delta)
+    own = LeanLlama(models["want"])
+    with torch.inference_mode():
+        got = shared(PREFIX, shared.new_kv(len(PREFIX)))
+        torch.testing.assert_close(got, own(PREFIX, own.new_kv(len(PREFIX))), rtol=0, atol=1e-12)
+        assert not torch.allclose(got, theirs(PREFIX, theirs.new_kv(len(PREFIX))), atol=1e-3)
+    sd, wanted = shared.state_dict(), models["want"].state_dict()
+    for key in ("model.layers.0.self_attn.q_proj.weight", "model.layers.0.self_attn.k_proj.weight"):
+        torch.testing.assert_close(sd[key], wanted[key], rtol=0, atol=1e-12)
+    emb = "model.embed_tokens.weight"
+    assert sd[emb].data_ptr() == theirs.state_dict()[emb].data_ptr()  # not copied
+    assert shared.layers[0][2][0].parts[0].data_ptr() == theirs.layers[0][2][0].parts[0].data_ptr()
+    with pytest.raises(ValueError, match="fp32"):
+        LeanLlama(theirs, int8=True, low_rank=delta)

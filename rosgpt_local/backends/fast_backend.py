@@ -133,6 +133,7 @@ class FastBackend:
         verify_margin: float | None = None,
         lean: bool = True,
         copy: bool = True,
+        share: FastBackend | None = None,
     ):
         if quantize not in QUANTIZE:
             raise ModelError(f"unknown quantisation {quantize!r}; allowed: int8, none")
@@ -144,13 +145,15 @@ class FastBackend:
         t0 = time.perf_counter()
         self.lean = lean
         self._model = None
-        self._load_model()  # sets tokenizer, fp32, head, vocab_size, _ready
+        # sets tokenizer, fp32, head, vocab_size, _ready, _tokens_from, shares
+        self._share(share) if share is not None else self._load_model()
         self.eos_ids = end_ids(self.tokenizer)
         self.prefixes = PrefixCaches()  # the fp32 body's
         self.int8_prefixes = PrefixCaches()  # the int8 copy's: copies of the fp32 ones (docstring, 5.)
         self.jump = jump
         self.policy = DraftPolicy(self.tokenizer, frozenset(self.eos_ids), draft=draft, copy=copy)
-        self.builder = Int8Builder(lean, self._ready)
+        # the calibration cache's key: the weights' file, and the adapters applied over them
+        self.builder = Int8Builder(lean, self._ready if share is None else share._ready, self.shares)
         self.int8: Body | None = None  # the int8 copy, which drafts (verify) or answers (quantize)
         self._walks: dict[tuple, object] = {}
         self.quantize = quantize
@@ -204,6 +207,30 @@ class FastBackend:
             self.fp32 = Body(lean_model)
             self.head = lean_model.head
         self.vocab_size = self.head.shape[0]
+        self._tokens_from = None if self._ready is None else self._ready / "tokenizer.json"
+        self.shares: tuple = ()
+
+    def _share(self, other: FastBackend) -> None:
+        """The fp32 model as ``other``'s weights with the difference of the two adapters applied
+        at run time (``adapters.adapter_difference``): another robot's tuned model on the same
+        base, without a merged copy of its own (~420 MB of weights each, measured on a server's
+        second robot). ``other``'s tokenizer, embedding and head are used as they are (adapters
+        change none of them). ModelError where ``other`` cannot be shared: another base, or no
+        lean fp32 model of its own weights."""
+        from .adapters import adapter_difference, sha256_file
+        from .lean_llama import LeanLlama
+
+        mine, theirs = self.spec, other.spec
+        if (mine.path, mine.gguf_file) != (theirs.path, theirs.gguf_file):
+            raise ModelError(f"model {mine.name!r} is not on {theirs.name!r}'s base: it cannot share its weights")
+        base = other.fp32.module
+        if not other.fp32.lean or base.low_rank or not self.lean:
+            raise ModelError(f"model {theirs.name!r} has no lean fp32 model of its own weights to share")
+        delta = adapter_difference(theirs.adapter, mine.adapter)
+        self.fp32 = Body(LeanLlama(base, low_rank=delta))
+        self.tokenizer, self.head, self.vocab_size = other.tokenizer, other.head, other.vocab_size
+        self._ready, self._tokens_from = None, other._tokens_from
+        self.shares = tuple(a and (a.get("sha256") or sha256_file(a["path"])) for a in (theirs.adapter, mine.adapter))
 
     @property
     def model(self):
@@ -232,8 +259,7 @@ class FastBackend:
         index = build_index(self.tokenizer, schema_json)
         key = (id(index), self.jump)
         if key not in self._walks:
-            source = None if self._ready is None else self._ready / "tokenizer.json"
-            texts = cached_token_texts(self.tokenizer, self.vocab_size, source)
+            texts = cached_token_texts(self.tokenizer, self.vocab_size, self._tokens_from)
             self._walks[key] = GrammarWalk(
                 index, self.tokenizer, self.vocab_size, self.eos_ids, jump=self.jump, texts=texts
             )

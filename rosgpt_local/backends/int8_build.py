@@ -31,11 +31,13 @@ Runs = list[tuple[list[int], list[int]]]  # (prompt prefix, tokens after it)
 class Int8Builder:
     """Builds the int8 copy of a model's blocks. ``lean``: run it with ``LeanLlama`` where the
     model allows; ``source``: the folder the fp32 weights were read from (the model's ready copy,
-    which keys the calibration cache; None where they were not read from one)."""
+    which keys the calibration cache; None where they were not read from one); ``applied``: what
+    is applied over them at run time (the adapters' sha256s, ``FastBackend(share=...)``), in the key too."""
 
-    def __init__(self, lean: bool = True, source: Path | None = None):
+    def __init__(self, lean: bool = True, source: Path | None = None, applied: tuple = ()):
         self.lean = lean
         self.source = source
+        self.applied = applied
         self.runs: Runs = []
 
     def calibrate(self, runs: Runs) -> None:
@@ -93,7 +95,8 @@ class Int8Builder:
         if d is None or self.source is None:
             return None
         st = (self.source / "model.safetensors").stat()
-        k = disk_cache.key(self.source.resolve(), st.st_size, st.st_mtime_ns, torch.__version__, self.runs)
+        parts = (self.source.resolve(), st.st_size, st.st_mtime_ns, torch.__version__, self.runs)
+        k = disk_cache.key(*parts, *self.applied)  # no adapter applied: the key it always had
         return d / f"{k}.pt"
 
 

@@ -103,6 +103,13 @@ class KV:
 
 
 _NORMS = ("input_layernorm", "post_attention_layernorm")  # a layer's norms, before attention and the MLP
+# a layer's four products and the matrices of each, side by side: q/k/v, o, gate/up, down
+PRODUCTS = (
+    ("self_attn.q_proj", "self_attn.k_proj", "self_attn.v_proj"),
+    ("self_attn.o_proj",),
+    ("mlp.gate_proj", "mlp.up_proj"),
+    ("mlp.down_proj",),
+)
 
 
 class LeanLlama:
@@ -127,7 +134,11 @@ class LeanLlama:
             and getattr(c, "pretraining_tp", 1) == 1
         )
 
-    def __init__(self, model, int8: bool = False, bits: int | None = None):
+    def __init__(self, model, int8: bool = False, bits: int | None = None, low_rank=None):
+        """``low_rank`` (fp32 only): {module name: (A, B)} added to those products at run time,
+        ``x W^T + (x A^T) B^T``: another adapter over ``model``'s weights, which are not copied
+        (``adapters.adapter_difference``); ``state_dict()`` then gives the weights with ``B @ A``
+        merged in, a layer at a time, which an int8 copy is built from."""
         if not self.supports(model):
             raise ValueError(f"not a plain Llama model: {model.config.model_type}")
         c = self.config = model.config
@@ -147,15 +158,11 @@ class LeanLlama:
         self.layers = []
         for i in range(c.num_hidden_layers):
             w = lambda name: sd[f"model.layers.{i}.{name}.weight"].detach()  # noqa: B023, E731
-            mats = [
-                [w("self_attn.q_proj"), w("self_attn.k_proj"), w("self_attn.v_proj")],
-                [w("self_attn.o_proj")],
-                [w("mlp.gate_proj"), w("mlp.up_proj")],
-                [w("mlp.down_proj")],
-            ]
+            mats = [[w(n) for n in ns] for ns in PRODUCTS]
             # int8: one fused matrix per product (quantising makes a copy anyway); fp32: the
             # weights as they are, product by product, so that no weight is held twice
-            products = [Int8Matrix(torch.cat(m), bits) if int8 else _Fp32(m) for m in mats]
+            lr = [[(low_rank or {}).get(f"model.layers.{i}.{n}") for n in ns] for ns in PRODUCTS]
+            products = [Int8Matrix(torch.cat(m), bits) if int8 else _Fp32(m, r) for m, r in zip(mats, lr, strict=True)]
             norms = w("input_layernorm"), w("post_attention_layernorm")
             self.layers.append((*norms, products))
             kept.update({f"model.layers.{i}.{n}.weight": t for n, t in zip(_NORMS, norms, strict=True)})
@@ -163,15 +170,30 @@ class LeanLlama:
             kept["lm_head.weight"] = self.head
         # fp32: every weight, as loaded; int8: all but the quantised products (their fp32 weights,
         # held on, were ~430 MB for nothing: an int8 copy is built from smoothed, fresh tensors)
-        self._state: dict[str, torch.Tensor] = kept if int8 else sd
+        self._state: Mapping[str, torch.Tensor] = kept if int8 else sd
+        if low_rank:
+            if int8:
+                raise ValueError("low_rank is for an fp32 LeanLlama (an int8 copy is built from its state_dict)")
+            # the factors as views of the products' own (the given ones are let go)
+            held = {
+                f"model.layers.{i}.{n}": f
+                for i, (*_, products) in enumerate(self.layers)
+                for ns, fp in zip(PRODUCTS, products, strict=True)
+                if isinstance(fp, _Fp32)
+                for n, f in zip(ns, fp.factors(), strict=True)
+                if f is not None
+            }
+            self._state = _Merged(sd, held)
+        self.low_rank = bool(low_rank)
         self.int8 = int8
         self._cos = self._sin = torch.empty(0, self.head_dim)
         self._maxima: list[list[torch.Tensor | None]] | None = None  # see input_maxima
 
-    def state_dict(self) -> dict[str, torch.Tensor]:
+    def state_dict(self) -> Mapping[str, torch.Tensor]:
         """The weights it was built from, under transformers' names (not copies); for an int8 copy,
-        all but the quantised products' (norms, embedding, head)."""
-        return dict(self._state)
+        all but the quantised products' (norms, embedding, head); with ``low_rank``, the merged
+        weights, each computed when it is read."""
+        return self._state if self.low_rank else dict(self._state)
 
     def new_kv(self, n: int) -> KV:
         """An empty cache with room for ``n`` positions and more."""
@@ -276,7 +298,7 @@ class _SmoothedLayers(Mapping):
     so the whole smoothed model (~430 MB beside the fp32 one) never exists at once. Each layer
     is computed by the same operations as a whole-model pass would, so the weights are equal."""
 
-    def __init__(self, sd: dict[str, torch.Tensor], maxima, alpha: float):
+    def __init__(self, sd: Mapping[str, torch.Tensor], maxima, alpha: float):
         self._sd, self._maxima, self._alpha = sd, maxima, alpha
         self._layer: tuple[int, dict[str, torch.Tensor]] | None = None
 
@@ -356,12 +378,70 @@ def _rms(x: torch.Tensor, w: torch.Tensor, eps: float) -> torch.Tensor:
 
 
 class _Fp32:
-    """fp32 products with matrices side by side (q, k and v), as one product's output."""
+    """fp32 products with matrices side by side (q, k and v), as one product's output; with
+    low-rank factors per matrix (None: none), their ``(x A^T) B^T`` is added: the A of every
+    matrix in one product, the B in one block-diagonal one (two small products, not two each)."""
 
-    def __init__(self, parts: list[torch.Tensor]):
+    def __init__(self, parts: list[torch.Tensor], low_rank=None):
         self.parts = parts
+        self.a = self.b = None
+        self.ranks = [0 if f is None else f[0].shape[0] for f in low_rank or [None] * len(parts)]
+        if any(self.ranks):
+            ranks = self.ranks
+            a = [f[0] if f is not None else w.new_zeros(0, w.shape[1]) for f, w in zip(low_rank, parts, strict=True)]
+            self.a = torch.cat(a).to(parts[0].dtype).contiguous()
+            self.b = parts[0].new_zeros(sum(w.shape[0] for w in parts), sum(ranks))
+            row = col = 0
+            for f, w, r in zip(low_rank, parts, ranks, strict=True):
+                if f is not None:
+                    self.b[row : row + w.shape[0], col : col + r] = f[1]
+                row, col = row + w.shape[0], col + r
+
+    def factors(self) -> list[tuple[torch.Tensor, torch.Tensor] | None]:
+        """Each matrix's (A, B), as views of the held ones (None: it has none)."""
+        if self.a is None or self.b is None:
+            return [None] * len(self.parts)
+        out: list[tuple[torch.Tensor, torch.Tensor] | None] = []
+        row = col = 0
+        for w, r in zip(self.parts, self.ranks, strict=True):
+            out.append((self.a[col : col + r], self.b[row : row + w.shape[0], col : col + r]) if r else None)
+            row, col = row + w.shape[0], col + r
+        return out
 
     def __call__(self, x: torch.Tensor) -> torch.Tensor:
         if len(self.parts) == 1:
-            return F.linear(x, self.parts[0])
-        return torch.cat([F.linear(x, w) for w in self.parts], dim=1)
+            y = F.linear(x, self.parts[0])
+        else:
+            y = torch.cat([F.linear(x, w) for w in self.parts], dim=1)
+        if self.a is not None and self.b is not None:
+            y = y + F.linear(F.linear(x, self.a), self.b)
+        return y
+
+
+class _Merged(Mapping):
+    """A state dict with ``B @ A`` added to the weights of the modules in ``low_rank``, computed
+    when asked for, one layer's kept at a time: the int8 copy of a ``LeanLlama`` with run-time
+    factors quantises these, and the merged model never exists whole."""
+
+    def __init__(self, sd: Mapping[str, torch.Tensor], low_rank):
+        self._sd, self._low_rank = sd, low_rank
+        self._layer: tuple[str, dict[str, torch.Tensor]] = ("", {})
+
+    def __iter__(self):
+        return iter(self._sd)
+
+    def __len__(self) -> int:
+        return len(self._sd)
+
+    def __getitem__(self, key: str) -> torch.Tensor:
+        module = key.removesuffix(".weight")
+        f = self._low_rank.get(module)
+        if f is None:
+            return self._sd[key]
+        layer = module.rsplit(".", 2)[0]  # model.layers.N
+        if self._layer[0] != layer:
+            self._layer = (layer, {})
+        got = self._layer[1]
+        if key not in got:
+            got[key] = self._sd[key] + f[1] @ f[0]
+        return got[key]
