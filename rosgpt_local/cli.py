@@ -236,6 +236,12 @@ def _add_serve(sub) -> None:
         help="let pages from ORIGIN (scheme://host[:port], or *) call the API from a browser; "
         "repeatable; off by default",
     )
+    s.add_argument(
+        "--separate-models",
+        action="store_true",
+        help="each other robot loads its own merged model (~420 MB more each) instead of applying its "
+        "adapter at run time over the served robot's weights (the default, where both are on one base)",
+    )
     _model_opts(s)
 
 
@@ -792,7 +798,9 @@ def _cmd_serve(args) -> int:
         print(f"rosgpt-local: live view of every /api/execute run: {live.url}", file=sys.stderr)
     app = create_app(
         ServerConfig.of(
-            _service_config(args, max_pending=args.max_pending, timeout_s=args.timeout),
+            _service_config(
+                args, max_pending=args.max_pending, timeout_s=args.timeout, share_weights=not args.separate_models
+            ),
             cors_origins=origins,
             live=live,
         )

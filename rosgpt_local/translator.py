@@ -160,6 +160,9 @@ class Translator:
     (``wire.WIRE_FORMS``): "full", the ontology's wire schema, or "rosgpt", what ROSGPT's own
     parsers read (a time-based step with the amount it comes to, no ``null``). ``world`` and
     ``place_ids``: the ontology in another world, with place ids on the wire (``Ontology.with_world``).
+    ``share``: another Translator's backend whose weights this one's model uses where both are
+    adapters on one base (a server's robots: ``backends.load_backend``); its model is loaded
+    apart where they are not.
     """
 
     def __init__(
@@ -178,6 +181,7 @@ class Translator:
         wire: str = "full",
         world: str | Path | None = None,
         place_ids: bool = False,
+        share=None,
     ):
         if wire not in WIRE_FORMS:
             raise InputError(f"unknown wire form {wire!r}; allowed: {', '.join(WIRE_FORMS)}")
@@ -193,7 +197,8 @@ class Translator:
 
             engine = check_engine(engine)  # before resolving the model: a typo costs no load
             # a model specialised to another robot is no default for this one (registry.default_model)
-            backend = load_backend(resolve_model(model or default_model(self.ontology.name)), engine, threads=threads)
+            resolved = resolve_model(model or default_model(self.ontology.name))
+            backend = load_backend(resolved, engine, threads=threads, share=share)
         self.backend: Backend = backend
         spec = getattr(backend, "spec", None)
         given = {"few_shot": few_shot, "segment": segment, "ground": ground, "prompt": prompt}

@@ -113,6 +113,26 @@ def test_each_robot_runs_its_own_tuned_model_and_every_reply_is_its_commands(rob
     assert exact >= floor, f"{exact}/{len(own)} exact, floor {floor}"
 
 
+@pytest.mark.slow
+def test_a_robot_on_the_served_robots_weights_answers_as_its_own_model(real, robot_model):
+    """A server's other robot (``load_backend(share=...)``): the UAV's or the arm's adapter applied
+    at run time over the ground model's weights, with no fp32 weights of its own, gives the
+    answers its own merged model gives, on its dev set's own rows (the first six)."""
+    sys.path.insert(0, str(REPO / "benchmarks"))
+    import robot_devsets
+
+    from rosgpt_local import Translator
+
+    name = robot_model.ontology.name
+    shared = Translator(name, share=real.backend)
+    lean, base = shared.backend.fp32.module, real.backend.fp32.module
+    assert lean.low_rank and shared.backend.head is real.backend.head
+    mine, theirs = lean.layers[5][2][3].parts[0], base.layers[5][2][3].parts[0]  # a down_proj weight
+    assert mine.data_ptr() == theirs.data_ptr()
+    for text, _, _ in robot_devsets.ROBOTS[name][2][:6]:
+        assert shared.translate(text).raw == robot_model.translate(text).raw, text
+
+
 # The shipped models on their dev sets' own rows (results/robots_accuracy.json, AMD EPYC): the UAV 24
 # of 25, the arm 19 of 20 (its v2 model; v1 got 17). The floors sit two rows under: a model or
 # engine change that loses accuracy fails in CI, not only in REPORT.md.

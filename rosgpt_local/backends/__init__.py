@@ -92,14 +92,27 @@ def check_engine(engine: str | None) -> str:
     return engine
 
 
-def load_backend(spec, engine: str | None = None, threads: int | None = None) -> Backend:
-    """The backend for ``engine`` (see ENGINES) over the resolved model ``spec``."""
+def load_backend(spec, engine: str | None = None, threads: int | None = None, share=None) -> Backend:
+    """The backend for ``engine`` (see ENGINES) over the resolved model ``spec``. ``share``:
+    another robot's loaded fast-engine backend whose weights this one uses, with the difference
+    of the two adapters applied at run time (``FastBackend(share=...)``); where it cannot be
+    shared (another base model, the loop engine), the model is loaded as usual."""
     c = ENGINE_CONFIGS[check_engine(engine)]
     if c.loop:
         from .transformers_backend import TransformersBackend
 
         return TransformersBackend(spec, threads=threads)
+    from ..errors import ModelError
     from .fast_backend import FastBackend, verify_margin
 
     margin = verify_margin() if c.gated else None
+    if isinstance(share, FastBackend):
+        try:
+            return FastBackend(
+                spec, threads=threads, quantize=c.quantize, verify=c.verify, verify_margin=margin, share=share
+            )
+        except ModelError as e:
+            import logging
+
+            logging.getLogger("rosgpt_local").info("%s: loading %s's own copy", e, spec.name)
     return FastBackend(spec, threads=threads, quantize=c.quantize, verify=c.verify, verify_margin=margin)

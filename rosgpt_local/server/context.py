@@ -124,7 +124,11 @@ class Served:
             if self.cfg.robot_factory is not None:
                 tr = self.cfg.robot_factory(name)
             else:  # the robot's own tuned model, and its own world: --model and --world are the served robot's
-                cfg = dataclasses.replace(self.cfg, ontology=name, model=None, world=None, translator_factory=None)
+                # its adapter over the served robot's weights, not a copy of its own (~420 MB each)
+                share = getattr(served, "backend", None) if self.cfg.share_weights else None
+                cfg = dataclasses.replace(
+                    self.cfg, ontology=name, model=None, world=None, translator_factory=None, share=share
+                )
                 tr = make_loader(cfg)()
             self.switch_s[name] = round(time.perf_counter() - t0, 2)
             log.info("robot %s loaded in %.1f s", name, self.switch_s[name])

@@ -42,6 +42,8 @@ class ServiceConfig:
     timeout_s: float = 60.0  # per request, queueing included
     translator_factory: Any = None  # tests inject a Translator built on a tiny model
     robot_factory: Any = None  # tests: a robot's name -> its Translator (a server's other robots)
+    share: Any = None  # a loaded backend whose weights the Translator's model uses (Translator's share)
+    share_weights: bool = True  # a server's other robots share its robot's weights (serve --separate-models)
 
 
 def build_translator(cfg: ServiceConfig):
@@ -67,6 +69,7 @@ def build_translator(cfg: ServiceConfig):
         wire=cfg.wire,
         world=cfg.world,
         place_ids=cfg.place_ids,
+        share=cfg.share if local else None,
     )
 
 
