@@ -6,8 +6,13 @@
 Part A starts one `rosgpt-local serve` (default robot: the ground robot) and sends each other
 robot its first text (`/api/translate` with `robot`: the model loads then), then ``rounds`` rounds
 of the three robots' texts, interleaved so that every request switches robot, and the same texts
-grouped by robot (no switch). Part B starts three servers, one per robot (`--robot`), and sends
-each its robot's texts. Memory is each server process's peak resident set (VmHWM) and its
+grouped by robot (no switch); twice: as served by default (the other robots' adapters applied at
+run time over the ground model's weights) and with `--separate-models` (each robot its own merged
+model), and the two must give the same answers. Part B starts three servers, one per robot
+(`--robot`), and sends each its robot's texts. Part C, in this process, puts the cost of applying
+an adapter at run time apart from the server's: the UAV's and the arm's dev rows of our own
+(robot_devsets.py), translated by the robot's own merged model and by the same adapter over the
+ground model's weights, interleaved row by row; latency per row, and the rows whose answers differ. Memory is each server process's peak resident set (VmHWM) and its
 resident set at the end (VmRSS), from /proc. The texts are our own, none from an evaluation set.
 Writes benchmarks/results/multi_robot.json.
 """
@@ -80,8 +85,8 @@ def _stats(ms: list[float]) -> dict:
             "mean_ms": round(statistics.fmean(ms), 1)}
 
 
-def one_server(rounds: int) -> dict:
-    s = Server()
+def one_server(rounds: int, *extra: str) -> dict:
+    s = Server(*extra)
     try:
         out: dict = {"ready_s": s.ready_s, "memory_ready": memory(s.proc.pid), "first": {}}
         for robot in ("uav", "robotic_arm"):  # its first request loads its model
@@ -122,19 +127,56 @@ def three_servers(rounds: int) -> dict:
     return out
 
 
+def in_process() -> dict:
+    import robot_devsets
+
+    from rosgpt_local import Translator
+
+    ground = Translator("ground_robot")
+    ground.translate("go to the kitchen")
+    out: dict = {}
+    for robot in ("uav", "robotic_arm"):
+        trs = {"own": Translator(robot), "shared": Translator(robot, share=ground.backend)}
+        for tr in trs.values():  # warm: the prompt cache and the int8 copy
+            tr.translate("stop")
+            tr.translate("wait")
+        ms: dict = {k: [] for k in trs}
+        differ = []
+        for text, _, _ in robot_devsets.ROBOTS[robot][2]:
+            raw = {}
+            for k, tr in trs.items():
+                t0 = time.perf_counter()
+                raw[k] = tr.translate(text).raw
+                ms[k].append((time.perf_counter() - t0) * 1000)
+            if raw["own"] != raw["shared"]:
+                differ.append(text)
+        out[robot] = {**{k: _stats(v) for k, v in ms.items()}, "differ": differ,
+                      "ratio_mean": round(statistics.fmean(ms["shared"]) / statistics.fmean(ms["own"]), 3)}
+        del trs
+    return out
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--rounds", type=int, default=6)
     a = ap.parse_args()
     t0 = time.time()
     result = {"machine": machine(), "rounds": a.rounds, "one_server": one_server(a.rounds),
-              "three_servers": three_servers(a.rounds)}
+              "one_server_separate": one_server(a.rounds, "--separate-models"),
+              "three_servers": three_servers(a.rounds), "in_process": in_process()}
+    # sharing the weights changes no answer
+    assert result["one_server"]["answers"] == result["one_server_separate"]["answers"]
     result["seconds"] = round(time.time() - t0, 1)
     one, three = result["one_server"], result["three_servers"]
     print(f"one server, three robots: peak {one['memory_end']['peak_mb']} MB, end {one['memory_end']['rss_mb']} MB;"
           f" first request uav {one['first']['uav']['ms']:.0f} ms, arm {one['first']['robotic_arm']['ms']:.0f} ms")
     print(f"  switching robot p50/p95 {one['switching']['p50_ms']}/{one['switching']['p95_ms']} ms,"
           f" staying {one['staying']['p50_ms']}/{one['staying']['p95_ms']} ms")
+    sep = result["one_server_separate"]
+    print(f"  --separate-models: end {sep['memory_end']['rss_mb']} MB, switching {sep['switching']['p50_ms']} ms")
+    for robot, r in result["in_process"].items():
+        print(f"  in process, {robot}: own p50 {r['own']['p50_ms']} ms, shared {r['shared']['p50_ms']} ms, "
+              f"mean ratio {r['ratio_mean']}, answers differ on {len(r['differ'])}")
     print(f"three servers: peak {three['total_peak_mb']} MB, end {three['total_rss_mb']} MB in all")
     (HERE / "results" / "multi_robot.json").write_text(json.dumps(result, indent=1) + "\n")
     return 0

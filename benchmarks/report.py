@@ -419,29 +419,55 @@ def _multi_robot(outdir: Path) -> list[str]:
     if e is None:
         return []
     one, three = e["one_server"], e["three_servers"]
+    sep = e.get("one_server_separate")
     robots = ("ground_robot", "uav", "robotic_arm")
+    runs = [("one server, three robots", one)] + ([("`--separate-models`", sep)] if sep else [])
+
+    def row(label, cell, last):
+        return f"| {label} | " + " | ".join(cell(r) for _, r in runs) + f" | {last} |"
+
     L = ["## One server, three robots", "",
          f"{source}. One `serve` translating for the three packaged robots (each on its own tuned model, "
          "loaded at its first request) against three `serve --robot` processes; the same texts (our own, "
-         f"three per robot), {e['rounds']} rounds. Memory from /proc at the end of each run.", "",
-         "| | one server, three robots | three servers |", "|---|---:|---:|",
-         f"| resident memory at the end | {one['memory_end']['rss_mb']:.0f} MB | {three['total_rss_mb']:.0f} MB |",
-         f"| peak resident memory | {one['memory_end']['peak_mb']:.0f} MB | {three['total_peak_mb']:.0f} MB |",
-         f"| ready (the default robot) | {one['ready_s']} s | "
-         + ", ".join(f"{three[r]['ready_s']} s" for r in robots) + " |",
-         f"| first request of the UAV / the arm (its model loads) | {one['first']['uav']['ms'] / 1000:.1f} s / "
-         f"{one['first']['robotic_arm']['ms'] / 1000:.1f} s | (at start) |",
-         f"| warm p50 / p95, every request switching robot | {_ms(one['switching']['p50_ms'])} / "
-         f"{_ms(one['switching']['p95_ms'])} ms | |",
-         f"| warm p50 / p95, grouped by robot | {_ms(one['staying']['p50_ms'])} / {_ms(one['staying']['p95_ms'])} ms | "
-         + " ; ".join(f"{r} {_ms(three[r]['p50_ms'])} / {_ms(three[r]['p95_ms'])}" for r in robots) + " ms |",
+         f"three per robot), {e['rounds']} rounds. By default the other robots' adapters are applied at run "
+         "time over the served robot's weights (`FastBackend(share=...)`); `--separate-models` gives each "
+         "robot a merged copy of its own. Memory from /proc at the end of each run.", "",
+         "| | " + " | ".join(n for n, _ in runs) + " | three servers |", "|---|" + "---:|" * (len(runs) + 1),
+         row("resident memory at the end", lambda r: f"{r['memory_end']['rss_mb']:.0f} MB",
+             f"{three['total_rss_mb']:.0f} MB"),
+         row("peak resident memory", lambda r: f"{r['memory_end']['peak_mb']:.0f} MB", f"{three['total_peak_mb']:.0f} MB"),
+         row("ready (the default robot)", lambda r: f"{r['ready_s']} s", ", ".join(f"{three[r]['ready_s']} s" for r in robots)),
+         row("first request of the UAV / the arm (its model loads)",
+             lambda r: f"{r['first']['uav']['ms'] / 1000:.1f} s / {r['first']['robotic_arm']['ms'] / 1000:.1f} s",
+             "(at start)"),
+         row("warm p50 / p95, every request switching robot",
+             lambda r: f"{_ms(r['switching']['p50_ms'])} / {_ms(r['switching']['p95_ms'])} ms", ""),
+         row("warm p50 / p95, grouped by robot",
+             lambda r: f"{_ms(r['staying']['p50_ms'])} / {_ms(r['staying']['p95_ms'])} ms",
+             " ; ".join(f"{r} {_ms(three[r]['p50_ms'])} / {_ms(three[r]['p95_ms'])}" for r in robots) + " ms"),
          "", "Memory after the default robot alone: "
          f"{one['memory_ready']['rss_mb']:.0f} MB; after the UAV's first request {one['first']['uav']['memory']['rss_mb']:.0f}"
-         f" MB, after the arm's {one['first']['robotic_arm']['memory']['rss_mb']:.0f} MB. Each robot keeps its own "
-         "merged model (the adapters are not swapped on one base: each robot costs its model, the process and "
-         "runtime are shared), so a switch loads nothing (p50 "
-         f"{_ms(one['switching']['p50_ms'])} ms switching against {_ms(one['staying']['p50_ms'])} grouped), and "
-         "the answers of switching and grouped requests are the same (checked on every request).", ""]
+         f" MB, after the arm's {one['first']['robotic_arm']['memory']['rss_mb']:.0f} MB"]
+    if sep:
+        L[-1] += (f" (with `--separate-models` {sep['first']['uav']['memory']['rss_mb']:.0f} and "
+                  f"{sep['first']['robotic_arm']['memory']['rss_mb']:.0f} MB: each merged copy is ~420 MB of "
+                  "weights). A robot on shared weights holds its int8 copy, its adapters' factors and its caches; "
+                  "the first request of each robot builds them")
+    L[-1] += (". A switch loads nothing, and the answers of switching and grouped requests are the same "
+              "(checked on every request)" + (", and the same with and without shared weights." if sep else "."))
+    ip = e.get("in_process")
+    if ip:
+        L += ["", "The cost of the adapter at run time, apart from the server's (in one process, the robot's "
+              "own merged model against its adapter over the ground model's weights, interleaved row by row "
+              "on its dev set's own rows): only the fp32 passes (the prompt, the checks) carry the low-rank "
+              "products; the int8 copy that drafts is built merged.", "",
+              "| robot | rows | own model p50 / p95 | shared weights p50 / p95 | mean ratio | answers that differ |",
+              "|---|---:|---:|---:|---:|---:|"]
+        for robot, r in ip.items():
+            L.append(f"| {robot} | {r['own']['n']} | {_ms(r['own']['p50_ms'])} / {_ms(r['own']['p95_ms'])} ms | "
+                     f"{_ms(r['shared']['p50_ms'])} / {_ms(r['shared']['p95_ms'])} ms | {r['ratio_mean']:.2f} | "
+                     f"{len(r['differ'])} |")
+    L.append("")
     return L
 
 
