@@ -75,15 +75,25 @@ def _robot_opt(sp) -> None:
     sp.add_argument("--robot", default=None, choices=packaged_robots(), help="a packaged robot (= --ontology NAME)")
 
 
-def _model_opts(sp) -> None:
-    """The options that choose the model and how it decodes (translate, run, serve)."""
+def _model_opts(sp, robots: bool = False) -> None:
+    """The options that choose the model and how it decodes (translate, run, serve). ``robots``
+    (serve): ``--ontology`` is repeatable, each one more robot the server translates for."""
     sp.add_argument(
         "--model",
         default=None,
         help="registry name (default smollm2-135m-rosgpt, the tuned model; smollm2-135m-instruct is "
         "the base), model dir, .gguf file or hub id",
     )
-    sp.add_argument("--ontology", default=None, help="ontology file or packaged name (default ground_robot)")
+    if robots:
+        sp.add_argument(
+            "--ontology",
+            action="append",
+            default=None,
+            help="ontology file or packaged name (default ground_robot); repeatable: the first (or "
+            "--robot) is the default robot, each other one a robot the server translates for too",
+        )
+    else:
+        sp.add_argument("--ontology", default=None, help="ontology file or packaged name (default ground_robot)")
     _robot_opt(sp)
     sp.add_argument("--mode", default="constrained", help="constrained (default) or free")
     sp.add_argument("--threads", type=int, default=None, help="torch threads (default: torch's choice)")
@@ -242,7 +252,7 @@ def _add_serve(sub) -> None:
         help="each other robot loads its own merged model (~420 MB more each) instead of applying its "
         "adapter at run time over the served robot's weights (the default, where both are on one base)",
     )
-    _model_opts(s)
+    _model_opts(s, robots=True)
 
 
 def _add_ros(sub) -> None:
@@ -803,6 +813,7 @@ def _cmd_serve(args) -> int:
             ),
             cors_origins=origins,
             live=live,
+            ontologies=tuple(args.more_ontologies),
         )
     )
     print(
@@ -865,7 +876,11 @@ def console() -> NoReturn:
 def main(argv: list[str] | None = None) -> int:
     """The ``rosgpt-local`` command line; returns the exit code (docs/cli.md, "Exit codes")."""
     args = _parser().parse_args(argv)
-    if getattr(args, "robot", None):
+    if args.cmd == "serve":  # --ontology repeated: the default robot (--robot, else the first), then the others
+        given = args.ontology or []
+        default = args.robot or (given[0] if given else None)
+        args.ontology, args.more_ontologies = default, given if args.robot else given[1:]
+    elif getattr(args, "robot", None):
         if args.ontology:
             print("rosgpt-local: error: give --robot or --ontology, not both", file=sys.stderr)
             return 2

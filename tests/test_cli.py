@@ -303,3 +303,17 @@ def test_the_console_script_ends_a_one_shot_command_without_teardown(monkeypatch
         cli_module.console()
     assert e.value.code == 3
     assert ended == ([("flush", "stdout"), ("_exit", 3)] if fast else [])
+
+
+def test_serve_takes_more_robots_by_repeating_ontology_and_refuses_a_bad_one_before_loading(tmp_path, capsys):
+    """``serve --ontology A --ontology B`` (or ``--robot R --ontology B``): the first (or R) is the
+    default robot, the rest are more robots; a missing file or a robot name taken twice stops the
+    server before any model loads, naming the file."""
+    from rosgpt_local.cli import main
+
+    assert main(["serve", "--ontology", "ground_robot", "--ontology", str(tmp_path / "nope.yaml")]) == 2
+    assert "nope.yaml: ontology file not found" in capsys.readouterr().err
+    twin = tmp_path / "uav2.yaml"
+    twin.write_text((REPO / "rosgpt_local" / "grammars" / "uav.yaml").read_text(encoding="utf-8"), encoding="utf-8")
+    assert main(["serve", "--robot", "uav", "--ontology", str(twin)]) == 2
+    assert "names its robot 'uav', as uav does" in capsys.readouterr().err

@@ -85,4 +85,33 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
     app.include_router(openai_api.router)
     app.mount("/static", StaticFiles(directory=routes.STATIC), name="static")
     add_middleware(app, MAX_BODY_BYTES, origins)
+    if cfg.ontologies:
+        _robots_in_schema(app, app.state.served.robots())
     return app
+
+
+def _robots_in_schema(app: FastAPI, robots: list[str]) -> None:
+    """The OpenAPI schema with this server's robots wherever it lists the packaged ones (the
+    ``robot`` fields and parameters state them as an enum), so that a client or a fuzzer reading
+    it may send a robot given with ``--ontology``."""
+    from ..ontology import packaged_robots
+
+    packaged, build = sorted(packaged_robots()), app.openapi
+
+    def fix(node) -> None:
+        if isinstance(node, dict):
+            enum = node.get("enum")
+            if isinstance(enum, list) and sorted(e for e in enum if e is not None) == packaged:
+                node["enum"] = robots + ([None] if None in enum else [])
+            for v in node.values():
+                fix(v)
+        elif isinstance(node, list):
+            for v in node:
+                fix(v)
+
+    def openapi():
+        if app.openapi_schema is None:
+            fix(build())  # build() caches the schema it returns in app.openapi_schema
+        return app.openapi_schema
+
+    app.openapi = openapi  # type: ignore[method-assign]

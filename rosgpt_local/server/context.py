@@ -18,11 +18,11 @@ from typing import Annotated, Any
 from fastapi import Depends, Request
 
 from ..errors import Busy, Cancelled, ClientGone, InputError, ModelError, NotReady, RosgptLocalError, TimedOut
-from ..ontology import load_ontology, packaged_robots
+from ..ontology import load_ontology
 from ..service import ModelWorker, make_loader
 from ..translator import MODES, check_text
 from .http import HTTPError, status_of
-from .settings import ServerConfig
+from .settings import ServerConfig, robot_sources
 
 __all__ = ["Served", "Ctx", "served", "check_text_field", "check_mode_field", "translate", "simulate"]
 
@@ -46,21 +46,23 @@ def check_mode_field(mode: Any, default: str) -> str:
     return mode
 
 
-@lru_cache(maxsize=8)
-def _packaged(name: str):
-    """A packaged robot's ontology, loaded once."""
-    return load_ontology(name)
+@lru_cache(maxsize=16)
+def _ontology(source: str):
+    """A robot's ontology (a packaged name or a file), loaded once."""
+    return load_ontology(source)
 
 
 class Served:
     """The app's settings and model worker, and the three things routes do with them.
 
-    The server translates for its own robot (the worker's Translator, loaded at start) and for
-    every other packaged robot: a robot's Translator, on its own tuned model, is built in the
-    model thread at its first request (``on_model(..., robot=NAME)``) and kept."""
+    The server translates for its own robot (the worker's Translator, loaded at start), for
+    every other packaged robot and for each ontology of ``cfg.ontologies`` (``robots``): a
+    robot's Translator, on its own tuned model, is built in the model thread at its first
+    request (``on_model(..., robot=NAME)``) and kept."""
 
     def __init__(self, cfg: ServerConfig, worker: ModelWorker):
         self.cfg, self.worker = cfg, worker
+        self.sources = robot_sources(cfg)  # robot name -> its ontology (packaged name or file)
         self.started = int(time.time())  # /v1/models' "created"
         self._robots: dict[str, Any] = {}  # robot name -> its Translator, the served one's excepted
         self.switch_s: dict[str, float] = {}  # robot name -> seconds its Translator took to build
@@ -122,12 +124,12 @@ class Served:
                 )
             t0 = time.perf_counter()
             if self.cfg.robot_factory is not None:
-                tr = self.cfg.robot_factory(name)
+                tr = self.cfg.robot_factory(self.sources[name])
             else:  # the robot's own tuned model, and its own world: --model and --world are the served robot's
                 # its adapter over the served robot's weights, not a copy of its own (~420 MB each)
                 share = getattr(served, "backend", None) if self.cfg.share_weights else None
                 cfg = dataclasses.replace(
-                    self.cfg, ontology=name, model=None, world=None, translator_factory=None, share=share
+                    self.cfg, ontology=self.sources[name], model=None, world=None, translator_factory=None, share=share
                 )
                 tr = make_loader(cfg)()
             self.switch_s[name] = round(time.perf_counter() - t0, 2)
@@ -140,14 +142,19 @@ class Served:
         served = self.worker.obj if self.worker.state == "ready" else None
         return served if served is not None and served.ontology.name == name else self._robots.get(name)
 
+    def robots(self) -> list[str]:
+        """The robots this server translates for, its own first, then the packaged ones and the
+        ontologies it was given (``robot_sources``)."""
+        return list(self.sources)
+
     def robot(self, name: str | None):
-        """A packaged robot's ontology by name (default: the one this server translates for)."""
+        """A robot's ontology by name (default: the one this server translates for)."""
         served = self.ready().ontology
         if name is None or name == served.name:
             return served
-        if name not in packaged_robots():
-            raise HTTPError(422, f"unknown robot {name!r}; packaged: {', '.join(packaged_robots())}", param="robot")
-        return _packaged(name)
+        if name not in self.sources:
+            raise HTTPError(422, f"unknown robot {name!r}; this server's: {', '.join(self.sources)}", param="robot")
+        return _ontology(self.sources[name])
 
 
 async def served(request: Request) -> Served:

@@ -45,7 +45,7 @@ from fastapi.responses import StreamingResponse
 from pydantic import BaseModel, ConfigDict, Field
 
 from ..compiler import compile_ontology
-from ..ontology import load_ontology, packaged_robots
+from ..ontology import load_ontology
 from ..prompt import render_steps
 from ..registry import TRANSLATOR_KEYS, default_model, resolve_model
 from ..translator import translator_settings
@@ -196,7 +196,7 @@ def _robot_models(ctx) -> list[_RobotModel]:
     registry name, or ``NAME@ROBOT`` where two robots would share a name (two on the base model)."""
     served = ctx.ready()
     out = [_RobotModel(served.backend.spec.name, served.ontology.name, served)]
-    others = [r for r in packaged_robots() if r != served.ontology.name] if ctx.cfg.backend == "local" else []
+    others = [r for r in ctx.robots() if r != served.ontology.name] if ctx.cfg.backend == "local" else []
     for r in others:
         tr = ctx.loaded(r)
         name = tr.backend.spec.name if tr is not None else default_model(r)
@@ -212,13 +212,14 @@ def _pick(ctx, model: str | None) -> _RobotModel:
 
 
 @lru_cache(maxsize=16)
-def _compiled(robot: str, place_ids: bool):
-    """A robot's compiled ontology as its Translator will have it (its own world), before it is built."""
-    return compile_ontology(load_ontology(robot).with_world(None, place_ids))
+def _compiled(source: str, place_ids: bool):
+    """A robot's compiled ontology (``source``: a packaged name or a file) as its Translator will
+    have it (its own world), before it is built."""
+    return compile_ontology(load_ontology(source).with_world(None, place_ids))
 
 
 def _compiled_of(ctx, m: _RobotModel):
-    return m.loaded.compiled if m.loaded is not None else _compiled(m.robot, ctx.cfg.place_ids)
+    return m.loaded.compiled if m.loaded is not None else _compiled(ctx.sources[m.robot], ctx.cfg.place_ids)
 
 
 def _settings_of(m: _RobotModel) -> dict:

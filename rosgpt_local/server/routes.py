@@ -42,7 +42,7 @@ async def healthz(ctx: Ctx):
         tr = worker.obj
         body.update(model=tr.backend.spec.name, ontology=tr.ontology.name, mode=ctx.cfg.mode)
         # the other robots it translates for: each loads at its first request (load_seconds then)
-        body["robots"] = {r: ctx.switch_s.get(r) for r in packaged_robots() if r != tr.ontology.name}
+        body["robots"] = {r: ctx.switch_s.get(r) for r in ctx.robots() if r != tr.ontology.name}
     return JSONResponse(body, status_code=200 if worker.state == "ready" else 503)
 
 
@@ -157,7 +157,9 @@ async def api_execute(req: ExecuteRequest, request: Request, ctx: Ctx):
 async def api_world(
     ctx: Ctx,
     robot: str | None = Query(
-        None, description="a packaged robot (default: this server's)", json_schema_extra={"enum": packaged_robots()}
+        None,
+        description="a robot (default: this server's): a packaged one, or one given with --ontology",
+        json_schema_extra={"enum": packaged_robots()},  # the server's own robots: app.py, _robots_in_schema
     ),
 ):
     served_onto = ctx.ready().ontology
@@ -167,7 +169,7 @@ async def api_world(
         "robot": onto.name,
         "simulator": onto.simulator,
         "translates": onto is served_onto or ctx.cfg.backend == "local",  # a text can be sent for this robot
-        "robots": packaged_robots(),
+        "robots": ctx.robots(),
     }
 
 

@@ -10,7 +10,7 @@ from ..errors import InputError
 from ..service import ServiceConfig
 from ..translator import check_mode
 
-__all__ = ["ServerConfig", "check_origin", "checked_origins"]
+__all__ = ["ServerConfig", "check_origin", "checked_origins", "robot_sources"]
 
 
 @dataclass
@@ -20,6 +20,7 @@ class ServerConfig(ServiceConfig):
     on_rosgpt: Any = None  # called with each /rosgpt Translation (the ROS node publishes it)
     cors_origins: tuple[str, ...] = ()  # origins whose pages may call the API (ROSGPT's page); none by default
     live: Any = None  # a sim.live.LiveView (serve --foxglove): each /api/execute run is played on it
+    ontologies: tuple[str, ...] = ()  # more robots (serve --ontology, repeated): files or packaged names
 
     @classmethod
     def of(cls, service: ServiceConfig, **server) -> ServerConfig:
@@ -39,6 +40,30 @@ def check_origin(origin: str) -> str:
     )
 
 
+def robot_sources(cfg: ServerConfig) -> dict[str, str]:
+    """Every robot the server translates for, by name: the ontology it is loaded from (a
+    packaged name or a file). The served robot first, then the packaged ones, then each of
+    ``cfg.ontologies`` (each loaded here, so a bad file is an OntologyError naming it before
+    anything loads). A name given twice by different ontologies is an InputError: a request
+    could not say which it means."""
+    from ..ontology import default_ontology, load_ontology, ontology_path, packaged_robots
+
+    served = load_ontology(cfg.ontology) if cfg.ontology else default_ontology()
+    out = {served.name: cfg.ontology or served.name}
+    for name in packaged_robots():
+        out.setdefault(name, name)
+    for source in cfg.ontologies:
+        name = load_ontology(source).name
+        known = out.get(name)
+        if known is not None and ontology_path(known).resolve() != ontology_path(source).resolve():
+            raise InputError(
+                f"ontology {source} names its robot {name!r}, as {known} does: give it another name "
+                "(its name: field), so that a request's robot says which one it means"
+            )
+        out[name] = source
+    return out
+
+
 def checked_origins(cfg: ServerConfig) -> list[str]:
     """Refuse settings the server cannot run with (before anything loads); its CORS origins."""
     check_mode(cfg.mode)
@@ -46,4 +71,6 @@ def checked_origins(cfg: ServerConfig) -> list[str]:
         raise InputError(f"unknown backend {cfg.backend!r}; allowed: local, openai")
     if cfg.backend == "openai" and not cfg.base_url:
         raise InputError("backend 'openai' needs base_url, the server's /v1 URL")
+    if cfg.ontologies and cfg.backend != "local":
+        raise InputError("more robots (--ontology, repeated) need the local backend: a remote one translates for one")
     return [check_origin(o) for o in cfg.cors_origins]

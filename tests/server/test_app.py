@@ -112,7 +112,7 @@ def test_every_packaged_robot_has_its_world_and_runs_its_commands(server):
 
 
 @pytest.mark.parametrize("kwargs, needle", [
-    ({"params": {"robot": "submarine"}}, "unknown robot 'submarine'; packaged: ground_robot, robotic_arm, uav"),
+    ({"params": {"robot": "submarine"}}, "unknown robot 'submarine'; this server's: ground_robot, robotic_arm, uav"),
 ])
 def test_an_unknown_robot_is_refused(server, kwargs, needle):
     r = requests.get(server.url + "/api/world", **kwargs)
@@ -152,6 +152,40 @@ def test_one_server_translates_for_every_robot(server):
         assert r.status_code == 200, r.text
         assert r.json()["model"] == by_robot["uav"]["id"]
         assert {c["action"] for c in json.loads(r.json()["choices"][0]["message"]["content"])} <= actions["uav"]
+
+
+def test_a_server_translates_for_the_ontologies_it_is_given_too(tiny_translator, tiny_robots, tmp_path):
+    """``serve --ontology A --ontology B``: B (a robot of one's own, scaffolded by new-robot) is a
+    robot of the server beside the packaged ones, on every route that takes a robot; an ontology
+    that takes a robot's name another already has is refused before anything loads."""
+    from pathlib import Path
+
+    from rosgpt_local.errors import InputError
+    from rosgpt_local.scaffold import new_robot
+
+    vacuum = str(new_robot("vacuum", tmp_path)[0])
+    cfg = ServerConfig(translator_factory=lambda: tiny_translator, robot_factory=tiny_robots, ontologies=(vacuum,))
+    s = LiveServer(create_app(cfg)).start()
+    try:
+        world = requests.get(s.url + "/api/world", params={"robot": "vacuum"}).json()
+        assert world["robot"] == "vacuum" and world["robots"] == ["ground_robot", "robotic_arm", "uav", "vacuum"]
+        r = requests.post(s.url + "/api/translate", json={"text": "clean the kitchen", "robot": "vacuum"})
+        assert r.status_code == 200 and r.json()["robot"] == "vacuum", r.text
+        assert set(requests.get(s.url + "/healthz").json()["robots"]) == {"uav", "robotic_arm", "vacuum"}
+        models = requests.get(s.url + "/v1/models").json()["data"]
+        assert [m["rosgpt_local"]["robot"] for m in models][-1] == "vacuum"
+        r = requests.post(s.url + "/v1/chat/completions",
+                          json={"model": "vacuum", "messages": [{"role": "user", "content": "dock"}]})
+        assert r.status_code == 200, r.text
+        r = requests.post(s.url + "/api/translate", json={"text": "dock", "robot": "submarine"})
+        assert r.status_code == 422 and "this server's: ground_robot, robotic_arm, uav, vacuum" in r.json()["detail"]
+    finally:
+        s.stop()
+    clash = tmp_path / "clash.yaml"
+    clash.write_text(Path(vacuum).read_text(encoding="utf-8").replace("name: vacuum", "name: uav", 1), encoding="utf-8")
+    with pytest.raises(InputError, match="names its robot 'uav', as uav does"):
+        create_app(ServerConfig(translator_factory=lambda: tiny_translator, ontologies=(str(clash),)))
+    create_app(ServerConfig(translator_factory=lambda: tiny_translator, ontologies=("uav", vacuum, vacuum)))
 
 
 @pytest.mark.parametrize("path,kwargs,status,needle", [
@@ -297,3 +331,21 @@ def test_a_malformed_cors_origin_is_refused_by_name(bad):
 
     with pytest.raises(InputError, match="is not scheme://host"):
         create_app(ServerConfig(cors_origins=(bad,)))
+
+
+def test_the_schema_lists_the_robots_given_with_ontology(tiny_translator, tmp_path):
+    """/openapi.json states ``robot`` as an enum: with --ontology's robots in it (a client or a
+    fuzzer reading it may send them), and only the packaged ones without."""
+    from fastapi.testclient import TestClient
+
+    from rosgpt_local.scaffold import new_robot
+
+    vacuum = str(new_robot("vacuum", tmp_path)[0])
+    for extra, want in (((vacuum,), ["ground_robot", "robotic_arm", "uav", "vacuum"]), ((), None)):
+        app = create_app(ServerConfig(translator_factory=lambda: tiny_translator, ontologies=extra))
+        schema = TestClient(app).get("/openapi.json").json()
+        param = next(p for p in schema["paths"]["/api/world"]["get"]["parameters"] if p["name"] == "robot")
+        enum = param["schema"].get("enum") or next(s["enum"] for s in param["schema"]["anyOf"] if "enum" in s)
+        assert enum == (want or ["ground_robot", "robotic_arm", "uav"]), enum
+        body = json.dumps(schema["components"]["schemas"]["TranslateRequest"])
+        assert ('"vacuum"' in body) == bool(extra)
