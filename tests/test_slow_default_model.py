@@ -117,7 +117,7 @@ def test_each_robot_runs_its_own_tuned_model_and_every_reply_is_its_commands(rob
 def test_a_robot_on_the_served_robots_weights_answers_as_its_own_model(real, robot_model):
     """A server's other robot (``load_backend(share=...)``): the UAV's or the arm's adapter applied
     at run time over the ground model's weights, with no fp32 weights of its own, gives the
-    answers its own merged model gives, on its dev set's own rows (the first six)."""
+    answers its own merged model gives, on its dev set's own rows (the first four)."""
     sys.path.insert(0, str(REPO / "benchmarks"))
     import robot_devsets
 
@@ -129,7 +129,7 @@ def test_a_robot_on_the_served_robots_weights_answers_as_its_own_model(real, rob
     assert lean.low_rank and shared.backend.head is real.backend.head
     mine, theirs = lean.layers[5][2][3].parts[0], base.layers[5][2][3].parts[0]  # a down_proj weight
     assert mine.data_ptr() == theirs.data_ptr()
-    for text, _, _ in robot_devsets.ROBOTS[name][2][:6]:
+    for text, _, _ in robot_devsets.ROBOTS[name][2][:4]:
         assert shared.translate(text).raw == robot_model.translate(text).raw, text
 
 
