@@ -413,6 +413,31 @@ def _remote(outdir: Path) -> list[str]:
     return L
 
 
+def _int4(outdir: Path) -> list[str]:
+    """4-bit weights against the int8 copy, product by product (benchmarks/int4_products.py)."""
+    e, source = _source(outdir, "int4_products")
+    if e is None:
+        return []
+    rows = e["products"]
+    kinds = list(rows[0]["us"])
+    L = ["### 4-bit weights, measured alone", "",
+         f"{source}. Each of a layer's four products (the tuned ground model's layer 10), one row (a one-token "
+         f"pass) and 16 (a checked chain), kernels interleaved, median of {e['rounds']} rounds; int4 is torch's CPU "
+         f"kernel (`_weight_int4pack_mm_for_cpu`, groups of {e['group']}). Microseconds per product, and the "
+         "relative error (mean |difference| from fp32 over mean |fp32|) in brackets.", "",
+         "| product | rows | " + " | ".join(kinds) + " |", "|---|---:|" + "---:|" * len(kinds)]
+    for r in rows:
+        L.append(f"| {r['product']} {r['shape'][0]}x{r['shape'][1]} | {r['rows']} | "
+                 + " | ".join(f"{r['us'][k]:,.0f} ({r['rel_error'][k]:.3f})" for k in kinds) + " |")
+    total = {n: {k: sum(r["us"][k] for r in rows if r["rows"] == n) for k in kinds} for n in (1, 16)}
+    i8, i4 = "int8 (the engine's)", "int4, bf16 activations"
+    L += ["", f"A layer's products, one row: int8 {total[1][i8]:,.0f} µs, int4 (bf16 activations) {total[1][i4]:,.0f}"
+          f" µs (×{total[1][i4] / total[1][i8]:.2f}); 16 rows: {total[16][i8]:,.0f} against {total[16][i4]:,.0f} µs "
+          f"(×{total[16][i4] / total[16][i8]:.2f}). With these kernels 4-bit weights do not pay here: the errors are "
+          "alike and the int8 products are faster, so the engine keeps int8.", ""]
+    return L
+
+
 def _multi_robot(outdir: Path) -> list[str]:
     """One server for the three robots against three servers (benchmarks/multi_robot.py)."""
     e, source = _source(outdir, "multi_robot")
@@ -808,7 +833,7 @@ def write_report(results: dict, path: Path | None = None) -> Path:
     L += _stale(rec)
     if results.get("llamacpp_skipped"):
         L += [f"llama.cpp peer not run: {results['llamacpp_skipped']}", ""]
-    L += _engines(outdir) + _llamacpp_tuned(outdir) + _remote(outdir) + _multi_robot(outdir) + _reliability(outdir)
+    L += _engines(outdir) + _int4(outdir) + _llamacpp_tuned(outdir) + _remote(outdir) + _multi_robot(outdir) + _reliability(outdir)
     L += _faults(outdir) + _robots(outdir)
     L += _robot_accuracy(outdir)
     L += _speech_style(outdir) + _phenomena(outdir) + _blind(outdir) + _dropped(outdir) + _near_duplicates(outdir)
