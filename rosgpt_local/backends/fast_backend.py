@@ -145,8 +145,11 @@ class FastBackend:
         t0 = time.perf_counter()
         self.lean = lean
         self._model = None
-        # sets tokenizer, fp32, head, vocab_size, _ready, _tokens_from, shares
-        self._share(share) if share is not None else self._load_model()
+        # each sets tokenizer, fp32, head, vocab_size, _ready, _tokens_from, shares
+        if share is not None:
+            self._share(share)
+        else:
+            self._load_model()
         self.eos_ids = end_ids(self.tokenizer)
         self.prefixes = PrefixCaches()  # the fp32 body's
         self.int8_prefixes = PrefixCaches()  # the int8 copy's: copies of the fp32 ones (docstring, 5.)
