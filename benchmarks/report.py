@@ -496,6 +496,26 @@ def _multi_robot(outdir: Path) -> list[str]:
     return L
 
 
+def _two_workers(outdir: Path) -> list[str]:
+    """Two model threads on one set of weights against one (benchmarks/two_workers.py)."""
+    e, source = _source(outdir, "two_workers")
+    if e is None:
+        return []
+    rounds = e["rounds"]
+    one = ", ".join(f"{r['one_worker_2_threads_s']} s" for r in rounds)
+    two = ", ".join(f"{r['two_workers_1_thread_s']} s" for r in rounds)
+    return ["### Two model threads on one set of weights", "",
+            f"{source}. The dev set's first {e['rows']} rows translated by one Translator with two intra-op "
+            "threads, in turn, against two Translators on the same weights (the second with "
+            "`share=`), each in its own thread with one intra-op thread, half the rows each; rounds "
+            "alternate the two, after an untimed pass.", "",
+            f"One worker: {one} ({e['one_worker_per_s']} commands/s); two workers: {two} "
+            f"({e['two_workers_per_s']} commands/s): **×{e['ratio']}** the throughput, "
+            f"{sum(r['differ'] for r in rounds)} answers different. A lone request on one thread is slower "
+            "than on two, so this pays only when requests wait; it is not batching (no pass is shared), "
+            "which the ≥ 2× at 4 clients of issue 28 needs. The server still runs one model thread.", ""]
+
+
 def _reliability(outdir: Path) -> list[str]:
     """Hostile input, injection, the evaluation commands and a load run (benchmarks/reliability.py)."""
     e, source = _source(outdir, "reliability")
@@ -833,7 +853,7 @@ def write_report(results: dict, path: Path | None = None) -> Path:
     L += _stale(rec)
     if results.get("llamacpp_skipped"):
         L += [f"llama.cpp peer not run: {results['llamacpp_skipped']}", ""]
-    L += _engines(outdir) + _int4(outdir) + _llamacpp_tuned(outdir) + _remote(outdir) + _multi_robot(outdir) + _reliability(outdir)
+    L += _engines(outdir) + _int4(outdir) + _llamacpp_tuned(outdir) + _remote(outdir) + _multi_robot(outdir) + _two_workers(outdir) + _reliability(outdir)
     L += _faults(outdir) + _robots(outdir)
     L += _robot_accuracy(outdir)
     L += _speech_style(outdir) + _phenomena(outdir) + _blind(outdir) + _dropped(outdir) + _near_duplicates(outdir)
