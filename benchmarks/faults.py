@@ -165,17 +165,22 @@ def batch_faults(tmp: Path) -> list[dict]:
     return out
 
 
-def text_faults() -> list[dict]:
+def text_faults(quick: bool = False) -> list[dict]:
+    """The odd numbers. ``quick`` (CI) runs one of the three cases that load the real model, not
+    all three: the other two (a second exponent form, forty clauses) are held by unit tests on the
+    tiny model (tests/test_units.py, tests/test_translator.py), and each costs a model load."""
     out = []
-    for text, want in (("move forward 1e3 meters", 1000), ("move forward 2.5e2 meters", 250)):
+    sci = (("move forward 1e3 meters", 1000),) + ((("move forward 2.5e2 meters", 250),) if not quick else ())
+    for text, want in sci:
         r = _cli("translate", text)
         got = json.loads(r.stdout)[0]["params"].get("distance") if r.returncode == 0 else None
         out.append({"fault": f"scientific notation: {text!r}", "outcome": "recovered" if got == want else "wrong",
                     "message": f"distance {got}"})
-    r = _cli("translate", "--details", ", ".join(["turn left"] * 40))
-    said = [w for w in (json.loads(r.stdout).get("warnings", []) if r.returncode == 0 else []) if "clauses" in w]
-    out.append({"fault": "forty 'turn left' clauses (more than max_steps)", "outcome": "recovered" if said
-                else "wrong", "message": said[0] if said else r.stderr.strip()[-200:]})
+    if not quick:
+        r = _cli("translate", "--details", ", ".join(["turn left"] * 40))
+        said = [w for w in (json.loads(r.stdout).get("warnings", []) if r.returncode == 0 else []) if "clauses" in w]
+        out.append({"fault": "forty 'turn left' clauses (more than max_steps)", "outcome": "recovered" if said
+                    else "wrong", "message": said[0] if said else r.stderr.strip()[-200:]})
     for text in ("move forward -3 meters", "move forward minus three meters", "move forward 1e308 meters",
                  "move forward minus one hundred and twenty meters", "move forward 12345678901234567890 meters"):
         r = _cli("translate", text)
@@ -279,7 +284,7 @@ def main(argv=None) -> int:
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as d:
         tmp = Path(d)
-        kinds = {"cache": lambda: cache_faults(tmp), "batch": lambda: batch_faults(tmp), "numbers": text_faults,
+        kinds = {"cache": lambda: cache_faults(tmp), "batch": lambda: batch_faults(tmp), "numbers": lambda: text_faults(a.quick),
                  "files": lambda: file_faults(tmp), "shutdown": lambda: shutdown_fault(tmp)}
         for name, run in kinds.items():
             if a.quick and name not in QUICK:

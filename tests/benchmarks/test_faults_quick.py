@@ -1,5 +1,5 @@
 """CI's form of the faults benchmark (issue 31 item 7): the odd numbers and the oversized or
-broken input files, each a new CLI process (two on the real model), every one recovered or
+broken input files, each a new CLI process (one on the real model), every one recovered or
 refused with one clear line. The cache, batch and shutdown faults have their own tests
 (tests/test_cache_faults.py, test_cli.py, server/test_shutdown.py)."""
 
