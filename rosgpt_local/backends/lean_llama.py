@@ -385,28 +385,24 @@ class _Fp32:
     def __init__(self, parts: list[torch.Tensor], low_rank=None):
         self.parts = parts
         self.a = self.b = None
-        self.ranks = [0 if f is None else f[0].shape[0] for f in low_rank or [None] * len(parts)]
-        if any(self.ranks):
-            ranks = self.ranks
+        low_rank = low_rank or [None] * len(parts)
+        # each matrix's (A, B) as views of the held a and b (None: it has none)
+        self._factors: list[tuple[torch.Tensor, torch.Tensor] | None] = [None] * len(parts)
+        if any(f is not None for f in low_rank):
+            ranks = [0 if f is None else f[0].shape[0] for f in low_rank]
             a = [f[0] if f is not None else w.new_zeros(0, w.shape[1]) for f, w in zip(low_rank, parts, strict=True)]
             self.a = torch.cat(a).to(parts[0].dtype).contiguous()
             self.b = parts[0].new_zeros(sum(w.shape[0] for w in parts), sum(ranks))
             row = col = 0
-            for f, w, r in zip(low_rank, parts, ranks, strict=True):
+            for i, (f, w, r) in enumerate(zip(low_rank, parts, ranks, strict=True)):
                 if f is not None:
                     self.b[row : row + w.shape[0], col : col + r] = f[1]
+                    self._factors[i] = (self.a[col : col + r], self.b[row : row + w.shape[0], col : col + r])
                 row, col = row + w.shape[0], col + r
 
     def factors(self) -> list[tuple[torch.Tensor, torch.Tensor] | None]:
         """Each matrix's (A, B), as views of the held ones (None: it has none)."""
-        if self.a is None or self.b is None:
-            return [None] * len(self.parts)
-        out: list[tuple[torch.Tensor, torch.Tensor] | None] = []
-        row = col = 0
-        for w, r in zip(self.parts, self.ranks, strict=True):
-            out.append((self.a[col : col + r], self.b[row : row + w.shape[0], col : col + r]) if r else None)
-            row, col = row + w.shape[0], col + r
-        return out
+        return self._factors
 
     def __call__(self, x: torch.Tensor) -> torch.Tensor:
         if len(self.parts) == 1:
