@@ -39,6 +39,7 @@ from fastapi import FastAPI
 from fastapi.staticfiles import StaticFiles
 
 from .. import __version__
+from ..ontology import packaged_robots
 from ..service import SHUTDOWN_S, ModelWorker, make_loader
 from . import openai_api, routes
 from .context import Served
@@ -85,8 +86,9 @@ def create_app(config: ServerConfig | None = None, worker: ModelWorker | None = 
     app.include_router(openai_api.router)
     app.mount("/static", StaticFiles(directory=routes.STATIC), name="static")
     add_middleware(app, MAX_BODY_BYTES, origins)
-    if cfg.ontologies:
-        _robots_in_schema(app, app.state.served.robots())
+    robots = app.state.served.robots()
+    if sorted(robots) != sorted(packaged_robots()):  # a robot of one's own: served, or given with --ontology
+        _robots_in_schema(app, robots)
     return app
 
 
@@ -94,8 +96,6 @@ def _robots_in_schema(app: FastAPI, robots: list[str]) -> None:
     """The OpenAPI schema with this server's robots wherever it lists the packaged ones (the
     ``robot`` fields and parameters state them as an enum), so that a client or a fuzzer reading
     it may send a robot given with ``--ontology``."""
-    from ..ontology import packaged_robots
-
     packaged, build = sorted(packaged_robots()), app.openapi
 
     def fix(node) -> None:

@@ -335,17 +335,24 @@ def test_a_malformed_cors_origin_is_refused_by_name(bad):
 
 def test_the_schema_lists_the_robots_given_with_ontology(tiny_translator, tmp_path):
     """/openapi.json states ``robot`` as an enum: with --ontology's robots in it (a client or a
-    fuzzer reading it may send them), and only the packaged ones without."""
+    fuzzer reading it may send them), with the served robot where it is one of one's own, and only
+    the packaged ones otherwise."""
     from fastapi.testclient import TestClient
 
     from rosgpt_local.scaffold import new_robot
 
     vacuum = str(new_robot("vacuum", tmp_path)[0])
-    for extra, want in (((vacuum,), ["ground_robot", "robotic_arm", "uav", "vacuum"]), ((), None)):
-        app = create_app(ServerConfig(translator_factory=lambda: tiny_translator, ontologies=extra))
+    cases = (
+        (None, (vacuum,), ["ground_robot", "robotic_arm", "uav", "vacuum"]),
+        (vacuum, (), ["vacuum", "ground_robot", "robotic_arm", "uav"]),
+        (None, (), None),
+    )
+    for served, extra, want in cases:
+        cfg = ServerConfig(translator_factory=lambda: tiny_translator, ontology=served, ontologies=extra)
+        app = create_app(cfg)
         schema = TestClient(app).get("/openapi.json").json()
         param = next(p for p in schema["paths"]["/api/world"]["get"]["parameters"] if p["name"] == "robot")
         enum = param["schema"].get("enum") or next(s["enum"] for s in param["schema"]["anyOf"] if "enum" in s)
         assert enum == (want or ["ground_robot", "robotic_arm", "uav"]), enum
         body = json.dumps(schema["components"]["schemas"]["TranslateRequest"])
-        assert ('"vacuum"' in body) == bool(extra)
+        assert ('"vacuum"' in body) == bool(want)
