@@ -81,6 +81,11 @@ actions:
         - "turn the {joint_name} {direction:clockwise|counterclockwise} {angle} over {duration}"
         - "take {duration} to swing the {joint_name:shoulder|base} {angle} {direction:clockwise|counterclockwise}"
         - "bring the {joint_name:shoulder|elbow|wrist} {direction:up|down} {angle} in {duration}"
+      # added for the arm's third model: its own data only, not the other robots' (say_own)
+      say_own:
+        - "rotate the {joint_name} joint {direction:clockwise|counterclockwise} by {angle} within {duration}"
+        - "turn the {joint_name} {angle} {direction:clockwise|counterclockwise} within {duration}"
+        - "give the {joint_name} a {angle} {direction:clockwise|counterclockwise} turn lasting {duration}"
       words:
         direction:
           clockwise: [to the right, in a clockwise direction]
@@ -138,6 +143,14 @@ actions:
         - "slide the forearm out {extension_length}"
         - "push the arm out {extension_length} over {duration}"
         - "take {duration} to reach out {extension_length}"
+      # added for the arm's third model: its own data only, not the other robots' (say_own)
+      say_own:
+        - "expand the arm {extension_length}[ at {speed}]"
+        - "elongate the arm {extension_length}"
+        - "protract the arm {extension_length}"
+        - "make the arm {extension_length} longer"
+        - "increase your reach by {extension_length}"
+        - "extend out {extension_length} within {duration}"
       quantity:
         extension_length: {typical: [1, 60]}
         speed: {typical: [0.5, 20]}
@@ -187,6 +200,10 @@ actions:
         - "apply {force} to pick the object up"
         - "clamp the claw shut"
         - "close the claw fully"
+      # added for the arm's third model: its own data only, not the other robots' (say_own)
+      say_own:
+        - "use {force} to raise the part"
+        - "raise it using {force}"
       quantity:
         force: {typical: [1, 50]}
         duration: {typical: [1, 30]}
@@ -268,6 +285,9 @@ phrasing:
     - raise the part {length} off the table
     - get the piece up to {length} over the bench
     - lift it up to {length}
+    - hoist the part up to {length}
+    - elevate the piece to {length}
+    - bring the object {length} up
     - carry the object up to {length} above the floor
     - keep the part {length} above the bench
     - retract {length}
@@ -291,6 +311,15 @@ phrasing:
     - don't move for 3 seconds
     - stay like that for a few seconds
     - wait there for twenty seconds
+    # "... and hold" adds no step (an extension or a turn that is then held). Measured on the arm's
+    # third model: with these, four grips "for T" kept the default 2 s (docs/training.md); a grip's
+    # own hold is its duration, so the next recipe should not end a grip with them.
+    - hold
+    - hold it there
+    - hold that position
+    - keep it still
+    - stay in that pose
+    - hold steady
   nothing:
     - what are you holding?
     - how strong is your grip?

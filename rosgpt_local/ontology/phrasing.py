@@ -73,6 +73,11 @@ class ActionPhrasing(Spec):
     manner: Words | None = None
     idioms: list[Idiom] | None = None
     say: Words | None = None
+    say_own: Words | None = None
+    """Templates read after ``say`` for this robot's own data, which the other robots' data never
+    borrows as a clause outside their ontology (training/phenomena.py, ``other_robot``): a template
+    added after a neighbour's model was trained on this file leaves that model's recorded data
+    regenerable (tests/training/test_data.py)."""
     place: words_with("{name}") | None = None  # type: ignore[valid-type]
     no_article: Words | None = None
     nouns: words_with("{q}") | None = None  # type: ignore[valid-type]
@@ -211,12 +216,16 @@ def action_phrasing(spec: ActionPhrasing | None, ps: tuple[Param, ...]) -> dict:
         if getattr(spec, k) is not None:
             out[k] = list(getattr(spec, k))
     places = [p.name for p in ps if isinstance(p, Place)]
+    if spec.say_own is not None and spec.say is None:
+        raise problem("phrasing.say_own", "comes after say: give say first")
     if spec.say is not None:
         mark = "{" + places[0] + "}" if places and all(not p.said or isinstance(p, Place) for p in ps) else None
-        missing = [s for s in spec.say if mark and mark not in s]  # a place action's templates name it
+        said = [*spec.say, *(spec.say_own or [])]
+        missing = [s for s in said if mark and mark not in s]  # a place action's templates name it
         if missing:
             raise problem("phrasing.say", f"every entry must contain {mark}; these do not: {missing}")
-        out["say"] = list(spec.say)
+        out["say"] = said
+        out["say_shared"] = len(spec.say)  # the templates other robots' data may borrow: say[:n]
         for i, tpl in enumerate(out["say"]):
             _check_slots(f"phrasing.say[{i}]", tpl, by_name)
     if spec.value_verbs is not None:

@@ -22,6 +22,7 @@ phenomena=0)``, every shipped recipe) is unchanged.
 
 from __future__ import annotations
 
+import dataclasses
 import random
 import re
 
@@ -185,7 +186,8 @@ class Phenomena:
                 if other.name == self.onto.name:
                     continue
                 g = Generator(other, self.rnd.randrange(1 << 30))
-                g.actions = [a for a in g.actions if a.name not in mine and not (_verbs(a) & words)]
+                shared = [_shared(a) for a in g.actions]  # its say_own stays its own
+                g.actions = [a for a in shared if a.name not in mine and not (_verbs(a) & words)]
                 if g.actions:
                     self._others.append(g)
         return self._others
@@ -244,6 +246,14 @@ _GENERAL = {
     "change",
     "do",
 }
+
+
+def _shared(a):
+    """``a`` as other robots' data may say it: its ``say`` without the templates of ``say_own``."""
+    n = a.phrasing.get("say_shared")
+    if n is None or n == len(a.phrasing["say"]):
+        return a
+    return dataclasses.replace(a, phrasing={**a.phrasing, "say": a.phrasing["say"][:n]})
 
 
 def _verbs(a) -> set[str]:

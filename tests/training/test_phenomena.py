@@ -181,3 +181,35 @@ def test_a_mix_draws_only_its_own_kinds_and_new_recipes_use_the_newest():
     assert generate(onto, 60, seed=3, phenomena=0.5) != generate(onto, 60, seed=3, phenomena=0.5, mix=1)
     with pytest.raises(ValueError, match="mix"):
         Phenomena(onto, mix=max(MIXES) + 1)
+
+
+def test_say_own_templates_are_the_robots_own_not_its_neighbours():
+    """The arm's ``say_own`` templates are drawn for the arm's data but never for another robot's
+    outside clauses (so a neighbour's recorded training data still regenerates)."""
+    arm = load_ontology("robotic_arm")
+    full = {a.name: a.phrasing["say"] for a in arm.actions if "say" in a.phrasing}
+    shared = {a.name: a.phrasing["say_shared"] for a in arm.actions if "say" in a.phrasing}
+    assert len(full["grip_object"]) > shared["grip_object"]  # "raise it using {force}" is the arm's own
+    drawn = {normalise(s.text) for s in generate(arm, 400, seed=3)}
+    assert any("elongate the arm" in t or "protract the arm" in t for t in drawn)
+    seen = 0
+    for robot in ("uav", "ground_robot"):
+        for g in Phenomena(load_ontology(robot), seed=0).others():
+            for x in g.actions if g.onto.name == "robotic_arm" else []:
+                assert x.phrasing["say"] == full[x.name][: shared[x.name]], (robot, x.name)
+                seen += x.name == "grip_object"
+    assert seen == 2  # both neighbours borrow the arm's grip, neither its own templates
+
+
+def test_say_own_needs_say(tmp_path):
+    import yaml
+
+    src = Path(load_ontology("robotic_arm").source)
+    d = yaml.safe_load(src.read_text(encoding="utf-8"))
+    ph = next(a for a in d["actions"] if a["name"] == "release_grip")["phrasing"]
+    ph["say_own"] = ph.pop("say")
+    d["world"] = str((src.parent / d["world"]).resolve()) if d["world"] not in ("default",) else "default"
+    bad = tmp_path / "robot.yaml"
+    bad.write_text(yaml.safe_dump(d), encoding="utf-8")
+    with pytest.raises(OntologyError, match=re.escape("phrasing.say_own")):
+        load_ontology(bad)
