@@ -98,15 +98,12 @@ train: setup
 
 # the UAV's and the arm's models from their ontology files, 40 % of the data rewritten as people
 # really talk (training/phenomena.py; the mixes they were trained on): the UAV 3000 samples (~45
-# min here); the arm in two runs, as it was made: 2000 samples on mix 1 (its previous model, kept
-# as -v1), then 2000 more on mix 3 started from it at a lower rate (~30 min each)
+# min here), the arm 4000 (~45 min)
 train-robots: setup
 	$(SHIP) $(BIN)/rosgpt-local train --out out/train-uav --resume --ontology uav --samples 3000 --phenomena 0.4 --phenomena-mix 1 \
 	  --install smollm2-135m-rosgpt-uav
-	$(SHIP) $(BIN)/rosgpt-local train --out out/train-arm-v1 --resume --ontology robotic_arm --samples 2000 --phenomena 0.4 --phenomena-mix 1 \
-	  --install smollm2-135m-rosgpt-arm-v1
-	$(SHIP) $(BIN)/rosgpt-local train --out out/train-arm --resume --ontology robotic_arm --samples 2000 --seed 1 --lr 0.0003 \
-	  --phenomena 0.4 --phenomena-mix 3 --init smollm2-135m-rosgpt-arm-v1 --install smollm2-135m-rosgpt-arm
+	$(SHIP) $(BIN)/rosgpt-local train --out out/train-arm --resume --ontology robotic_arm --samples 4000 --seed 4 \
+	  --phenomena 0.4 --phenomena-mix 3 --install smollm2-135m-rosgpt-arm
 
 clean:
 	rm -rf $(VENV) $(ROS_VENV) out .pytest_cache .hypothesis

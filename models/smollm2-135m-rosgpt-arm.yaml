@@ -13,7 +13,7 @@ generation:
   greedy: true
 adapter:
   file: adapters/smollm2-135m-rosgpt-arm.safetensors
-  sha256: 99c18549d1152a331026469581bcd6b174a4cc5fae26691254360e06704df3ec
+  sha256: f90319db108640bd7669edbd39cb2d76f21c6d08ee2b1598e24a577e21608873
   r: 16
   lora_alpha: 32
   merge: once at load
@@ -23,23 +23,22 @@ translator:
   segment: false
   ground: false
 recipe:
-  samples: 2000
-  steps: 250
-  train_tokens: 253691
-  answer_tokens: 82482
-  train_seconds: 1767.7
-  final_loss_mean20: 0.02241
+  samples: 4000
+  steps: 500
+  train_tokens: 509656
+  answer_tokens: 164887
+  train_seconds: 2717.0
+  final_loss_mean20: 0.01253
   torch_threads: 2
-  data_sha256: 6927f393503f38ef602e13fb81077045138a28d03ff407542c6c62a392d452b4
-  init_sha256: 2f87b84bc8eb1d05ccd07a6bd8953994062a5caeebea5f2aa6207a73161dbeb1
+  data_sha256: 8555d9cc3964e8877e9d45c57b1ce6beb572a0332ef727e18670746cc30c9c37
   settings:
     base: smollm2-135m-instruct
     ontology: robotic_arm
-    samples: 2000
-    seed: 1
+    samples: 4000
+    seed: 4
     epochs: 1
     batch: 8
-    lr: 0.0003
+    lr: 0.001
     warmup: 0.05
     rank: 16
     alpha: 32
@@ -47,7 +46,6 @@ recipe:
     checkpoint_every: 20
     phenomena: 0.4
     phenomena_mix: 3
-    init: smollm2-135m-rosgpt-arm-v1
-  command: rosgpt-local train --out RUN --ontology robotic_arm --samples 2000 --seed 1 --epochs 1 --batch
-    8 --lr 0.0003 --rank 16 --alpha 32 --threads 2 --phenomena 0.4 --phenomena-mix 3 --init smollm2-135m-rosgpt-arm-v1
-    --install smollm2-135m-rosgpt-arm
+    init: null
+  command: rosgpt-local train --out RUN --ontology robotic_arm --samples 4000 --seed 4 --epochs 1 --batch
+    8 --lr 0.001 --rank 16 --alpha 32 --threads 2 --phenomena 0.4 --phenomena-mix 3 --install smollm2-135m-rosgpt-arm
