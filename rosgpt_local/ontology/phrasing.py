@@ -161,6 +161,11 @@ def _value_lists(where: str, v: dict, ps: tuple[Param, ...]) -> dict:
     return out
 
 
+def _say_paths(spec: ActionPhrasing) -> list[tuple[str, str]]:
+    """(field path, template) for ``say`` then ``say_own``, so an error names the entry's own list."""
+    return [(f"phrasing.{k}[{i}]", t) for k in ("say", "say_own") for i, t in enumerate(getattr(spec, k) or [])]
+
+
 def _check_slots(where: str, tpl: str, by_name: dict) -> None:
     """Every slot of a ``say`` template names a parameter; its values are the parameter's."""
     if tpl.count("[") != tpl.count("]") or re.search(r"\[[^\]]*\[", tpl):
@@ -226,8 +231,8 @@ def action_phrasing(spec: ActionPhrasing | None, ps: tuple[Param, ...]) -> dict:
             raise problem("phrasing.say", f"every entry must contain {mark}; these do not: {missing}")
         out["say"] = said
         out["say_shared"] = len(spec.say)  # the templates other robots' data may borrow: say[:n]
-        for i, tpl in enumerate(out["say"]):
-            _check_slots(f"phrasing.say[{i}]", tpl, by_name)
+        for w, tpl in _say_paths(spec):
+            _check_slots(w, tpl, by_name)
     if spec.value_verbs is not None:
         out["value_verbs"] = _bool_lists("phrasing.value_verbs", spec.value_verbs, ps)
     if spec.words is not None:
@@ -238,7 +243,7 @@ def action_phrasing(spec: ActionPhrasing | None, ps: tuple[Param, ...]) -> dict:
     idioms = _idioms(spec, by_name)
     if idioms:
         out["idioms"] = idioms
-    says = [(f"phrasing.say[{i}]", t) for i, t in enumerate(out.get("say", []))]
+    says = _say_paths(spec)
     says += [(f"phrasing.idioms[{i}].say[{j}]", t) for i, d in enumerate(idioms) for j, t in enumerate(d["say"])]
     for w, tpl in says:  # a said quantity needs the range to say it in
         for m in SLOT.finditer(tpl.replace("{n}", "")):

@@ -133,16 +133,24 @@ def test_no_phenomena_draws_nothing_from_them(monkeypatch):
     ("leave", ["leave now and "], "has no {place}"),
 ])
 def test_phrasing_for_phenomena_is_checked_with_its_field_path(tmp_path, key, value, message):
+    def edit(d):
+        d["phrasing"][key] = value
+
+    with pytest.raises(OntologyError, match=re.escape(f"phrasing.{key}[0]") + ".*" + re.escape(message)):
+        load_ontology(_variant(tmp_path, "ground_robot", edit))
+
+
+def _variant(tmp_path, robot, edit):
+    """A copy of a packaged ontology file, changed by ``edit`` (its world path kept valid)."""
     import yaml
 
-    src = Path(load_ontology("ground_robot").source)
+    src = Path(load_ontology(robot).source)
     d = yaml.safe_load(src.read_text(encoding="utf-8"))
-    d["phrasing"][key] = value
+    edit(d)
     d["world"] = str((src.parent / d["world"]).resolve()) if d["world"] not in ("default",) else "default"
-    bad = tmp_path / "robot.yaml"
-    bad.write_text(yaml.safe_dump(d), encoding="utf-8")
-    with pytest.raises(OntologyError, match=re.escape(f"phrasing.{key}[0]") + ".*" + re.escape(message)):
-        load_ontology(bad)
+    out = tmp_path / "robot.yaml"
+    out.write_text(yaml.safe_dump(d), encoding="utf-8")
+    return out
 
 
 def test_cli_train_refuses_a_share_outside_0_to_1(capsys):
@@ -201,15 +209,15 @@ def test_say_own_templates_are_the_robots_own_not_its_neighbours():
     assert seen == 2  # both neighbours borrow the arm's grip, neither its own templates
 
 
-def test_say_own_needs_say(tmp_path):
-    import yaml
+def _release_phrasing(d):
+    return next(a for a in d["actions"] if a["name"] == "release_grip")["phrasing"]
 
-    src = Path(load_ontology("robotic_arm").source)
-    d = yaml.safe_load(src.read_text(encoding="utf-8"))
-    ph = next(a for a in d["actions"] if a["name"] == "release_grip")["phrasing"]
-    ph["say_own"] = ph.pop("say")
-    d["world"] = str((src.parent / d["world"]).resolve()) if d["world"] not in ("default",) else "default"
-    bad = tmp_path / "robot.yaml"
-    bad.write_text(yaml.safe_dump(d), encoding="utf-8")
-    with pytest.raises(OntologyError, match=re.escape("phrasing.say_own")):
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda ph: ph.update(say_own=ph.pop("say")), "phrasing.say_own"),  # say_own without say
+    (lambda ph: ph.update(say_own=["let go at {speed}"]), "phrasing.say_own[0]"),  # a slot it lacks
+])
+def test_say_own_is_checked_with_its_field_path(tmp_path, edit, message):
+    bad = _variant(tmp_path, "robotic_arm", lambda d: edit(_release_phrasing(d)))
+    with pytest.raises(OntologyError, match=re.escape(message)):
         load_ontology(bad)
