@@ -59,7 +59,7 @@ def keys(text: str, onto) -> tuple[str, str, str]:
 
 def measure(robot: str) -> dict:
     from rosgpt_local import load_ontology
-    from rosgpt_local.registry import default_model, registry_entry
+    from rosgpt_local.registry import default_model, recipe_parts, registry_entry
     from rosgpt_local.training.data import from_recipe
     from rosgpt_local.training.heldout import heldout_texts
     from rosgpt_local.training.train import data_jsonl
@@ -68,11 +68,12 @@ def measure(robot: str) -> dict:
     import devset
 
     model = default_model(robot)
-    rec = registry_entry(model)["recipe"]
-    st = rec["settings"]
     onto = load_ontology(robot)
-    samples = from_recipe(st, heldout_texts(require_eval=False))
-    verified = hashlib.sha256(data_jsonl(samples).encode("utf-8")).hexdigest() == rec["data_sha256"]
+    samples, verified = [], True
+    for rec in recipe_parts(registry_entry(model)["recipe"]):  # a soup: every run's data
+        part = from_recipe(rec["settings"], heldout_texts(require_eval=False))
+        verified &= hashlib.sha256(data_jsonl(part).encode("utf-8")).hexdigest() == rec["data_sha256"]
+        samples += part
     train = [set() for _ in LEVELS]
     for s in samples:
         for level, k in zip(train, keys(s.text, onto), strict=True):

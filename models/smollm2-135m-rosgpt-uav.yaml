@@ -30,6 +30,13 @@ recipe:
   final_loss_mean20: 0.03276
   torch_threads: 2
   data_sha256: e34ff5bc2885c996cc0fdca4bfd802b370348fe7f334b0c821d34848e396e63e
+  data_files:
+    arm_cell.json: f7dd8fea118a450478cfa30ae0bd29e83f8e7e4abf0f58388d09c92f106dd2f7
+    default_house.json: 1550b4a4e1db921b29604b3efbd71febb56163573b895877d808a6f9358ed62c
+    ground_robot.yaml: e3608a50a5808ccd933b0b362aeb7183976bfb82017449c41a3ae2dae2e85e61
+    robotic_arm.yaml: 9938cec75de7295a64f20f041f6a1a3c83d943719f84c669e871cfe4419d31a9
+    uav.yaml: d24ec395ab78bcc67ebe5884c07b20cdba9736af90d23bd9dadba6bb2883b74a
+    uav_field.json: 86653fed2dc7a2b31946040580014eb39619ddc07de9b37807879cd818e9919f
   settings:
     base: smollm2-135m-instruct
     ontology: uav

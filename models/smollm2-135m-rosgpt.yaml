@@ -30,6 +30,9 @@ recipe:
   final_loss_mean20: 0.01325
   torch_threads: 2
   data_sha256: d4673bc56714a451827872b644884f05b4c24b093497c6d714b4c83292881b43
+  data_files:
+    default_house.json: 1550b4a4e1db921b29604b3efbd71febb56163573b895877d808a6f9358ed62c
+    ground_robot.yaml: e3608a50a5808ccd933b0b362aeb7183976bfb82017449c41a3ae2dae2e85e61
   settings:
     base: smollm2-135m-instruct
     ontology: null

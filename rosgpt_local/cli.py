@@ -9,6 +9,7 @@
     rosgpt-local serve [--host 127.0.0.1] [--port 5000] [--model M]
     rosgpt-local ros translator|executor|sim-robot [--ros 1|2] [ROS args: _param:=v topic:=/remap]
     rosgpt-local train --out DIR [--resume] [--samples N] [--install NAME]
+    rosgpt-local soup --out DIR RUN RUN [...] [--install NAME]
 
 Exit codes: 0 ok, 1 failure (model, plan, or a step that did not complete), 2 usage / bad input.
 An unexpected error (a bug) is one line and exit 1; ``rosgpt-local --debug ...`` shows its traceback.
@@ -63,6 +64,7 @@ def _parser() -> argparse.ArgumentParser:
     _add_serve(sub)
     _add_ros(sub)
     _add_train(sub)
+    _add_soup(sub)
     _add_export(sub)
     _add_eval(sub)
     _add_new_robot(sub)
@@ -297,12 +299,39 @@ def _add_train(sub) -> None:
     tr.add_argument("--init", default=None, help="a registry model whose adapter the run starts from")
     tr.add_argument("--max-steps", type=int, default=None, help="stop after this many steps (smoke runs)")
     tr.add_argument(
+        "--no-slot-forms",
+        dest="slot_forms",
+        action="store_false",
+        help="say no quantity's slot forms (the data of a recipe from before they existed)",
+    )
+    tr.add_argument(
         "--install",
         default=None,
         metavar="NAME",
         help="then install it as registry model NAME in the user's models folder ($ROSGPT_LOCAL_MODELS, "
         "default ~/.local/share/rosgpt_local/models): adapters/NAME.safetensors and NAME.yaml",
     )
+
+
+def _add_soup(sub) -> None:
+    so = sub.add_parser("soup", help="one adapter from several training runs: the mean of their LoRA deltas")
+    so.add_argument("runs", nargs="+", type=Path, metavar="RUN", help="run folders of `train` (two or more)")
+    so.add_argument("--out", type=Path, required=True, help="the soup's run folder: adapter and log")
+    so.add_argument("--install", default=None, metavar="NAME", help="then install it as registry model NAME")
+
+
+def _cmd_soup(args) -> int:
+    from .training.soup import soup
+    from .training.train import install, install_folder
+
+    if args.install:
+        install_folder(args.install)
+    log = soup(args.runs, args.out)
+    print(f"soup of {len(log['parts'])} runs, rank {log['rank']}: {args.out}/adapter.safetensors", file=sys.stderr)
+    if args.install:
+        for path in install(args.out, args.install):
+            print(f"wrote {path}", file=sys.stderr)
+    return 0
 
 
 def _add_export(sub) -> None:
@@ -431,6 +460,7 @@ def _cmd_train(args) -> int:
         phenomena=args.phenomena,
         phenomena_mix=args.phenomena_mix,
         init=args.init,
+        slot_forms=args.slot_forms,
     )
     if args.install:
         install_folder(args.install)  # a name that cannot be installed fails now, not after the run
@@ -894,6 +924,7 @@ def main(argv: list[str] | None = None) -> int:
             "serve": _cmd_serve,
             "ros": _cmd_ros,
             "train": _cmd_train,
+            "soup": _cmd_soup,
             "export": _cmd_export,
             "eval": _cmd_eval,
             "new-robot": _cmd_new_robot,

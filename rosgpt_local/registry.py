@@ -33,6 +33,7 @@ __all__ = [
     "BASE_MODEL",
     "default_model",
     "trained_for",
+    "recipe_parts",
 ]
 
 MODELS_DIR = data_path("models")  # the packaged registry (package_data.py)
@@ -190,7 +191,13 @@ def trained_for(name: str) -> str | None:
         return None
     from .ontology import default_ontology
 
-    return (d["recipe"].get("settings") or {}).get("ontology") or default_ontology().name
+    return (recipe_parts(d["recipe"])[0].get("settings") or {}).get("ontology") or default_ontology().name
+
+
+def recipe_parts(recipe: dict) -> list[dict]:
+    """The training runs a registry ``recipe`` describes, each with its ``settings`` and
+    ``data_sha256``: the recipe itself, or a soup's ``parts`` (training/soup.py)."""
+    return list(recipe.get("parts") or [recipe])
 
 
 def default_model(ontology_name: str) -> str:
@@ -229,8 +236,8 @@ def run_folder(run: Path) -> ModelSpec:
 
     try:
         log = json.loads((run / "train_log.json").read_text(encoding="utf-8"))
-        base = log["recipe"]["base"]
-    except (OSError, ValueError, KeyError, TypeError) as e:
+        base = (log.get("parts") or [log])[0]["recipe"]["base"]  # a soup's folder: its first run's
+    except (OSError, ValueError, KeyError, TypeError, IndexError) as e:
         raise ModelNotFoundError(f"{run}: its train_log.json does not name a base model ({e})") from None
     adapter = {"path": str((run / "adapter.safetensors").resolve()), "sha256": log.get("adapter_sha256")}
     spec = resolve_model(base)

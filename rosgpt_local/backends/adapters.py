@@ -16,7 +16,15 @@ from torch import nn
 
 from ..errors import ModelError
 
-__all__ = ["ADAPTER_PREFIX", "Factors", "adapter_difference", "merge_adapter", "read_adapter", "sha256_file"]
+__all__ = [
+    "ADAPTER_PREFIX",
+    "Factors",
+    "adapter_difference",
+    "merge_adapter",
+    "read_adapter",
+    "read_adapter_header",
+    "sha256_file",
+]
 
 ADAPTER_PREFIX = "base_model.model."  # peft's prefix of every adapted module's name
 
@@ -33,6 +41,19 @@ def sha256_file(path: Path) -> str:
 Factors = dict[str, tuple[torch.Tensor, torch.Tensor]]  # module name -> (A, B): its weight + B @ A
 
 
+def read_adapter_header(path: Path) -> tuple[int, float]:
+    """An adapter file's (r, lora_alpha), from its header; ModelError where it has none."""
+    from safetensors import safe_open
+
+    with safe_open(str(path), framework="pt") as f:
+        meta = f.metadata() or {}
+    try:
+        alpha = float(meta["lora_alpha"])
+        return int(meta["r"]), int(alpha) if alpha.is_integer() else alpha
+    except (KeyError, ValueError):
+        raise ModelError(f"adapter file {path} has no r / lora_alpha in its header") from None
+
+
 def read_adapter(path: Path, sha256: str | None = None) -> tuple[float, Factors]:
     """An adapter file's scale (lora_alpha / r) and its (A, B) per adapted module, fp32.
     ModelError names the file when it is missing, altered (sha256) or has no r / lora_alpha."""
@@ -46,12 +67,9 @@ def read_adapter(path: Path, sha256: str | None = None) -> tuple[float, Factors]
             f"adapter file {path} does not match its sha256 {sha256[:12]}...: it was altered "
             "or truncated; restore it from the repository"
         )
+    r, alpha = read_adapter_header(path)
+    scale = alpha / r
     with safe_open(str(path), framework="pt") as f:
-        meta = f.metadata() or {}
-        try:
-            scale = float(meta["lora_alpha"]) / float(meta["r"])
-        except (KeyError, ValueError):
-            raise ModelError(f"adapter file {path} has no r / lora_alpha in its header") from None
         names = sorted({k[len(ADAPTER_PREFIX) :].rsplit(".lora_", 1)[0] for k in f.keys()})
         factors = {
             n: (

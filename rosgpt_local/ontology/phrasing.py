@@ -42,6 +42,12 @@ class QuantityPhrasing(Spec):
     """How the value is said around the number ("{q} forward")."""
     with_: dict[str, words_with("{q}")] = Field(default_factory=dict, alias="with")  # type: ignore[valid-type]
     """Per other parameter, how this value is said beside it ("at {q}")."""
+    slot: words_with("{q}") | None = None  # type: ignore[valid-type]
+    """How a ``say`` template's slot says the value, the template's own words around it: "a period
+    of {q}" after a template's "for". The robot's own data only: a neighbour's clause borrowed as an
+    outside part is said as before, so adding forms leaves the other robots' recorded data as it
+    was (tests/training/test_data.py). Drawn from a stream of its own: the generator's other words
+    stay, though the rewrites of phenomena, whose draws follow the text, then differ."""
 
     @model_validator(mode="after")
     def _range(self) -> QuantityPhrasing:
@@ -192,6 +198,8 @@ def _quantities(spec: ActionPhrasing, by_name: dict) -> dict:
             if other not in by_name:
                 raise problem(f"{w}.with.{other}", "not a parameter of this action")
         quantity[name] = {"typical": tuple(map(float, q.typical)), "say": list(q.say), "with": dict(q.with_)}
+        if q.slot:
+            quantity[name]["slot"] = list(q.slot)
     return quantity
 
 

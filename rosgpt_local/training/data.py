@@ -32,6 +32,7 @@ import math
 import random
 import re
 from dataclasses import dataclass
+from pathlib import Path
 
 from ..compiler import compile_ontology
 from ..convert import to_wire
@@ -143,10 +144,15 @@ def _is_abbrev(form: str) -> bool:
 
 # -- the generator ------------------------------------------------------------------------------
 class Generator:
-    """Draws samples for one ontology; ``Generator(onto, seed).sample()`` is one (text, steps)."""
+    """Draws samples for one ontology; ``Generator(onto, seed).sample()`` is one (text, steps).
+    ``slot_forms=False`` says no quantity's ``slot`` forms: the data of a recipe from before they
+    existed (``from_recipe``)."""
 
-    def __init__(self, onto: Ontology, seed: int = 0):
-        self.onto, self.rnd = onto, random.Random(seed)
+    def __init__(self, onto: Ontology, seed: int = 0, slot_forms: bool = True):
+        self.onto, self.rnd, self.slot_forms = onto, random.Random(seed), slot_forms
+        # a stream of its own for the slot forms (QuantityPhrasing.slot): adding forms to an
+        # ontology changes those words, not the generator's other draws
+        self._slot_rnd = random.Random(f"slot forms {seed}")
         self.compiled = compile_ontology(onto)
         self.ph = onto.phrasing
         self.world = onto.world
@@ -297,7 +303,10 @@ class Generator:
         return form.replace("{name}", word)
 
     def _slot_quantity(self, a: Action, p: Param, allowed, step: dict) -> str:
-        said, step[p.key] = self.quantity(p, a.phrasing["quantity"][p.name]["typical"])
+        q = a.phrasing["quantity"][p.name]
+        said, step[p.key] = self.quantity(p, q["typical"])
+        if q.get("slot") and self.slot_forms:  # a neighbour's clause has none (phenomena._shared)
+            said = self._slot_rnd.choice(q["slot"]).replace("{q}", said)
         return said
 
     def _slot_bool(self, a: Action, p: Param, allowed, step: dict) -> str:
@@ -566,22 +575,28 @@ def _gerund(verb: str) -> str:
 
 
 def generate(
-    onto: Ontology, n: int, seed: int = 0, exclude=(), phenomena: float = 0.0, mix: int | None = None
+    onto: Ontology,
+    n: int,
+    seed: int = 0,
+    exclude=(),
+    phenomena: float = 0.0,
+    mix: int | None = None,
+    slot_forms: bool = True,
 ) -> list[Sample]:
     """``n`` distinct samples, each valid in the decode grammar and convertible to the wire
     format; a text equal to one in ``exclude`` (held-out data) after ``heldout.leak_key`` (case,
     punctuation, number words folded) is never produced. ``phenomena``: the share of samples
     rewritten as people really talk (``phenomena.py``: repetition, corrections, speech style ...);
     0 draws nothing more, so the data is what it was before they existed; ``mix``: which rewrites
-    (``phenomena.MIXES``; default the newest)."""
+    (``phenomena.MIXES``; default the newest); ``slot_forms``: as ``Generator``'s."""
     from .heldout import leak_key
 
-    gen = Generator(onto, seed)
+    gen = Generator(onto, seed, slot_forms)
     rewrite = None
     if phenomena:
         from .phenomena import MIX, SPEECH, Phenomena
 
-        rewrite = Phenomena(onto, seed, MIX if mix is None else mix)
+        rewrite = Phenomena(onto, seed, MIX if mix is None else mix, slot_forms)
     banned = {leak_key(t) for t in exclude}
     seen: set[str] = set()
     out: list[Sample] = []
@@ -609,13 +624,35 @@ def generate(
     return out
 
 
+def data_files(settings: dict) -> dict[str, str]:
+    """The sha256 of each file a recipe's data is drawn from, by file name: its ontology and its
+    world, and, with phenomena (whose outside clauses borrow the other packaged robots' actions,
+    ``phenomena.Phenomena.others``), every packaged ontology and world. A model's recipe records
+    them, so that data that no longer regenerates names the file that changed (a neighbour's
+    shared template, tests/training/test_data.py), not only its own hash."""
+    import hashlib
+
+    from ..ontology import load_ontology, ontology_path, packaged_robots
+
+    robots = [settings.get("ontology")]
+    if settings.get("phenomena"):
+        robots += [r for r in packaged_robots() if ontology_path(r) != ontology_path(robots[0])]
+    out = {}
+    for r in robots:
+        onto = load_ontology(r)
+        for f in (Path(onto.source), Path(onto.world.source)):
+            out[f.name] = hashlib.sha256(f.read_bytes()).hexdigest()
+    return dict(sorted(out.items()))
+
+
 def from_recipe(settings: dict, exclude=()) -> list[Sample]:
     """The training set a registry entry's ``recipe.settings`` describe (ontology, samples, seed,
     phenomena and their mix): what every check of a shipped model's data regenerates (its sha256,
     leakage, near-duplicates), so that none of them forgets a setting. A recipe from before mixes
-    existed used mix 1."""
+    existed used mix 1; one from before slot forms existed said none (``slot_forms``)."""
     from ..ontology import load_ontology
 
     onto = load_ontology(settings.get("ontology"))
     ph, mix = settings.get("phenomena", 0.0), settings.get("phenomena_mix", 1)
-    return generate(onto, settings["samples"], settings.get("seed", 0), exclude, ph, mix)
+    slots = settings.get("slot_forms", False)
+    return generate(onto, settings["samples"], settings.get("seed", 0), exclude, ph, mix, slots)

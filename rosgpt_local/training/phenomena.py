@@ -59,12 +59,12 @@ class Phenomena:
     """Rewrites of one ontology's samples; ``apply(sample)`` picks one (or none) and maybe speech.
     ``mix`` picks the kinds and their weights (``MIXES``)."""
 
-    def __init__(self, onto: Ontology, seed: int = 0, mix: int = MIX):
+    def __init__(self, onto: Ontology, seed: int = 0, mix: int = MIX, slot_forms: bool = True):
         if mix not in MIXES:
             raise ValueError(f"phenomena mix must be one of {sorted(MIXES)}, not {mix!r}")
         self.onto, self.ph, self.kinds = onto, onto.phrasing, MIXES[mix]
         self.rnd = random.Random(f"phenomena-{seed}")
-        self.gen = Generator(onto, seed + 7919)  # clauses of its own, off the base stream
+        self.gen = Generator(onto, seed + 7919, slot_forms)  # clauses of its own, off the base stream
         self.place = next(((a, p) for a in onto.actions for p in a.place_params), None)
         self._others: list[Generator] | None = None
 
@@ -249,11 +249,19 @@ _GENERAL = {
 
 
 def _shared(a):
-    """``a`` as other robots' data may say it: its ``say`` without the templates of ``say_own``."""
-    n = a.phrasing.get("say_shared")
-    if n is None or n == len(a.phrasing["say"]):
+    """``a`` as other robots' data may say it: its ``say`` without the templates of ``say_own``,
+    its quantities without their ``slot`` forms (both are its own data's)."""
+    ph = a.phrasing
+    n = ph.get("say_shared")
+    own_slots = any("slot" in q for q in ph.get("quantity", {}).values())
+    if (n is None or n == len(ph["say"])) and not own_slots:
         return a
-    return dataclasses.replace(a, phrasing={**a.phrasing, "say": a.phrasing["say"][:n]})
+    shared = dict(ph)
+    if n is not None:
+        shared["say"] = ph["say"][:n]
+    if own_slots:
+        shared["quantity"] = {k: {f: v for f, v in q.items() if f != "slot"} for k, q in ph["quantity"].items()}
+    return dataclasses.replace(a, phrasing=shared)
 
 
 def _verbs(a) -> set[str]:

@@ -25,7 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import InputError
-from .data import Sample, generate
+from .data import Sample, data_files, generate
 
 __all__ = ["Recipe", "train", "encode", "install", "install_folder", "data_jsonl", "suggested_samples"]
 
@@ -47,14 +47,16 @@ class Recipe:
     phenomena: float = 0.0  # share of samples rewritten as people talk (data.generate); 0: as before
     phenomena_mix: int = 3  # which rewrites (phenomena.MIXES; a test holds this to phenomena.MIX)
     init: str | None = None  # a registry model whose adapter the LoRA factors start from (None: fresh)
+    slot_forms: bool = True  # say the ontology's slot forms (QuantityPhrasing.slot); False: as before them
 
     def key(self) -> str:
         from ..cache import key
 
         # a recipe keeps its key (and so its checkpoints) from before a setting existed: without
-        # phenomena, with mix 1 (the only mix then), without --init
+        # phenomena, with mix 1 (the only mix then), without --init, without slot forms
         skip = ("phenomena", "phenomena_mix") if not self.phenomena else ("phenomena_mix",) * (self.phenomena_mix == 1)
         skip += ("init",) if self.init is None else ()
+        skip += ("slot_forms",) if not self.slot_forms else ()
         return key(*sorted((k, v) for k, v in asdict(self).items() if k not in skip))
 
 
@@ -152,6 +154,7 @@ def train(
     torch.manual_seed(recipe.seed)
     onto = load_ontology(recipe.ontology)
     samples, gen_seconds, data_sha = _training_data(recipe, onto, out, exclude)
+    files = data_files(asdict(recipe))  # as they were when the data was drawn, not after the run
     backend, encoded, batches, wrapped = _set_up_model(recipe, onto, samples)
     total = len(batches) if max_steps is None else min(max_steps, len(batches))
     params = [p for m in wrapped.values() for p in (m.lora_A, m.lora_B)]
@@ -185,6 +188,7 @@ def train(
         "first_loss": run.losses[0] if run.losses else None,
         "losses": run.losses,
         "data_sha256": data_sha,
+        "data_files": files,
         "adapter_sha256": sha,
         "init_sha256": _init_sha(recipe),
         "adapter_bytes": (out / "adapter.safetensors").stat().st_size,
@@ -214,7 +218,9 @@ def _run_folder(out: Path, resume: bool) -> Path:
 def _training_data(recipe: Recipe, onto, out: Path, exclude) -> tuple[list[Sample], float, str]:
     """Generate the samples and write them to out/data.jsonl; return them, the seconds it took and their sha256."""
     t0 = time.perf_counter()
-    samples = generate(onto, recipe.samples, recipe.seed, exclude, recipe.phenomena, recipe.phenomena_mix)
+    samples = generate(
+        onto, recipe.samples, recipe.seed, exclude, recipe.phenomena, recipe.phenomena_mix, recipe.slot_forms
+    )
     gen_seconds = time.perf_counter() - t0
     data = data_jsonl(samples)
     (out / "data.jsonl").write_text(data, encoding="utf-8")  # what was trained on, for reading
@@ -410,19 +416,21 @@ def install_folder(name: str, into: Path | None = None) -> Path:
 def install(run: Path, name: str, into: Path | None = None) -> list[Path]:
     """Copy a run's adapter into a registry folder (``into``, default the user's models folder,
     ``registry.user_models_dir()``) as ``adapters/NAME.safetensors`` and write its entry
-    ``NAME.yaml`` there; ``--model NAME`` finds it from then on."""
+    ``NAME.yaml`` there; ``--model NAME`` finds it from then on. A soup's run folder (``soup.py``)
+    installs the same way, its recipe the recipes of its parts."""
     import shutil
 
     import yaml
 
     from .. import registry
     from ..registry import registry_entry
-    from ..backends.adapters import sha256_file
+    from ..backends.adapters import read_adapter_header, sha256_file
 
     run = Path(run)
     folder = install_folder(name, into)
     log = json.loads((run / "train_log.json").read_text(encoding="utf-8"))
-    recipe = log["recipe"]
+    parts = log.get("parts") or [log]
+    recipe = parts[0]["recipe"]
     base = registry_entry(recipe["base"])
     if base is None:  # a local transformers directory
         if not (Path(recipe["base"]) / "config.json").is_file():
@@ -431,10 +439,22 @@ def install(run: Path, name: str, into: Path | None = None) -> list[Path]:
     dst = folder / "adapters" / f"{name}.safetensors"
     dst.parent.mkdir(parents=True, exist_ok=True)
     shutil.copyfile(run / "adapter.safetensors", dst)
+    rank, alpha = read_adapter_header(dst)
+    if "parts" in log:
+        how = f"rosgpt-local soup --out RUN {' '.join(f'RUN_{i}' for i in range(1, len(parts) + 1))}"
+        recipe_entry = {
+            "soup": f"the mean of {len(parts)} runs' LoRA deltas (training/soup.py)",
+            "train_seconds": round(sum(p["train_seconds"] for p in parts), 1),
+            "parts": [_run_recipe(p, f"RUN_{i}") for i, p in enumerate(parts, 1)],
+            "command": f"{how} --install {name}",
+        }
+    else:
+        recipe_entry = _run_recipe(log, "RUN", install=name)
     entry = {
         "name": name,
         "description": f"{base['description']}, LoRA-specialised to the "
-        f"{Path(recipe['ontology'] or 'ground_robot.yaml').stem} ontology",
+        f"{Path(recipe['ontology'] or 'ground_robot.yaml').stem} ontology"
+        + (f" (a soup of {len(parts)} runs)" if "parts" in log else ""),
         "source": base["source"],
         "install": base.get("install"),
         "prompt_format": base.get("prompt_format", "chat_template"),
@@ -442,44 +462,53 @@ def install(run: Path, name: str, into: Path | None = None) -> list[Path]:
         "adapter": {
             "file": f"adapters/{name}.safetensors",
             "sha256": sha256_file(dst),
-            "r": recipe["rank"],
-            "lora_alpha": recipe["alpha"],
+            "r": rank,
+            "lora_alpha": alpha,
             "merge": "once at load",
         },
         "translator": dict(registry.TUNED_TRANSLATOR),
-        "recipe": {
-            k: log[k]
-            for k in (
-                "samples",
-                "steps",
-                "train_tokens",
-                "answer_tokens",
-                "train_seconds",
-                "final_loss_mean20",
-                "torch_threads",
-                "data_sha256",
-                "init_sha256",
-            )
-            if log.get(k) is not None
-        }
-        | {
-            "settings": recipe,
-            "command": "rosgpt-local train --out RUN "
-            + (f"--ontology {recipe['ontology']} " if recipe.get("ontology") else "")
-            + " ".join(
-                f"--{k.replace('_', '-')} {v}"
-                for k, v in recipe.items()
-                if v is not None
-                and k not in ("base", "ontology", "checkpoint_every", "warmup")
-                and not (k == "phenomena_mix" and not recipe.get("phenomena"))
-            )
-            + f" --install {name}",
-        },
+        "recipe": recipe_entry,
     }
     path = folder / f"{name}.yaml"
     path.write_text(
-        f"# Written by `rosgpt-local train --install {name}`; the recipe below rebuilds it.\n"
-        + yaml.safe_dump(entry, sort_keys=False, width=100),
+        f"# Written by `rosgpt-local {'soup' if 'parts' in log else 'train'} --install {name}`; the recipe below "
+        "rebuilds it.\n" + yaml.safe_dump(entry, sort_keys=False, width=100),
         encoding="utf-8",
     )
     return [dst, path]
+
+
+def _run_recipe(log: dict, out: str, install: str | None = None) -> dict:
+    """A training run's entry in a registry recipe: its figures, settings and command."""
+    recipe = log["recipe"]
+    flags = []
+    for k, v in recipe.items():
+        if v is None or k in ("base", "ontology", "checkpoint_every", "warmup", "slot_forms"):
+            continue
+        if k == "phenomena_mix" and not recipe.get("phenomena"):
+            continue
+        flags.append(f"--{k.replace('_', '-')} {v}")
+    if recipe.get("slot_forms") is False:
+        flags.append("--no-slot-forms")
+    return {
+        k: log[k]
+        for k in (
+            "samples",
+            "steps",
+            "train_tokens",
+            "answer_tokens",
+            "train_seconds",
+            "final_loss_mean20",
+            "torch_threads",
+            "data_sha256",
+            "data_files",
+            "init_sha256",
+        )
+        if log.get(k) is not None
+    } | {
+        "settings": recipe,
+        "command": f"rosgpt-local train --out {out} "
+        + (f"--ontology {recipe['ontology']} " if recipe.get("ontology") else "")
+        + " ".join(flags)
+        + (f" --install {install}" if install else ""),
+    }

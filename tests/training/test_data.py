@@ -98,19 +98,53 @@ def test_shipped_adapter_was_trained_on_exactly_this_data(shipped):
     assert hashlib.sha256(data_jsonl(shipped).encode("utf-8")).hexdigest() == want
 
 
-def test_every_shipped_adapter_regenerates_from_its_recipe(heldout):
-    """Each robot's model too: its ontology file, sample count and seed give exactly its data."""
-    import hashlib
+def changed_data_files(rec: dict) -> list[str]:
+    """The files of a recipe's ``data_files`` whose sha256 is not the recorded one now."""
+    from rosgpt_local.training.data import data_files
 
-    from rosgpt_local.registry import _registry
-    from rosgpt_local.training.train import data_jsonl
+    now = data_files(rec["settings"])
+    return sorted(f for f in set(now) | set(rec["data_files"]) if now.get(f) != rec["data_files"].get(f))
+
+
+def _shipped_runs() -> list[tuple[str, dict]]:
+    """(model, run recipe) for every training run of a shipped model: a soup has several."""
+    from rosgpt_local.registry import _registry, recipe_parts
 
     tuned = {n: d["recipe"] for n, d in _registry().items() if d.get("recipe")}
     assert {"smollm2-135m-rosgpt", "smollm2-135m-rosgpt-uav", "smollm2-135m-rosgpt-arm"} <= set(tuned)
-    for name, rec in tuned.items():
+    return [(f"{n} (run {i})", r) for n, rec in tuned.items() for i, r in enumerate(recipe_parts(rec), 1)]
+
+
+def test_a_recipe_names_the_file_its_data_was_drawn_from_that_changed():
+    """Every shipped run records its data's files, and a change to one (here a neighbour's
+    ontology, which the arm's outside clauses borrow from) is named. A diagnostic, not a pin: a
+    file may change (a comment) while the data still regenerates, which the next test checks."""
+    from rosgpt_local.training.data import data_files
+
+    runs = _shipped_runs()
+    assert all("data_files" in r for _, r in runs), [n for n, r in runs if "data_files" not in r]
+    arm = next(r for n, r in runs if n.startswith("smollm2-135m-rosgpt-arm "))
+    assert {"uav.yaml", "ground_robot.yaml", "arm_cell.json"} <= set(arm["data_files"])
+    now = {**arm, "data_files": data_files(arm["settings"])}
+    assert changed_data_files(now) == []
+    stale = {**now, "data_files": {**now["data_files"], "uav.yaml": "0" * 64}}
+    assert changed_data_files(stale) == ["uav.yaml"]
+
+
+def test_every_shipped_adapter_regenerates_from_its_recipe(heldout):
+    """Each robot's model too (each run of a soup): its ontology file, sample count and seed give
+    exactly its data."""
+    import hashlib
+
+    from rosgpt_local.training.train import data_jsonl
+
+    for name, rec in _shipped_runs():
         st = rec["settings"]
         data = from_recipe(st, heldout)
-        assert hashlib.sha256(data_jsonl(data).encode("utf-8")).hexdigest() == rec["data_sha256"], name
+        changed = changed_data_files(rec)
+        assert hashlib.sha256(data_jsonl(data).encode("utf-8")).hexdigest() == rec["data_sha256"], (
+            f"{name}: its recorded data no longer regenerates; files changed since: {changed or 'none (code)'}"
+        )
         assert (f"--ontology {st['ontology']} " in rec["command"]) == bool(st["ontology"]), name
 
 
