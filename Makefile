@@ -102,8 +102,12 @@ train: setup
 train-robots: setup
 	$(SHIP) $(BIN)/rosgpt-local train --out out/train-uav --resume --ontology uav --samples 3000 --phenomena 0.4 --phenomena-mix 1 \
 	  --install smollm2-135m-rosgpt-uav
-	$(SHIP) $(BIN)/rosgpt-local train --out out/train-arm --resume --ontology robotic_arm --samples 4000 --seed 4 \
-	  --phenomena 0.4 --phenomena-mix 3 --install smollm2-135m-rosgpt-arm
+	# the arm: a soup of two runs of one recipe, the first drawn without the grip's slot forms
+	$(BIN)/rosgpt-local train --out out/train-arm-1 --resume --ontology robotic_arm --samples 4000 --seed 4 \
+	  --phenomena 0.4 --phenomena-mix 3 --no-slot-forms
+	$(BIN)/rosgpt-local train --out out/train-arm-2 --resume --ontology robotic_arm --samples 4000 --seed 4 \
+	  --phenomena 0.4 --phenomena-mix 3
+	$(SHIP) $(BIN)/rosgpt-local soup --out out/train-arm out/train-arm-1 out/train-arm-2 --install smollm2-135m-rosgpt-arm
 
 clean:
 	rm -rf $(VENV) $(ROS_VENV) out .pytest_cache .hypothesis

@@ -206,7 +206,10 @@ actions:
         - "raise it using {force}"
       quantity:
         force: {typical: [1, 50]}
-        duration: {typical: [1, 30]}
+        # "for {duration}" was the only way a grip's time was said: the third model kept the
+        # default 2 s for "for a period of 10 seconds" (four dev rows its predecessor had right;
+        # the run trained with these forms got them back)
+        duration: {typical: [1, 30], slot: ["{q}", "{q}", "{q}", "a period of {q}", "a duration of {q}", "a total of {q}", "a full {q}"]}
 
   - name: release_grip
     description: open the gripper and let go of the object
@@ -311,9 +314,9 @@ phrasing:
     - don't move for 3 seconds
     - stay like that for a few seconds
     - wait there for twenty seconds
-    # "... and hold" adds no step (an extension or a turn that is then held). Measured on the arm's
-    # third model: with these, four grips "for T" kept the default 2 s (docs/training.md); a grip's
-    # own hold is its duration, so the next recipe should not end a grip with them.
+    # "... and hold" adds no step (an extension or a turn that is then held). The four grips "for a
+    # period of T" that the arm's third model lost were not these endings' doing: a run with them
+    # and the grip's slot forms (above) got all four back (docs/training.md).
     - hold
     - hold it there
     - hold that position

@@ -3,6 +3,8 @@ its steps true to each other, every rewritten sample is valid, and data without 
 
 from __future__ import annotations
 
+import dataclasses
+
 import re
 from pathlib import Path
 
@@ -207,6 +209,27 @@ def test_say_own_templates_are_the_robots_own_not_its_neighbours():
                 assert x.phrasing["say"] == full[x.name][: shared[x.name]], (robot, x.name)
                 seen += x.name == "grip_object"
     assert seen == 2  # both neighbours borrow the arm's grip, neither its own templates
+
+
+def test_slot_forms_are_the_robots_own_and_move_no_other_draw_of_the_generator():
+    """A quantity's ``slot`` forms ("for a period of 5 seconds") are said in the arm's own grips,
+    never in a neighbour's borrowed grip; and the generator's other words are what they were
+    without the forms (their own stream), so a form added changes those words alone."""
+    arm = load_ontology("robotic_arm")
+    grip = arm.action("grip_object")
+    forms = grip.phrasing["quantity"]["duration"]["slot"]
+    assert "a period of {q}" in forms
+    said = [normalise(s.text) for s in generate(arm, 300, seed=3)]
+    assert any(re.search(r"for a (period|duration|total) of", t) for t in said)
+    for g in Phenomena(load_ontology("uav"), seed=0).others():
+        for x in g.actions:
+            assert all("slot" not in q for q in x.phrasing.get("quantity", {}).values()), x.name
+    bare = dataclasses.replace(grip, phrasing={**grip.phrasing, "quantity": {
+        **grip.phrasing["quantity"], "duration": {"typical": (1.0, 30.0), "say": ["{q}"], "with": {}}}})
+    plain = dataclasses.replace(arm, actions=tuple(bare if a is grip else a for a in arm.actions))
+    drop = re.compile(r"\ba (period|duration|total) of |\ba full ")
+    without = [normalise(s.text) for s in generate(plain, 300, seed=3)]
+    assert without != said and [drop.sub("", t) for t in said] == without
 
 
 def _release_phrasing(d):
