@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import os
+import random
 import shutil
 import socket
 import subprocess
@@ -24,9 +25,20 @@ KITCHEN = [{"action": "go_to_goal", "params": {"location": {"type": "str", "valu
 
 
 def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+    """A free port below the kernel's ephemeral range. A port the kernel hands out (bind to 0) is
+    released before the node that is to listen on it starts, and the ROS nodes started meanwhile
+    bind their XML-RPC and TCPROS servers to port 0, in that very range: one took the translator's
+    REST port once (CI, 2026-12-24: "address already in use", and the probe waited out its 240 s)."""
+    ranges = Path("/proc/sys/net/ipv4/ip_local_port_range")
+    first = int(ranges.read_text().split()[0]) if ranges.is_file() else 32768
+    for port in random.Random().sample(range(20000, max(first, 20100)), 100):
+        with socket.socket() as s:
+            try:
+                s.bind(("127.0.0.1", port))
+            except OSError:
+                continue
+            return port
+    raise RuntimeError("no free port below the ephemeral range")
 
 
 def _need_ros():
