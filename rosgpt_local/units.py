@@ -12,8 +12,11 @@ as it uses these dimensions.
 
 from __future__ import annotations
 
+import functools
 import math
 import re
+from dataclasses import dataclass
+from pathlib import Path
 
 __all__ = [
     "DIMENSIONS",
@@ -24,6 +27,9 @@ __all__ = [
     "parse_number",
     "spoken_to_digits",
     "plain_numbers",
+    "LANGUAGES",
+    "Language",
+    "language",
 ]
 
 # surface form -> factor to the dimension's base unit. Longest forms first in the regex so
@@ -226,30 +232,107 @@ def _alternation(words) -> str:
     return "|".join(_literal(w) for w in sorted(words, key=len, reverse=True))
 
 
-def quantity_regex(dimension: str) -> str:
-    """Regex (no anchors) for ``NUMBER UNIT`` of one dimension, e.g. ``2.5 feet``."""
-    units = DIMENSIONS[dimension]["units"]
-    return rf"({_DIGITS}|{_alternation(NUMBER_WORDS)}) ?({_alternation(units)})"
+def quantity_regex(dimension: str, langs: tuple[str, ...] = ("en",)) -> str:
+    """Regex (no anchors) for ``NUMBER UNIT`` of one dimension, e.g. ``2.5 feet``; with ``langs``,
+    the number words and units of those languages too (``language``), a decimal comma where one
+    writes it, and "and a half" after the unit where one says it ("tres metros y medio")."""
+    return _regex(dimension, tuple(langs))
 
 
-def parse_number(text: str) -> float:
-    """``"2.5"`` -> 2.5, ``"two"`` -> 2.0, ``"half a"`` -> 0.5. Raises ValueError otherwise."""
+@functools.cache
+def _regex(dimension: str, langs: tuple[str, ...]) -> str:
+    if langs == ("en",):  # English alone: the shipped grammars' pattern, as it always was
+        return rf"({_DIGITS}|{_alternation(NUMBER_WORDS)}) ?({_alternation(DIMENSIONS[dimension]['units'])})"
+    ls = [language(x) for x in langs]
+    numbers = {w for x in ls for w in x.numbers}
+    units = {u for x in ls for u in x.units[dimension]}
+    half = {h for x in ls for h in x.and_a_half}
+    digits = _DIGITS.replace("[.]", "[.,]") if any(x.decimal_comma for x in ls) else _DIGITS
+    after = f"( (?:{_alternation(half)}))?" if half else ""  # group 4: "y medio"
+    return rf"({digits}|{_alternation(numbers)}) ?({_alternation(units)}){after}"
+
+
+def parse_number(text: str, langs: tuple[str, ...] = ("en",)) -> float:
+    """``"2.5"`` -> 2.5, ``"two"`` -> 2.0, ``"half a"`` -> 0.5; with ``langs``, their words and
+    decimal commas too (``"tres"``, ``"0,5"``). Raises ValueError otherwise."""
     t = text.strip().lower()
-    if t in NUMBER_WORDS:
-        return float(NUMBER_WORDS[t])
+    for x in (language(n) for n in langs):
+        if t in x.numbers:
+            return float(x.numbers[t])
+    if any(language(n).decimal_comma for n in langs):
+        t = t.replace(",", ".")
     return float(t)  # ValueError names the text
 
 
-def parse_quantity(text: str, dimension: str) -> float:
-    """Parse ``"NUMBER UNIT"`` into the dimension's base unit. Raises ValueError naming the text."""
+def parse_quantity(text: str, dimension: str, langs: tuple[str, ...] = ("en",)) -> float:
+    """Parse ``"NUMBER UNIT"`` into the dimension's base unit. Raises ValueError naming the text.
+
+    >>> parse_quantity("tres metros y medio", "length", ("en", "es"))
+    3.5
+    """
     if dimension not in DIMENSIONS:
         raise ValueError(f"unknown dimension {dimension!r}; known: {sorted(DIMENSIONS)}")
-    m = re.fullmatch(quantity_regex(dimension), text.strip().lower())
+    ls = [language(x) for x in langs]
+    m = re.fullmatch(quantity_regex(dimension, langs), text.strip(), re.IGNORECASE)
     if not m:
-        allowed = ", ".join(sorted(DIMENSIONS[dimension]["units"]))
+        allowed = ", ".join(sorted({u for x in ls for u in x.units[dimension]}))
         raise ValueError(f"{text!r} is not a quantity of {dimension} (number then one of: {allowed})")
-    number = parse_number(m.group(1))
-    return number * DIMENSIONS[dimension]["units"][m.group(3)]
+    said = m.group(3).lower()
+    factor = next(f for x in ls for u, f in x.units[dimension].items() if u.lower() == said)
+    half = 0.5 if m.re.groups >= 4 and m.group(4) else 0.0
+    return (parse_number(m.group(1), langs) + half) * factor
+
+
+@dataclass(frozen=True)
+class Language:
+    """How one language says quantities: its number words (lowercase -> value), its unit words per
+    dimension as it writes them ("Meter": matched without regard to case) -> factor to the base
+    unit, whether it writes a decimal comma, and the
+    words that add a half after the unit. English is built in (``NUMBER_WORDS``, ``DIMENSIONS``);
+    the others are data, ``languages/<name>.yaml``, so a new language needs no code."""
+
+    name: str
+    numbers: dict[str, float]
+    units: dict[str, dict[str, float]]
+    decimal_comma: bool = False
+    and_a_half: tuple[str, ...] = ()
+
+
+_LANG_DIR = Path(__file__).resolve().parent / "languages"
+LANGUAGES: tuple[str, ...] = ("en", *sorted(p.stem for p in _LANG_DIR.glob("*.yaml")))
+
+
+@functools.cache
+def language(name: str) -> Language:
+    """The language ``name`` ("en", "es", ...: ``LANGUAGES``); ValueError for one without a file,
+    or a file that maps a unit to no English unit of its dimension (its factor comes from there)."""
+    if name == "en":
+        return Language("en", dict(NUMBER_WORDS), {d: dict(v["units"]) for d, v in DIMENSIONS.items()})
+    path = _LANG_DIR / f"{name}.yaml"
+    if not path.is_file():
+        raise ValueError(f"no language {name!r}; known: {', '.join(LANGUAGES)} (rosgpt_local/languages/)")
+    import yaml
+
+    raw = yaml.safe_load(path.read_text(encoding="utf-8"))
+    if not isinstance(raw, dict) or not isinstance(raw.get("units", {}), dict):
+        raise ValueError(f"{path.name}: a language file is a mapping with numbers, units (docs/ontology.md)")
+    units: dict[str, dict[str, float]] = {}
+    for dim, forms in raw.get("units", {}).items():
+        if dim not in DIMENSIONS:
+            raise ValueError(f"{path.name}: unknown dimension {dim!r}; known: {sorted(DIMENSIONS)}")
+        for said, en in forms.items():
+            if en not in DIMENSIONS[dim]["units"]:
+                known = sorted(DIMENSIONS[dim]["units"])
+                raise ValueError(f"{path.name}: {said!r} means {en!r}, not a unit of {dim} ({known})")
+            units.setdefault(dim, {})[str(said)] = DIMENSIONS[dim]["units"][en]
+    numbers = {str(w).lower(): float(v) for w, v in {**raw.get("numbers", {}), **raw.get("fractions", {})}.items()}
+    return Language(
+        name,
+        numbers,
+        {d: units.get(d, {}) for d in DIMENSIONS},
+        bool(raw.get("decimal_comma")),
+        tuple(raw.get("and_a_half") or ()),
+    )
 
 
 _SMALL = {

@@ -28,8 +28,22 @@ def _run(cmd, cwd, env, timeout=300):
 @pytest.fixture(scope="module")
 def installed(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("install")
-    r = _run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation", str(REPO),
-              "-w", tmp / "wheel"], tmp, None)
+    r = _run(
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "wheel",
+            "-q",
+            "--no-deps",
+            "--no-build-isolation",
+            str(REPO),
+            "-w",
+            tmp / "wheel",
+        ],
+        tmp,
+        None,
+    )
     assert r.returncode == 0, r.stderr
     wheel = next((tmp / "wheel").glob("rosgpt_local-*.whl"))
     venv = tmp / "venv"
@@ -37,29 +51,52 @@ def installed(tmp_path_factory):
     py = venv / "bin" / "python"
     site = _run([py, "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"], tmp, None).stdout.strip()
     Path(site, "rosgpt_deps.pth").write_text(f"import site; site.addsitedir({sysconfig.get_paths()['purelib']!r})\n")
-    r = _run([sys.executable, "-m", "pip", "--python", py, "install", "-q", "--no-deps", "--no-index", wheel], tmp, None)
+    r = _run(
+        [sys.executable, "-m", "pip", "--python", py, "install", "-q", "--no-deps", "--no-index", wheel], tmp, None
+    )
     assert r.returncode == 0, r.stderr
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
     env["PATH"] = f"{venv / 'bin'}:{env.get('PATH', '')}"
     work = tmp / "elsewhere"
     work.mkdir()
-    return {"wheel": wheel, "venv": venv, "py": py, "cli": venv / "bin" / "rosgpt-local", "env": env,
-            "cwd": work, "site": Path(site)}
+    return {
+        "wheel": wheel,
+        "venv": venv,
+        "py": py,
+        "cli": venv / "bin" / "rosgpt-local",
+        "env": env,
+        "cwd": work,
+        "site": Path(site),
+    }
 
 
 def test_wheel_contents(installed):
     names = set(zipfile.ZipFile(installed["wheel"]).namelist())
-    for f in ("rosgpt_local/grammars/ground_robot.yaml", "rosgpt_local/grammars/ground_robot.schema.json",
-              "rosgpt_local/grammars/ground_robot.decode.schema.json", "rosgpt_local/models/smollm2-135m-rosgpt.yaml",
-              "rosgpt_local/models/adapters/smollm2-135m-rosgpt.safetensors", "rosgpt_local/worlds/default_house.json",
-              "rosgpt_local/server/static/index.html"):
+    for f in (
+        "rosgpt_local/grammars/ground_robot.yaml",
+        "rosgpt_local/grammars/ground_robot.schema.json",
+        "rosgpt_local/grammars/ground_robot.decode.schema.json",
+        "rosgpt_local/models/smollm2-135m-rosgpt.yaml",
+        "rosgpt_local/models/adapters/smollm2-135m-rosgpt.safetensors",
+        "rosgpt_local/worlds/default_house.json",
+        "rosgpt_local/languages/es.yaml",
+        "rosgpt_local/server/static/index.html",
+    ):
         assert f in names, f
     assert not any(n.startswith(("tests/", "benchmarks/", "grammars/", "models/")) for n in names)
 
 
 def test_the_installed_package_is_the_wheel(installed):
-    r = _run([installed["py"], "-c", "import rosgpt_local, rosgpt_local.ontology as o; "
-              "print(rosgpt_local.__file__); print(o.DEFAULT_ONTOLOGY_PATH)"], installed["cwd"], installed["env"])
+    r = _run(
+        [
+            installed["py"],
+            "-c",
+            "import rosgpt_local, rosgpt_local.ontology as o; "
+            "print(rosgpt_local.__file__); print(o.DEFAULT_ONTOLOGY_PATH)",
+        ],
+        installed["cwd"],
+        installed["env"],
+    )
     assert r.returncode == 0, r.stderr
     pkg, onto = r.stdout.split()
     assert Path(pkg).is_relative_to(installed["site"]) and Path(onto).is_relative_to(installed["site"])
@@ -73,9 +110,17 @@ def test_version_compile_execute_outside_the_checkout(installed):
     r = _run([cli, "compile", "--check", "ground_robot"], cwd, env)
     assert r.returncode == 0 and "up to date" in r.stdout and str(installed["site"]) in r.stdout, r.stderr
     plan = cwd / "plan.json"
-    plan.write_text(json.dumps([{"action": "rotate", "params": {"angular_velocity": 30, "angle": 90,
-                                                                "is_clockwise": False, "unit": "degrees"}},
-                                {"action": "go_to_goal", "params": {"location": {"type": "str", "value": "kitchen"}}}]))
+    plan.write_text(
+        json.dumps(
+            [
+                {
+                    "action": "rotate",
+                    "params": {"angular_velocity": 30, "angle": 90, "is_clockwise": False, "unit": "degrees"},
+                },
+                {"action": "go_to_goal", "params": {"location": {"type": "str", "value": "kitchen"}}},
+            ]
+        )
+    )
     r = _run([cli, "execute", plan, "--json"], cwd, env)
     assert r.returncode == 0, r.stderr
     assert [s["status"] for s in json.loads(r.stdout)["steps"]] == ["done", "done"]
