@@ -35,6 +35,12 @@ class Place:
     yaw: float | None = None
     aliases: tuple[str, ...] = ()
     id: str = ""  # the wire id when the world says place_values "id"
+    # what other languages call it, (lang, words) pairs: (("es", ("cocina",)), ("de", ("Küche",)))
+    names: tuple[tuple[str, tuple[str, ...]], ...] = ()
+
+    def words(self, langs: tuple[str, ...] = ("en",)) -> tuple[str, ...]:
+        """Its aliases, then what the languages ``langs`` other than English call it."""
+        return self.aliases + tuple(w for lang, ws in self.names if lang in langs for w in ws)
 
     def __post_init__(self):
         if not self.id:
@@ -59,8 +65,8 @@ class World:
     _lookup: dict = field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self):
-        for p in self.places:
-            for key in (p.name, p.id, *p.aliases):
+        for p in self.places:  # every language's words resolve: the model may copy any of them
+            for key in (p.name, p.id, *p.aliases, *(w for _, ws in p.names for w in ws)):
                 self._lookup[_norm(key)] = p
 
     def wire_value(self, place: Place) -> str:
@@ -80,9 +86,11 @@ class World:
         """alias -> canonical place name."""
         return {a: p.name for p in self.places for a in p.aliases}
 
-    def all_place_words(self) -> list[str]:
-        """Canonical names then aliases: what the grammar lets the model write."""
-        return self.place_names + list(self.aliases)
+    def all_place_words(self, langs: tuple[str, ...] = ("en",)) -> list[str]:
+        """Canonical names then aliases, then other languages' names for ``langs``: what the
+        grammar lets the model write (English alone by default, as the shipped grammars were built)."""
+        words = self.place_names + list(self.aliases)
+        return words + [w for p in self.places for w in p.words(langs)[len(p.aliases) :] if w not in words]
 
     def resolve(self, name: str) -> Place:
         """Place by name, id or alias (case-, space- and underscore-insensitive); WorldError lists
@@ -113,6 +121,7 @@ class World:
             "obstacles": [{"name": n, "polygon": [list(pt) for pt in poly]} for n, poly in self.obstacles],
             "places": [
                 {"name": p.name, "id": p.id, "x": p.x, "y": p.y, "yaw": p.yaw, "aliases": list(p.aliases)}
+                | ({"names": {lang: list(ws) for lang, ws in p.names}} if p.names else {})
                 for p in self.places
             ],
             "start": self.start,
@@ -282,6 +291,7 @@ def _place(i: int, p, bounds: tuple[float, float, float, float], seen: set[str],
     aliases = p.get("aliases", [])
     if not isinstance(aliases, list) or not all(isinstance(a, str) and a.strip() for a in aliases):
         raise WorldError(f"{src}: places[{i}].aliases: expected a list of non-empty strings")
+    names = _names(p.get("names", {}), f"{src}: places[{i}].names")
     pid = p.get("id", snake_case(p["name"]))
     if not (isinstance(pid, str) and re.fullmatch(r"[A-Za-z0-9_]+", pid)):
         raise WorldError(f"{src}: places[{i}].id: expected letters, digits and underscores, got {pid!r}")
@@ -293,8 +303,32 @@ def _place(i: int, p, bounds: tuple[float, float, float, float], seen: set[str],
         if _norm(pid) in seen:
             raise WorldError(f"{src}: places[{i}].id {pid!r} is another place's name, id or alias")
         seen.add(_norm(pid))
+    mine = {_norm(k) for k in (p["name"], pid, *aliases)}
+    for lang, ws in names:  # one word may name this place in several languages, never two places
+        for w in ws:
+            if _norm(w) in seen and _norm(w) not in mine:
+                raise WorldError(f"{src}: places[{i}].names.{lang}: {w!r} names another place")
+            mine.add(_norm(w))
+    seen |= mine
     x, y = _num(p.get("x"), f"{src}: places[{i}].x"), _num(p.get("y"), f"{src}: places[{i}].y")
     if not (bounds[0] < x < bounds[2] and bounds[1] < y < bounds[3]):
         raise WorldError(f"{src}: places[{i}] ({p['name']!r}) at ({x}, {y}) is outside bounds {list(bounds)}")
     yaw = p.get("yaw")
-    return Place(p["name"], x, y, None if yaw is None else _num(yaw, f"{src}: places[{i}].yaw"), tuple(aliases), pid)
+    yaw = None if yaw is None else _num(yaw, f"{src}: places[{i}].yaw")
+    return Place(p["name"], x, y, yaw, tuple(aliases), pid, names)
+
+
+def _names(raw, where: str) -> tuple[tuple[str, tuple[str, ...]], ...]:
+    """A place's ``names``: {lang: [words]}, lang a language of units.LANGUAGES other than English."""
+    from .units import LANGUAGES
+
+    if not isinstance(raw, dict):
+        raise WorldError(f"{where}: expected {{language: [words]}}, got {type(raw).__name__}")
+    out = []
+    for lang, ws in raw.items():
+        if lang not in LANGUAGES or lang == "en":
+            raise WorldError(f"{where}: {lang!r} is not a language ({', '.join(x for x in LANGUAGES if x != 'en')})")
+        if not isinstance(ws, list) or not ws or not all(isinstance(w, str) and w.strip() for w in ws):
+            raise WorldError(f"{where}.{lang}: expected a non-empty list of non-empty strings")
+        out.append((lang, tuple(ws)))
+    return tuple(out)

@@ -26,6 +26,10 @@ def test_unknown_place_lists_known_places():
     (lambda d: d["places"][2].update(aliases=["home"]), "name or alias 'home' is used twice"),
     (lambda d: d["places"][3].update(x=50), "outside bounds"),
     (lambda d: d.update(start="garage"), "start: unknown place 'garage'"),
+    (lambda d: d["places"][3]["names"].update(es=["cocina", "comedor"]), r"places\[3\].names.es: 'comedor' names another place"),
+    (lambda d: d["places"][3]["names"].update(it=["cucina"]), r"places\[3\].names: 'it' is not a language"),
+    (lambda d: d["places"][3]["names"].update(es=[]), r"places\[3\].names.es: expected a non-empty list"),
+    (lambda d: d["places"][3].update(names=["cocina"]), r"places\[3\].names: expected \{language: \[words\]\}"),
 ])
 def test_bad_world_file_gets_a_clear_error(tmp_path, mutate, match):
     d = json.loads(DEFAULT_WORLD_PATH.read_text())
@@ -41,3 +45,19 @@ def test_world_file_not_json(tmp_path):
     p.write_bytes(b"\xff\xfe{")
     with pytest.raises(WorldError, match="not valid UTF-8 JSON"):
         load_world(p)
+
+
+def test_places_in_other_languages_resolve_but_only_named_languages_reach_the_grammar():
+    """The world says what Spanish, French and German call each place; any of those words resolves
+    to the canonical English name (the model may copy it), and the grammar's word list stays
+    English unless languages are asked for, so the shipped grammars are as they were built."""
+    w = load_world()
+    for word in ("cocina", "cuisine", "Küche", "salle de bain", "Badezimmer", "despacho", "casa", "Zuhause"):
+        assert w.resolve(word).name in w.place_names
+    assert w.resolve("Küche").name == "kitchen" and w.resolve("casa").name == "docking station"
+    english = w.all_place_words()
+    assert english == w.place_names + list(w.aliases) and "cocina" not in english
+    spanish = w.all_place_words(("en", "es"))
+    assert spanish[: len(english)] == english and "cocina" in spanish and "Küche" not in spanish
+    assert len(set(w.all_place_words(("en", "es", "fr", "de")))) == len(w.all_place_words(("en", "es", "fr", "de")))
+    assert w.to_dict()["places"][3]["names"]["de"] == ["Küche"]
