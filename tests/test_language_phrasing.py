@@ -19,6 +19,11 @@ actions:
       is_forward: {"true": [hacia adelante], "false": [hacia atrás]}
     quantity:
       distance: {say: ["{q}", "unos {q}"]}
+  rotate:
+    idioms:
+      - say: [da media vuelta]
+        set: {angle: "180 degrees"}
+        then: {move: {is_forward: {"true": [en sentido contrario]}}}
   go_to_goal:
     say: ["ve a {location}", "dirígete a {location}"]
 phrasing:
@@ -50,6 +55,8 @@ def test_a_language_file_is_read_as_the_english_phrasing_is(robot):
     assert move["quantity"]["distance"]["say"] == ["{q}", "unos {q}"]
     assert got["actions"]["go_to_goal"]["say"] == ["ve a {location}", "dirígete a {location}"]
     assert got["phrasing"]["repeat"] == ["{n} veces"] and got["language"] == "es"
+    then = got["actions"]["rotate"]["idioms"][0]["then"]["move"]
+    assert then == {"is_forward": {True: ["en sentido contrario"]}}  # bool keys, as the English ones
 
 
 @pytest.mark.parametrize(
@@ -66,6 +73,7 @@ def test_a_language_file_is_read_as_the_english_phrasing_is(robot):
         ),
         (lambda t: t.replace("{n} veces", "veces"), r"repeat\[0\].*has no \{n\}"),
         (lambda t: t.replace("durante {time}", "durante {weight}"), r"phrasing.outside\[1\].*unknown slot"),
+        (lambda t: t.replace("then: {move:", "then: {dock:"), r"idioms\[0\].then.dock: no such action"),
         (lambda t: t.replace("joiners:", "joinerz:"), "joinerz"),
         (lambda t: t + "  outside: [\n", "not valid YAML"),
     ],

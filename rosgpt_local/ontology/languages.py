@@ -16,6 +16,7 @@ place names and enum values) are the ontology's.
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 from typing import Any
 
@@ -26,7 +27,7 @@ from ..errors import OntologyError
 from ..units import LANGUAGES
 from .fields import Spec, explain
 from .model import Ontology
-from .phrasing import ActionPhrasing, TopPhrasing, action_phrasing, check_outside
+from .phrasing import ActionPhrasing, TopPhrasing, action_phrasing, check_outside, check_then
 
 __all__ = ["LanguageFile", "phrasing_path", "phrasing_languages", "language_phrasing"]
 
@@ -89,7 +90,9 @@ def language_phrasing(onto: Ontology, lang: str) -> dict[str, Any]:
         except PydanticCustomError as e:  # the refusal names its field; say the file and the action too
             raise OntologyError(f"{src}: actions.{name}.{_at(e)}: {e.message()}") from None
     top = spec.phrasing.as_dict(list(data.get("phrasing") or {})) if spec.phrasing else {}
+    said = [dataclasses.replace(a, phrasing=actions.get(a.name, {})) for a in onto.actions]
     try:
+        check_then(said)  # an idiom's "then" words, as the English ones are turned into bool keys
         check_outside(top.get("outside") or [], list(onto.actions))
     except PydanticCustomError as e:
         raise OntologyError(f"{src}: {_at(e)}: {e.message()}") from None
