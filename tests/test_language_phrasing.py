@@ -90,3 +90,12 @@ def test_a_language_without_a_file_or_without_data_is_refused(robot):
         language_phrasing(onto, "fr")
     with pytest.raises(OntologyError, match="'it': not a language with phrasing files"):
         language_phrasing(onto, "it")
+
+
+@pytest.mark.parametrize("robot", ["ground_robot", "uav", "robotic_arm"])
+@pytest.mark.parametrize("lang", ["es", "fr", "de"])
+def test_the_packaged_phrasing_of_every_robot_in_every_language_loads_and_says_every_action(robot, lang):
+    onto = load_ontology(robot)
+    got = language_phrasing(onto, lang)
+    assert sorted(got["actions"]) == sorted(a.name for a in onto.actions if a.phrasing)
+    assert set(onto.phrasing) - {"outside_share"} <= set(got["phrasing"])  # every sentence-level key too
