@@ -12,10 +12,12 @@ model and one bounded queue (the model service, ``rosgpt_local.service``).
 from __future__ import annotations
 
 import json
+import socket
 import threading
 from collections.abc import Callable
 from typing import Any
 
+from ..errors import InputError
 from ..service import ModelWorker, ServiceConfig, make_loader
 from ..wire import envelope
 from .adapter import RosAdapter
@@ -53,13 +55,16 @@ class TranslatorNode:
         self._status = ad.publisher(ad.param("translation_topic", "rosgpt_translation"), "string")
         self.worker = ModelWorker(make_loader(self.cfg), max_pending=self.cfg.max_pending, timeout_s=self.cfg.timeout_s)
         self.server: Any = None  # uvicorn.Server, when the REST API is on
+        wants = _bool(ad.param("serve", True))
+        if wants and rest_app is None:
+            ad.log("translator: no REST API (this node was built without an app for it)")
+        host, port = ad.param("host", "127.0.0.1"), int(ad.param("port", 5000))
+        # bound before the model loads: a taken port stops the node now, with the reason
+        sock = _bind(host, port) if wants and rest_app is not None else None
         ad.on_shutdown(self.stop)
         load = self.worker.start()
-        if _bool(ad.param("serve", True)):
-            if rest_app is None:
-                ad.log("translator: no REST API (this node was built without an app for it)")
-            else:
-                self._serve(ad.param("host", "127.0.0.1"), int(ad.param("port", 5000)))
+        if sock is not None:
+            self._serve(sock, host, port)
         ad.subscribe(ad.param("text_topic", "/text_cmd"), "string", self.on_text)
         load.add_done_callback(
             lambda _f: ad.log(
@@ -67,7 +72,7 @@ class TranslatorNode:
             )
         )
 
-    def _serve(self, host: str, port: int) -> None:
+    def _serve(self, sock: socket.socket, host: str, port: int) -> None:
         import uvicorn
 
         from ..service import SHUTDOWN_S
@@ -77,7 +82,7 @@ class TranslatorNode:
         self.server = uvicorn.Server(
             uvicorn.Config(app, host=host, port=port, log_level="warning", timeout_graceful_shutdown=SHUTDOWN_S)
         )
-        threading.Thread(target=self.server.run, name="rosgpt-rest", daemon=True).start()
+        threading.Thread(target=self.server.run, kwargs={"sockets": [sock]}, name="rosgpt-rest", daemon=True).start()
         self.ad.log(f"translator: REST API and web page on http://{host}:{port}/")
 
     def publish_translation(self, t) -> None:
@@ -99,3 +104,22 @@ class TranslatorNode:
         if self.server is not None:
             self.server.should_exit = True
         self.worker.shutdown()
+
+
+def _bind(host: str, port: int) -> socket.socket:
+    """The REST API's socket, bound before anything else starts. Bound later, by uvicorn in its
+    thread, a port another program holds was one logged line, and the node ran on without its
+    API: clients got another server's answers (CI, 2026-12-24: /rosgpt answered 404)."""
+    if not 0 < port < 65536:
+        raise InputError(f"translator: _port must be 1-65535, got {port}")
+    sock = socket.socket(socket.AF_INET6 if ":" in host else socket.AF_INET, socket.SOCK_STREAM)
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)  # as uvicorn binds: a port in TIME_WAIT is free
+    try:
+        sock.bind((host, port))
+    except OSError as e:
+        sock.close()
+        raise InputError(
+            f"translator: cannot serve the REST API on {host}:{port}: {e.strerror}; "
+            "choose another _port, or _serve:=false for no REST API"
+        ) from None
+    return sock

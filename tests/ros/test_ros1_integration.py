@@ -162,6 +162,20 @@ def test_text_topic_to_voice_cmd_to_cmd_vel_reaches_the_kitchen(graph):
     assert r.status_code == 200 and json.loads(r.json()["json"])["action"] == "rotate"
 
 
+def test_a_translator_whose_rest_port_is_taken_stops_at_once_and_says_why(graph):
+    """Before, uvicorn found the port taken in its own thread, logged it, and the node ran on
+    without its REST API while another server answered on that port."""
+    with socket.socket() as held:
+        held.bind(("127.0.0.1", 0))
+        held.listen()
+        port = held.getsockname()[1]
+        p = graph.node("translator", f"_port:={port}", "_threads:=1")
+        p.wait(timeout=120)
+    log = (graph.tmp / "translator.log").read_text()
+    assert p.returncode == 2, log
+    assert f"cannot serve the REST API on 127.0.0.1:{port}" in log and "choose another _port" in log, log
+
+
 def test_voice_cmd_plan_runs_closed_loop_on_odometry(graph):
     plan = [{"action": "move", "params": {"linear_speed": 0.5, "distance": 1.0, "is_forward": True, "unit": "meter"}},
             {"action": "rotate", "params": {"angular_velocity": 30, "angle": 90, "is_clockwise": False, "unit": "degrees"}}]
