@@ -57,8 +57,14 @@ def test_the_golds_keep_canonical_values():
     from rosgpt_local import load_ontology
 
     places = set(load_ontology("ground_robot").world.place_names)
-    said = {s["params"]["location"]["value"] for lang in LANGS for r in _rows("ground_robot", lang)
-            for g in [r["gold"], *r.get("also_accept", [])] for s in g if s["action"] == "go_to_goal"}
+    said = {
+        s["params"]["location"]["value"]
+        for lang in LANGS
+        for r in _rows("ground_robot", lang)
+        for g in [r["gold"], *r.get("also_accept", [])]
+        for s in g
+        if s["action"] == "go_to_goal"
+    }
     assert said and said <= places
 
 
@@ -72,3 +78,13 @@ def test_no_language_text_is_another_sets_text_and_training_keeps_them_out():
     others = {leak_key(t) for t in held if t not in set(mine)}
     assert len(others) > 500 and sorted(set(keys) & others) == []
     assert set(mine) <= set(held)
+
+
+def test_the_language_benchmark_reads_these_sets_and_refuses_an_unknown_one():
+    import languages
+
+    assert languages.language_rows("uav", "de") == _rows("uav", "de")
+    with pytest.raises(SystemExit, match="no dev set uav_dev_it.jsonl"):
+        languages.language_rows("uav", "it")
+    with pytest.raises(SystemExit):
+        languages.main(["--robots", "tractor"])
