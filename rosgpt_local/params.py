@@ -204,7 +204,8 @@ class Quantity(Param):
     wire_tag: ClassVar[str | None] = "float"
 
     def decode_type(self, world):
-        return Annotated[str, StringConstraints(pattern=f"^{quantity_regex(self.dimension)}$")] | None
+        pattern = quantity_regex(self.dimension, world.langs)  # English alone unless the model reads more
+        return Annotated[str, StringConstraints(pattern=f"^{pattern}$")] | None
 
     def wire_type(self, action, world):
         return self._typed(action, Annotated[float, Field(ge=self.minimum, le=self.maximum)])
@@ -215,7 +216,7 @@ class Quantity(Param):
         return super().wire_field(action, world)
 
     def from_decoded(self, said, world):
-        return None if said is None else parse_quantity(said, self.dimension) / self.unit_factor
+        return None if said is None else parse_quantity(said, self.dimension, world.langs) / self.unit_factor
 
     def clamp(self, v):
         if v is None:

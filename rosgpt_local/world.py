@@ -62,6 +62,9 @@ class World:
     description: str = ""
     place_values: str = "name"  # PLACE_VALUES: what go_to_goal's location value holds
     geo_origin: tuple[float, float] | None = None  # (lat, lon) of (0, 0): a drone's coordinates
+    # the languages the model reads (units.LANGUAGES): the grammar offers their place words and
+    # quantities (Ontology.with_languages); English alone unless a model says otherwise
+    langs: tuple[str, ...] = ("en",)
     _lookup: dict = field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self):
@@ -86,9 +89,10 @@ class World:
         """alias -> canonical place name."""
         return {a: p.name for p in self.places for a in p.aliases}
 
-    def all_place_words(self, langs: tuple[str, ...] = ("en",)) -> list[str]:
-        """Canonical names then aliases, then other languages' names for ``langs``: what the
-        grammar lets the model write (English alone by default, as the shipped grammars were built)."""
+    def all_place_words(self, langs: tuple[str, ...] | None = None) -> list[str]:
+        """Canonical names then aliases, then other languages' names for ``langs`` (default the
+        world's ``langs``, English alone unless set): what the grammar lets the model write."""
+        langs = self.langs if langs is None else langs
         words = self.place_names + list(self.aliases)
         return words + [w for p in self.places for w in p.words(langs)[len(p.aliases) :] if w not in words]
 

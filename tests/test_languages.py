@@ -94,3 +94,41 @@ def test_a_bad_language_file_or_name_is_refused_by_name(tmp_path, monkeypatch):
             language("zz")
     finally:
         language.cache_clear(), units._regex.cache_clear()
+
+
+def test_an_ontology_for_a_model_that_reads_four_languages():
+    """``with_languages``: the grammar lets the model copy Spanish, French and German quantities
+    and place words, the converter reads them, and the wire is ROSGPT's as ever; the ontology
+    itself (what the shipped English models decode) is untouched."""
+    from pydantic import ValidationError
+
+    from rosgpt_local import OntologyError, load_ontology
+    from rosgpt_local.compiler import compile_ontology
+    from rosgpt_local.convert import to_wire
+
+    onto = load_ontology("ground_robot")
+    many = onto.with_languages(["en", "es", "fr", "de"])
+    assert many.world.langs == ALL and onto.world.langs == ("en",)
+    steps = [
+        {
+            "action": "move",
+            "direction": "forward",
+            "distance": "tres metros y medio",
+            "duration": None,
+            "speed": "0,5 metros por segundo",
+        },
+        {"action": "rotate", "direction": "left", "angle": "quatre-vingt-dix degrés", "duration": None, "speed": None},
+        {"action": "go_to_goal", "place": "Küche"},
+    ]
+    compile_ontology(many).validate_decoded(steps)
+    wire, _ = to_wire(many, steps)
+    assert wire[0]["params"]["distance"] == 3.5 and wire[0]["params"]["linear_speed"] == 0.5
+    assert wire[1]["params"]["angle"] == 90 and wire[2]["params"]["location"] == {"type": "str", "value": "kitchen"}
+    english = compile_ontology(onto)
+    assert "metros" not in english.decode_schema_json() and "cocina" not in english.decode_schema_json()
+    with pytest.raises(ValidationError):
+        english.validate_decoded(steps)
+    assert onto.with_languages(["en"]) is onto
+    for bad in (["es"], ["en", "it"]):
+        with pytest.raises(OntologyError, match="English among them"):
+            onto.with_languages(bad)

@@ -64,6 +64,22 @@ class Ontology:
                 return a
         raise KeyError(name)
 
+    def with_languages(self, langs: tuple[str, ...] | list[str]) -> Ontology:
+        """This ontology for a model that reads ``langs`` (``units.LANGUAGES``, English among them):
+        its grammar lets the model copy those languages' quantities ("tres metros y medio", "0,5 m")
+        and place words ("cocina"), and the converter reads them; the wire is unchanged."""
+        import dataclasses
+
+        from ..units import LANGUAGES
+
+        langs = tuple(dict.fromkeys(langs))
+        bad = [x for x in langs if x not in LANGUAGES]
+        if bad or "en" not in langs:
+            raise OntologyError(f"languages {list(langs)}: each one of {list(LANGUAGES)}, English among them")
+        if langs == self.world.langs:
+            return self
+        return dataclasses.replace(self, world=dataclasses.replace(self.world, langs=langs))
+
     def with_world(self, world: World | str | Path | None = None, place_ids: bool = False) -> Ontology:
         """This ontology in another world (a world file or packaged name; None: its own), and with
         place ids on the wire where ``place_ids`` (``living_room``, as ROSGPT's TurtleBot3 parser
