@@ -296,6 +296,16 @@ class Language:
     units: dict[str, dict[str, float]]
     decimal_comma: bool = False
     and_a_half: tuple[str, ...] = ()
+    plural_ending: str | None = None
+    """How a plural unit word ends ("s": "metros"), for the generator's agreement; None: it
+    does not check ("Meter" is both)."""
+    contractions: tuple[tuple[str, str], ...] = ()
+    """Words the generator writes together once a place's article meets a preposition: ("a el ",
+    "al "), ("à le ", "au "), ("in das ", "ins ")."""
+
+    def said(self, value: float) -> list[str]:
+        """The words this language says ``value`` with ("tres", "zweieinhalb"); [] for none."""
+        return [w for w, v in self.numbers.items() if v == value]
 
 
 _LANG_DIR = Path(__file__).resolve().parent / "languages"
@@ -332,6 +342,8 @@ def language(name: str) -> Language:
         {d: units.get(d, {}) for d in DIMENSIONS},
         bool(raw.get("decimal_comma")),
         tuple(raw.get("and_a_half") or ()),
+        raw.get("plural_ending"),
+        tuple((str(a), str(b)) for a, b in (raw.get("contractions") or {}).items()),
     )
 
 

@@ -60,4 +60,4 @@ def test_places_in_other_languages_resolve_but_only_named_languages_reach_the_gr
     spanish = w.all_place_words(("en", "es"))
     assert spanish[: len(english)] == english and "cocina" in spanish and "Küche" not in spanish
     assert len(set(w.all_place_words(("en", "es", "fr", "de")))) == len(w.all_place_words(("en", "es", "fr", "de")))
-    assert w.to_dict()["places"][3]["names"]["de"] == ["Küche"]
+    assert w.to_dict()["places"][3]["names"]["de"] == ["die Küche", "Küche"]  # with its article first

@@ -5,7 +5,10 @@
 # from the text ("zweieinhalb Meter", "0,5 Meter", "90 Grad") grows.
 name: de
 decimal_comma: true            # "0,5 Meter"
+# no plural_ending: "Meter" and "Grad" are both; the generator makes no agreement check
 and_a_half: []                 # "zweieinhalb", "anderthalb": number words (below)
+contractions: {"in das ": "ins ", "in dem ": "im ", "zu dem ": "zum ", "zu das ": "zum ", "zu der ": "zur ", "zu die ": "zur ",
+               "an das ": "ans ", "an dem ": "am ", "von dem ": "vom ", "von das ": "vom "}   # "fahr in das Bad" -> "ins Bad"
 fractions: {"halb": 0.5, "halbe": 0.5, "halben": 0.5, "einen halben": 0.5, "eine halbe": 0.5, "ein halber": 0.5,
             "einem halben": 0.5, "einer halben": 0.5, "anderthalb": 1.5, "eineinhalb": 1.5, "zweieinhalb": 2.5,
             "dreieinhalb": 3.5, "viereinhalb": 4.5, "fünfeinhalb": 5.5, "sechseinhalb": 6.5, "siebeneinhalb": 7.5,

@@ -4,7 +4,9 @@
 # the text ("tres metros y medio", "0,5 metros", "90 grados") grows.
 name: es
 decimal_comma: true            # "0,5 metros"
+plural_ending: s                # "metros": the generator makes number and unit agree
 and_a_half: ["y medio", "y media"]   # after the unit: "tres metros y medio" = 3.5 m
+contractions: {"a el ": "al ", "de el ": "del ", "A el ": "Al ", "De el ": "Del "}   # "ve a el baño" -> "ve al baño"
 fractions: {"medio": 0.5, "media": 0.5, "un medio": 0.5, "un cuarto": 0.25, "un cuarto de": 0.25}
 units:
   length: {metros: meters, metro: meter, centímetros: centimeters, centimetros: centimeters, centímetro: centimeter,

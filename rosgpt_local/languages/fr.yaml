@@ -4,7 +4,9 @@
 # the text ("trois mètres et demi", "0,5 mètre", "90 degrés") grows.
 name: fr
 decimal_comma: true            # "0,5 mètre"
+plural_ending: s                # "metros": the generator makes number and unit agree
 and_a_half: ["et demi", "et demie"]   # after the unit: "trois mètres et demi" = 3.5 m
+contractions: {"à le ": "au ", "à les ": "aux ", "de le ": "du ", "de les ": "des ", "À le ": "Au "}   # "va à le salon" -> "va au salon"
 fractions: {"demi": 0.5, "un demi": 0.5, "une demi": 0.5, "un demi-": 0.5, "une demi-": 0.5, "un quart": 0.25,
             "un quart de": 0.25}
 units:

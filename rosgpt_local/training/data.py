@@ -28,6 +28,7 @@ before it is kept; the same seed gives the same samples.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import random
 import re
@@ -38,7 +39,7 @@ from ..compiler import compile_ontology
 from ..convert import to_wire
 from ..errors import OntologyError
 from ..ontology import OUTSIDE_SLOT, SLOT, Action, Ontology, Param
-from ..units import DIMENSIONS, LARGE_UNITS
+from ..units import DIMENSIONS, LARGE_UNITS, Language, language
 
 __all__ = [
     "ONES",
@@ -148,8 +149,8 @@ class Generator:
     ``slot_forms=False`` says no quantity's ``slot`` forms: the data of a recipe from before they
     existed (``from_recipe``)."""
 
-    def __init__(self, onto: Ontology, seed: int = 0, slot_forms: bool = True):
-        self.onto, self.rnd, self.slot_forms = onto, random.Random(seed), slot_forms
+    def __init__(self, onto: Ontology, seed: int = 0, slot_forms: bool = True, lang: str = "en"):
+        self.onto, self.rnd, self.slot_forms, self.lang = onto, random.Random(seed), slot_forms, lang
         # a stream of its own for the slot forms (QuantityPhrasing.slot): adding forms to an
         # ontology changes those words, not the generator's other draws
         self._slot_rnd = random.Random(f"slot forms {seed}")
@@ -157,6 +158,9 @@ class Generator:
         self.ph = onto.phrasing
         self.world = onto.world
         self.actions = [a for a in onto.actions if a.phrasing]
+        self.speech: Language | None = None  # another language's words (units.language), or English
+        if lang != "en":
+            self._in_language(lang)
         # an idiom's ``then`` words for the step after it ("turn around and go the other way")
         self._then: dict = {}
         self._said_then: dict = {}
@@ -171,10 +175,36 @@ class Generator:
             if missing:
                 raise OntologyError(f"{onto.source}: action {a.name}: phrasing.quantity lacks {missing} (one_of)")
 
+    def _in_language(self, lang: str) -> None:
+        """Say this ontology in ``lang``: its phrasing file (ontology/languages.py) instead of the
+        English phrasing, and that language's numbers, units and place names (units.language,
+        the world's ``names``). The steps, and so the model's targets, are the same canonical
+        ones; English samples never come here, so their draws are as they always were."""
+        from ..ontology.languages import language_phrasing
+
+        said = language_phrasing(self.onto, lang)
+        self.speech, self.ph = language(lang), said["phrasing"]
+        self.actions = [
+            dataclasses.replace(a, phrasing=said["actions"][a.name]) for a in self.actions if a.name in said["actions"]
+        ]
+
+    def _place_words(self) -> list[str]:
+        """The place words a text in this language says: the world's names in it (with their
+        articles, "la cocina"), English ones for a place it names none of."""
+        if self.lang == "en":
+            return self.world.all_place_words(("en",))  # English words, whatever the model reads
+        out: list[str] = []
+        for pl in self.world.places:
+            mine = pl.words((self.lang,))[len(pl.aliases) :]
+            out += mine or [pl.name, *pl.aliases]
+        return out
+
     # ---- values ----
     def quantity(self, p: Param, typical: tuple[float, float], modifier: bool = False) -> tuple[str, str]:
         """(as said in the text, as the model writes it) for one quantity parameter;
         ``modifier``: said before a noun, unit singular, maybe hyphenated ("a 90-degree turn")."""
+        if self.speech is not None:
+            return self._quantity_in(self.speech, p, typical)
         rnd = self.rnd
         units = DIMENSIONS[p.dimension]["units"]
         own = p.unit_factor  # base units per wire unit: the typical range is in the wire unit
@@ -211,11 +241,54 @@ class Generator:
             return f"{said}{rnd.choice(['-', ' '])}{unit}", f"{digits} {unit}"
         return f"{said} {unit}", f"{digits} {unit}"
 
+    def _quantity_in(self, lang: Language, p: Param, typical: tuple[float, float]) -> tuple[str, str]:
+        """``quantity`` in another language: its unit words (and the symbols every language writes:
+        "m", "km/h"), its number words, "y medio" after the unit, a decimal comma now and then
+        ("0,5 metros", kept as said: the grammar copies it). Digits otherwise, as the model writes."""
+        rnd = self.rnd
+        own = p.unit_factor
+        lo, hi = typical[0] * own, typical[1] * own
+        symbols = {u: f for u, f in DIMENSIONS[p.dimension]["units"].items() if _is_abbrev(u) and u not in LARGE_UNITS}
+        groups: dict[float, list[str]] = {}
+        for form, f in {**lang.units[p.dimension], **symbols}.items():
+            if f <= hi:  # nobody says a few metres in kilometres or miles
+                groups.setdefault(f, []).append(form)
+        factors = list(groups) or [own]
+        first = own if own in groups else factors[0]
+        for _ in range(50):
+            f = first if rnd.random() < 0.45 else rnd.choice(factors)
+            v = _nice(lo / f, hi / f, rnd)
+            wire, digits = v * f / own, format_number(v)
+            ok_range = (p.minimum is None or wire >= p.minimum) and (p.maximum is None or wire <= p.maximum)
+            said_ok = f == first or v in (0.25, 0.5, 0.75) or (v >= 1 and v * 2 == int(v * 2))
+            if v > 0 and ok_range and said_ok and re.fullmatch(r"[0-9]{1,4}([.][0-9]{1,5})?", digits):
+                break
+        forms = groups.get(f) or [next(iter(lang.units[p.dimension]), "")]
+        half = ""
+        words = lang.said(v) if rnd.random() < 0.3 else []
+        if not words and v % 1 == 0.5 and v > 1 and lang.and_a_half and lang.said(v - 0.5) and rnd.random() < 0.3:
+            words, half = lang.said(v - 0.5), " " + rnd.choice(lang.and_a_half)  # "tres metros y medio"
+        if words:
+            said = rnd.choice(words)
+            forms = [u for u in forms if not _is_abbrev(u)] or forms
+        else:
+            said = digits.replace(".", ",") if lang.decimal_comma and "." in digits and rnd.random() < 0.6 else digits
+            digits = said if "," in said else digits  # a decimal comma is copied as it is written
+        if lang.plural_ending:
+            plural = v != 1 and not (words and v < 1)
+            fitting = [u for u in forms if _is_abbrev(u) or u.endswith(lang.plural_ending) == plural] or forms
+        else:
+            fitting = forms
+        unit = rnd.choice(fitting)
+        return f"{said} {unit}{half}", f"{digits} {unit}"
+
     def _canonical(self, p: Param, value: bool) -> str:
         return p.words[value][0]
 
     def _say_bool(self, a: Action, p: Param, value: bool) -> str:
         extra = a.phrasing.get("words", {}).get(p.name, {}).get(value, [])
+        if self.speech is not None:  # the parameter's own words are English
+            return self.rnd.choice(extra or list(p.words[value]))
         return self.rnd.choice(list(p.words[value]) + extra)
 
     # ---- one action ----
@@ -246,7 +319,7 @@ class Generator:
         rnd = self.rnd
         text = rnd.choice(idiom["say"])
         n = rnd.randint(2, 5)
-        said = str(n) if rnd.random() < 0.3 else ONES[n]
+        said = str(n) if rnd.random() < 0.3 else self._count(n)
         if n == 2 and "{n} times" in text and rnd.random() < 0.5:
             text, said = text.replace("{n} times", "twice"), ""
         for name, v in idiom["set"].items():
@@ -296,9 +369,9 @@ class Generator:
         return " ".join(text.split()).replace(" ,", ",")
 
     def _slot_place(self, a: Action, p: Param, allowed, step: dict) -> str:
-        word = self.rnd.choice(self.world.all_place_words())
+        word = self.rnd.choice(self._place_words())
         bare = word in a.phrasing.get("no_article", [])
-        form = "{name}" if bare else self.rnd.choice(a.phrasing.get("place", ["the {name}"]))
+        form = "{name}" if bare else self.rnd.choice(a.phrasing.get("place", [self._the + "{name}"]))
         step[p.key] = self.world.resolve(word).name
         return form.replace("{name}", word)
 
@@ -318,6 +391,8 @@ class Generator:
         value = self.rnd.choice(allowed or list(p.values))
         step[p.key] = value
         extra = a.phrasing.get("words", {}).get(p.name, {}).get(value, [])
+        if self.speech is not None:  # the value and the parameter's own words are English
+            return self.rnd.choice(extra or [value])
         return self.rnd.choice([value, value, *p.words.get(value, ()), *extra])
 
     def _slot_tuple(self, a: Action, p: Param, allowed, step: dict) -> str:
@@ -334,6 +409,8 @@ class Generator:
         digits = [format_number(x) for x in nums]
         target = f"({', '.join(digits)})"
         r = rnd.random()
+        if self.speech is not None:  # "latitude ..., longitude ..., at 80 meters" is English: the tuple
+            r *= 0.55
         if r < 0.55:
             said = target if rnd.random() < 0.8 else target.replace(", ", ",")
         elif r < 0.8:
@@ -429,7 +506,7 @@ class Generator:
         for tpl in a.phrasing.get("say", []) if places else []:  # "... then the office"
             head = tpl.split("{", 1)[0]
             if head and text.startswith(head) and len(text) > len(head):
-                return self.rnd.choice(["", "to "]) + text[len(head) :]
+                return self.rnd.choice(["", "to "] if self.lang == "en" else [""]) + text[len(head) :]
         return text
 
     # ---- sentences ----
@@ -441,7 +518,7 @@ class Generator:
             a = rnd.choice(placed)
             text = rnd.choice(a.phrasing["say"])
             for p in a.place_params:
-                text = text.replace("{" + p.name + "}", "the " + absent)
+                text = text.replace("{" + p.name + "}", self._the + absent)
             if "{" not in text:
                 return text
         text = rnd.choice(self.ph["outside"]).replace("{absent}", absent)
@@ -492,6 +569,7 @@ class Generator:
             before = clauses[at - 1][1] if at else None  # a step: nothing outside was inserted yet
             if (
                 before is not None
+                and self.lang == "en"
                 and "{absent}" in " ".join(ph["outside"])
                 and rnd.random() < 0.3
                 and self.onto.action(before["action"]).place_params
@@ -500,7 +578,7 @@ class Generator:
             clauses.insert(at, (text, None))  # "go to the office and then to the garden"
         if clauses and clauses[-1][1] and ph.get("ending") and rnd.random() < 0.15:
             end = rnd.choice(ph["ending"])
-            if rnd.random() < 0.3:  # "... three times before coming to a halt"
+            if rnd.random() < 0.3 and self.lang == "en":  # "... three times before coming to a halt"
                 words = end.split(" ", 1)
                 last_text, last_step = clauses[-1]
                 clauses[-1] = (f"{last_text} before {' '.join([_gerund(words[0])] + words[1:])}", last_step)
@@ -531,7 +609,7 @@ class Generator:
             prev = clauses[i - 1][1]
             place = next((v for k, v in (prev or {}).items() if k != "action" and v in self.world.place_names), None)
             if place and ph.get("arrived") and rnd.random() < 0.25:
-                joiner = rnd.choice(ph["arrived"]).replace("{place}", "the " + place)
+                joiner = rnd.choice(ph["arrived"]).replace("{place}", self._place_said(place))
             elif i == len(clauses) - 1 and i > 1 and ph.get("last") and rnd.random() < 0.25:
                 joiner = rnd.choice(ph["last"])
             else:
@@ -547,7 +625,7 @@ class Generator:
         question = False
         if ph.get("prefix") and rnd.random() < 0.25:
             pre = rnd.choice(ph["prefix"])
-            question = pre.strip().split()[0].lower() in {"can", "could", "would"}
+            question = self.lang == "en" and pre.strip().split()[0].lower() in {"can", "could", "would"}
             text = pre + text
         if ph.get("suffix") and rnd.random() < 0.12:
             text += rnd.choice(ph["suffix"])
@@ -556,7 +634,28 @@ class Generator:
         if not text.rstrip().endswith(("?", ".", "!")):
             end = rnd.random()
             text += "?" if question and end < 0.6 else "." if end < 0.4 else "!" if end < 0.45 else ""
+        for joined, together in self.speech.contractions if self.speech is not None else ():
+            text = text.replace(joined, together)  # "ve a el baño" -> "ve al baño"
         return text
+
+    @property
+    def _the(self) -> str:
+        """The article before a place the world lacks ("the garage"); another language's absent
+        places carry their own ("le garage", "die Garage")."""
+        return "the " if self.lang == "en" else ""
+
+    def _place_said(self, name: str) -> str:
+        """A place of the world as a sentence names it: "the kitchen", "la cocina"."""
+        if self.lang == "en":
+            return "the " + name
+        words = self.world.resolve(name).words((self.lang,))[len(self.world.resolve(name).aliases) :]
+        return words[0] if words else name
+
+    def _count(self, n: int) -> str:
+        """A small count in words: "three", "tres", "drei"."""
+        if self.speech is None:
+            return ONES[n]
+        return (self.speech.said(n) or [str(n)])[0]
 
 
 _ARTICLE_END = re.compile(r"\b(?:the|a|an) $", re.IGNORECASE)
@@ -582,21 +681,34 @@ def generate(
     phenomena: float = 0.0,
     mix: int | None = None,
     slot_forms: bool = True,
+    langs: dict[str, float] | None = None,
 ) -> list[Sample]:
     """``n`` distinct samples, each valid in the decode grammar and convertible to the wire
     format; a text equal to one in ``exclude`` (held-out data) after ``heldout.leak_key`` (case,
     punctuation, number words folded) is never produced. ``phenomena``: the share of samples
     rewritten as people really talk (``phenomena.py``: repetition, corrections, speech style ...);
     0 draws nothing more, so the data is what it was before they existed; ``mix``: which rewrites
-    (``phenomena.MIXES``; default the newest); ``slot_forms``: as ``Generator``'s."""
+    (``phenomena.MIXES``; default the newest); ``slot_forms``: as ``Generator``'s. ``langs``: the
+    share of samples said in each other language (``{"es": 0.2, "fr": 0.2}``; the rest English),
+    each with its own generator and rewrites, all held to the grammar of a model that reads them
+    all (``Ontology.with_languages``); none: English alone, drawn as it always was."""
     from .heldout import leak_key
 
-    gen = Generator(onto, seed, slot_forms)
-    rewrite = None
+    langs = dict(langs or {})
+    if langs:
+        if sum(langs.values()) >= 1 or min(langs.values()) <= 0:
+            raise ValueError(f"language shares must be > 0 and sum below 1, got {langs}")
+        onto = onto.with_languages(("en", *langs))
+    gens = {"en": Generator(onto, seed, slot_forms)}
+    gens |= {lang: Generator(onto, seed + 1000 * i, slot_forms, lang) for i, lang in enumerate(langs, 1)}
+    rewrites: dict = {}
     if phenomena:
         from .phenomena import MIX, SPEECH, Phenomena
 
-        rewrite = Phenomena(onto, seed, MIX if mix is None else mix, slot_forms)
+        m = MIX if mix is None else mix
+        rewrites = {lang: Phenomena(onto, seed + 1000 * i, m, slot_forms, lang) for i, lang in enumerate(gens)}
+    pick = random.Random(f"languages {seed}") if langs else None
+    gen, rewrite = gens["en"], rewrites.get("en")
     banned = {leak_key(t) for t in exclude}
     seen: set[str] = set()
     out: list[Sample] = []
@@ -605,6 +717,14 @@ def generate(
         attempts += 1
         if attempts > 20 * n + 1000:
             raise RuntimeError(f"could only generate {len(out)} distinct samples of {n}; the phrasing is too small")
+        if pick is not None:  # which language this sample is in
+            r, lang = pick.random(), "en"
+            for other, share in langs.items():
+                r -= share
+                if r < 0:
+                    lang = other
+                    break
+            gen, rewrite = gens[lang], rewrites.get(lang)
         s = gen.sample()
         if rewrite is not None:
             # Only samples with steps are rewritten, and speech style alone for the others: a

@@ -59,12 +59,13 @@ class Phenomena:
     """Rewrites of one ontology's samples; ``apply(sample)`` picks one (or none) and maybe speech.
     ``mix`` picks the kinds and their weights (``MIXES``)."""
 
-    def __init__(self, onto: Ontology, seed: int = 0, mix: int = MIX, slot_forms: bool = True):
+    def __init__(self, onto: Ontology, seed: int = 0, mix: int = MIX, slot_forms: bool = True, lang: str = "en"):
         if mix not in MIXES:
             raise ValueError(f"phenomena mix must be one of {sorted(MIXES)}, not {mix!r}")
-        self.onto, self.ph, self.kinds = onto, onto.phrasing, MIXES[mix]
+        self.onto, self.kinds, self.lang = onto, MIXES[mix], lang
         self.rnd = random.Random(f"phenomena-{seed}")
-        self.gen = Generator(onto, seed + 7919, slot_forms)  # clauses of its own, off the base stream
+        self.gen = Generator(onto, seed + 7919, slot_forms, lang)  # clauses of its own, off the base stream
+        self.ph = self.gen.ph  # the ontology's phrasing, or its phrasing file in ``lang``
         self.place = next(((a, p) for a in onto.actions for p in a.place_params), None)
         self._others: list[Generator] | None = None
 
@@ -103,8 +104,11 @@ class Phenomena:
             said, n = rnd.choice(ph["again"]), 2
         else:
             n = n or rnd.randint(2, min(4, self.onto.max_steps))
-            count = "twice" if n == 2 and rnd.random() < 0.5 else f"{ONES[n] if rnd.random() < 0.7 else n} times"
-            said = rnd.choice(ph["repeat"]).replace("{n} times", count).replace("{n}", ONES[n])
+            if self.lang == "en":
+                count = "twice" if n == 2 and rnd.random() < 0.5 else f"{ONES[n] if rnd.random() < 0.7 else n} times"
+                said = rnd.choice(ph["repeat"]).replace("{n} times", count).replace("{n}", ONES[n])
+            else:  # "{n} veces": the count in words or digits
+                said = rnd.choice(ph["repeat"]).replace("{n}", gen._count(n) if rnd.random() < 0.7 else str(n))
         joint = "" if said[:1] in ",." else rnd.choice([", ", " "])
         return Sample(gen.decorate(f"{text}{joint}{said}"), steps * n)
 
@@ -150,8 +154,8 @@ class Phenomena:
         """ "Leave the kitchen and A": the place left is no goal, A stays the only step."""
         world, (a, p) = self.onto.world, self.place  # type: ignore[misc]
         goals = {st.get(p.key) for st in s.steps if st["action"] == a.name}
-        left = self.rnd.choice([w for w in world.all_place_words() if world.resolve(w).name not in goals])
-        said = self.rnd.choice(self.ph["leave"]).replace("{place}", "the " + left)
+        left = self.rnd.choice([w for w in self.gen._place_words() if world.resolve(w).name not in goals])
+        said = self.rnd.choice(self.ph["leave"]).replace("{place}", ("the " if self.lang == "en" else "") + left)
         return Sample(f"{said}{s.text[:1].lower()}{s.text[1:]}", s.steps)
 
     def long(self, s: Sample) -> Sample:
@@ -185,7 +189,7 @@ class Phenomena:
                 other = load_ontology(name)
                 if other.name == self.onto.name:
                     continue
-                g = Generator(other, self.rnd.randrange(1 << 30))
+                g = Generator(other, self.rnd.randrange(1 << 30), lang=self.lang)
                 shared = [_shared(a) for a in g.actions]  # its say_own stays its own
                 g.actions = [a for a in shared if a.name not in mine and not (_verbs(a) & words)]
                 if g.actions:
@@ -218,6 +222,9 @@ class Phenomena:
         whole, _, frac = digits.partition(".")
         if self.rnd.random() < 0.15 or int(whole) >= 10000 or len(frac) > 4:
             return digits
+        if self.gen.speech is not None:  # another language: its words for a whole number, else digits
+            words = self.gen.speech.said(float(digits)) if not frac else []
+            return words[0] if words else digits
         said = int_words(int(whole), self.rnd)
         return f"{said} point {' '.join(ONES[int(d)] for d in frac)}" if frac else said
 

@@ -1,0 +1,71 @@
+"""Training data in Spanish, French and German (training/data.py with ``lang``, ``generate(...,
+langs=...)``): the same canonical steps, said with each language's phrasing file, numbers, units
+and place names, held to the grammar of a model that reads all four; English drawn as before."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+
+from rosgpt_local import load_ontology
+from rosgpt_local.training.data import Generator, generate
+from rosgpt_local.units import parse_quantity
+
+ALL = ("en", "es", "fr", "de")
+ROBOTS = ("ground_robot", "uav", "robotic_arm")
+
+
+@pytest.mark.parametrize("lang", ALL[1:])
+def test_a_quantity_said_in_a_language_means_what_the_model_is_taught_to_write(lang):
+    onto = load_ontology("ground_robot").with_languages(ALL)
+    gen = Generator(onto, 3, lang=lang)
+    move = onto.action("move")
+    english_units = {"meters", "meter", "seconds", "feet", "inches", "yards", "steps"}  # "metres" is French too
+    said_units = set()
+    for name in ("distance", "duration", "linear_speed"):
+        p = move.param(name)
+        for _ in range(60):
+            said, target = gen.quantity(p, gen.actions[0].phrasing["quantity"][name]["typical"])
+            assert parse_quantity(said, p.dimension, ALL) == pytest.approx(parse_quantity(target, p.dimension, ALL))
+            said_units.add(said.split(" ", 1)[-1])
+    assert not said_units & english_units, said_units  # its own words, or symbols every language writes
+
+
+@pytest.mark.parametrize("lang", ALL[1:])
+def test_a_place_is_said_by_its_name_in_the_language_and_written_canonical(lang):
+    onto = load_ontology("ground_robot").with_languages(ALL)
+    gen = Generator(onto, 5, lang=lang)
+    goto = next(a for a in gen.actions if a.name == "go_to_goal")
+    seen = 0
+    for _ in range(40):
+        text, step = gen.step_clause(goto)
+        place = onto.world.resolve(step["place"])
+        names = [w for w in place.words((lang,))[len(place.aliases) :]]
+        assert step["place"] in onto.world.place_names
+        seen += any(re.search(rf"(?i)\b{re.escape(n)}\b", text) for n in names)
+    assert seen >= 30  # the rest are idioms ("ve a casa") and bare home words
+
+
+@pytest.mark.parametrize("robot", ROBOTS)
+def test_a_dataset_in_four_languages_is_valid_and_in_the_shares_asked_for(robot):
+    onto = load_ontology(robot)
+    shares = {"es": 0.2, "fr": 0.2, "de": 0.2}
+    got = generate(onto, 400, 2, phenomena=0.4, mix=3, langs=shares)  # validated against the grammar inside
+    english = generate(onto, 400, 2, phenomena=0.4, mix=3)
+    # a text in another language shares no whole sentence with the English data of the same seed
+    assert len({s.text for s in got} & {s.text for s in english}) < 0.6 * len(got)
+    joined = " ".join(s.text for s in got)
+    for wrong in ("a el ", "à le ", "in das ", "zu die "):  # the languages' contractions were made
+        assert wrong not in joined, wrong
+    many = onto.with_languages(ALL)
+    for s in got[:50]:
+        for st in s.steps:  # canonical values only: English place names, enum values
+            for k, v in st.items():
+                if k == "place":
+                    assert v in many.world.place_names
+
+
+def test_language_shares_that_leave_no_english_are_refused():
+    with pytest.raises(ValueError, match="sum below 1"):
+        generate(load_ontology("uav"), 10, langs={"es": 0.5, "fr": 0.5})
