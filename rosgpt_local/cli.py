@@ -299,6 +299,12 @@ def _add_train(sub) -> None:
     tr.add_argument("--init", default=None, help="a registry model whose adapter the run starts from")
     tr.add_argument("--max-steps", type=int, default=None, help="stop after this many steps (smoke runs)")
     tr.add_argument(
+        "--languages",
+        default=None,
+        metavar="LANG=SHARE,...",
+        help="the share of samples in other languages, e.g. es=0.2,fr=0.2,de=0.2 (default: English alone)",
+    )
+    tr.add_argument(
         "--no-slot-forms",
         dest="slot_forms",
         action="store_false",
@@ -318,6 +324,26 @@ def _add_soup(sub) -> None:
     so.add_argument("runs", nargs="+", type=Path, metavar="RUN", help="run folders of `train` (two or more)")
     so.add_argument("--out", type=Path, required=True, help="the soup's run folder: adapter and log")
     so.add_argument("--install", default=None, metavar="NAME", help="then install it as registry model NAME")
+
+
+def _language_shares(given: str | None) -> dict[str, float] | None:
+    """``--languages es=0.2,fr=0.2`` as {"es": 0.2, "fr": 0.2}; InputError naming what is wrong."""
+    if not given:
+        return None
+    from .units import LANGUAGES
+
+    out: dict[str, float] = {}
+    for part in given.split(","):
+        lang, _, share = part.strip().partition("=")
+        try:
+            out[lang] = float(share)
+        except ValueError:
+            raise InputError(f"--languages: {part!r} is not LANG=SHARE (es=0.2)") from None
+        if lang not in LANGUAGES or lang == "en":
+            raise InputError(f"--languages: {lang!r} is not one of {', '.join(x for x in LANGUAGES if x != 'en')}")
+    if min(out.values()) <= 0 or sum(out.values()) >= 1:
+        raise InputError(f"--languages: shares must be > 0 and leave some English (sum < 1), got {given!r}")
+    return out
 
 
 def _cmd_soup(args) -> int:
@@ -461,6 +487,7 @@ def _cmd_train(args) -> int:
         phenomena_mix=args.phenomena_mix,
         init=args.init,
         slot_forms=args.slot_forms,
+        languages=_language_shares(args.languages),
     )
     if args.install:
         install_folder(args.install)  # a name that cannot be installed fails now, not after the run

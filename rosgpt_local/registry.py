@@ -39,7 +39,7 @@ __all__ = [
 MODELS_DIR = data_path("models")  # the packaged registry (package_data.py)
 DEFAULT_MODEL = "smollm2-135m-rosgpt"
 BASE_MODEL = "smollm2-135m-instruct"
-TRANSLATOR_KEYS = {"prompt", "few_shot", "segment", "ground"}
+TRANSLATOR_KEYS = {"prompt", "few_shot", "segment", "ground", "languages"}  # languages: Ontology.with_languages
 # How a model trained here is prompted: whole sentences, no grounding (measured best for a tuned
 # model, benchmarks/REPORT.md); an installed entry and a run folder both get these
 TUNED_TRANSLATOR = {"prompt": "short", "few_shot": False, "segment": False, "ground": False}

@@ -205,6 +205,10 @@ class Translator:
         settings = translator_settings(getattr(spec, "translator", None), **given)
         self.few_shot, self.segment, self.ground = settings["few_shot"], settings["segment"], settings["ground"]
         self.prompt: str = settings["prompt"]
+        langs = (getattr(spec, "translator", None) or {}).get("languages")
+        if langs:  # a model trained on other languages too: its grammar lets it copy their words
+            self.ontology = self.ontology.with_languages(langs)
+            self.compiled = compile_ontology(self.ontology)
         if self.prompt not in PROMPT_STYLES:
             raise InputError(f"unknown prompt style {self.prompt!r}; allowed: {', '.join(PROMPT_STYLES)}")
         self._constraint = None

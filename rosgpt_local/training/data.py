@@ -775,4 +775,5 @@ def from_recipe(settings: dict, exclude=()) -> list[Sample]:
     onto = load_ontology(settings.get("ontology"))
     ph, mix = settings.get("phenomena", 0.0), settings.get("phenomena_mix", 1)
     slots = settings.get("slot_forms", False)
-    return generate(onto, settings["samples"], settings.get("seed", 0), exclude, ph, mix, slots)
+    langs = settings.get("languages")  # a recipe from before languages existed: English alone
+    return generate(onto, settings["samples"], settings.get("seed", 0), exclude, ph, mix, slots, langs)

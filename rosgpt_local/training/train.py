@@ -48,6 +48,9 @@ class Recipe:
     phenomena_mix: int = 3  # which rewrites (phenomena.MIXES; a test holds this to phenomena.MIX)
     init: str | None = None  # a registry model whose adapter the LoRA factors start from (None: fresh)
     slot_forms: bool = True  # say the ontology's slot forms (QuantityPhrasing.slot); False: as before them
+    # the share of samples in each other language, e.g. {"es": 0.2, "fr": 0.2} (data.generate); None:
+    # English alone. The model then reads those languages: install records them for the Translator
+    languages: dict[str, float] | None = None
 
     def key(self) -> str:
         from ..cache import key
@@ -57,6 +60,7 @@ class Recipe:
         skip = ("phenomena", "phenomena_mix") if not self.phenomena else ("phenomena_mix",) * (self.phenomena_mix == 1)
         skip += ("init",) if self.init is None else ()
         skip += ("slot_forms",) if not self.slot_forms else ()
+        skip += ("languages",) if not self.languages else ()
         return key(*sorted((k, v) for k, v in asdict(self).items() if k not in skip))
 
 
@@ -219,7 +223,14 @@ def _training_data(recipe: Recipe, onto, out: Path, exclude) -> tuple[list[Sampl
     """Generate the samples and write them to out/data.jsonl; return them, the seconds it took and their sha256."""
     t0 = time.perf_counter()
     samples = generate(
-        onto, recipe.samples, recipe.seed, exclude, recipe.phenomena, recipe.phenomena_mix, recipe.slot_forms
+        onto,
+        recipe.samples,
+        recipe.seed,
+        exclude,
+        recipe.phenomena,
+        recipe.phenomena_mix,
+        recipe.slot_forms,
+        recipe.languages,
     )
     gen_seconds = time.perf_counter() - t0
     data = data_jsonl(samples)
@@ -466,7 +477,7 @@ def install(run: Path, name: str, into: Path | None = None) -> list[Path]:
             "lora_alpha": alpha,
             "merge": "once at load",
         },
-        "translator": dict(registry.TUNED_TRANSLATOR),
+        "translator": dict(registry.TUNED_TRANSLATOR) | _languages_read(log),
         "recipe": recipe_entry,
     }
     path = folder / f"{name}.yaml"
@@ -478,18 +489,28 @@ def install(run: Path, name: str, into: Path | None = None) -> list[Path]:
     return [dst, path]
 
 
+def _languages_read(log: dict) -> dict:
+    """``{"languages": ["en", "es", ...]}`` for a model trained on other languages too (a soup's:
+    those of all its parts), so that its Translator's grammar reads them; {} for English alone."""
+    recipes = [p["recipe"] for p in log.get("parts", [log])]
+    langs = sorted({lang for r in recipes for lang in (r.get("languages") or {})})
+    return {"languages": ["en", *langs]} if langs else {}
+
+
 def _run_recipe(log: dict, out: str, install: str | None = None) -> dict:
     """A training run's entry in a registry recipe: its figures, settings and command."""
     recipe = log["recipe"]
     flags = []
     for k, v in recipe.items():
-        if v is None or k in ("base", "ontology", "checkpoint_every", "warmup", "slot_forms"):
+        if v is None or k in ("base", "ontology", "checkpoint_every", "warmup", "slot_forms", "languages"):
             continue
         if k == "phenomena_mix" and not recipe.get("phenomena"):
             continue
         flags.append(f"--{k.replace('_', '-')} {v}")
     if recipe.get("slot_forms") is False:
         flags.append("--no-slot-forms")
+    if recipe.get("languages"):
+        flags.append("--languages " + ",".join(f"{k}={v}" for k, v in recipe["languages"].items()))
     return {
         k: log[k]
         for k in (

@@ -152,3 +152,48 @@ def test_a_run_folder_is_a_model_without_installing_it(run, tiny_model_dir):
     (bad / "adapter.safetensors").write_bytes((bad / "adapter.safetensors").read_bytes()[:-8] + b"\0" * 8)
     with pytest.raises(ModelError, match="does not match its sha256"):
         TransformersBackend(registry.resolve_model(str(bad)))
+
+
+def test_a_run_on_four_languages_installs_a_model_whose_translator_reads_them(recipe, tmp_path, monkeypatch):
+    """``--languages``: the data mixes Spanish, French and German in (regenerated from the recipe
+    as every shipped model's is), and the installed model tells its Translator to read them."""
+    import dataclasses
+    import hashlib
+    import json
+
+    from rosgpt_local import Translator, registry
+    from rosgpt_local.training.data import from_recipe
+    from rosgpt_local.training.train import data_jsonl
+
+    shares = {"es": 0.3, "fr": 0.2, "de": 0.2}
+    multi = dataclasses.replace(recipe, samples=24, epochs=1, languages=shares)
+    assert multi.key() != dataclasses.replace(multi, languages=None).key() == dataclasses.replace(recipe, samples=24, epochs=1).key()
+    log = train(multi, tmp_path / "run", progress=False)
+    settings = json.loads((tmp_path / "run" / "train_log.json").read_text())["recipe"]
+    assert settings["languages"] == shares
+    regenerated = data_jsonl(from_recipe(settings))
+    assert hashlib.sha256(regenerated.encode()).hexdigest() == log["data_sha256"]
+    monkeypatch.setenv("ROSGPT_LOCAL_MODELS", str(tmp_path / "user"))
+    install(tmp_path / "run", "tiny-four")
+    spec = registry.resolve_model("tiny-four")
+    assert spec.translator["languages"] == ["en", "de", "es", "fr"]
+    assert "--languages es=0.3,fr=0.2,de=0.2" in (tmp_path / "user" / "tiny-four.yaml").read_text()
+    tr = Translator(model="tiny-four")
+    assert tr.ontology.world.langs == ("en", "de", "es", "fr") and "metros" in tr.compiled.decode_schema_json()
+    assert "metros" not in Translator(model=recipe.base).compiled.decode_schema_json()
+
+
+@pytest.mark.parametrize(
+    ("given", "match"),
+    [
+        ("es=0.7,fr=0.5", "leave some English"),
+        ("it=0.2", "'it' is not one of de, es, fr"),
+        ("es:0.2", "is not LANG=SHARE"),
+        ("en=0.2", "'en' is not one of"),
+    ],
+)
+def test_bad_language_shares_are_refused_before_any_training(given, match, tmp_path, capsys):
+    from rosgpt_local.cli import main
+
+    assert main(["train", "--out", str(tmp_path / "run"), "--languages", given]) == 2
+    assert match in capsys.readouterr().err and not (tmp_path / "run").exists()
