@@ -1,6 +1,7 @@
 """Commands in Spanish, French and German, scored beside English on each robot's default model.
 
     python benchmarks/languages.py [--langs en,es,fr,de] [--robots ...] [--every 1] [--threads 2]
+                                   [--model CANDIDATE --out results/languages_CANDIDATE.json]
 
 The sets are ``benchmarks/data/<robot>_dev_<lang>.jsonl`` (LANGUAGES.md: written in each language,
 gold in canonical form, frozen before any training in these languages); English is the robot's
@@ -8,6 +9,7 @@ own dev set. Row i of every language runs before row i + 1 of any, robot by robo
 minute of the machine falls on all languages alike. Each row is scored as the dev sets are
 (``metrics.py``); beside the accuracy, the p50 latency and the text's length in the model's
 tokens per language, since tokenisation makes some languages longer. Writes results/languages.json.
+``--model`` scores a candidate beside each robot's default model, row by row in the same run.
 """
 
 from __future__ import annotations
@@ -53,6 +55,7 @@ def main(argv=None) -> int:
     ap.add_argument("--robots", default=",".join(ROBOTS), help="comma-separated (default all three)")
     ap.add_argument("--every", type=int, default=1, help="score every k-th row (default all)")
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--model", default=None, help="a candidate model, scored beside the default one")
     ap.add_argument("--out", type=Path, default=OUT)
     a = ap.parse_args(argv)
     langs, robots = a.langs.split(","), a.robots.split(",")
@@ -71,29 +74,40 @@ def main(argv=None) -> int:
     res: dict = {"machine": machine(), "every": a.every, "langs": langs, "robots": {}}
     t0 = time.perf_counter()
     for r in robots:
-        tr = Translator(r, threads=a.threads)
-        tr.translate("stop")  # the prompt prefix cache, off the clock
-        execute = Executability(tr.ontology.world, tr.ontology)
-        recs: dict[str, list[dict]] = {lang: [] for lang in langs}
+        trs = {"default": Translator(r, threads=a.threads)}
+        if a.model:
+            trs["candidate"] = Translator(r, a.model, threads=a.threads)
+        for tr in trs.values():
+            tr.translate("stop")  # the prompt prefix cache, off the clock
+        recs: dict[str, dict[str, list[dict]]] = {k: {lang: [] for lang in langs} for k in trs}
         for i in range(max(len(v) for v in rows[r].values())):
             for lang in langs:
                 if i < len(rows[r][lang]):
                     row = rows[r][lang][i]
-                    rec = run_config(tr, "constrained", row, tr.ontology.world, execute)
-                    rec.update(tags=row.get("tags", []), text_tokens=_tokens(tr, row["text"]))
-                    recs[lang].append(rec)
+                    for k, tr in trs.items():  # each model's world reads the languages it was trained on
+                        execute = Executability(tr.ontology.world, tr.ontology)
+                        rec = run_config(tr, "constrained", row, tr.ontology.world, execute)
+                        rec.update(tags=row.get("tags", []), text_tokens=_tokens(tr, row["text"]))
+                        recs[k][lang].append(rec)
         res["robots"][r] = {
-            "model": tr.backend.spec.name,
-            "engine": getattr(tr.backend, "engine", "loop"),
-            "langs": {lang: _summary(v, summarise) for lang, v in recs.items()},
+            "model": trs["default"].backend.spec.name,
+            "engine": getattr(trs["default"].backend, "engine", "loop"),
+            "langs": {lang: _summary(v, summarise) for lang, v in recs["default"].items()},
         }
+        if a.model:
+            res["robots"][r]["candidate"] = {
+                "model": a.model,
+                "langs": {lang: _summary(v, summarise) for lang, v in recs["candidate"].items()},
+            }
     res["seconds"] = round(time.perf_counter() - t0, 1)
     a.out.write_text(json.dumps(res, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
     for r, by in res["robots"].items():
-        for lang, v in by["langs"].items():
+        for who, lang, v in [("", k, x) for k, x in by["langs"].items()] + [
+            ("candidate ", k, x) for k, x in by.get("candidate", {}).get("langs", {}).items()
+        ]:
             s = v["summary"]
             print(
-                f"{r:12s} {lang}  exact {s['exact_accuracy']:.3f} of {s['n']:3d}  valid {s['schema_valid_rate']:.3f}  "
+                f"{who}{r:12s} {lang}  exact {s['exact_accuracy']:.3f} of {s['n']:3d}  valid {s['schema_valid_rate']:.3f}  "
                 f"invented {s['invented_action_rate']:.3f}  p50 {s['latency_ms_p50']:.0f} ms  "
                 f"text tokens {v['text_tokens_mean']}"
             )
