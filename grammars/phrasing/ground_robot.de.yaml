@@ -254,10 +254,8 @@ phrasing:
     - dreh dich noch nicht
     - fahr bitte nicht in die Küche
     - nicht bewegen
-    - wie spät ist es?
     - schon gut
     - lass gut sein
-    - wie viel Akku hast du noch?
     - guten Abend, wie war dein Tag?
   repeat: ["{n} Mal", "{n} Mal hintereinander", "{n} Mal nacheinander", "und das {n} Mal", "{n} Mal bitte",
            "insgesamt {n} Mal", "und mach das {n} Mal", "und wiederhol das {n} Mal"]

@@ -233,7 +233,6 @@ phrasing:
     - quédate donde estás
     - mantén tu posición
     - ¿qué has dicho?
-    - me voy a la cocina
     - mi amigo está en el salón
     - ¿te gusta la música?
     - pon una canción
@@ -250,7 +249,6 @@ phrasing:
     - muchas gracias
     - déjalo
     - ¿estás ahí?
-    - ¿cuánta batería te queda?
     - ¿qué onda, robot?
     - no te muevas de ahí
     - espera un momento

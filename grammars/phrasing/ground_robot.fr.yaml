@@ -147,7 +147,6 @@ phrasing:
     - arrose les plantes
     - passe l'aspirateur
     - ramène-moi mes clés
-    - mets de la musique
     - appelle ma mère
     - fais un gâteau
     - fais la vaisselle
@@ -210,7 +209,6 @@ phrasing:
                   garde-manger, cagibi]
   nothing:
     - bonjour
-    - comment ça va aujourd'hui ?
     - comment tu t'appelles ?
     - quel temps fait-il dehors ?
     - je suis crevé aujourd'hui
@@ -248,7 +246,6 @@ phrasing:
     - s'il te plaît, ne va pas dans la cuisine
     - bonsoir
     - coucou robot
-    - quelle heure est-il ?
     - t'es là ?
     - oublie ça
     - ne recule pas

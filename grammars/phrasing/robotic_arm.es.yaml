@@ -206,7 +206,6 @@ phrasing:
     - apila las cajas
     - atornilla el perno
     - vuelve a la posición inicial
-    - haz una foto de la pieza
     - mide la temperatura
     - muévete a X {n}, Y {n}, Z {n}
     - "ve al punto X:{n}, Y:{n}, Z:{n}"
@@ -238,7 +237,6 @@ phrasing:
     - muévete en línea recta a {speed}
     - barre la mesa de trabajo a {speed}
     - agita la pieza durante {time}
-    - vuelve a la posición de reposo
     - vuelve a la posición de inicio
     - ponte a nadar
     - toca el piano
@@ -270,7 +268,6 @@ phrasing:
     - ¿cuántas articulaciones tienes?
     - gracias, ha quedado genial
     - hola, brazo
-    - ¿cuánto peso puedes levantar?
     - ¿qué estás sujetando?
   repeat: ["{n} veces", "{n} veces seguidas", "{n} veces en total", "y hazlo {n} veces", "{n} veces, por favor",
            "{n} veces de seguido", "hazlo {n} veces"]

@@ -184,7 +184,6 @@ phrasing:
     - empile les boîtes
     - visse le boulon
     - retourne à la position de départ
-    - prends une photo de la pièce
     - mesure la température
     - va en X {n}, Y {n}, Z {n}
     - va au point X:{n}, Y:{n}, Z:{n}
@@ -197,7 +196,6 @@ phrasing:
     - atteins le point ({n}, {n}, {n}) à {speed}
     - décale-toi jusqu'à la coordonnée X={n}, Y={n}, Z={n}
     - monte la pièce jusqu'à ce qu'elle soit à {length} de haut
-    - soulève la pièce à {length} au-dessus de la table
     - amène la pièce à {length} au-dessus de l'établi
     - lève-la jusqu'à {length}
     - hisse la pièce jusqu'à {length}
@@ -238,7 +236,6 @@ phrasing:
     - maintiens la position
     - reste comme ça
   nothing:
-    - qu'est-ce que tu tiens ?
     - quelle est la force de ta pince ?
     - bonjour
     - tu es prêt ?

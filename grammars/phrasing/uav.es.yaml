@@ -192,7 +192,6 @@ phrasing:
     - haz un tonel
     - haz un looping
     - rastrea la zona en busca de personas
-    - sigue al coche rojo
     - vuela en zigzag
     - inspecciona el puente
     - fumiga el campo
@@ -222,7 +221,6 @@ phrasing:
     - rocía el cultivo durante {time}
   nothing:
     - ¿a qué altura puedes volar?
-    - ¿cuánta batería te queda?
     - buenos días
     - ¿hace viento hoy?
     - buen vuelo

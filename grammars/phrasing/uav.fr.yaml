@@ -189,7 +189,6 @@ phrasing:
     - fais un tonneau
     - fais un looping
     - scanne la zone à la recherche de personnes
-    - suis la voiture rouge
     - vole en zigzag
     - inspecte le pont
     - pulvérise le champ

@@ -70,3 +70,35 @@ def test_no_phrase_of_the_generator_is_dev_or_evaluation_text_beyond_the_reviewe
                if line.strip() and not line.startswith("#")}
     new = found(need_eval_data()) - allowed
     assert not new, f"phrasing that is dev or evaluation text (write your own words): {sorted(new)}"
+
+
+LANG_ALLOWED = Path(__file__).with_name("phrasing_allowlist_languages.txt")
+
+
+def language_phrases() -> set[str]:
+    """``file | phrase`` for every literal run of MIN_WORDS or more words in the phrasing files of
+    other languages (grammars/phrasing/*.yaml), folded."""
+    out = set()
+    for f in sorted((GRAMMARS_DIR / "phrasing").glob("*.yaml")):
+        d = yaml.safe_load(f.read_text(encoding="utf-8"))
+        for s in _strings([d.get("phrasing", {}), d.get("actions", {})]):
+            for seg in re.split(r"\{[^}]*\}|\[|\]", s):
+                words = normalise(seg).split()
+                if len(words) >= MIN_WORDS:
+                    out.add(f"{f.name} | {' '.join(words)}")
+    return out
+
+
+def test_no_phrase_of_another_language_is_a_language_dev_row_beyond_the_reviewed_list():
+    """The same rule for Spanish, French and German: the language dev sets (LANGUAGES.md) and
+    the phrasing files were written apart, and the phrases both have are the languages' own
+    common ones ("dans le sens des aiguilles d'une montre", "s'il te plaît"), each reviewed."""
+    corpus = [
+        f" {normalise(json.loads(x)['text'])} "
+        for f in sorted((REPO / "benchmarks" / "data").glob("*_dev_??.jsonl"))
+        for x in f.read_text(encoding="utf-8").splitlines()
+    ]
+    allowed = {x.strip() for x in LANG_ALLOWED.read_text(encoding="utf-8").splitlines() if x.strip() and x[0] != "#"}
+    shared = {p for p in language_phrases() if any(f" {p.split(' | ', 1)[1]} " in t for t in corpus)}
+    assert sorted(shared - allowed) == []
+    assert sorted(allowed - language_phrases()) == []  # the list names only phrasing that exists
