@@ -216,15 +216,7 @@ class Generator:
             groups.setdefault(f, []).append(form)
         factors = list(groups)
         first = own if p.unit else factors[0]
-        for _ in range(50):
-            f = first if modifier or rnd.random() < 0.45 else rnd.choice(factors)
-            v = _nice(lo / f, hi / f, rnd)
-            wire, digits = v * f / own, format_number(v)
-            ok_range = (p.minimum is None or wire >= p.minimum) and (p.maximum is None or wire <= p.maximum)
-            # other units are said in round numbers or halves/quarters ("3 feet", "half a turn")
-            said_ok = f == first or v in (0.25, 0.5, 0.75) or (v >= 1 and v * 2 == int(v * 2))
-            if v > 0 and ok_range and said_ok and re.fullmatch(r"[0-9]{1,4}([.][0-9]{1,5})?", digits):
-                break
+        f, v, digits = self._draw(p, (lo, hi), own, factors, first, modifier)
         words = number_words(v, rnd) if rnd.random() < 0.3 and v < 1000 else None
         forms = groups[f]
         if words:
@@ -241,6 +233,29 @@ class Generator:
             return f"{said}{rnd.choice(['-', ' '])}{unit}", f"{digits} {unit}"
         return f"{said} {unit}", f"{digits} {unit}"
 
+    def _draw(
+        self,
+        p: Param,
+        lo_hi: tuple[float, float],
+        own: float,
+        factors: list[float],
+        first: float,
+        modifier: bool = False,
+    ) -> tuple[float, float, str]:
+        """A value to say and its unit (by its factor): in the parameter's range, in round numbers or
+        halves and quarters in other units than the first ("3 feet", "half a turn"), and with no more
+        digits than the grammar copies; (factor, value in that unit, its digits)."""
+        rnd, (lo, hi) = self.rnd, lo_hi
+        for _ in range(50):
+            f = first if modifier or rnd.random() < 0.45 else rnd.choice(factors)
+            v = _nice(lo / f, hi / f, rnd)
+            wire, digits = v * f / own, format_number(v)
+            ok_range = (p.minimum is None or wire >= p.minimum) and (p.maximum is None or wire <= p.maximum)
+            said_ok = f == first or v in (0.25, 0.5, 0.75) or (v >= 1 and v * 2 == int(v * 2))
+            if v > 0 and ok_range and said_ok and re.fullmatch(r"[0-9]{1,4}([.][0-9]{1,5})?", digits):
+                break
+        return f, v, digits
+
     def _quantity_in(self, lang: Language, p: Param, typical: tuple[float, float]) -> tuple[str, str]:
         """``quantity`` in another language: its unit words (and the symbols every language writes:
         "m", "km/h"), its number words, "y medio" after the unit, a decimal comma now and then
@@ -255,14 +270,7 @@ class Generator:
                 groups.setdefault(f, []).append(form)
         factors = list(groups) or [own]
         first = own if own in groups else factors[0]
-        for _ in range(50):
-            f = first if rnd.random() < 0.45 else rnd.choice(factors)
-            v = _nice(lo / f, hi / f, rnd)
-            wire, digits = v * f / own, format_number(v)
-            ok_range = (p.minimum is None or wire >= p.minimum) and (p.maximum is None or wire <= p.maximum)
-            said_ok = f == first or v in (0.25, 0.5, 0.75) or (v >= 1 and v * 2 == int(v * 2))
-            if v > 0 and ok_range and said_ok and re.fullmatch(r"[0-9]{1,4}([.][0-9]{1,5})?", digits):
-                break
+        f, v, digits = self._draw(p, (lo, hi), own, factors, first)
         forms = groups.get(f) or [next(iter(lang.units[p.dimension]), "")]
         half = ""
         words = lang.said(v) if rnd.random() < 0.3 else []
@@ -635,7 +643,9 @@ class Generator:
             end = rnd.random()
             text += "?" if question and end < 0.6 else "." if end < 0.4 else "!" if end < 0.45 else ""
         for joined, together in self.speech.contractions if self.speech is not None else ():
-            text = text.replace(joined, together)  # "ve a el baño" -> "ve al baño"
+            text = re.sub(
+                rf"(?<!\w){re.escape(joined)}", together, text
+            )  # "ve a el baño" -> "ve al baño", not "orienta el"
         return text
 
     @property

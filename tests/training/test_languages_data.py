@@ -57,7 +57,9 @@ def test_a_dataset_in_four_languages_is_valid_and_in_the_shares_asked_for(robot)
     assert len({s.text for s in got} & {s.text for s in english}) < 0.6 * len(got)
     joined = " ".join(s.text for s in got)
     for wrong in ("a el ", "à le ", "in das ", "zu die "):  # the languages' contractions were made
-        assert wrong not in joined, wrong
+        assert not re.search(rf"(?<!\w){wrong}", joined), wrong
+    if robot == "robotic_arm":  # and only where they are words: "orienta el efector" stays
+        assert re.search(r"\borienta el\b", joined, re.IGNORECASE)
     many = onto.with_languages(ALL)
     for s in got[:50]:
         for st in s.steps:  # canonical values only: English place names, enum values
