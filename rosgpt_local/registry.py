@@ -229,6 +229,15 @@ def gguf_translator(path: Path) -> dict:
     return {k: v for k, v in got.items() if k in TRANSLATOR_KEYS}
 
 
+def languages_read(log: dict) -> dict:
+    """``{"languages": ["en", "es", ...]}`` for a model trained on other languages too (a run's
+    train_log, or a soup's: those of all its parts), so that its Translator's grammar reads them
+    (``Ontology.with_languages``); {} for English alone. Installed entries and run folders alike."""
+    recipes = [p["recipe"] for p in log.get("parts", [log])]
+    langs = sorted({lang for r in recipes for lang in (r.get("languages") or {})})
+    return {"languages": ["en", *langs]} if langs else {}
+
+
 def run_folder(run: Path) -> ModelSpec:
     """A training run's folder as a model (``rosgpt-local train --out RUN``, no ``--install``): its
     recipe's base with the run's adapter, prompted as an installed tuned model is."""
@@ -241,7 +250,8 @@ def run_folder(run: Path) -> ModelSpec:
         raise ModelNotFoundError(f"{run}: its train_log.json does not name a base model ({e})") from None
     adapter = {"path": str((run / "adapter.safetensors").resolve()), "sha256": log.get("adapter_sha256")}
     spec = resolve_model(base)
-    return dataclasses.replace(spec, name=run.name, origin="run", adapter=adapter, translator=dict(TUNED_TRANSLATOR))
+    translator = dict(TUNED_TRANSLATOR) | languages_read(log)
+    return dataclasses.replace(spec, name=run.name, origin="run", adapter=adapter, translator=translator)
 
 
 def resolve_model(name: str | None = None) -> ModelSpec:

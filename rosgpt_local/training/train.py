@@ -477,7 +477,7 @@ def install(run: Path, name: str, into: Path | None = None) -> list[Path]:
             "lora_alpha": alpha,
             "merge": "once at load",
         },
-        "translator": dict(registry.TUNED_TRANSLATOR) | _languages_read(log),
+        "translator": dict(registry.TUNED_TRANSLATOR) | registry.languages_read(log),
         "recipe": recipe_entry,
     }
     path = folder / f"{name}.yaml"
@@ -487,14 +487,6 @@ def install(run: Path, name: str, into: Path | None = None) -> list[Path]:
         encoding="utf-8",
     )
     return [dst, path]
-
-
-def _languages_read(log: dict) -> dict:
-    """``{"languages": ["en", "es", ...]}`` for a model trained on other languages too (a soup's:
-    those of all its parts), so that its Translator's grammar reads them; {} for English alone."""
-    recipes = [p["recipe"] for p in log.get("parts", [log])]
-    langs = sorted({lang for r in recipes for lang in (r.get("languages") or {})})
-    return {"languages": ["en", *langs]} if langs else {}
 
 
 def _run_recipe(log: dict, out: str, install: str | None = None) -> dict:

@@ -178,6 +178,7 @@ def test_a_run_on_four_languages_installs_a_model_whose_translator_reads_them(re
     spec = registry.resolve_model("tiny-four")
     assert spec.translator["languages"] == ["en", "de", "es", "fr"]
     assert "--languages es=0.3,fr=0.2,de=0.2" in (tmp_path / "user" / "tiny-four.yaml").read_text()
+    assert registry.run_folder(tmp_path / "run").translator["languages"] == ["en", "de", "es", "fr"]
     tr = Translator(model="tiny-four")
     assert tr.ontology.world.langs == ("en", "de", "es", "fr") and "metros" in tr.compiled.decode_schema_json()
     assert "metros" not in Translator(model=recipe.base).compiled.decode_schema_json()
