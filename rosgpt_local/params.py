@@ -196,6 +196,11 @@ class Param:
     _unit_suffix = ""
 
 
+def _langs(world) -> tuple[str, ...]:
+    """The languages a world's model reads (``World.langs``); English without a world."""
+    return world.langs if world is not None else ("en",)
+
+
 @dataclass(frozen=True)
 class Quantity(Param):
     """A number with a unit; the model copies it as the text says it ("20 km per hour")."""
@@ -204,7 +209,7 @@ class Quantity(Param):
     wire_tag: ClassVar[str | None] = "float"
 
     def decode_type(self, world):
-        pattern = quantity_regex(self.dimension, world.langs)  # English alone unless the model reads more
+        pattern = quantity_regex(self.dimension, _langs(world))  # English alone unless the model reads more
         return Annotated[str, StringConstraints(pattern=f"^{pattern}$")] | None
 
     def wire_type(self, action, world):
@@ -216,7 +221,7 @@ class Quantity(Param):
         return super().wire_field(action, world)
 
     def from_decoded(self, said, world):
-        return None if said is None else parse_quantity(said, self.dimension, world.langs) / self.unit_factor
+        return None if said is None else parse_quantity(said, self.dimension, _langs(world)) / self.unit_factor
 
     def clamp(self, v):
         if v is None:

@@ -144,7 +144,9 @@ def translator_settings(tuned: dict | None, **given) -> dict:
     /v1/models lists them for a robot whose Translator is not built yet (server/openai_api.py)."""
     tuned = tuned or {}
     out = {k: given[k] if given.get(k) is not None else tuned.get(k, d) for k, d in _SETTING_DEFAULTS.items()}
-    return {k: (str(v) if k == "prompt" else bool(v)) for k, v in out.items()}
+    settings: dict = {k: (str(v) if k == "prompt" else bool(v)) for k, v in out.items()}
+    settings["languages"] = list(tuned.get("languages") or ["en"])  # what it was trained to read
+    return settings
 
 
 class Translator:
@@ -205,14 +207,19 @@ class Translator:
         settings = translator_settings(getattr(spec, "translator", None), **given)
         self.few_shot, self.segment, self.ground = settings["few_shot"], settings["segment"], settings["ground"]
         self.prompt: str = settings["prompt"]
-        langs = (getattr(spec, "translator", None) or {}).get("languages")
-        if langs:  # a model trained on other languages too: its grammar lets it copy their words
-            self.ontology = self.ontology.with_languages(langs)
+        if settings["languages"] != ["en"]:  # a model trained on other languages too: its grammar
+            self.ontology = self.ontology.with_languages(settings["languages"])  # lets it copy their words
             self.compiled = compile_ontology(self.ontology)
         if self.prompt not in PROMPT_STYLES:
             raise InputError(f"unknown prompt style {self.prompt!r}; allowed: {', '.join(PROMPT_STYLES)}")
         self._constraint = None
         self._examples_checked = False  # _check_examples, at the first command that gives no step
+
+    @property
+    def languages(self) -> list[str]:
+        """The languages its model reads (registry ``translator.languages``): English alone, or
+        those a ``train --languages`` run added; /v1/models tells remote clients."""
+        return list(self.ontology.world.langs)
 
     @property
     def constraint(self):
