@@ -38,9 +38,9 @@ class Place:
     # what other languages call it, (lang, words) pairs: (("es", ("cocina",)), ("de", ("Küche",)))
     names: tuple[tuple[str, tuple[str, ...]], ...] = ()
 
-    def words(self, langs: tuple[str, ...] = ("en",)) -> tuple[str, ...]:
-        """Its aliases, then what the languages ``langs`` other than English call it."""
-        return self.aliases + tuple(w for lang, ws in self.names if lang in langs for w in ws)
+    def names_in(self, langs: tuple[str, ...]) -> tuple[str, ...]:
+        """What the languages ``langs`` other than English call it (English's are name and aliases)."""
+        return tuple(w for lang, ws in self.names if lang in langs for w in ws)
 
     def __post_init__(self):
         if not self.id:
@@ -94,7 +94,7 @@ class World:
         world's ``langs``, English alone unless set): what the grammar lets the model write."""
         langs = self.langs if langs is None else langs
         words = self.place_names + list(self.aliases)
-        return words + [w for p in self.places for w in p.words(langs)[len(p.aliases) :] if w not in words]
+        return words + [w for p in self.places for w in p.names_in(langs) if w not in words]
 
     def resolve(self, name: str) -> Place:
         """Place by name, id or alias (case-, space- and underscore-insensitive); WorldError lists

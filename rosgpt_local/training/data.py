@@ -195,8 +195,7 @@ class Generator:
             return self.world.all_place_words(("en",))  # English words, whatever the model reads
         out: list[str] = []
         for pl in self.world.places:
-            mine = pl.words((self.lang,))[len(pl.aliases) :]
-            out += mine or [pl.name, *pl.aliases]
+            out += pl.names_in((self.lang,)) or [pl.name, *pl.aliases]
         return out
 
     # ---- values ----
@@ -642,10 +641,9 @@ class Generator:
         if not text.rstrip().endswith(("?", ".", "!")):
             end = rnd.random()
             text += "?" if question and end < 0.6 else "." if end < 0.4 else "!" if end < 0.45 else ""
+        # "ve a el baño" -> "ve al baño", where "a" is a word: not "orienta el efector"
         for joined, together in self.speech.contractions if self.speech is not None else ():
-            text = re.sub(
-                rf"(?<!\w){re.escape(joined)}", together, text
-            )  # "ve a el baño" -> "ve al baño", not "orienta el"
+            text = re.sub(rf"(?<!\w){re.escape(joined)}", together, text)
         return text
 
     @property
@@ -658,8 +656,7 @@ class Generator:
         """A place of the world as a sentence names it: "the kitchen", "la cocina"."""
         if self.lang == "en":
             return "the " + name
-        words = self.world.resolve(name).words((self.lang,))[len(self.world.resolve(name).aliases) :]
-        return words[0] if words else name
+        return next(iter(self.world.resolve(name).names_in((self.lang,))), name)
 
     def _count(self, n: int) -> str:
         """A small count in words: "three", "tres", "drei"."""

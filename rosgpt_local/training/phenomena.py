@@ -155,7 +155,7 @@ class Phenomena:
         world, (a, p) = self.onto.world, self.place  # type: ignore[misc]
         goals = {st.get(p.key) for st in s.steps if st["action"] == a.name}
         left = self.rnd.choice([w for w in self.gen._place_words() if world.resolve(w).name not in goals])
-        said = self.rnd.choice(self.ph["leave"]).replace("{place}", ("the " if self.lang == "en" else "") + left)
+        said = self.rnd.choice(self.ph["leave"]).replace("{place}", self.gen._the + left)
         return Sample(f"{said}{s.text[:1].lower()}{s.text[1:]}", s.steps)
 
     def long(self, s: Sample) -> Sample:

@@ -41,7 +41,7 @@ def test_a_place_is_said_by_its_name_in_the_language_and_written_canonical(lang)
     for _ in range(40):
         text, step = gen.step_clause(goto)
         place = onto.world.resolve(step["place"])
-        names = [w for w in place.words((lang,))[len(place.aliases) :]]
+        names = place.names_in((lang,))
         assert step["place"] in onto.world.place_names
         seen += any(re.search(rf"(?i)\b{re.escape(n)}\b", text) for n in names)
     assert seen >= 30  # the rest are idioms ("ve a casa") and bare home words
