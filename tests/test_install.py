@@ -83,6 +83,14 @@ def test_wheel_contents(installed):
         "rosgpt_local/server/static/index.html",
     ):
         assert f in names, f
+    # every language's data: what the checkout has, the wheel has (a glob missing from
+    # pyproject.toml's package data would leave an installed model English-only)
+    package = REPO / "rosgpt_local"
+    data = [*package.glob("grammars/phrasing/*.yaml"), *package.glob("languages/*.yaml"),
+            *package.glob("server/static/i18n/*.json")]
+    assert len(data) >= 9 + 3 + 4
+    for f in data:
+        assert f"rosgpt_local/{f.relative_to(package).as_posix()}" in names, f
     assert not any(n.startswith(("tests/", "benchmarks/", "grammars/", "models/")) for n in names)
 
 

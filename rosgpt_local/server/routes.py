@@ -6,6 +6,7 @@ from its ``ctx: Ctx`` parameter (context.py). The OpenAI protocol's routes are i
 
 from __future__ import annotations
 
+import functools
 import json
 from pathlib import Path
 
@@ -13,6 +14,7 @@ from fastapi import APIRouter, Query, Request
 from fastapi.responses import FileResponse, JSONResponse
 
 from ..ontology import packaged_robots
+from ..units import LANGUAGES
 from ..wire import envelope
 from .context import Ctx, check_mode_field, check_text_field, simulate, translate
 from .http import HTTPError, error_responses
@@ -41,6 +43,7 @@ async def healthz(ctx: Ctx):
     if worker.state == "ready":
         tr = worker.obj
         body.update(model=tr.backend.spec.name, ontology=tr.ontology.name, mode=ctx.cfg.mode)
+        body["languages"] = tr.languages  # what its model was trained to read (the page warns for others)
         # the other robots it translates for: each loads at its first request (load_seconds then)
         body["robots"] = {r: ctx.switch_s.get(r) for r in ctx.robots() if r != tr.ontology.name}
     return JSONResponse(body, status_code=200 if worker.state == "ready" else 503)
@@ -171,6 +174,34 @@ async def api_world(
         "translates": onto is served_onto or ctx.cfg.backend == "local",  # a text can be sent for this robot
         "robots": ctx.robots(),
     }
+
+
+@functools.cache
+def page_languages() -> list[dict]:
+    """The web page's languages: every language the project reads (``units.LANGUAGES``, one file
+    each in rosgpt_local/languages/), each with its name, the tag its speech recognition listens
+    for (Web Speech ``lang``) and the page's messages from ``static/i18n/<code>.json``. A language
+    with no page file yet is still offered, with English messages (a fourth language needs no
+    code); one whose file lacks a message gets the English one for it."""
+    english = json.loads((STATIC / "i18n" / "en.json").read_text(encoding="utf-8"))
+    out = []
+    for code in LANGUAGES:
+        path = STATIC / "i18n" / f"{code}.json"
+        own = json.loads(path.read_text(encoding="utf-8")) if path.is_file() else {}
+        out.append(
+            {
+                "code": code,
+                "name": own.get("name", code),
+                "speech": own.get("speech", code),
+                "messages": english["messages"] | own.get("messages", {}),
+            }
+        )
+    return out
+
+
+@router.get("/api/languages", summary="the web page's languages: name, speech recognition tag and messages")
+async def api_languages():
+    return page_languages()
 
 
 @router.get("/", include_in_schema=False)

@@ -31,6 +31,30 @@ def test_healthz_ready(server):
     assert r.status_code == 200
     h = r.json()
     assert h["status"] == "ready" and h["ready"] and h["load_seconds"] >= 0 and h["max_pending"] == 2
+    assert h["languages"] == server.app.state.worker.obj.languages == ["en"]  # the page warns for others
+
+
+def test_the_page_has_every_language_the_project_reads(server):
+    """api/languages: one entry per language file (units.LANGUAGES), each with its own name, a
+    speech recognition tag of that language and every message the English page has, with the same
+    {placeholders} (a translation that dropped "{ms}" would print the brace)."""
+    import re
+
+    from rosgpt_local.server.routes import STATIC
+    from rosgpt_local.units import LANGUAGES
+
+    langs = requests.get(server.url + "/api/languages").json()
+    assert [entry["code"] for entry in langs] == list(LANGUAGES) and LANGUAGES[:4] == ("en", "de", "es", "fr")
+    english = langs[0]["messages"]
+    for entry in langs:
+        own = json.loads((STATIC / "i18n" / f"{entry['code']}.json").read_text(encoding="utf-8"))
+        assert set(own["messages"]) == set(english), entry["code"]  # none missing, none unknown
+        assert entry["speech"].split("-")[0] == entry["code"] and entry["name"] == own["name"]
+        for key, text in entry["messages"].items():
+            assert sorted(re.findall(r"{\w+}", text)) == sorted(re.findall(r"{\w+}", english[key])), (entry["code"], key)
+    names = [entry["name"] for entry in langs]
+    assert len(set(names)) == len(names) and "Deutsch" in names
+    assert len({entry["messages"]["send"] for entry in langs}) == len(langs)  # really translated
 
 
 def test_rosgpt_client_protocol_form_and_json(server):

@@ -137,3 +137,46 @@ def test_pick_another_robot_and_run_a_command_list_for_it(real_server, browser):
     assert errors == []
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
     assert browser.save_screenshot(str(ARTIFACTS / "web_page_robotic_arm.png"))
+
+
+def test_choose_a_language_and_the_page_speaks_it(real_server, browser):
+    """The language selector: the page's labels and messages in that language, its speech
+    recognition listening for it (the recogniser's lang), a note that the default model was
+    trained on English only, and the choice kept when the page is opened again."""
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support.ui import Select, WebDriverWait
+
+    browser.get(real_server.url + "/")
+    wait = WebDriverWait(browser, 120)
+    wait.until(lambda d: d.find_element(By.ID, "send").is_enabled())
+    assert browser.find_element(By.ID, "send").text == "Send" and browser.find_element(By.ID, "lang-note").text == ""
+    Select(browser.find_element(By.ID, "lang")).select_by_value("es")
+    assert browser.find_element(By.ID, "send").text == "Enviar"
+    assert browser.execute_script("return document.documentElement.lang") == "es"
+    assert browser.find_element(By.ID, "command").get_attribute("placeholder").startswith("Ve a la cocina")
+    mic = browser.find_element(By.ID, "mic")
+    if mic.is_enabled():  # where the browser has speech recognition: it now listens for Spanish
+        assert mic.get_attribute("data-lang") == "es-ES"
+    else:
+        assert "navegador" in browser.find_element(By.ID, "mic-status").text
+    note = browser.find_element(By.ID, "lang-note").text
+    assert "smollm2-135m-rosgpt" in note and "English" in note  # the default model reads English alone
+    assert browser.find_element(By.ID, "health").text.startswith("listo")
+
+    box = browser.find_element(By.ID, "command")
+    box.clear()
+    box.send_keys("Go to the kitchen and take a photo")
+    browser.find_element(By.ID, "send").click()
+    wait.until(lambda d: d.find_element(By.ID, "status").text.startswith("traducido en"))
+    dropped = [li.text for li in browser.find_elements(By.CSS_SELECTOR, "#dropped li")]
+    assert dropped == ["no hecho: take a photo (no such action)"]
+    wait.until(lambda d: d.find_element(By.ID, "final-pose").text.startswith("posición final"))
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    assert browser.save_screenshot(str(ARTIFACTS / "web_page_spanish.png"))
+
+    browser.get(real_server.url + "/")  # opened again: still Spanish
+    wait.until(lambda d: d.find_element(By.ID, "send").text == "Enviar")
+    Select(browser.find_element(By.ID, "lang")).select_by_value("en")  # the later tests read English
+    assert browser.find_element(By.ID, "send").text == "Send"
+    errors = [e for e in browser.get_log("browser") if e["level"] == "SEVERE"]
+    assert errors == []

@@ -5,6 +5,54 @@
 const $ = (id) => document.getElementById(id);
 const canvas = $("canvas"), ctx = canvas.getContext("2d");
 let world = null, animation = null, poses = [];
+let languages = [], lang = null, health = null, rec = null;
+
+// -- languages: the page's messages and the speech recognition language (api/languages) ---------
+// msg("translated", {ms: 120}) -> "translated in 120 ms" in the chosen language; before the
+// languages have loaded (server unreachable), the key's English fallback or the key itself.
+const FALLBACK = { unreachable: "server unreachable", connecting: "connecting…" };
+function msg(key, vars = {}) {
+  const text = (lang && lang.messages[key]) || FALLBACK[key] || key;
+  return text.replace(/\{(\w+)\}/g, (_, k) => (k in vars ? vars[k] : `{${k}}`));
+}
+
+// The saved choice, else the browser's first language the page has, else English.
+function initialLanguage() {
+  const saved = localStorage.getItem("rosgpt-lang");
+  if (languages.some((l) => l.code === saved)) return saved;
+  for (const tag of navigator.languages || [navigator.language || "en"]) {
+    const code = tag.toLowerCase().split("-")[0];
+    if (languages.some((l) => l.code === code)) return code;
+  }
+  return "en";
+}
+
+function applyLanguage(code) {
+  lang = languages.find((l) => l.code === code) || languages[0];
+  localStorage.setItem("rosgpt-lang", lang.code);
+  document.documentElement.lang = lang.code;
+  $("lang").value = lang.code;
+  for (const el of document.querySelectorAll("[data-i18n]")) el.textContent = msg(el.dataset.i18n);
+  for (const el of document.querySelectorAll("[data-i18n-placeholder]")) el.placeholder = msg(el.dataset.i18nPlaceholder);
+  for (const el of document.querySelectorAll("[data-i18n-title]")) el.title = msg(el.dataset.i18nTitle);
+  if (rec) rec.lang = lang.speech;
+  $("mic").dataset.lang = lang.speech;  // what the recogniser listens for (tests read it)
+  if (!Recognition) $("mic-status").textContent = msg("no_speech");
+  showHealth();
+}
+
+async function loadLanguages() {
+  try {
+    const r = await fetch("api/languages");
+    languages = await r.json();
+  } catch (e) {
+    return;  // the page stays in English; pollHealth reports the server unreachable
+  }
+  const select = $("lang");
+  for (const l of languages) select.add(new Option(l.name, l.code));
+  select.addEventListener("change", () => applyLanguage(select.value));
+  applyLanguage(initialLanguage());
+}
 
 function setStatus(text, isError = false) {
   $("status").textContent = text;
@@ -15,18 +63,28 @@ function setStatus(text, isError = false) {
 async function pollHealth() {
   try {
     const r = await fetch("healthz");
-    const h = await r.json();
-    const pill = $("health");
-    pill.className = "pill " + h.status;
-    pill.textContent = h.status === "ready" ? `ready · ${h.model} · ${h.mode}` :
-      h.status === "failed" ? "model failed to load" : "loading the model…";
-    $("send").disabled = h.status !== "ready";
-    if (h.status === "failed") setStatus(h.error || "the model failed to load", true);
-    if (h.status === "ready") { if (!world) await loadWorld(); return; }
+    health = await r.json();
+    showHealth();
+    $("send").disabled = health.status !== "ready";
+    if (health.status === "failed") setStatus(health.error || msg("failed"), true);
+    if (health.status === "ready") { if (!world) await loadWorld(); return; }
   } catch (e) {
-    $("health").textContent = "server unreachable";
+    $("health").textContent = msg("unreachable");
   }
   setTimeout(pollHealth, 1000);
+}
+
+// The pill, and a note where the chosen language is not one the model was trained to read.
+function showHealth() {
+  if (!health) return;
+  const pill = $("health");
+  pill.className = "pill " + health.status;
+  pill.textContent = health.status === "ready" ? `${msg("ready")} · ${health.model} · ${health.mode}` :
+    msg(health.status === "failed" ? "failed" : "loading");
+  const read = health.languages || [];
+  const name = (code) => (languages.find((l) => l.code === code) || { name: code }).name;
+  $("lang-note").textContent = health.status === "ready" && lang && !read.includes(lang.code) ?
+    msg("untrained", { model: health.model, languages: read.map(name).join(", ") }) : "";
 }
 
 // -- drawing -----------------------------------------------------------------------------------
@@ -140,7 +198,7 @@ function showDropped(parts) {
   const ul = $("dropped");
   ul.replaceChildren(...(parts || []).map((d) => {
     const li = document.createElement("li");
-    li.textContent = `not done: ${d.text} (${d.reason})`;
+    li.textContent = msg("not_done", { text: d.text, reason: d.reason });
     return li;
   }));
 }
@@ -161,21 +219,21 @@ function showSteps(report) {
   }
   const fp = report && report.final_pose;
   const last = report && report.steps.length ? report.steps[report.steps.length - 1] : null;
-  const alt = last && last.end_altitude !== undefined ? `, altitude ${last.end_altitude.toFixed(1)} m` : "";
+  const alt = last && last.end_altitude !== undefined ? `, ${msg("altitude")} ${last.end_altitude.toFixed(1)} m` : "";
   $("final-pose").textContent = fp ?
-    `final pose: x=${fp.x.toFixed(2)} m, y=${fp.y.toFixed(2)} m, yaw=${fp.yaw_deg.toFixed(0)}°${alt} · ` +
-    `${report.sim_time.toFixed(1)} s simulated` : "";
+    `${msg("final_pose")}: x=${fp.x.toFixed(2)} m, y=${fp.y.toFixed(2)} m, yaw=${fp.yaw_deg.toFixed(0)}°${alt} · ` +
+    msg("simulated", { s: report.sim_time.toFixed(1) }) : "";
 }
 
 async function send(text) {
   $("send").disabled = true;
-  setStatus("translating…");
+  setStatus(msg("translating"));
   $("commands").textContent = "…";
   try {
     // A JSON list is run as commands, for any robot; other text is translated first.
     let commands = null;
     if (text.startsWith("[")) {
-      try { commands = JSON.parse(text); } catch (e) { setStatus(`not a JSON command list: ${e.message}`, true); return; }
+      try { commands = JSON.parse(text); } catch (e) { setStatus(msg("not_json", { error: e.message }), true); return; }
     }
     const body = commands ? { commands, robot: $("robot").value } :
       { text, mode: $("free").checked ? "free" : "constrained", robot: $("robot").value };
@@ -185,7 +243,7 @@ async function send(text) {
     let data;
     try { data = await r.json(); } catch (e) { data = { detail: `HTTP ${r.status}` }; }
     if (!r.ok) {
-      setStatus(`error ${r.status}: ${data.detail}`, true);
+      setStatus(msg("http_error", { status: r.status, detail: data.detail }), true);
       $("commands").textContent = "–";
       showDropped([]);
       return;
@@ -193,18 +251,18 @@ async function send(text) {
     const t = data.translation;
     showDropped(t ? t.dropped : []);
     if (t) {
-      $("commands").textContent = t.commands === null ? `no valid commands (${t.status})` :
+      $("commands").textContent = t.commands === null ? msg("no_valid", { status: t.status }) :
         JSON.stringify(t.commands, null, 2);
-      setStatus(`translated in ${t.latency_ms.toFixed(0)} ms` + (t.warnings.length ? ` · ${t.warnings.join("; ")}` : ""));
+      setStatus(msg("translated", { ms: t.latency_ms.toFixed(0) }) + (t.warnings.length ? ` · ${t.warnings.join("; ")}` : ""));
     } else {
       $("commands").textContent = JSON.stringify(commands, null, 2);
-      setStatus("ran the command list");
+      setStatus(msg("ran_list"));
     }
     showSteps(data.report);
     poses = data.report && data.report.poses ? data.report.poses : [];
     if (data.report) animate(data.report.trajectory);
   } catch (e) {
-    setStatus(`request failed: ${e}`, true);
+    setStatus(msg("request_failed", { error: e }), true);
   } finally {
     $("send").disabled = false;
   }
@@ -213,28 +271,29 @@ async function send(text) {
 $("form").addEventListener("submit", (ev) => {
   ev.preventDefault();
   const text = $("command").value.trim();
-  if (!text) { setStatus("type or speak a command first", true); return; }
+  if (!text) { setStatus(msg("empty"), true); return; }
   send(text);
 });
 
 // -- speech (Web Speech API where the browser has it) ------------------------------------------
 const Recognition = window.SpeechRecognition || window.webkitSpeechRecognition;
+// It listens in the chosen language (applyLanguage sets rec.lang from api/languages).
 if (!Recognition) {
   $("mic").disabled = true;
-  $("mic-status").textContent = "Speech input is not available in this browser; type the command instead.";
+  $("mic-status").textContent = msg("no_speech");
 } else {
-  const rec = new Recognition();
+  rec = new Recognition();
   rec.lang = "en-US"; rec.interimResults = false; rec.maxAlternatives = 1;
   rec.onresult = (ev) => {
     const text = ev.results[0][0].transcript;
     $("command").value = text;
-    $("mic-status").textContent = `heard: “${text}”`;
+    $("mic-status").textContent = msg("heard", { text });
     send(text);
   };
-  rec.onerror = (ev) => { $("mic-status").textContent = `speech input failed: ${ev.error}`; };
-  rec.onend = () => { $("mic").textContent = "Speak"; };
+  rec.onerror = (ev) => { $("mic-status").textContent = msg("speech_failed", { error: ev.error }); };
+  rec.onend = () => { $("mic").textContent = msg("speak"); };
   $("mic").addEventListener("click", () => {
-    $("mic").textContent = "listening…";
+    $("mic").textContent = msg("listening");
     $("mic-status").textContent = "";
     rec.start();
   });
@@ -242,4 +301,4 @@ if (!Recognition) {
 
 $("robot").addEventListener("change", () => loadWorld($("robot").value));
 $("send").disabled = true;
-pollHealth();
+loadLanguages().then(pollHealth);
