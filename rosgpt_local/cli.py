@@ -330,7 +330,7 @@ def _language_shares(given: str | None) -> dict[str, float] | None:
     """``--languages es=0.2,fr=0.2`` as {"es": 0.2, "fr": 0.2}; InputError naming what is wrong."""
     if not given:
         return None
-    from .units import LANGUAGES
+    from .training.data import check_language_shares
 
     out: dict[str, float] = {}
     for part in given.split(","):
@@ -339,11 +339,10 @@ def _language_shares(given: str | None) -> dict[str, float] | None:
             out[lang] = float(share)
         except ValueError:
             raise InputError(f"--languages: {part!r} is not LANG=SHARE (es=0.2)") from None
-        if lang not in LANGUAGES or lang == "en":
-            raise InputError(f"--languages: {lang!r} is not one of {', '.join(x for x in LANGUAGES if x != 'en')}")
-    if min(out.values()) <= 0 or sum(out.values()) >= 1:
-        raise InputError(f"--languages: shares must be > 0 and leave some English (sum < 1), got {given!r}")
-    return out
+    try:
+        return check_language_shares(out)
+    except ValueError as e:
+        raise InputError(f"--languages: {e}") from None
 
 
 def _cmd_soup(args) -> int:

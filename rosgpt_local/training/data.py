@@ -680,6 +680,23 @@ def _gerund(verb: str) -> str:
     return v + "ing"
 
 
+def check_language_shares(langs: dict[str, float] | None) -> dict[str, float]:
+    """``langs`` (the share of samples in each other language) if it is one ``generate`` can draw:
+    languages the project reads (``units.LANGUAGES``) other than English, each share above 0 and
+    all of them below 1, so some English is left; ValueError naming what is wrong. The one rule
+    for a recipe's languages: the CLI's ``--languages`` and ``generate`` both ask it."""
+    from ..units import LANGUAGES
+
+    langs = dict(langs or {})
+    others = [x for x in LANGUAGES if x != "en"]
+    for lang in langs:
+        if lang not in others:
+            raise ValueError(f"{lang!r} is not one of {', '.join(others)}")
+    if langs and (min(langs.values()) <= 0 or sum(langs.values()) >= 1):
+        raise ValueError(f"shares must be > 0 and leave some English (sum < 1), got {langs}")
+    return langs
+
+
 def generate(
     onto: Ontology,
     n: int,
@@ -701,10 +718,8 @@ def generate(
     all (``Ontology.with_languages``); none: English alone, drawn as it always was."""
     from .heldout import leak_key
 
-    langs = dict(langs or {})
+    langs = check_language_shares(langs)
     if langs:
-        if sum(langs.values()) >= 1 or min(langs.values()) <= 0:
-            raise ValueError(f"language shares must be > 0 and sum below 1, got {langs}")
         onto = onto.with_languages(("en", *langs))
     gens = {"en": Generator(onto, seed, slot_forms)}
     gens |= {lang: Generator(onto, seed + 1000 * i, slot_forms, lang) for i, lang in enumerate(langs, 1)}

@@ -68,6 +68,10 @@ def test_a_dataset_in_four_languages_is_valid_and_in_the_shares_asked_for(robot)
                     assert v in many.world.place_names
 
 
-def test_language_shares_that_leave_no_english_are_refused():
-    with pytest.raises(ValueError, match="sum below 1"):
-        generate(load_ontology("uav"), 10, langs={"es": 0.5, "fr": 0.5})
+@pytest.mark.parametrize(
+    ("langs", "match"),
+    [({"es": 0.5, "fr": 0.5}, "leave some English"), ({"es": 0.0}, "> 0"), ({"it": 0.2}, "'it' is not one of de, es, fr")],
+)
+def test_language_shares_generate_cannot_draw_are_refused(langs, match):
+    with pytest.raises(ValueError, match=match):
+        generate(load_ontology("uav"), 10, langs=langs)
