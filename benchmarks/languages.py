@@ -1,7 +1,7 @@
 """Commands in Spanish, French and German, scored beside English on each robot's default model.
 
     python benchmarks/languages.py [--langs en,es,fr,de] [--robots ...] [--every 1] [--threads 2]
-                                   [--model CANDIDATE --out results/languages_CANDIDATE.json]
+                                   [--speech] [--model CANDIDATE --out results/languages_CANDIDATE.json]
 
 The sets are ``benchmarks/data/<robot>_dev_<lang>.jsonl`` (LANGUAGES.md: written in each language,
 gold in canonical form, frozen before any training in these languages); English is the robot's
@@ -10,6 +10,8 @@ minute of the machine falls on all languages alike. Each row is scored as the de
 (``metrics.py``); beside the accuracy, the p50 latency and the text's length in the model's
 tokens per language, since tokenisation makes some languages longer. Writes results/languages.json.
 ``--model`` scores a candidate beside each robot's default model, row by row in the same run.
+``--speech`` scores each row's speech-style copy too, right after it, as "es-speech" and so on
+(``speech_style.speech_style_in``: lowercase, no punctuation, numbers and units as words).
 """
 
 from __future__ import annotations
@@ -56,6 +58,7 @@ def main(argv=None) -> int:
     ap.add_argument("--every", type=int, default=1, help="score every k-th row (default all)")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--model", default=None, help="a candidate model, scored beside the default one")
+    ap.add_argument("--speech", action="store_true", help="also each row's speech-style copy (LANG-speech)")
     ap.add_argument("--out", type=Path, default=OUT)
     a = ap.parse_args(argv)
     langs, robots = a.langs.split(","), a.robots.split(",")
@@ -67,11 +70,17 @@ def main(argv=None) -> int:
     torch.set_num_threads(a.threads)
     from metrics import summarise
     from run_benchmarks import Executability, machine, run_config
+    from speech_style import speech_style_in
 
     from rosgpt_local import Translator
 
     rows = {r: {lang: language_rows(r, lang)[:: a.every] for lang in langs} for r in robots}
-    res: dict = {"machine": machine(), "every": a.every, "langs": langs, "robots": {}}
+    if a.speech:  # each row's speech-style copy right after it: made by code, never stored
+        langs = [x for lang in langs for x in (lang, f"{lang}-speech")]
+        for by in rows.values():
+            for lang in list(by):
+                by[f"{lang}-speech"] = [dict(x, text=speech_style_in(x["text"], lang)) for x in by[lang]]
+    res: dict = {"machine": machine(), "every": a.every, "langs": langs, "speech": a.speech, "robots": {}}
     t0 = time.perf_counter()
     for r in robots:
         trs = {"default": Translator(r, threads=a.threads)}

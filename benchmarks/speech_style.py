@@ -93,6 +93,52 @@ def speech_style(text: str) -> str:
     return " ".join(t.replace("_", " ").split())
 
 
+# In another language, a number as its digits with a decimal comma or point, and a unit symbol.
+_LANG_QUANTITY = re.compile(rf"(?<![\w.,])(\d+(?:[.,]\d+)?)(?:\s?({_UNIT})(?![\w/]))?")
+
+
+def speech_style_in(text: str, lang: str) -> str:
+    """``text``, in language ``lang`` ("es", ...: a ``units.LANGUAGES`` file), as a speech
+    recogniser writes it: lowercase, no punctuation, whole numbers up to 100 as that language's
+    words and unit symbols as its unit words, from its language file ("gira 90° a 1 m/s" ->
+    "gira noventa grados a un metro por segundo"); other numbers stay digits with the language's
+    decimal mark ("2,5"), as recognisers write them. English is ``speech_style``.
+
+        >>> speech_style_in("¡Avanza 2 m y gira 90°!", "es")
+        'avanza dos metros y gira noventa grados'
+        >>> speech_style_in("Fahr 0,5 m vorwärts, dann 1 m zurück.", "de")
+        'fahr 0,5 meter vorwärts dann ein meter zurück'
+    """
+    if lang == "en":
+        return speech_style(text)
+    from rosgpt_local.units import language
+
+    spec = language(lang)
+    words = {}  # each whole number its shortest word: "un", not "uno", before a unit
+    for w, v in spec.numbers.items():
+        if v == int(v) and 0 <= v <= 100 and (v not in words or len(w) < len(words[v])):
+            words[v] = w
+    mark = "\x01" if spec.decimal_comma else "."  # a decimal comma survives the punctuation
+
+    def unit_word(symbol: str, value: float) -> str:
+        one, many = UNITS[symbol]
+        for english in (one, many) if value == 1 else (many, one):
+            for said, en in spec.unit_words:
+                if en == english:
+                    return said
+        return one if value == 1 else many  # a unit the language file has no word for: English
+
+    def quantity(m: re.Match) -> str:
+        value = float(m.group(1).replace(",", "."))
+        said = words.get(value) if value == int(value) else None
+        said = said or m.group(1).replace(",", ".").replace(".", mark)
+        return f" {said} {unit_word(m.group(2), value)} " if m.group(2) else f" {said} "
+
+    t = _LANG_QUANTITY.sub(quantity, text.replace("=", " = "))
+    t = re.sub(r"[^\w\s'\x01.-]|(?<!\w)['-]|['-](?!\w)|\.(?!\d)", " ", t.lower()).replace("\x01", ",")
+    return " ".join(t.replace("_", " ").split())
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--every", type=int, default=1, help="score every k-th dev row (default all)")

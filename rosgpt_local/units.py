@@ -302,6 +302,9 @@ class Language:
     contractions: tuple[tuple[str, str], ...] = ()
     """Words the generator writes together once a place's article meets a preposition: ("a el ",
     "al "), ("à le ", "au "), ("in das ", "ins ")."""
+    unit_words: tuple[tuple[str, str], ...] = ()
+    """Each unit word as this language writes it and the English unit it means, in the file's
+    order: ("metros", "meters"), ("grados", "degrees"); for saying a unit symbol in words."""
 
     def said(self, value: float) -> list[str]:
         """The words this language says ``value`` with ("tres", "zweieinhalb"); [] for none."""
@@ -327,6 +330,7 @@ def language(name: str) -> Language:
     if not isinstance(raw, dict) or not isinstance(raw.get("units", {}), dict):
         raise ValueError(f"{path.name}: a language file is a mapping with numbers, units (docs/ontology.md)")
     units: dict[str, dict[str, float]] = {}
+    unit_words: list[tuple[str, str]] = []
     for dim, forms in raw.get("units", {}).items():
         if dim not in DIMENSIONS:
             raise ValueError(f"{path.name}: unknown dimension {dim!r}; known: {sorted(DIMENSIONS)}")
@@ -335,6 +339,7 @@ def language(name: str) -> Language:
                 known = sorted(DIMENSIONS[dim]["units"])
                 raise ValueError(f"{path.name}: {said!r} means {en!r}, not a unit of {dim} ({known})")
             units.setdefault(dim, {})[str(said)] = DIMENSIONS[dim]["units"][en]
+            unit_words.append((str(said), en))
     numbers = {str(w).lower(): float(v) for w, v in {**raw.get("numbers", {}), **raw.get("fractions", {})}.items()}
     return Language(
         name,
@@ -344,6 +349,7 @@ def language(name: str) -> Language:
         tuple(raw.get("and_a_half") or ()),
         raw.get("plural_ending"),
         tuple((str(a), str(b)) for a, b in (raw.get("contractions") or {}).items()),
+        tuple(unit_words),
     )
 
 

@@ -50,3 +50,31 @@ def test_every_own_dev_row_comes_out_without_digits_capitals_or_punctuation_and_
         written = [float(n.replace(",", "")) for n in re.findall(r"\d[\d,]*(?:\.\d+)?", t)]
         written += [float(n) for n in re.findall(r"\d+(?:\.\d+)?", spoken_to_digits(t))]  # said so already
         assert set(said) <= set(written), (t, s, said)
+
+
+@pytest.mark.parametrize("lang", ["es", "fr", "de"])
+def test_every_language_dev_row_comes_out_as_said_in_its_language(lang):
+    """speech_style_in on every dev row of a language (LANGUAGES.md): lowercase, no punctuation
+    but a decimal comma between digits, and every whole number up to 100 said with a word of that
+    language (units.language) that means it; what stays digits is what a recogniser writes so."""
+    from rosgpt_local.units import language
+
+    spec = language(lang)
+    texts = [json.loads(x)["text"] for f in sorted((REPO / "benchmarks" / "data").glob(f"*_dev_{lang}.jsonl"))
+             for x in f.read_text(encoding="utf-8").splitlines() if x.strip()]
+    assert len(texts) >= 200
+    worded = 0
+    for t in texts:
+        s = sp.speech_style_in(t, lang)
+        assert s == s.lower() and not re.search(r"[;:!?¡¿()/°=\"«»]|[.,](?!\d)|(?<!\d)[.,]", s), (t, s)
+        left = [float(n.replace(",", ".")) for n in re.findall(r"\d+(?:,\d+)?", s)]
+        assert all(v != int(v) or v > 100 for v in left), (t, s)
+        for n in re.findall(r"(?<![\d,.])\d+(?![\d,.])", t):
+            if int(n) <= 100:
+                worded += 1
+                said = [w for w, v in spec.numbers.items() if v == int(n)]
+                assert any(re.search(rf"(?<!\w){re.escape(w)}(?!\w)", s) for w in said), (t, s, n)
+    assert worded > 50
+    assert sp.speech_style_in("Tourne de 45° à gauche, puis avance de 2 m.", "fr") == (
+        "tourne de quarante-cinq degrés à gauche puis avance de deux mètres"
+    )
