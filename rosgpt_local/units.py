@@ -297,11 +297,15 @@ class Language:
     decimal_comma: bool = False
     and_a_half: tuple[str, ...] = ()
     plural_ending: str | None = None
-    """How a plural unit word ends ("s": "metros"), for the generator's agreement; None: it
-    does not check ("Meter" is both)."""
+    """How a plural unit word ends ("s": "metros", "n": "Sekunden"), for the generator's
+    agreement: a word is singular where the word with this ending is a unit word too, plural
+    where the word without it is; any other ("Meter", "Grad", "pas") is both. None: no check."""
     contractions: tuple[tuple[str, str], ...] = ()
     """Words the generator writes together once a place's article meets a preposition: ("a el ",
     "al "), ("à le ", "au "), ("in das ", "ins ")."""
+    reader_only: frozenset[str] = frozenset()
+    """Unit words the reader understands but the generator does not write, the cases a number
+    does not take: German "Metern" ("in 5 Metern Entfernung"), "Meters"."""
     unit_words: tuple[tuple[str, str], ...] = ()
     """Each unit word as this language writes it and the English unit it means, in the file's
     order: ("metros", "meters"), ("grados", "degrees"); for saying a unit symbol in words."""
@@ -349,8 +353,19 @@ def language(name: str) -> Language:
         tuple(raw.get("and_a_half") or ()),
         raw.get("plural_ending"),
         tuple((str(a), str(b)) for a, b in (raw.get("contractions") or {}).items()),
+        frozenset(_reader_only(path.name, raw, unit_words)),
         tuple(unit_words),
     )
+
+
+def _reader_only(file: str, raw: dict, unit_words: list[tuple[str, str]]) -> list[str]:
+    """A language file's ``reader_only`` words, each one of its unit words (ValueError if not)."""
+    words = [str(w) for w in raw.get("reader_only") or ()]
+    known = {said for said, _ in unit_words}
+    for w in words:
+        if w not in known:
+            raise ValueError(f"{file}: reader_only {w!r} is none of its unit words")
+    return words
 
 
 _SMALL = {

@@ -92,6 +92,9 @@ def test_a_bad_language_file_or_name_is_refused_by_name(tmp_path, monkeypatch):
             language("xx")
         with pytest.raises(ValueError, match="no language 'zz'"):
             language("zz")
+        (tmp_path / "yy.yaml").write_text("units: {length: {metri: meters}}\nreader_only: [metro]\n", encoding="utf-8")
+        with pytest.raises(ValueError, match=r"yy.yaml: reader_only 'metro' is none of its unit words"):
+            language("yy")
     finally:
         language.cache_clear(), units._regex.cache_clear()
 

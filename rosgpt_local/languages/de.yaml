@@ -5,7 +5,10 @@
 # from the text ("zweieinhalb Meter", "0,5 Meter", "90 Grad") grows.
 name: de
 decimal_comma: true            # "0,5 Meter"
-# no plural_ending: "Meter" and "Grad" are both; the generator makes no agreement check
+plural_ending: n                # "Sekunde" / "Sekunden"; "Meter" and "Grad", with no such pair, are both
+# cases a number does not take ("in 5 Metern Entfernung"): read, never written by the generator
+reader_only: [Metern, Meters, Zentimetern, Millimetern, Kilometern, Schritten, "Metern pro Sekunde",
+              "Zentimetern pro Sekunde", "Kilometern pro Stunde", Stundenkilometern]
 and_a_half: []                 # "zweieinhalb", "anderthalb": number words (below)
 contractions: {"in das ": "ins ", "in dem ": "im ", "zu dem ": "zum ", "zu das ": "zum ", "zu der ": "zur ", "zu die ": "zur ",
                "an das ": "ans ", "an dem ": "am ", "von dem ": "vom ", "von das ": "vom "}   # "fahr in das Bad" -> "ins Bad"

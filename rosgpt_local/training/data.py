@@ -195,7 +195,14 @@ class Generator:
             return self.world.all_place_words(("en",))  # English words, whatever the model reads
         out: list[str] = []
         for pl in self.world.places:
-            out += pl.names_in((self.lang,)) or [pl.name, *pl.aliases]
+            names = pl.names_in((self.lang,)) or [pl.name, *pl.aliases]
+            # A name another one ends with is that one without its article ("cocina" of "la
+            # cocina"): people mostly say the article ("ve a la cocina", "fahr zur Küche"), as
+            # English data says "the kitchen" 3 times in 4; drawn as often as the full names, the
+            # bare form made half the language data "va dans cuisine", "zu Küche".
+            for name in names:
+                bare = any(other.endswith(" " + name) for other in names)
+                out += [name] if bare else [name] * 4
         return out
 
     # ---- values ----
@@ -270,7 +277,7 @@ class Generator:
         factors = list(groups) or [own]
         first = own if own in groups else factors[0]
         f, v, digits = self._draw(p, (lo, hi), own, factors, first)
-        forms = groups.get(f) or [next(iter(lang.units[p.dimension]), "")]
+        forms = [u for u in groups.get(f, ()) if u not in lang.reader_only] or [next(iter(lang.units[p.dimension]), "")]
         half = ""
         words = lang.said(v) if rnd.random() < 0.3 else []
         if not words and v % 1 == 0.5 and v > 1 and lang.and_a_half and lang.said(v - 0.5) and rnd.random() < 0.3:
@@ -281,11 +288,14 @@ class Generator:
         else:
             said = digits.replace(".", ",") if lang.decimal_comma and "." in digits and rnd.random() < 0.6 else digits
             digits = said if "," in said else digits  # a decimal comma is copied as it is written
+        fitting = forms
         if lang.plural_ending:
             plural = v != 1 and not (words and v < 1)
-            fitting = [u for u in forms if _is_abbrev(u) or u.endswith(lang.plural_ending) == plural] or forms
-        else:
-            fitting = forms
+            end, known = lang.plural_ending, set(lang.units[p.dimension]) - lang.reader_only
+            singular = {u for u in forms if u + end in known}  # "metro" of "metros", "Sekunde"
+            plurals = {u for u in forms if u.endswith(end) and u[: -len(end)] in known}
+            wrong = singular if plural else plurals  # the others ("Meter", "pas") are both
+            fitting = [u for u in forms if u not in wrong] or forms
         unit = rnd.choice(fitting)
         return f"{said} {unit}{half}", f"{digits} {unit}"
 

@@ -75,3 +75,37 @@ def test_a_dataset_in_four_languages_is_valid_and_in_the_shares_asked_for(robot)
 def test_language_shares_generate_cannot_draw_are_refused(langs, match):
     with pytest.raises(ValueError, match=match):
         generate(load_ontology("uav"), 10, langs=langs)
+
+
+@pytest.mark.parametrize("lang", ALL[1:])
+def test_number_and_unit_agree_and_places_mostly_carry_their_article(lang):
+    """A quantity's unit word agrees with its number where the language has a singular and a
+    plural of it ("1 metro", "5 Sekunden", never "5 Sekunde"), the reader's other cases are never
+    written ("10 Metern"), and a place is said with its article 4 times in 5 ("la cocina", not
+    "va dans cuisine", though people do drop it now and then)."""
+    from rosgpt_local.units import language
+
+    spec = language(lang)
+    onto = load_ontology("ground_robot").with_languages(ALL)
+    gen = Generator(onto, 11, lang=lang)
+    move, rotate = onto.action("move"), onto.action("rotate")
+    known = set(spec.units["time"]) | set(spec.units["length"])
+    checked = 0
+    for a, name in ((move, "duration"), (move, "distance"), (rotate, "duration")):
+        act = next(x for x in gen.actions if x.name == a.name)
+        for _ in range(150):
+            said, _ = gen.quantity(a.param(name), act.phrasing["quantity"][name]["typical"])
+            number, unit = said.split(" ", 1)
+            assert unit not in spec.reader_only, said
+            if re.fullmatch(r"\d+", number) and unit in known:
+                end = spec.plural_ending
+                if int(number) == 1:
+                    assert not (unit.endswith(end) and unit[: -len(end)] in known), said
+                else:
+                    assert unit + end not in known or unit + end in spec.reader_only, said
+                checked += 1
+    assert checked > 50
+    said = [gen._slot_place(next(x for x in gen.actions if x.name == "go_to_goal"),
+                            onto.action("go_to_goal").params[0], None, {}) for _ in range(400)]
+    bare = [w for w in said if any(other.endswith(" " + w) for p in onto.world.places for other in p.names_in((lang,)))]
+    assert 0.05 < len(bare) / len(said) < 0.35, (len(bare), bare[:5])
