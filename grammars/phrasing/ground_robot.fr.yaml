@@ -114,11 +114,11 @@ actions:
         set: {location: docking station}
 
 phrasing:
-  # "peux-tu", "pourriez-vous", "veuillez" ... call for an infinitive; the others go with any form
+  # A prefix comes before any form of the verb, an imperative ("roule") as often as an infinitive
+  # ("rouler"): none that calls for the infinitive ("peux-tu", "veuillez": "veuillez repars")
   prefix: ["s'il te plaît, ", "s'il vous plaît, ", "robot, ", "hé robot, ", "eh robot, ", "salut robot, ",
            "bon, ", "alors, ", "allez, ", "maintenant, ", "ok robot, ", "d'accord, ", "écoute, ", "écoutez, ",
-           "robot, s'il te plaît, ", "vas-y, ", "bon alors, ", "robot, écoute, ", "bonjour robot, ",
-           "peux-tu ", "pourrais-tu ", "pourriez-vous ", "tu peux ", "tu pourrais ", "veuillez "]
+           "robot, s'il te plaît, ", "vas-y, ", "bon alors, ", "robot, écoute, ", "bonjour robot, "]
   suffix: [" s'il te plaît", " s'il vous plaît", " maintenant", ", merci", " pour moi", ", merci beaucoup",
            " tout de suite", " quand tu peux", " stp", " svp", ", merci bien", " immédiatement"]
   joiners: [", puis ", " puis ", " et ensuite ", " et ", ", ", ". Ensuite, ", ". Après ça, ", ", après ça ",

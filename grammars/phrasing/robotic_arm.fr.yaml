@@ -159,9 +159,10 @@ actions:
         inverted: ["à l'envers", "tête en bas", "en position inversée", "sens dessus dessous"]
 
 phrasing:
-  # "peux-tu", "pourriez-vous", "veuillez" call for an infinitive; the others go with any form
+  # A prefix comes before any form of the verb, an imperative ("roule") as often as an infinitive
+  # ("rouler"): none that calls for the infinitive ("peux-tu", "veuillez": "veuillez repars")
   prefix: ["s'il te plaît, ", "s'il vous plaît, ", "bras, ", "robot, ", "hé robot, ", "maintenant, ", "ok, ",
-           "d'accord, ", "bon, ", "allez, ", "alors, ", "peux-tu ", "pourriez-vous ", "veuillez "]
+           "d'accord, ", "bon, ", "allez, ", "alors, "]
   suffix: [" s'il te plaît", " s'il vous plaît", " maintenant", ", merci", " doucement", " avec précaution",
            " délicatement"]
   joiners: [", puis ", " et ensuite ", " et ", ", ", ". Ensuite, ", ". Après ça, ", "; ", ", ensuite ",

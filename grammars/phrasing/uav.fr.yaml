@@ -169,10 +169,10 @@ actions:
           "atterrissez au point {location}", "reviens au sol", "pose-toi doucement"]
 
 phrasing:
-  # "peux-tu", "pourriez-vous", "veuillez" call for an infinitive; the others go with any form
+  # A prefix comes before any form of the verb, an imperative ("roule") as often as an infinitive
+  # ("rouler"): none that calls for the infinitive ("peux-tu", "veuillez": "veuillez repars")
   prefix: ["s'il te plaît, ", "s'il vous plaît, ", "drone, ", "hé drone, ", "eh le drone, ", "maintenant, ",
-           "ok, ", "d'accord, ", "allez, ", "bon, ", "alors, ", "drone, s'il te plaît, ",
-           "peux-tu ", "pourriez-vous ", "veuillez "]
+           "ok, ", "d'accord, ", "allez, ", "bon, ", "alors, ", "drone, s'il te plaît, "]
   suffix: [" s'il te plaît", " s'il vous plaît", " maintenant", ", merci", " tout de suite", " immédiatement"]
   joiners: [", puis ", " et ensuite ", " et ", ", ", ". Ensuite, ", ". Après ça, ", "; ", ", ensuite ",
             " puis ", ", et puis "]
