@@ -686,6 +686,36 @@ def _blind(outdir: Path) -> list[str]:
     return L + [""]
 
 
+def _languages(outdir: Path) -> list[str]:
+    """Every robot's dev sets in Spanish, French and German beside its English one
+    (benchmarks/languages.py), with each language's p50 and text length in the model's tokens."""
+    e, source = _source(outdir, "languages")
+    if e is None:
+        return []
+    L = ["## Commands in Spanish, French and German", "",
+         f"{source}. Each robot's dev sets written in each language (`benchmarks/data/<robot>_dev_<lang>.jsonl`, "
+         "frozen by `languages.sha256` before any training in these languages; gold in canonical form) beside its "
+         "English dev set, interleaved row by row, on each robot's default model and engine, constrained. "
+         "Tokenisation makes some languages longer: the mean text length is in the model's tokens."
+         + (" A `-speech` language is its rows as a speech recogniser writes them (`speech_style.speech_style_in`)."
+            if e.get("speech") else ""), "",
+         "| robot | model | language | rows | exact % | valid % | invented % | p50 ms | text tokens |",
+         "|---|---|---|---:|---:|---:|---:|---:|---:|"]
+    for robot, by in e["robots"].items():
+        for lang, v in by["langs"].items():
+            s = v["summary"]
+            L.append(f"| {robot} | `{by['model']}` | {lang} | {s['n']} | {_pct(s['exact_accuracy'])} | "
+                     f"{_pct(s['schema_valid_rate'])} | {_pct(s.get('invented_action_rate'))} | "
+                     f"{s['latency_ms_p50']:.0f} | {v['text_tokens_mean']} |")
+    L.append("")
+    for robot, by in e["robots"].items():
+        for lang, v in by["langs"].items():
+            if lang != "en" and v["by_tag"]:
+                L.append(f"{robot}, {lang}, exact by tag: "
+                         + ", ".join(f"{t} {a}/{n}" for t, (a, n) in v["by_tag"].items()) + ".")
+    return L + [""]
+
+
 def _speech_style(outdir: Path) -> list[str]:
     """Every dev set clean and as a speech recogniser writes it (benchmarks/speech_style.py)."""
     e, source = _source(outdir, "speech_style")
@@ -856,7 +886,7 @@ def write_report(results: dict, path: Path | None = None) -> Path:
     L += _engines(outdir) + _int4(outdir) + _llamacpp_tuned(outdir) + _remote(outdir) + _multi_robot(outdir) + _two_workers(outdir) + _reliability(outdir)
     L += _faults(outdir) + _robots(outdir)
     L += _robot_accuracy(outdir)
-    L += _speech_style(outdir) + _phenomena(outdir) + _blind(outdir) + _dropped(outdir) + _near_duplicates(outdir)
+    L += _speech_style(outdir) + _languages(outdir) + _phenomena(outdir) + _blind(outdir) + _dropped(outdir) + _near_duplicates(outdir)
     L += ["## Dev set, all configurations side by side", "",
           f"{results['dev_rows_scored']} of the {results['dev_rows_total']} labelled commands "
           f"(`benchmarks/data/ground_robot_dev.jsonl`" + (f", rows 1, {1 + results['every']}, {1 + 2 * results['every']}, ..." if results["every"] > 1 else "") + ").", ""]
