@@ -10,6 +10,10 @@ minute of the machine falls on all languages alike. Each row is scored as the de
 (``metrics.py``); beside the accuracy, the p50 latency and the text's length in the model's
 tokens per language, since tokenisation makes some languages longer. Writes results/languages.json.
 ``--model`` scores a candidate beside each robot's default model, row by row in the same run.
+With a candidate, "routed" is what a translator that sends English to the default model and
+every other language to the candidate would answer (``rosgpt_local.langid.detect`` picks, from
+the language data alone), row by row from the two models' records of the same run; ``--reroute
+FILE`` adds it to an earlier results file without running a model.
 ``--speech`` scores each row's speech-style copy too, right after it, as "es-speech" and so on
 (``speech_style.speech_style_in``: lowercase, no punctuation, numbers and units as words).
 """
@@ -60,7 +64,19 @@ def main(argv=None) -> int:
     ap.add_argument("--model", default=None, help="a candidate model, scored beside the default one")
     ap.add_argument("--speech", action="store_true", help="also each row's speech-style copy (LANG-speech)")
     ap.add_argument("--out", type=Path, default=OUT)
+    ap.add_argument("--reroute", type=Path, default=None, help="add 'routed' to this results file and stop")
     a = ap.parse_args(argv)
+    if a.reroute:
+        res = json.loads(a.reroute.read_text(encoding="utf-8"))
+        from metrics import summarise
+
+        for robot, by in res["robots"].items():
+            if "candidate" in by:
+                texts = {lang: [x["text"] for x in language_rows(robot, lang)[:: res["every"]]] for lang in by["langs"]}
+                by["routed"] = route(by, texts, summarise)
+        a.reroute.write_text(json.dumps(res, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
+        _print(res)
+        return 0
     langs, robots = a.langs.split(","), a.robots.split(",")
     bad = sorted(set(robots) - set(ROBOTS))
     if bad or not all(langs) or a.every < 1:
@@ -108,19 +124,42 @@ def main(argv=None) -> int:
                 "model": a.model,
                 "langs": {lang: _summary(v, summarise) for lang, v in recs["candidate"].items()},
             }
+            texts = {lang: [x["text"] for x in v] for lang, v in rows[r].items()}
+            res["robots"][r]["routed"] = route(res["robots"][r], texts, summarise)
     res["seconds"] = round(time.perf_counter() - t0, 1)
     a.out.write_text(json.dumps(res, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
+    _print(res)
+    return 0
+
+
+def route(by: dict, texts: dict[str, list[str]], summarise) -> dict:
+    """Row by row, the default model's record where ``langid.detect`` finds English and the
+    candidate's otherwise; with how many rows of each set were detected as which language."""
+    from rosgpt_local.langid import detect
+
+    out = {}
+    for lang, v in by["langs"].items():
+        recs, found = [], {}
+        pairs = zip(texts[lang], v["records"], by["candidate"]["langs"][lang]["records"], strict=True)
+        for text, d, c in pairs:
+            said = detect(text)
+            found[said] = found.get(said, 0) + 1
+            recs.append(d if said == "en" else c)
+        out[lang] = {"summary": summarise(recs), "detected": dict(sorted(found.items()))}
+    return {"rule": "langid.detect: English to the default model, the others to the candidate", "langs": out}
+
+
+def _print(res: dict) -> None:
     for r, by in res["robots"].items():
         for who, lang, v in [("", k, x) for k, x in by["langs"].items()] + [
             ("candidate ", k, x) for k, x in by.get("candidate", {}).get("langs", {}).items()
-        ]:
+        ] + [("routed ", k, x) for k, x in by.get("routed", {}).get("langs", {}).items()]:
             s = v["summary"]
             print(
                 f"{who}{r:12s} {lang}  exact {s['exact_accuracy']:.3f} of {s['n']:3d}  valid {s['schema_valid_rate']:.3f}  "
                 f"invented {s['invented_action_rate']:.3f}  p50 {s['latency_ms_p50']:.0f} ms  "
-                f"text tokens {v['text_tokens_mean']}"
+                + (f"text tokens {v['text_tokens_mean']}" if "text_tokens_mean" in v else f"detected {v['detected']}")
             )
-    return 0
 
 
 def _summary(recs: list[dict], summarise) -> dict:
