@@ -290,10 +290,11 @@ class Generator:
             digits = said if "," in said else digits  # a decimal comma is copied as it is written
         fitting = forms
         if lang.plural_ending:
-            plural = v != 1 and not (words and v < 1)
+            plural = (v - 0.5 if half else v) != 1 and not (words and v < 1)  # "un metro y medio"
             end, known = lang.plural_ending, set(lang.units[p.dimension]) - lang.reader_only
-            singular = {u for u in forms if u + end in known}  # "metro" of "metros", "Sekunde"
-            plurals = {u for u in forms if u.endswith(end) and u[: -len(end)] in known}
+            said_many = {_plural_of(u, end): u for u in known}  # the number is on the first word
+            singular = {u for u in forms if _plural_of(u, end) in known}  # "metro (por segundo)", "Sekunde"
+            plurals = {u for u in forms if u in said_many and said_many[u] != u}
             wrong = singular if plural else plurals  # the others ("Meter", "pas") are both
             fitting = [u for u in forms if u not in wrong] or forms
         unit = rnd.choice(fitting)
@@ -677,6 +678,12 @@ class Generator:
 
 _ARTICLE_END = re.compile(r"\b(?:the|a|an) $", re.IGNORECASE)
 _ARTICLE_START = re.compile(r"(?:the|a|an) (?=\S)", re.IGNORECASE)
+
+
+def _plural_of(unit: str, end: str) -> str:
+    """``unit`` with ``end`` on its first word: "metro por segundo" -> "metros por segundo"."""
+    head, space, tail = unit.partition(" ")
+    return head + end + space + tail
 
 
 def _gerund(verb: str) -> str:
