@@ -44,7 +44,9 @@ function applyLanguage(code) {
 async function loadLanguages() {
   try {
     const r = await fetch("api/languages");
-    languages = await r.json();
+    const found = r.ok ? await r.json() : null;
+    if (!Array.isArray(found) || !found.length) return;
+    languages = found;
   } catch (e) {
     return;  // the page stays in English; pollHealth reports the server unreachable
   }
@@ -301,4 +303,4 @@ if (!Recognition) {
 
 $("robot").addEventListener("change", () => loadWorld($("robot").value));
 $("send").disabled = true;
-loadLanguages().then(pollHealth);
+loadLanguages().finally(pollHealth);  // health is polled whatever became of the languages
