@@ -2,7 +2,8 @@
 
 Each language's words are those its data already holds: the phrasing of every packaged robot
 (``grammars/<robot>.yaml`` for English, ``grammars/phrasing/<robot>.<lang>.yaml`` for the others),
-its number and unit words (``units.language``) and what the packaged worlds call their places. A
+its number and unit words (``units.language``) and what each robot's world calls its places
+(``World.all_place_words``, ``Place.names_in``). A
 text's words vote for the languages that have them, a word shared by k languages with 1/k ("robot",
 "base"); the language with most votes wins, English on a tie or where no word is known. A fourth
 language's files make it detectable; nothing here names one.
@@ -16,7 +17,6 @@ language's files make it detectable; nothing here names one.
 from __future__ import annotations
 
 import functools
-import json
 import re
 from collections.abc import Iterable, Iterator
 
@@ -48,27 +48,25 @@ def words(text: str) -> list[str]:
 def _vocabularies() -> dict[str, frozenset[str]]:
     import yaml
 
+    from pathlib import Path
+
     from .ontology import load_ontology, packaged_robots
     from .ontology.languages import phrasing_path
-    from .package_data import data_path
     from .units import LANGUAGES, language
 
     texts: dict[str, list[str]] = {lang: [] for lang in LANGUAGES}
     for robot in packaged_robots():
         onto = load_ontology(robot)
-        texts["en"] += _strings(yaml.safe_load(open(onto.source, encoding="utf-8")))  # its phrasing is English
+        texts["en"] += _strings(yaml.safe_load(Path(onto.source).read_text(encoding="utf-8")))  # English phrasing
+        texts["en"] += onto.world.all_place_words(("en",))
         for lang in LANGUAGES[1:]:
             path = phrasing_path(onto, lang)
             if path.is_file():
                 texts[lang] += _strings(yaml.safe_load(path.read_text(encoding="utf-8")))
+            texts[lang] += [w for p in onto.world.places for w in p.names_in((lang,))]
     for lang in LANGUAGES:
         spec = language(lang)
         texts[lang] += [*spec.numbers, *(u for by in spec.units.values() for u in by)]
-    for world in sorted(data_path("worlds").glob("*.json")):
-        for place in json.loads(world.read_text(encoding="utf-8")).get("places", []):
-            texts["en"] += [place["name"], *place.get("aliases", [])]
-            for lang, names in (place.get("names") or {}).items():
-                texts.setdefault(lang, []).extend(names)
     return {lang: frozenset(w for t in ts for w in words(t)) for lang, ts in texts.items()}
 
 
