@@ -292,9 +292,9 @@ class Generator:
         if lang.plural_ending:
             plural = (v - 0.5 if half else v) != 1 and not (words and v < 1)  # "un metro y medio"
             end, known = lang.plural_ending, set(lang.units[p.dimension]) - lang.reader_only
-            said_many = {_plural_of(u, end): u for u in known}  # the number is on the first word
+            many = {_plural_of(u, end) for u in known}  # the number is on the first word
             singular = {u for u in forms if _plural_of(u, end) in known}  # "metro (por segundo)", "Sekunde"
-            plurals = {u for u in forms if u in said_many and said_many[u] != u}
+            plurals = {u for u in forms if u in many}  # "metros (por segundo)", "Sekunden"
             wrong = singular if plural else plurals  # the others ("Meter", "pas") are both
             fitting = [u for u in forms if u not in wrong] or forms
         unit = rnd.choice(fitting)
