@@ -72,6 +72,7 @@ def test_a_language_file_is_read_as_the_english_phrasing_is(robot):
             r"actions.move.phrasing.say\[0\]",
         ),
         (lambda t: t.replace("{n} veces", "veces"), r"repeat\[0\].*has no \{n\}"),
+        (lambda t: t + '  nothing: [hola, "no entres en {place}", "no entres en {n}"]\n', r"nothing\[2\].*only slot"),
         (lambda t: t.replace("durante {time}", "durante {weight}"), r"phrasing.outside\[1\].*unknown slot"),
         (lambda t: t.replace("then: {move:", "then: {dock:"), r"idioms\[0\].then.dock: no such action"),
         (lambda t: t.replace("joiners:", "joinerz:"), "joinerz"),

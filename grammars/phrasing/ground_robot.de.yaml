@@ -211,6 +211,8 @@ phrasing:
   # "besuch" take ("fahr in die Garage", "besuch den Keller")
   absent_places: [die Garage, den Garten, den Keller, den Hobbyraum, die Waschküche, den Flur, die Speisekammer,
                   den Abstellraum, das Gästezimmer, das Kinderzimmer, den Wintergarten, das Treppenhaus]
+  # "{place}": any place of the world with its article; the world's are all die or das, so the accusative
+  # after "in" is the nominative. Any place, so that no one place is learnt as a reason to do nothing
   nothing:
     - guten Morgen
     - Moin
@@ -227,9 +229,9 @@ phrasing:
     - was kannst du alles?
     - kannst du mich hören?
     - wo ist das Badezimmer?
-    - ist die Küche sauber?
+    - ist {place} sauber?
     - wie groß ist das Büro?
-    - das Schlafzimmer ist oben
+    - "{place} ist oben"
     - das war super, danke
     - vergiss es
     - warte
@@ -242,7 +244,7 @@ phrasing:
     - bleib, wo du bist
     - halte deine Position
     - was hast du gesagt?
-    - ich gehe in die Küche
+    - ich gehe in {place}
     - mein Freund ist im Wohnzimmer
     - magst du Musik?
     - spiel ein Lied
@@ -252,7 +254,8 @@ phrasing:
     - erklär mir, wie du funktionierst
     - geh nirgendwohin
     - dreh dich noch nicht
-    - fahr bitte nicht in die Küche
+    - fahr bitte nicht in {place}
+    - geh nicht in {place}
     - nicht bewegen
     - schon gut
     - lass gut sein

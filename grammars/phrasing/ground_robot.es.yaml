@@ -206,6 +206,8 @@ phrasing:
   # All masculine, so that "al {absent}" / "el {absent}" above agree with every one of them.
   absent_places: [garaje, jardín, desván, sótano, balcón, patio trasero, lavadero, pasillo, trastero, patio,
                   ático, recibidor, porche, vestidor]
+  # "{place}": any place of the world with its article ("la cocina", "el salón"; never after "a", which
+  # would need "al"), so that no one place is learnt as a reason to do nothing
   nothing:
     - buenos días
     - ¿qué tal estás hoy?
@@ -218,9 +220,9 @@ phrasing:
     - ¿qué sabes hacer?
     - ¿me oyes?
     - ¿dónde está el baño?
-    - ¿está limpia la cocina?
+    - ¿hay alguien en {place}?
     - ¿cómo de grande es la oficina?
-    - el dormitorio está arriba
+    - "{place} está arriba"
     - ha estado genial, gracias
     - olvídalo
     - espera
@@ -233,7 +235,7 @@ phrasing:
     - quédate donde estás
     - mantén tu posición
     - ¿qué has dicho?
-    - mi amigo está en el salón
+    - mi amigo está en {place}
     - ¿te gusta la música?
     - pon una canción
     - canta cumpleaños feliz
@@ -242,7 +244,8 @@ phrasing:
     - explícame cómo funcionas
     - no te vayas a ninguna parte
     - no gires todavía
-    - por favor, no vayas a la cocina
+    - por favor, no entres en {place}
+    - no vayas hacia {place}
     - hola
     - buenas tardes
     - ¿qué hora es?

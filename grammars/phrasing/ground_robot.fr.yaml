@@ -207,6 +207,8 @@ phrasing:
   # all masculine and starting with a consonant, so that "le {absent}" and "au {absent}" agree
   absent_places: [garage, jardin, grenier, sous-sol, balcon, couloir, patio, cellier, débarras, vestibule,
                   garde-manger, cagibi]
+  # "{place}": any place of the world with its article ("la cuisine", "le bureau"), so that no one place
+  # is learnt as a reason to do nothing
   nothing:
     - bonjour
     - comment tu t'appelles ?
@@ -218,9 +220,9 @@ phrasing:
     - qu'est-ce que tu sais faire ?
     - tu m'entends ?
     - où sont les toilettes ?
-    - est-ce que la cuisine est propre ?
+    - est-ce que {place} est propre ?
     - quelle est la taille du bureau ?
-    - la chambre est à l'étage
+    - "{place} est à l'étage"
     - c'était super, merci
     - laisse tomber
     - attends
@@ -233,8 +235,8 @@ phrasing:
     - reste où tu es
     - garde ta position
     - qu'est-ce que tu as dit ?
-    - je vais à la cuisine
-    - mon ami est dans le salon
+    - je vais dans {place}
+    - mon ami est dans {place}
     - tu aimes la musique ?
     - joue une chanson
     - chante joyeux anniversaire
@@ -243,7 +245,8 @@ phrasing:
     - explique-moi comment tu fonctionnes
     - ne va nulle part
     - ne tourne pas encore
-    - s'il te plaît, ne va pas dans la cuisine
+    - s'il te plaît, ne va pas dans {place}
+    - n'entre pas dans {place}
     - bonsoir
     - coucou robot
     - t'es là ?

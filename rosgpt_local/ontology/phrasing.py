@@ -93,7 +93,8 @@ class TopPhrasing(Spec):
     """The top-level ``phrasing``: words around the steps, and how people really talk
     (training/phenomena.py): "{n} times" after the steps it repeats; "again" phrases repeat once;
     a correction is said between a step and the one that replaces it; return_home goes to the
-    world's start place; leave says "{place}" is not a goal; fillers and misheard
+    world's start place; leave says "{place}" is not a goal, as a "nothing" text may ("do not go to
+    {place}": any place of the world, so that no place is learnt as a reason for an empty answer); fillers and misheard
     "word|as written" pairs for speech-style text."""
 
     prefix: Words | None = None
@@ -126,6 +127,9 @@ class TopPhrasing(Spec):
             for i, s in enumerate(getattr(self, key) or []):
                 if mark not in s:
                     raise problem(f"{key}[{i}]", f"{s!r} has no {mark}")
+        for i, s in enumerate(self.nothing or []):
+            if set(re.findall(r"\{[^}]*\}", s)) - {"{place}"}:
+                raise problem(f"nothing[{i}]", f"{s!r}: the only slot a 'nothing' text may have is {{place}}")
         for i, s in enumerate(self.misheard or []):
             if s.count("|") != 1 or not all(s.split("|")):
                 raise problem(f"misheard[{i}]", f"{s!r} is not 'word|as written'")

@@ -556,7 +556,10 @@ class Generator:
         rnd, ph = self.rnd, self.ph
         r = rnd.random()
         if r < 0.07 and ph.get("nothing"):
-            return Sample(self.decorate(rnd.choice(ph["nothing"])), ())
+            text = rnd.choice(ph["nothing"])
+            if "{place}" in text:  # "no vayas a {place}": any place, so that none is learnt as a reason for []
+                text = text.replace("{place}", self._place_named())
+            return Sample(self.decorate(text), ())
         share = ph.get("outside_share")  # of samples that are outside parts only; 4 % unless the ontology says
         if r < (0.11 if share is None else 0.07 + share) and ph.get("outside"):
             n_out = rnd.choice([1, 1, 2])
@@ -662,6 +665,13 @@ class Generator:
         """The article before a place the world lacks ("the garage"); another language's absent
         places carry their own ("le garage", "die Garage")."""
         return "the " if self.lang == "en" else ""
+
+    def _place_named(self) -> str:
+        """Any place of the world as a sentence names it, with its article: "la cocina", "the office"."""
+        pl = self.rnd.choice(self.world.places)
+        names = pl.names_in((self.lang,)) or [pl.name]
+        full = [n for n in names if not any(o.endswith(" " + n) for o in names)]
+        return self.rnd.choice(full) if self.lang != "en" else "the " + self.rnd.choice([pl.name, *pl.aliases])
 
     def _place_said(self, name: str) -> str:
         """A place of the world as a sentence names it: "the kitchen", "la cocina"."""

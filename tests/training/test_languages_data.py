@@ -70,7 +70,11 @@ def test_a_dataset_in_four_languages_is_valid_and_in_the_shares_asked_for(robot)
 
 @pytest.mark.parametrize(
     ("langs", "match"),
-    [({"es": 0.5, "fr": 0.5}, "leave some English"), ({"es": 0.0}, "> 0"), ({"it": 0.2}, "'it' is not one of de, es, fr")],
+    [
+        ({"es": 0.5, "fr": 0.5}, "leave some English"),
+        ({"es": 0.0}, "> 0"),
+        ({"it": 0.2}, "'it' is not one of de, es, fr"),
+    ],
 )
 def test_language_shares_generate_cannot_draw_are_refused(langs, match):
     with pytest.raises(ValueError, match=match):
@@ -105,7 +109,31 @@ def test_number_and_unit_agree_and_places_mostly_carry_their_article(lang):
                     assert unit + end not in known or unit + end in spec.reader_only, said
                 checked += 1
     assert checked > 50
-    said = [gen._slot_place(next(x for x in gen.actions if x.name == "go_to_goal"),
-                            onto.action("go_to_goal").params[0], None, {}) for _ in range(400)]
+    said = [
+        gen._slot_place(
+            next(x for x in gen.actions if x.name == "go_to_goal"), onto.action("go_to_goal").params[0], None, {}
+        )
+        for _ in range(400)
+    ]
     bare = [w for w in said if any(other.endswith(" " + w) for p in onto.world.places for other in p.names_in((lang,)))]
     assert 0.05 < len(bare) / len(said) < 0.35, (len(bare), bare[:5])
+
+
+@pytest.mark.parametrize("lang", ALL[1:])
+def test_a_place_named_in_a_text_that_asks_nothing_is_any_place_of_the_world(lang):
+    """ "fahr bitte nicht in die Küche" was the only negation: with the kitchen in several texts
+    that ask nothing and in few plain go-to ones, a model learnt "Fahr in die Küche" -> []. A
+    "{place}" of a 'nothing' text is now any place, with its article, and never left unfilled."""
+    onto = load_ontology("ground_robot").with_languages(ALL)
+    gen = Generator(onto, 4, lang=lang)
+    templates = [t for t in gen.ph["nothing"] if "{place}" in t]
+    assert len(templates) >= 3
+    heads = [t.split("{place}")[0].lower() for t in templates]
+    named: set[str] = set()
+    for _ in range(3000):
+        s = gen.sample()
+        assert "{" not in s.text, s.text
+        low = s.text.lower()
+        if s.steps == () and any(h and h in low for h in heads):
+            named |= {p.name for p in onto.world.places for n in p.names_in((lang,)) if n.lower() in low}
+    assert len(named) >= 5, named
