@@ -796,12 +796,15 @@ def generate(
 def data_files(settings: dict) -> dict[str, str]:
     """The sha256 of each file a recipe's data is drawn from, by file name: its ontology and its
     world, and, with phenomena (whose outside clauses borrow the other packaged robots' actions,
-    ``phenomena.Phenomena.others``), every packaged ontology and world. A model's recipe records
-    them, so that data that no longer regenerates names the file that changed (a neighbour's
-    shared template, tests/training/test_data.py), not only its own hash."""
+    ``phenomena.Phenomena.others``), every packaged ontology and world; with ``languages``, each
+    of those robots' phrasing file in each language and the language's own file (numbers, units).
+    A model's recipe records them, so that data that no longer regenerates names the file that
+    changed (a neighbour's shared template, tests/training/test_data.py), not only its own hash."""
     import hashlib
 
     from ..ontology import load_ontology, ontology_path, packaged_robots
+    from ..ontology.languages import phrasing_path
+    from ..units import _LANG_DIR
 
     robots = [settings.get("ontology")]
     if settings.get("phenomena"):
@@ -809,7 +812,10 @@ def data_files(settings: dict) -> dict[str, str]:
     out = {}
     for r in robots:
         onto = load_ontology(r)
-        for f in (Path(onto.source), Path(onto.world.source)):
+        files = [Path(onto.source), Path(onto.world.source)]
+        for lang in settings.get("languages") or {}:
+            files += [f for f in (phrasing_path(onto, lang), _LANG_DIR / f"{lang}.yaml") if f.is_file()]
+        for f in files:
             out[f.name] = hashlib.sha256(f.read_bytes()).hexdigest()
     return dict(sorted(out.items()))
 

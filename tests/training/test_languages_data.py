@@ -137,3 +137,12 @@ def test_a_place_named_in_a_text_that_asks_nothing_is_any_place_of_the_world(lan
         if s.steps == () and any(h and h in low for h in heads):
             named |= {p.name for p in onto.world.places for n in p.names_in((lang,)) if n.lower() in low}
     assert len(named) >= 5, named
+
+
+def test_a_recipe_in_other_languages_records_their_files():
+    """Data drawn in French that no longer regenerates names the French file that changed."""
+    from rosgpt_local.training.data import data_files
+
+    files = data_files({"ontology": None, "languages": {"fr": 0.5}})
+    assert {"ground_robot.yaml", "default_house.json", "ground_robot.fr.yaml", "fr.yaml"} == set(files)
+    assert "ground_robot.fr.yaml" not in data_files({"ontology": None})
