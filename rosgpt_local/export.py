@@ -34,7 +34,7 @@ import numpy as np
 from .errors import InputError, ModelError
 from .ontology import load_ontology
 from .prompt import short_system_prompt
-from .registry import TRANSLATOR_KEY, ModelSpec, default_model, resolve_model
+from .registry import PORTABLE_KEYS, TRANSLATOR_KEY, ModelSpec, default_model, resolve_model
 
 __all__ = ["GGUF_TYPES", "export_gguf", "export_peft", "to_gguf_rows"]
 
@@ -80,7 +80,9 @@ def export_gguf(out: Path, robot: str | None = None, model: str | None = None, d
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(f".{out.name}.tmp")
     try:
-        _write_gguf(reader, state, spec.name, dict(spec.translator), dtype, tmp)
+        # one file is one model: a language_model is another registry model, not in this file
+        settings = {k: v for k, v in spec.translator.items() if k in PORTABLE_KEYS}
+        _write_gguf(reader, state, spec.name, settings, dtype, tmp)
         os.replace(tmp, out)
     finally:
         tmp.unlink(missing_ok=True)

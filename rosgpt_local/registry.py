@@ -39,7 +39,12 @@ __all__ = [
 MODELS_DIR = data_path("models")  # the packaged registry (package_data.py)
 DEFAULT_MODEL = "smollm2-135m-rosgpt"
 BASE_MODEL = "smollm2-135m-instruct"
-TRANSLATOR_KEYS = {"prompt", "few_shot", "segment", "ground", "languages"}  # languages: Ontology.with_languages
+# languages: Ontology.with_languages; language_model: the registry model a text in a language this
+# one does not read goes to (Translator.reader)
+TRANSLATOR_KEYS = {"prompt", "few_shot", "segment", "ground", "languages", "language_model"}
+# What travels with a model to another place (/v1/models, a remote backend, an exported GGUF):
+# a language_model is another model of this machine's registry, so it stays here
+PORTABLE_KEYS = TRANSLATOR_KEYS - {"language_model"}
 # How a model trained here is prompted: whole sentences, no grounding (measured best for a tuned
 # model, benchmarks/REPORT.md); an installed entry and a run folder both get these
 TUNED_TRANSLATOR = {"prompt": "short", "few_shot": False, "segment": False, "ground": False}
@@ -226,7 +231,7 @@ def gguf_translator(path: Path) -> dict:
         got = None
     if not isinstance(got, dict):
         raise ModelNotFoundError(f"{path}: its {TRANSLATOR_KEY} is not a JSON object")
-    return {k: v for k, v in got.items() if k in TRANSLATOR_KEYS}
+    return {k: v for k, v in got.items() if k in PORTABLE_KEYS}
 
 
 def languages_read(log: dict) -> dict:

@@ -40,6 +40,7 @@ __all__ = [
     "REPLY_FIELDS",
     "BATCH_FIELDS",
     "check_text",
+    "reader_of",
     "translator_settings",
 ]
 
@@ -91,6 +92,10 @@ class Translation:
     # the parts of the text no step came from, and why: [{"text": "vacuum under the bed",
     # "reason": "no such action"}] (dropped.py); empty when every part became a step
     dropped: list[dict] = field(default_factory=list)
+    # the language langid.detect found, where the model has a language_model to send texts to
+    # (Translator.reader); None where no language was looked for
+    language: str | None = None
+    model: str | None = None  # the registry model that translated it, where that was the reader
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -149,6 +154,23 @@ def translator_settings(tuned: dict | None, **given) -> dict:
     return settings
 
 
+def reader_of(tuned: dict | None, owner: str) -> tuple[str | None, tuple[str, ...]]:
+    """(name, languages) of the ``language_model`` of registry settings ``tuned`` (model
+    ``owner``'s), the languages being those it reads and the owner does not; ``(None, ())``
+    without one. ModelError for a name that is no registry model: a Translator checks at load,
+    not at the first text in another language."""
+    name = (tuned or {}).get("language_model")
+    if name is None:
+        return None, ()
+    from .registry import registry_translator
+
+    theirs = registry_translator(name)
+    if theirs is None:
+        raise ModelError(f"model {owner!r}: its language_model {name!r} is no registry model")
+    own = set((tuned or {}).get("languages") or ["en"])
+    return name, tuple(x for x in theirs.get("languages") or ["en"] if x not in own)
+
+
 class Translator:
     """Holds one model, one ontology and its compiled grammar; reuse it for many commands.
 
@@ -165,6 +187,12 @@ class Translator:
     ``share``: another Translator's backend whose weights this one's model uses where both are
     adapters on one base (a server's robots: ``backends.load_backend``); its model is loaded
     apart where they are not.
+
+    A model whose registry entry names a ``language_model`` (``translator:`` in models/*.yaml)
+    reads only its own languages; a text ``langid.detect`` finds in one the language model reads
+    and it does not goes to that model (``reader``, built at the first such text on this one's
+    weights, ``share``). English keeps the model measured on it, the others get one trained on
+    them (benchmarks/REPORT.md, languages).
     """
 
     def __init__(
@@ -194,6 +222,7 @@ class Translator:
         self.ontology = self.ontology.with_world(world, place_ids)
         self.compiled = compile_ontology(self.ontology)
         self.mode = check_mode(mode)
+        self._given = (self.ontology, mode, engine, threads)  # what a reader is built with
         if backend is None:
             from .backends import check_engine, load_backend
 
@@ -214,12 +243,33 @@ class Translator:
             raise InputError(f"unknown prompt style {self.prompt!r}; allowed: {', '.join(PROMPT_STYLES)}")
         self._constraint = None
         self._examples_checked = False  # _check_examples, at the first command that gives no step
+        self._reader_name, self._reader_langs = reader_of(getattr(spec, "translator", None), getattr(spec, "name", ""))
+        self._reader: Translator | None = None
 
     @property
     def languages(self) -> list[str]:
-        """The languages its model reads (registry ``translator.languages``): English alone, or
-        those a ``train --languages`` run added; /v1/models tells remote clients."""
-        return list(self.ontology.world.langs)
+        """The languages it reads (registry ``translator.languages``): English alone, or those a
+        ``train --languages`` run added, and those of its ``language_model``; /v1/models tells
+        remote clients, the web page warns for the others."""
+        return [*self.ontology.world.langs, *self._reader_langs]
+
+    def reader(self, text: str) -> tuple[str | None, Translator | None]:
+        """(the language of ``text``, the Translator that reads it where that is not this one):
+        ``(None, None)`` for a model with no ``language_model``, where no language is looked for."""
+        if not self._reader_langs:
+            return None, None
+        from .langid import detect
+
+        lang = detect(text, [*self.ontology.world.langs, *self._reader_langs])
+        if lang not in self._reader_langs:
+            return lang, None
+        if self._reader is None:
+            onto, mode, engine, threads = self._given
+            # on this one's weights where the engine can share them (load_backend), else its own copy
+            self._reader = Translator(
+                onto, self._reader_name, mode=mode, wire=self.wire, engine=engine, threads=threads, share=self.backend
+            )
+        return lang, self._reader
 
     @property
     def constraint(self):
@@ -278,6 +328,14 @@ class Translator:
 
     def translate(self, text: str, mode: str | None = None) -> Translation:
         text = check_text(text)
+        lang, reader = self.reader(text)
+        if reader is None:
+            return self._translate(text, mode, lang)
+        out = reader.translate(text, mode)
+        out.language, out.model = lang, self._reader_name
+        return out
+
+    def _translate(self, text: str, mode: str | None, lang: str | None) -> Translation:
         said = plain_numbers(text)  # "1e3 meters" as the grammar's digits can copy it: "1000 meters"
         mode = check_mode(mode or self.mode)
         t0 = time.perf_counter()
@@ -353,6 +411,7 @@ class Translator:
             statuses,
             prompt_tokens,
             dropped,
+            lang,
         )
 
     def _ground(self, text: str, steps: list[dict], warnings: list[str]) -> list[dict]:

@@ -69,8 +69,10 @@ def test_the_gguf_export_is_the_base_file_plus_the_adapter_read_back_by_ggufs_re
     assert json.loads(side["prompt.json"].read_text())["system"] == short_system_prompt(onto)
     assert side["Modelfile"].read_text().startswith("FROM ./ground.gguf\n")
     # named by its path, the export is prompted as the tuned model (its metadata carries the
-    # registry's translator settings); translating with it would load a third model (~25 s of CI)
-    assert resolve_model(str(out)).translator == resolve_model(DEFAULT_MODEL).translator
+    # registry's translator settings, less a language_model: another model, not in this file);
+    # translating with it would load a third model (~25 s of CI)
+    settings = {k: v for k, v in resolve_model(DEFAULT_MODEL).translator.items() if k != "language_model"}
+    assert resolve_model(str(out)).translator == settings
 
 
 @pytest.mark.slow

@@ -33,7 +33,7 @@ import urllib.request
 from dataclasses import dataclass, field
 
 from ..errors import InputError, ModelError
-from ..registry import TRANSLATOR_KEYS, registry_translator
+from ..registry import PORTABLE_KEYS, registry_translator
 from .generation import Generation
 
 __all__ = ["OpenAIBackend", "RemoteSpec"]
@@ -161,7 +161,7 @@ class OpenAIBackend:
         theirs = ((entry or {}).get("rosgpt_local") or {}).get("translator")
         if theirs is None:  # vLLM, llama.cpp...: a model served under a registry name gets its settings
             theirs = registry_translator(name) or {}
-        return name, {k: v for k, v in theirs.items() if k in TRANSLATOR_KEYS}
+        return name, {k: v for k, v in theirs.items() if k in PORTABLE_KEYS}  # the server routes languages itself
 
     def _call(self, method: str, path: str, body: dict | None) -> dict:
         url = self.base_url + path

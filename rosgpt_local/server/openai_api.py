@@ -47,8 +47,8 @@ from pydantic import BaseModel, ConfigDict, Field
 from ..compiler import compile_ontology
 from ..ontology import load_ontology
 from ..prompt import render_steps
-from ..registry import TRANSLATOR_KEYS, default_model, resolve_model
-from ..translator import translator_settings
+from ..registry import PORTABLE_KEYS, default_model, resolve_model
+from ..translator import reader_of, translator_settings
 from ..wire import rosgpt_json
 from .context import Ctx, check_text_field
 from .http import HTTPError, OpenAIErrorBody, error_responses
@@ -224,8 +224,11 @@ def _compiled_of(ctx, m: _RobotModel):
 
 def _settings_of(m: _RobotModel) -> dict:
     if m.loaded is not None:
-        return {k: getattr(m.loaded, k) for k in sorted(TRANSLATOR_KEYS)}
-    return translator_settings(resolve_model(m.id.split("@")[0]).translator)
+        return {k: getattr(m.loaded, k) for k in sorted(PORTABLE_KEYS)}  # languages: its reader's too
+    spec = resolve_model(m.id.split("@")[0])
+    settings = translator_settings(spec.translator)
+    settings["languages"] += reader_of(spec.translator, spec.name)[1]  # as the loaded one says
+    return settings
 
 
 @router.get("/v1/models", summary="OpenAI-compatible: one model per robot", responses=_errors(503))
