@@ -17,7 +17,7 @@ ROS_PY := /usr/bin/python3
 ROS_VENV := .venv-ros
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: check constraints setup system-deps ros-setup demo test test-fast test-llamacpp bench bench-full bench-engines train train-robots clean
+.PHONY: check constraints setup system-deps ros-setup demo test test-fast test-llamacpp bench bench-full bench-engines train train-robots train-languages clean
 
 $(BIN)/rosgpt-local: pyproject.toml constraints.txt
 	$(PY) -m venv $(VENV)
@@ -108,6 +108,19 @@ train-robots: setup
 	$(BIN)/rosgpt-local train --out out/train-arm-2 --resume --ontology robotic_arm --samples 4000 --seed 4 \
 	  --phenomena 0.4 --phenomena-mix 3
 	$(SHIP) $(BIN)/rosgpt-local soup --out out/train-arm out/train-arm-1 out/train-arm-2 --install smollm2-135m-rosgpt-arm
+
+# the ground robot's language model (the default's language_model: Spanish, French, German), three
+# runs of 3000 samples each from the one before, ~45 min each here. The shipped one drew its first
+# two runs' data at older commits (its recipe.init_chain says which): from today's files these give
+# new data, a new model to measure (benchmarks/languages.py --model) before it replaces that one.
+LANG_RUN := --samples 3000 --lr 0.0005 --resume
+train-languages: setup
+	$(BIN)/rosgpt-local train --out out/train-lang-1 $(LANG_RUN) --seed 1 --init $(TUNED) \
+	  --languages es=0.25,fr=0.25,de=0.25 --install lang-1
+	$(BIN)/rosgpt-local train --out out/train-lang-2 $(LANG_RUN) --seed 2 --init lang-1 --phenomena 0.4 \
+	  --languages es=0.3,fr=0.3,de=0.3 --install lang-2
+	$(BIN)/rosgpt-local train --out out/train-lang-3 $(LANG_RUN) --seed 3 --init lang-2 --phenomena 0.4 \
+	  --languages es=0.3,fr=0.3,de=0.3 --install lang-3
 
 clean:
 	rm -rf $(VENV) $(ROS_VENV) out .pytest_cache .hypothesis

@@ -21,6 +21,9 @@ translator:
   few_shot: false
   segment: false
   ground: false
+  # texts in Spanish, French or German (langid.detect) go to this model (Translator.reader): this one
+  # keeps English as measured, that one was trained on the three (benchmarks/REPORT.md, languages)
+  language_model: smollm2-135m-rosgpt-es-fr-de
 recipe:
   samples: 5000
   steps: 625

@@ -141,8 +141,9 @@ def test_pick_another_robot_and_run_a_command_list_for_it(real_server, browser):
 
 def test_choose_a_language_and_the_page_speaks_it(real_server, browser):
     """The language selector: the page's labels and messages in that language, its speech
-    recognition listening for it (the recogniser's lang), a note that the default model was
-    trained on English only, and the choice kept when the page is opened again."""
+    recognition listening for it (the recogniser's lang), no note that the model does not read it
+    (the default model's language_model reads Spanish), an English command still answered with
+    the page in Spanish, and the choice kept when the page is opened again."""
     from selenium.webdriver.common.by import By
     from selenium.webdriver.support.ui import Select, WebDriverWait
 
@@ -159,8 +160,7 @@ def test_choose_a_language_and_the_page_speaks_it(real_server, browser):
         assert mic.get_attribute("data-lang") == "es-ES"
     else:
         assert "navegador" in browser.find_element(By.ID, "mic-status").text
-    note = browser.find_element(By.ID, "lang-note").text
-    assert "smollm2-135m-rosgpt" in note and "English" in note  # the default model reads English alone
+    assert browser.find_element(By.ID, "lang-note").text == ""  # /healthz: the robot's model reads es
     assert browser.find_element(By.ID, "health").text.startswith("listo")
 
     box = browser.find_element(By.ID, "command")
