@@ -119,6 +119,9 @@ def main(argv=None) -> int:
             "engine": getattr(trs["default"].backend, "engine", "loop"),
             "langs": {lang: _summary(v, summarise) for lang, v in recs["default"].items()},
         }
+        read_by = {lang: sum("model" in x for x in v) for lang, v in recs["default"].items()}
+        if any(read_by.values()):  # rows its language_model translated (Translator.reader)
+            res["robots"][r]["read_by"] = read_by
         if a.model:
             res["robots"][r]["candidate"] = {
                 "model": a.model,

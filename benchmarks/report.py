@@ -692,22 +692,35 @@ def _languages(outdir: Path) -> list[str]:
     e, source = _source(outdir, "languages")
     if e is None:
         return []
+    # the same sets on the models shipped before any training in these languages, where kept
+    was, was_source = _source(outdir, "languages", "languages_before")
+    before = {(r, lang): v["summary"]["exact_accuracy"] for r, by in (was or {}).get("robots", {}).items()
+              for lang, v in by["langs"].items()}
     L = ["## Commands in Spanish, French and German", "",
          f"{source}. Each robot's dev sets written in each language (`benchmarks/data/<robot>_dev_<lang>.jsonl`, "
          "frozen by `languages.sha256` before any training in these languages; gold in canonical form) beside its "
          "English dev set, interleaved row by row, on each robot's default model and engine, constrained. "
          "Tokenisation makes some languages longer: the mean text length is in the model's tokens."
          + (" A `-speech` language is its rows as a speech recogniser writes them (`speech_style.speech_style_in`)."
-            if e.get("speech") else ""), "",
-         "| robot | model | language | rows | exact % | valid % | invented % | p50 ms | text tokens |",
-         "|---|---|---|---:|---:|---:|---:|---:|---:|"]
+            if e.get("speech") else "")
+         + (f" *Before*: the models shipped before any training in these languages ({was_source[0].lower()}"
+            f"{was_source[1:]}), the same rows." if was else ""), "",
+         "| robot | model | language | rows | exact % | before % | valid % | invented % | p50 ms | text tokens |",
+         "|---|---|---|---:|---:|---:|---:|---:|---:|---:|"]
     for robot, by in e["robots"].items():
         for lang, v in by["langs"].items():
-            s = v["summary"]
+            s, b = v["summary"], before.get((robot, lang))
             L.append(f"| {robot} | `{by['model']}` | {lang} | {s['n']} | {_pct(s['exact_accuracy'])} | "
+                     f"{'–' if b is None else _pct(b)} | "
                      f"{_pct(s['schema_valid_rate'])} | {_pct(s.get('invented_action_rate'))} | "
                      f"{s['latency_ms_p50']:.0f} | {v['text_tokens_mean']} |")
     L.append("")
+    read = {r: by["read_by"] for r, by in e["robots"].items() if by.get("read_by")}
+    for robot, models in read.items():
+        L.append(f"{robot}: the default model sends a text in a language it does not read to its `language_model` "
+                 f"(`langid.detect`, Translator.reader): " + ", ".join(f"{lang} {n}" for lang, n in models.items() if n)
+                 + " rows translated by it.")
+    L += [""] if read else []
     for robot, by in e["robots"].items():
         for lang, v in by["langs"].items():
             if lang != "en" and v["by_tag"]:
@@ -1001,14 +1014,14 @@ def readme_numbers(bench: dict, outdir: Path = HERE) -> list[str]:
     the dev sets, the speech-style copies, the stress run and the engine benchmark."""
     pct = lambda x: "–" if x is None else f"{100 * x:.1f} %"  # noqa: E731
     dev = bench["configs"][bench["config_order"][0]]["summary"]
-    speech_run, robots, stress_run, eng = (_load(outdir, n) for n in
-                                           ("speech_style", "robots_accuracy", "bench_stress", "engine_latency"))
+    speech_run, robots, stress_run, eng, langs = (_load(outdir, n) for n in (
+        "speech_style", "robots_accuracy", "bench_stress", "engine_latency", "languages"))
     speech = speech_run.get("robots", {})
     stress = (stress_run.get("stress") or {}).get("tuned constrained (default)", {}).get("summary", {})
     tuned = {r: next(iter(robots["robots"][r]["configs"].values()))["summary"] for r in ("uav", "robotic_arm")} \
         if robots else {}
     runs = {"the ground dev set": bench, "speech style": speech_run, "the UAV and the arm": robots,
-            "the stress run": stress_run, "the engines": eng}
+            "the stress run": stress_run, "the engines": eng, "the languages": langs}
     cpus: dict[str, list[str]] = {}
     for what, run in runs.items():
         if run:
@@ -1036,6 +1049,14 @@ def readme_numbers(bench: dict, outdir: Path = HERE) -> list[str]:
                  f"{pct(u['exact_accuracy'])} / {pct(a['exact_accuracy'])} exact, "
                  f"{pct(min(u['schema_valid_rate'], a['schema_valid_rate']))} valid | "
                  "REPORT \"The UAV and the robotic arm\" |")
+    ground = (langs.get("robots") or {}).get("ground_robot", {}).get("langs", {})
+    other = [x for x in ground if x != "en" and "-" not in x]  # not the speech-style copies
+    if other:
+        s = [ground[x]["summary"] for x in other]
+        L.append(f"| ground robot in {' / '.join(other)} "
+                 f"({' / '.join(str(x['n']) for x in s)} rows, dev sets in each language), default model and its "
+                 f"language_model | {' / '.join(pct(x['exact_accuracy']) for x in s)} exact, "
+                 f"{pct(min(x['schema_valid_rate'] for x in s))} valid | REPORT \"Commands in Spanish, French and German\" |")
     if stress:
         L.append(f"| ROSGPT's {stress['n']} ground-robot evaluation commands, tuned, constrained | "
                  f"{pct(stress['schema_valid_rate'])} valid, {pct(stress['invented_action_rate'])} invented, "

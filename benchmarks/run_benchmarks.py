@@ -120,6 +120,8 @@ def run_config(tr, mode: str, row: dict, world, executable) -> dict:
                invented=t.status == "invented_action", latency_ms=round(t.latency_ms, 1),
                tokens=t.output_tokens, commands=t.commands,   # per clause, as the translator judged
                clauses=len(t.clause_statuses), clauses_valid=t.clause_statuses.count("valid"))
+    if t.model:   # translated by the model's language_model (Translator.reader)
+        rec["model"] = t.model
     if "text" in rec:   # an evaluation row's reply may echo its text: kept for our own rows only
         rec["raw"] = t.raw
     ok, why = executable(t.commands) if t.valid else (False, "not schema-valid")
