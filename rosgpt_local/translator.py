@@ -260,7 +260,7 @@ class Translator:
             return None, None
         from .langid import detect
 
-        lang = detect(text, [*self.ontology.world.langs, *self._reader_langs])
+        lang = detect(text, self.languages)
         if lang not in self._reader_langs:
             return lang, None
         if self._reader is None:

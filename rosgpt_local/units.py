@@ -30,6 +30,7 @@ __all__ = [
     "LANGUAGES",
     "Language",
     "language",
+    "language_path",
 ]
 
 # surface form -> factor to the dimension's base unit. Longest forms first in the regex so
@@ -319,13 +320,18 @@ _LANG_DIR = Path(__file__).resolve().parent / "languages"
 LANGUAGES: tuple[str, ...] = ("en", *sorted(p.stem for p in _LANG_DIR.glob("*.yaml")))
 
 
+def language_path(name: str) -> Path:
+    """Where language ``name``'s file is (``languages/<name>.yaml``; English has none)."""
+    return _LANG_DIR / f"{name}.yaml"
+
+
 @functools.cache
 def language(name: str) -> Language:
     """The language ``name`` ("en", "es", ...: ``LANGUAGES``); ValueError for one without a file,
     or a file that maps a unit to no English unit of its dimension (its factor comes from there)."""
     if name == "en":
         return Language("en", dict(NUMBER_WORDS), {d: dict(v["units"]) for d, v in DIMENSIONS.items()})
-    path = _LANG_DIR / f"{name}.yaml"
+    path = language_path(name)
     if not path.is_file():
         raise ValueError(f"no language {name!r}; known: {', '.join(LANGUAGES)} (rosgpt_local/languages/)")
     import yaml

@@ -201,8 +201,7 @@ class Generator:
             # English data says "the kitchen" 3 times in 4; drawn as often as the full names, the
             # bare form made half the language data "va dans cuisine", "zu Küche".
             for name in names:
-                bare = any(other.endswith(" " + name) for other in names)
-                out += [name] if bare else [name] * 4
+                out += [name] if _is_bare(name, names) else [name] * 4
         return out
 
     # ---- values ----
@@ -670,7 +669,7 @@ class Generator:
         """Any place of the world as a sentence names it, with its article: "la cocina", "the office"."""
         pl = self.rnd.choice(self.world.places)
         names = pl.names_in((self.lang,)) or [pl.name]
-        full = [n for n in names if not any(o.endswith(" " + n) for o in names)]
+        full = [n for n in names if not _is_bare(n, names)]
         return self.rnd.choice(full) if self.lang != "en" else "the " + self.rnd.choice([pl.name, *pl.aliases])
 
     def _place_said(self, name: str) -> str:
@@ -688,6 +687,11 @@ class Generator:
 
 _ARTICLE_END = re.compile(r"\b(?:the|a|an) $", re.IGNORECASE)
 _ARTICLE_START = re.compile(r"(?:the|a|an) (?=\S)", re.IGNORECASE)
+
+
+def _is_bare(name: str, names: list[str]) -> bool:
+    """``name`` is another of ``names`` without its article: "cocina" of "la cocina"."""
+    return any(other.endswith(" " + name) for other in names)
 
 
 def _plural_of(unit: str, end: str) -> str:
@@ -804,7 +808,7 @@ def data_files(settings: dict) -> dict[str, str]:
 
     from ..ontology import load_ontology, ontology_path, packaged_robots
     from ..ontology.languages import phrasing_path
-    from ..units import _LANG_DIR
+    from ..units import language_path
 
     robots = [settings.get("ontology")]
     if settings.get("phenomena"):
@@ -814,7 +818,7 @@ def data_files(settings: dict) -> dict[str, str]:
         onto = load_ontology(r)
         files = [Path(onto.source), Path(onto.world.source)]
         for lang in settings.get("languages") or {}:
-            files += [f for f in (phrasing_path(onto, lang), _LANG_DIR / f"{lang}.yaml") if f.is_file()]
+            files += [f for f in (phrasing_path(onto, lang), language_path(lang)) if f.is_file()]
         for f in files:
             out[f.name] = hashlib.sha256(f.read_bytes()).hexdigest()
     return dict(sorted(out.items()))
