@@ -32,6 +32,7 @@ import dataclasses
 import math
 import random
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -689,7 +690,7 @@ _ARTICLE_END = re.compile(r"\b(?:the|a|an) $", re.IGNORECASE)
 _ARTICLE_START = re.compile(r"(?:the|a|an) (?=\S)", re.IGNORECASE)
 
 
-def _is_bare(name: str, names: list[str]) -> bool:
+def _is_bare(name: str, names: Sequence[str]) -> bool:
     """``name`` is another of ``names`` without its article: "cocina" of "la cocina"."""
     return any(other.endswith(" " + name) for other in names)
 
