@@ -68,6 +68,8 @@ REPLY_FIELDS = (
     "raw",
     "warnings",
     "dropped",
+    "language",
+    "model",
 )
 BATCH_FIELDS = ("text", "commands", "valid", "error", "warnings", "latency_ms")
 

@@ -41,6 +41,7 @@ def test_a_text_in_a_language_the_model_does_not_read_goes_to_its_language_model
         r = t.translate(text)
         assert (r.language, r.model) == (lang, "tiny-languages"), text
         assert r.text == text and r.mode == "free"
+        assert (r.reply()["language"], r.reply()["model"]) == (lang, "tiny-languages")  # what /api/translate says
     reader = t._reader
     assert reader.backend.spec.name == "tiny-languages" and reader.languages == ["en", "es", "fr", "de"]
     assert reader.backend.shares  # on the first model's weights, not a copy of its own
