@@ -99,6 +99,31 @@ def lean_attention():
 
 
 @pytest.fixture(scope="session")
+def real_translator():
+    """The shipped default model (``Translator()``), loaded once for the session: the slow tests
+    of the default model and of its language model share it (a load and its reader cost seconds)."""
+    from rosgpt_local import Translator
+
+    return Translator()
+
+
+@pytest.fixture(scope="session")
+def robot_translators():
+    """``get(robot)``: that robot's own shipped model (``Translator(robot)``), loaded at its first
+    use and kept for the session."""
+    from rosgpt_local import Translator
+
+    built: dict = {}
+
+    def get(name: str):
+        if name not in built:
+            built[name] = Translator(name)
+        return built[name]
+
+    return get
+
+
+@pytest.fixture(scope="session")
 def tiny_translator(tiny_model_dir):
     from rosgpt_local import Translator
 

@@ -25,10 +25,8 @@ def paper() -> list[str]:
 
 
 @pytest.fixture(scope="module")
-def real():
-    from rosgpt_local import Translator
-
-    return Translator()
+def real(real_translator):
+    return real_translator
 
 
 @pytest.mark.slow
@@ -76,10 +74,8 @@ def test_free_mode_status_agrees_with_the_grammar(real, paper):
 
 
 @pytest.fixture(scope="module", params=["uav", "robotic_arm"])
-def robot_model(request):
-    from rosgpt_local import Translator
-
-    return Translator(request.param)
+def robot_model(request, robot_translators):
+    return robot_translators(request.param)
 
 
 @pytest.mark.slow
