@@ -22,6 +22,8 @@ translator:
   few_shot: false
   segment: false
   ground: false
+  # a text in Spanish, French or German goes to this model (Translator.reader), on these weights
+  language_model: smollm2-135m-rosgpt-arm-es-fr-de
 recipe:
   soup: the mean of 2 runs' LoRA deltas (training/soup.py)
   train_seconds: 5863.9
