@@ -17,7 +17,7 @@ ROS_PY := /usr/bin/python3
 ROS_VENV := .venv-ros
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: check constraints setup system-deps ros-setup demo test test-fast test-llamacpp bench bench-full bench-engines train train-robots train-languages clean
+.PHONY: check constraints setup system-deps ros-setup demo test test-fast test-llamacpp bench bench-full bench-engines train train-robots train-languages train-robot-languages clean
 
 $(BIN)/rosgpt-local: pyproject.toml constraints.txt
 	$(PY) -m venv $(VENV)
@@ -121,6 +121,18 @@ train-languages: setup
 	  --languages es=0.3,fr=0.3,de=0.3 --install lang-2
 	$(BIN)/rosgpt-local train --out out/train-lang-3 $(LANG_RUN) --seed 3 --init lang-2 --phenomena 0.4 \
 	  --languages es=0.3,fr=0.3,de=0.3 --install lang-3
+
+# the UAV's and the arm's language models (their models' language_model), the same way from each
+# robot's own shipped model: the UAV two runs (the second with more German, its weakest), the arm
+# one (its model is a soup of rank 32, so the run is too); ~42 min each here
+train-robot-languages: setup
+	$(BIN)/rosgpt-local train --out out/train-uav-lang-1 $(LANG_RUN) --seed 1 --ontology uav \
+	  --init smollm2-135m-rosgpt-uav --phenomena 0.4 --languages es=0.3,fr=0.3,de=0.3 --install uav-lang-1
+	$(BIN)/rosgpt-local train --out out/train-uav-lang-2 $(LANG_RUN) --seed 2 --ontology uav \
+	  --init uav-lang-1 --phenomena 0.4 --languages es=0.3,fr=0.3,de=0.35 --install uav-lang-2
+	$(BIN)/rosgpt-local train --out out/train-arm-lang $(LANG_RUN) --seed 1 --ontology robotic_arm \
+	  --init smollm2-135m-rosgpt-arm --rank 32 --alpha 64 --phenomena 0.4 --languages es=0.3,fr=0.3,de=0.3 \
+	  --install arm-lang-1
 
 clean:
 	rm -rf $(VENV) $(ROS_VENV) out .pytest_cache .hypothesis
