@@ -245,9 +245,12 @@ def _regex(dimension: str, langs: tuple[str, ...]) -> str:
     if langs == ("en",):  # English alone: the shipped grammars' pattern, as it always was
         return rf"({_DIGITS}|{_alternation(NUMBER_WORDS)}) ?({_alternation(DIMENSIONS[dimension]['units'])})"
     ls = [language(x) for x in langs]
-    numbers = {w for x in ls for w in x.numbers}
-    units = {u for x in ls for u in x.units[dimension]}
-    half = {h for x in ls for h in x.and_a_half}
+    # sorted, not sets: _alternation orders by length only, so a set's order (which the hash seed
+    # picks, per process) reached the grammar's text, and the Index cache, keyed by that text, never
+    # found a multilingual grammar again: each new process compiled it anew (~1.5-2 min here)
+    numbers = sorted({w for x in ls for w in x.numbers})
+    units = sorted({u for x in ls for u in x.units[dimension]})
+    half = sorted({h for x in ls for h in x.and_a_half})
     digits = _DIGITS.replace("[.]", "[.,]") if any(x.decimal_comma for x in ls) else _DIGITS
     after = f"( (?:{_alternation(half)}))?" if half else ""  # group 4: "y medio"
     return rf"({digits}|{_alternation(numbers)}) ?({_alternation(units)}){after}"

@@ -4,6 +4,7 @@ fourth language is a file, not code."""
 
 from __future__ import annotations
 
+import os
 import re
 
 import pytest
@@ -135,3 +136,27 @@ def test_an_ontology_for_a_model_that_reads_four_languages():
     for bad in (["es"], ["en", "it"]):
         with pytest.raises(OntologyError, match="English among them"):
             onto.with_languages(bad)
+
+
+def test_a_multilingual_grammar_is_the_same_text_in_every_process():
+    """The decode grammar's text keys the compiled Index in the disk cache (outlines_constraint):
+    where a set's order (the hash seed's, per process) reached it, no process found the Index of a
+    multilingual grammar that another had compiled, and each compiled it anew (~1.5-2 min here)."""
+    import subprocess
+    import sys
+
+    code = (
+        "import hashlib\n"
+        "from rosgpt_local.compiler import compile_ontology\n"
+        "from rosgpt_local.ontology import load_ontology, packaged_robots\n"
+        "for r in packaged_robots():\n"
+        "    s = compile_ontology(load_ontology(r).with_languages(['en', 'es', 'fr', 'de'])).decode_schema_json()\n"
+        "    print(r, hashlib.sha256(s.encode()).hexdigest())\n"
+    )
+    out = set()
+    for seed in ("1", "2", "3"):
+        env = {**os.environ, "PYTHONHASHSEED": seed}
+        p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=120)
+        assert p.returncode == 0, p.stderr[-2000:]
+        out.add(p.stdout)
+    assert len(out) == 1, out
