@@ -21,6 +21,8 @@ translator:
   few_shot: false
   segment: false
   ground: false
+  # a text in Spanish, French or German goes to this model (Translator.reader), on these weights
+  language_model: smollm2-135m-rosgpt-uav-es-fr-de
 recipe:
   samples: 3000
   steps: 375
