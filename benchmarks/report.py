@@ -717,7 +717,7 @@ def _languages(outdir: Path) -> list[str]:
     L.append("")
     read = {r: by["read_by"] for r, by in e["robots"].items() if by.get("read_by")}
     for robot, models in read.items():
-        L.append(f"{robot}: the default model sends a text in a language it does not read to its `language_model` "
+        L.append(f"{robot}: its model sends a text in a language it does not read to its `language_model` "
                  f"(`langid.detect`, Translator.reader): " + ", ".join(f"{lang} {n}" for lang, n in models.items() if n)
                  + " rows translated by it.")
     L += [""] if read else []
@@ -1049,12 +1049,13 @@ def readme_numbers(bench: dict, outdir: Path = HERE) -> list[str]:
                  f"{pct(u['exact_accuracy'])} / {pct(a['exact_accuracy'])} exact, "
                  f"{pct(min(u['schema_valid_rate'], a['schema_valid_rate']))} valid | "
                  "REPORT \"The UAV and the robotic arm\" |")
-    ground = (langs.get("robots") or {}).get("ground_robot", {}).get("langs", {})
-    other = [x for x in ground if x != "en" and "-" not in x]  # not the speech-style copies
-    if other:
-        s = [ground[x]["summary"] for x in other]
-        L.append(f"| ground robot in {' / '.join(other)} "
-                 f"({' / '.join(str(x['n']) for x in s)} rows, dev sets in each language), default model and its "
+    for robot, by in (langs.get("robots") or {}).items():
+        if not by.get("read_by"):  # a robot whose model has no language_model: no row here
+            continue
+        other = [x for x in by["langs"] if x != "en" and "-" not in x]  # not the speech-style copies
+        s = [by["langs"][x]["summary"] for x in other]
+        L.append(f"| {robot.replace('_', ' ')} in {' / '.join(other)} "
+                 f"({' / '.join(str(x['n']) for x in s)} rows, dev sets in each language), its model and its "
                  f"language_model | {' / '.join(pct(x['exact_accuracy']) for x in s)} exact, "
                  f"{pct(min(x['schema_valid_rate'] for x in s))} valid | REPORT \"Commands in Spanish, French and German\" |")
     if stress:
