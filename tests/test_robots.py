@@ -152,8 +152,8 @@ def test_each_robot_gets_the_model_trained_for_it_and_a_new_one_the_base_model()
     for robot, name in (("uav", "smollm2-135m-rosgpt-uav"), ("robotic_arm", "smollm2-135m-rosgpt-arm")):
         assert default_model(robot) == name and trained_for(name) == robot
         spec = resolve_model(name)
-        assert spec.adapter and spec.translator == {"prompt": "short", "few_shot": False,
-                                                    "segment": False, "ground": False}
+        assert spec.adapter and spec.translator == {"prompt": "short", "few_shot": False, "segment": False,
+                                                    "ground": False, "language_model": f"{name}-es-fr-de"}
     assert default_model("survey_drone") == BASE_MODEL   # nothing was trained for it
 
 

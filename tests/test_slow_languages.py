@@ -108,5 +108,8 @@ def test_every_robot_reads_four_languages_and_english_stays_with_its_own_model(m
     r = tr.translate(english[0])
     assert (r.language, r.model, r.commands) == ("en", None, english[1])
     tr.translate(COMMANDS[robot][0][0])
-    assert tr._reader.backend.shares  # the difference of the two adapters, no second copy
+    # on the robot model's weights (the difference of the two adapters, no second copy) wherever they
+    # can be shared: a model loaded through transformers (a new checkout's first load, before its
+    # lean copy exists) cannot be, and the reader then loads its own copy (Translator.reader)
+    assert bool(tr._reader.backend.shares) == tr.backend.fp32.lean
     assert tr.languages == ["en", "de", "es", "fr"]

@@ -58,7 +58,8 @@ def test_models_lists_the_served_model_and_its_wire_schema(client, tiny_translat
     assert models[2].id == default_model("uav")
     assert models[2].rosgpt_local["wire_schema"] == compile_ontology(load_ontology("uav")).wire_schema()
     assert models[2].rosgpt_local["translator"] == {"few_shot": False, "ground": False, "prompt": "short",
-                                                    "segment": False, "languages": ["en"]}  # as its yaml says
+                                                    "segment": False, "languages": ["en", "de", "es", "fr"]}
+    # as its yaml says: English itself, the other three through its language_model
 
 
 def test_a_completion_is_the_command_list(client, tiny_translator):
