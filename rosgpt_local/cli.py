@@ -291,6 +291,7 @@ def _add_train(sub) -> None:
         ("threads", int),
         ("phenomena", float),
         ("phenomena_mix", int),
+        ("speech", float),
     ):
         flag, default = f"--{name.replace('_', '-')}", getattr(d, name)
         tr.add_argument(flag, type=typ, default=default, help=f"(default {default})")
@@ -467,6 +468,8 @@ def _cmd_train(args) -> int:
         raise InputError("--lr and --alpha must be > 0")
     if not 0 <= args.phenomena <= 1:
         raise InputError(f"--phenomena is a share of the samples, from 0 to 1; got {args.phenomena}")
+    if not 0 <= args.speech <= 1:
+        raise InputError(f"--speech is a share of the samples, from 0 to 1; got {args.speech}")
     from .training.phenomena import MIXES
 
     if args.phenomena_mix not in MIXES:
@@ -487,6 +490,7 @@ def _cmd_train(args) -> int:
         init=args.init,
         slot_forms=args.slot_forms,
         languages=_language_shares(args.languages),
+        speech=args.speech,
     )
     if args.install:
         install_folder(args.install)  # a name that cannot be installed fails now, not after the run

@@ -738,6 +738,7 @@ def generate(
     mix: int | None = None,
     slot_forms: bool = True,
     langs: dict[str, float] | None = None,
+    speech: float = 0.0,
 ) -> list[Sample]:
     """``n`` distinct samples, each valid in the decode grammar and convertible to the wire
     format; a text equal to one in ``exclude`` (held-out data) after ``heldout.leak_key`` (case,
@@ -747,7 +748,9 @@ def generate(
     (``phenomena.MIXES``; default the newest); ``slot_forms``: as ``Generator``'s. ``langs``: the
     share of samples said in each other language (``{"es": 0.2, "fr": 0.2}``; the rest English),
     each with its own generator and rewrites, all held to the grammar of a model that reads them
-    all (``Ontology.with_languages``); none: English alone, drawn as it always was."""
+    all (``Ontology.with_languages``); none: English alone, drawn as it always was. ``speech``: the
+    share of the samples no phenomenon rewrote that are written speech-style all the same, those
+    with steps too (``Phenomena.speech``); 0: only empty ones, at ``phenomena * SPEECH``, as before."""
     from .heldout import leak_key
 
     langs = check_language_shares(langs)
@@ -756,7 +759,9 @@ def generate(
     gens = {"en": Generator(onto, seed, slot_forms)}
     gens |= {lang: Generator(onto, seed + 1000 * i, slot_forms, lang) for i, lang in enumerate(langs, 1)}
     rewrites: dict = {}
-    if phenomena:
+    if not 0 <= speech <= 1:
+        raise ValueError(f"speech is a share of the samples, from 0 to 1; got {speech}")
+    if phenomena or speech:
         from .phenomena import MIX, SPEECH, Phenomena
 
         m = MIX if mix is None else mix
@@ -786,6 +791,12 @@ def generate(
             # share of `[]` answers by a third and halved them on the arm's dev set (measured).
             if s.steps and rewrite.rnd.random() < phenomena:
                 s = rewrite.apply(s)
+            elif speech:  # drawn only when asked for: data without it is what it was
+                # With speech style from the phenomena alone (0.4 * SPEECH, 14 % of the samples with
+                # steps), the speech-style copies of the language dev sets scored 6-27 points under
+                # their clean rows (REPORT.md, "Commands in Spanish, French and German")
+                if rewrite.rnd.random() < speech:
+                    s = rewrite.speech(s)
             elif not s.steps and rewrite.rnd.random() < phenomena * SPEECH:
                 s = rewrite.speech(s)
         key = normalise(s.text)
@@ -836,4 +847,5 @@ def from_recipe(settings: dict, exclude=()) -> list[Sample]:
     ph, mix = settings.get("phenomena", 0.0), settings.get("phenomena_mix", 1)
     slots = settings.get("slot_forms", False)
     langs = settings.get("languages")  # a recipe from before languages existed: English alone
-    return generate(onto, settings["samples"], settings.get("seed", 0), exclude, ph, mix, slots, langs)
+    speech = settings.get("speech", 0.0)  # one from before the setting: none beyond the phenomena's
+    return generate(onto, settings["samples"], settings.get("seed", 0), exclude, ph, mix, slots, langs, speech)

@@ -51,6 +51,7 @@ class Recipe:
     # the share of samples in each other language, e.g. {"es": 0.2, "fr": 0.2} (data.generate); None:
     # English alone. The model then reads those languages: install records them for the Translator
     languages: dict[str, float] | None = None
+    speech: float = 0.0  # share of the other samples written speech-style too (data.generate); 0: as before
 
     def key(self) -> str:
         from ..cache import key
@@ -61,6 +62,7 @@ class Recipe:
         skip += ("init",) if self.init is None else ()
         skip += ("slot_forms",) if not self.slot_forms else ()
         skip += ("languages",) if not self.languages else ()
+        skip += ("speech",) if not self.speech else ()
         return key(*sorted((k, v) for k, v in asdict(self).items() if k not in skip))
 
 
@@ -231,6 +233,7 @@ def _training_data(recipe: Recipe, onto, out: Path, exclude) -> tuple[list[Sampl
         recipe.phenomena_mix,
         recipe.slot_forms,
         recipe.languages,
+        recipe.speech,
     )
     gen_seconds = time.perf_counter() - t0
     data = data_jsonl(samples)
@@ -496,7 +499,7 @@ def _run_recipe(log: dict, out: str, install: str | None = None) -> dict:
     for k, v in recipe.items():
         if v is None or k in ("base", "ontology", "checkpoint_every", "warmup", "slot_forms", "languages"):
             continue
-        if k == "phenomena_mix" and not recipe.get("phenomena"):
+        if (k == "phenomena_mix" and not recipe.get("phenomena")) or (k == "speech" and not v):
             continue
         flags.append(f"--{k.replace('_', '-')} {v}")
     if recipe.get("slot_forms") is False:

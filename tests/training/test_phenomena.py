@@ -162,6 +162,35 @@ def test_cli_train_refuses_a_share_outside_0_to_1(capsys):
     assert "--phenomena" in capsys.readouterr().err
 
 
+def _speech_like(s) -> bool:
+    return s.text == s.text.lower() and not re.search(r"[.,!?]", s.text)
+
+
+def test_a_speech_share_writes_plain_samples_speech_style_and_none_leaves_the_data_as_it_was():
+    onto = load_ontology("uav")
+    before = generate(onto, 200, seed=4, phenomena=0.4)
+    assert generate(onto, 200, seed=4, phenomena=0.4, speech=0.0) == before  # every shipped recipe
+    more = generate(onto, 200, seed=4, phenomena=0.4, speech=0.5)
+    compiled = compile_ontology(onto)
+    for s in more:
+        compiled.validate_decoded(list(s.steps))
+    plain_speech = sum(_speech_like(s) and bool(s.steps) for s in more)
+    assert plain_speech > 1.5 * sum(_speech_like(s) and bool(s.steps) for s in before) + 20
+    # alone, without phenomena, and in another language: its number words
+    es = generate(onto, 150, seed=5, langs={"es": 0.95}, speech=0.6)
+    assert sum(_speech_like(s) for s in es) > 0.4 * len(es)
+    assert re.search(r"\b(dos|tres|cinco|diez|veinte|treinta)\b", " ".join(s.text for s in es if _speech_like(s)))
+    with pytest.raises(ValueError, match="speech is a share"):
+        generate(onto, 5, speech=1.5)
+
+
+def test_cli_train_refuses_a_speech_share_outside_0_to_1(capsys):
+    from rosgpt_local.cli import main
+
+    assert main(["train", "--out", "/tmp/x", "--speech", "-0.1"]) == 2
+    assert "--speech" in capsys.readouterr().err
+
+
 def test_cli_train_refuses_an_unknown_mix(capsys):
     from rosgpt_local.cli import main
 

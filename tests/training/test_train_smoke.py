@@ -156,7 +156,8 @@ def test_a_run_folder_is_a_model_without_installing_it(run, tiny_model_dir):
 
 def test_a_run_on_four_languages_installs_a_model_whose_translator_reads_them(recipe, tmp_path, monkeypatch):
     """``--languages``: the data mixes Spanish, French and German in (regenerated from the recipe
-    as every shipped model's is), and the installed model tells its Translator to read them."""
+    as every shipped model's is), and the installed model tells its Translator to read them.
+    ``--speech`` rides along: the recipe records it and its data regenerates with it."""
     import dataclasses
     import hashlib
     import json
@@ -166,18 +167,21 @@ def test_a_run_on_four_languages_installs_a_model_whose_translator_reads_them(re
     from rosgpt_local.training.train import data_jsonl
 
     shares = {"es": 0.3, "fr": 0.2, "de": 0.2}
-    multi = dataclasses.replace(recipe, samples=24, epochs=1, languages=shares)
-    assert multi.key() != dataclasses.replace(multi, languages=None).key() == dataclasses.replace(recipe, samples=24, epochs=1).key()
+    multi = dataclasses.replace(recipe, samples=24, epochs=1, languages=shares, speech=0.3)
+    plain = dataclasses.replace(recipe, samples=24, epochs=1)
+    assert multi.key() != dataclasses.replace(multi, speech=0.0).key() != plain.key()
+    assert dataclasses.replace(multi, languages=None, speech=0.0).key() == plain.key()
     log = train(multi, tmp_path / "run", progress=False)
     settings = json.loads((tmp_path / "run" / "train_log.json").read_text())["recipe"]
-    assert settings["languages"] == shares
+    assert settings["languages"] == shares and settings["speech"] == 0.3
     regenerated = data_jsonl(from_recipe(settings))
     assert hashlib.sha256(regenerated.encode()).hexdigest() == log["data_sha256"]
     monkeypatch.setenv("ROSGPT_LOCAL_MODELS", str(tmp_path / "user"))
     install(tmp_path / "run", "tiny-four")
     spec = registry.resolve_model("tiny-four")
     assert spec.translator["languages"] == ["en", "de", "es", "fr"]
-    assert "--languages es=0.3,fr=0.2,de=0.2" in (tmp_path / "user" / "tiny-four.yaml").read_text()
+    entry = (tmp_path / "user" / "tiny-four.yaml").read_text()
+    assert "--languages es=0.3,fr=0.2,de=0.2" in entry and "--speech 0.3" in entry
     assert registry.run_folder(tmp_path / "run").translator["languages"] == ["en", "de", "es", "fr"]
     tr = Translator(model="tiny-four")
     assert tr.ontology.world.langs == ("en", "de", "es", "fr") and "metros" in tr.compiled.decode_schema_json()
