@@ -130,9 +130,12 @@ train-robot-languages: setup
 	  --init smollm2-135m-rosgpt-uav --phenomena 0.4 --languages es=0.3,fr=0.3,de=0.3 --install uav-lang-1
 	$(BIN)/rosgpt-local train --out out/train-uav-lang-2 $(LANG_RUN) --seed 2 --ontology uav \
 	  --init uav-lang-1 --phenomena 0.4 --languages es=0.3,fr=0.3,de=0.35 --install uav-lang-2
-	$(BIN)/rosgpt-local train --out out/train-arm-lang $(LANG_RUN) --seed 1 --ontology robotic_arm \
+	$(BIN)/rosgpt-local train --out out/train-arm-lang-1 $(LANG_RUN) --seed 1 --ontology robotic_arm \
 	  --init smollm2-135m-rosgpt-arm --rank 32 --alpha 64 --phenomena 0.4 --languages es=0.3,fr=0.3,de=0.3 \
 	  --install arm-lang-1
+	$(BIN)/rosgpt-local train --out out/train-arm-lang-2 $(LANG_RUN) --seed 2 --ontology robotic_arm \
+	  --init arm-lang-1 --rank 32 --alpha 64 --phenomena 0.4 --languages es=0.3,fr=0.3,de=0.35 \
+	  --install arm-lang-2
 
 clean:
 	rm -rf $(VENV) $(ROS_VENV) out .pytest_cache .hypothesis
