@@ -110,7 +110,8 @@ train-robots: setup
 	$(SHIP) $(BIN)/rosgpt-local soup --out out/train-arm out/train-arm-1 out/train-arm-2 --install smollm2-135m-rosgpt-arm
 
 # the ground robot's language model (the default's language_model: Spanish, French, German), three
-# runs of 3000 samples each from the one before, ~45 min each here. The shipped one drew its first
+# runs of 3000 samples each from the one before, ~45 min each here, then one of 2400 with more German
+# and speech style (--speech). The shipped one drew its first
 # two runs' data at older commits (its recipe.init_chain says which): from today's files these give
 # new data, a new model to measure (benchmarks/languages.py --model) before it replaces that one.
 LANG_RUN := --samples 3000 --lr 0.0005 --resume
@@ -121,10 +122,12 @@ train-languages: setup
 	  --languages es=0.3,fr=0.3,de=0.3 --install lang-2
 	$(BIN)/rosgpt-local train --out out/train-lang-3 $(LANG_RUN) --seed 3 --init lang-2 --phenomena 0.4 \
 	  --languages es=0.3,fr=0.3,de=0.3 --install lang-3
+	$(BIN)/rosgpt-local train --out out/train-lang-4 $(LANG_RUN) --samples 2400 --seed 4 --init lang-3 \
+	  --phenomena 0.4 --speech 0.25 --languages es=0.3,fr=0.25,de=0.35 --install lang-4
 
 # the UAV's and the arm's language models (their models' language_model), the same way from each
-# robot's own shipped model: the UAV two runs (the second with more German, its weakest), the arm
-# one (its model is a soup of rank 32, so the run is too); ~42 min each here
+# robot's own shipped model, two runs each (the second with more German, the weakest language); the
+# arm's model is a soup of rank 32, so its runs are too; ~42 min each here
 train-robot-languages: setup
 	$(BIN)/rosgpt-local train --out out/train-uav-lang-1 $(LANG_RUN) --seed 1 --ontology uav \
 	  --init smollm2-135m-rosgpt-uav --phenomena 0.4 --languages es=0.3,fr=0.3,de=0.3 --install uav-lang-1
