@@ -70,7 +70,6 @@ ARM = [
 # The shipped models' misses among these (benchmarks/languages.py measures the rest), kept so that
 # the day one is right its test says so (strict xfail); measured on the AMD EPYC, 2 threads.
 MISSES = {
-    "Heb den Ellbogen um 25 Grad an und lass dann los.": "the arm's language model lowers the elbow ('down')",
     # German number words are the UAV's weakest class (REPORT.md, by tag: words)
     "Schwebe zwanzig Sekunden lang.": "the UAV's language model copies '60 Sekunden' for 'zwanzig Sekunden'",
 }
