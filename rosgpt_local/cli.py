@@ -466,11 +466,14 @@ def _cmd_train(args) -> int:
             raise InputError(f"--{name} must be >= 1, got {getattr(args, name)}")
     if not (args.lr > 0 and args.alpha > 0):
         raise InputError("--lr and --alpha must be > 0")
-    if not 0 <= args.phenomena <= 1:
-        raise InputError(f"--phenomena is a share of the samples, from 0 to 1; got {args.phenomena}")
-    if not 0 <= args.speech <= 1:
-        raise InputError(f"--speech is a share of the samples, from 0 to 1; got {args.speech}")
+    from .training.data import check_share
     from .training.phenomena import MIXES
+
+    for name in ("phenomena", "speech"):
+        try:
+            check_share(f"--{name}", getattr(args, name))
+        except ValueError as e:
+            raise InputError(str(e)) from None
 
     if args.phenomena_mix not in MIXES:
         raise InputError(f"--phenomena-mix must be one of {sorted(MIXES)}, got {args.phenomena_mix}")

@@ -712,6 +712,14 @@ def _gerund(verb: str) -> str:
     return v + "ing"
 
 
+def check_share(name: str, value: float) -> float:
+    """``value`` if it is a share of the samples (0 to 1); ValueError naming ``name`` otherwise. The
+    one rule for a recipe's shares (``--phenomena``, ``--speech``): the CLI and ``generate`` ask it."""
+    if not 0 <= value <= 1:
+        raise ValueError(f"{name} is a share of the samples, from 0 to 1; got {value}")
+    return value
+
+
 def check_language_shares(langs: dict[str, float] | None) -> dict[str, float]:
     """``langs`` (the share of samples in each other language) if it is one ``generate`` can draw:
     languages the project reads (``units.LANGUAGES``) other than English, each share above 0 and
@@ -759,8 +767,7 @@ def generate(
     gens = {"en": Generator(onto, seed, slot_forms)}
     gens |= {lang: Generator(onto, seed + 1000 * i, slot_forms, lang) for i, lang in enumerate(langs, 1)}
     rewrites: dict = {}
-    if not 0 <= speech <= 1:
-        raise ValueError(f"speech is a share of the samples, from 0 to 1; got {speech}")
+    check_share("speech", speech)
     if phenomena or speech:
         from .phenomena import MIX, SPEECH, Phenomena
 
